@@ -1,0 +1,279 @@
+#include "config/params.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <sstream>
+
+#include "config/param_tables.h"
+
+namespace visgrasp {
+
+namespace {
+
+std::vector<ParamDef> buildTable() {
+  std::vector<ParamDef> table;
+  for (auto fragment : {robotParams, cameraParams, controlParams, simParams, visionParams,
+                        behaviorParams}) {
+    auto defs = fragment();
+    table.insert(table.end(), defs.begin(), defs.end());
+  }
+  return table;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+// Splits "a.b.c" into {"a","b","c"}.
+std::vector<std::string> splitDots(const std::string& name) {
+  std::vector<std::string> parts;
+  std::string::size_type start = 0;
+  for (;;) {
+    auto dot = name.find('.', start);
+    parts.push_back(name.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+}  // namespace
+
+const std::vector<ParamDef>& paramTable() {
+  static const std::vector<ParamDef> table = buildTable();
+  return table;
+}
+
+const ParamDef* findParam(std::string_view name) {
+  for (const auto& def : paramTable())
+    if (def.name == name) return &def;
+  return nullptr;
+}
+
+std::string describeRange(const ParamDef& def) {
+  switch (def.type) {
+    case ParamType::Bool:
+      return "true or false";
+    case ParamType::Choice: {
+      std::string s = "one of";
+      for (const auto& c : def.choices) s += " " + c;
+      return s;
+    }
+    default:
+      return formatNumber(def.min) + " to " + formatNumber(def.max) +
+             (def.unit.empty() ? "" : " " + def.unit);
+  }
+}
+
+ParamSet::ParamSet() {
+  for (const auto& def : paramTable()) values_[def.name] = def.def;
+}
+
+double ParamSet::get(std::string_view name) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) throw std::out_of_range("undeclared parameter " + std::string(name));
+  return it->second;
+}
+
+const std::string& ParamSet::getChoice(std::string_view name) const {
+  const ParamDef* def = findParam(name);
+  if (!def || def->type != ParamType::Choice)
+    throw std::out_of_range("not a choice parameter: " + std::string(name));
+  return def->choices.at(static_cast<size_t>(get(name)));
+}
+
+void ParamSet::set(std::string_view name, double value, const std::string& where) {
+  const ParamDef* def = findParam(name);
+  if (!def) throw ConfigError(where + ": unknown parameter '" + std::string(name) + "'");
+  const std::string key = where + ": " + def->name;
+  if (!std::isfinite(value)) throw ConfigError(key + " is not a finite number");
+  switch (def->type) {
+    case ParamType::Bool:
+      if (value != 0.0 && value != 1.0) throw ConfigError(key + " must be true or false");
+      break;
+    case ParamType::Choice:
+      if (value != std::floor(value) || value < 0 || value >= double(def->choices.size()))
+        throw ConfigError(key + " must be " + describeRange(*def));
+      break;
+    case ParamType::Int:
+      if (value != std::floor(value)) throw ConfigError(key + " must be a whole number");
+      [[fallthrough]];
+    case ParamType::Real:
+      if (value < def->min || value > def->max)
+        throw ConfigError(key + " = " + formatNumber(value) + " is out of range (allowed " +
+                          describeRange(*def) + ")");
+      break;
+  }
+  values_[def->name] = value;
+}
+
+void ParamSet::setFromText(std::string_view name, const std::string& text,
+                           const std::string& where) {
+  const ParamDef* def = findParam(name);
+  if (!def) throw ConfigError(where + ": unknown parameter '" + std::string(name) + "'");
+  const std::string key = where + ": " + def->name;
+  if (def->type == ParamType::Choice) {
+    auto it = std::find(def->choices.begin(), def->choices.end(), text);
+    if (it == def->choices.end())
+      throw ConfigError(key + " = '" + text + "' is not " + describeRange(*def));
+    set(name, double(it - def->choices.begin()), where);
+    return;
+  }
+  if (def->type == ParamType::Bool) {
+    if (text == "true" || text == "1" || text == "on") return set(name, 1.0, where);
+    if (text == "false" || text == "0" || text == "off") return set(name, 0.0, where);
+    throw ConfigError(key + " = '" + text + "' must be true or false");
+  }
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    throw ConfigError(key + " = '" + text + "' is not a number (allowed " + describeRange(*def) +
+                      ")");
+  set(name, v, where);
+}
+
+void ParamSet::applyOverride(const std::string& assignment) {
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("--param " + assignment + ": expected KEY=VALUE");
+  setFromText(assignment.substr(0, eq), assignment.substr(eq + 1), "--param");
+}
+
+std::vector<std::string> ParamSet::modified() const {
+  std::vector<std::string> out;
+  for (const auto& def : paramTable())
+    if (values_.at(def.name) != def.def) out.push_back(def.name);
+  return out;
+}
+
+namespace {
+
+// Recursively collects the leaves of a FileStorage map as dotted names.
+void collectLeaves(const cv::FileNode& node, const std::string& prefix,
+                   std::vector<std::pair<std::string, cv::FileNode>>& out) {
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    cv::FileNode child = *it;
+    std::string name = prefix.empty() ? child.name() : prefix + "." + child.name();
+    if (child.isMap() && child["type_id"].empty()) {
+      collectLeaves(child, name, out);
+    } else {
+      out.emplace_back(name, child);
+    }
+  }
+}
+
+bool startsWith(const std::string& s, const std::string& prefix) {
+  return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+}  // namespace
+
+void ParamSet::loadFile(const std::string& path, const std::vector<std::string>& required_prefixes) {
+  cv::FileStorage fs;
+  try {
+    if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_AUTO))
+      throw ConfigError(path + ": cannot open (missing or unreadable file)");
+  } catch (const cv::Exception& e) {
+    throw ConfigError(path + ": not a valid YAML file (" + e.msg + ")");
+  }
+  ParamSet next = *this;
+  std::vector<std::string> seen;
+  std::vector<std::pair<std::string, cv::FileNode>> leaves;
+  collectLeaves(fs.root(), "", leaves);
+
+  // OpenCV calibration files: camera_matrix (3x3), image_width, image_height.
+  bool opencv_calibration = false;
+  for (auto& [name, node] : leaves) {
+    if (name == "camera_matrix") {
+      cv::Mat k;
+      node >> k;
+      if (k.rows != 3 || k.cols != 3)
+        throw ConfigError(path + ": camera_matrix must be a 3x3 matrix");
+      k.convertTo(k, CV_64F);
+      next.set("camera.lx", k.at<double>(0, 0), path);
+      next.set("camera.ly", k.at<double>(1, 1), path);
+      next.set("camera.cx", k.at<double>(0, 2), path);
+      next.set("camera.cy", k.at<double>(1, 2), path);
+      seen.insert(seen.end(), {"camera.lx", "camera.ly", "camera.cx", "camera.cy"});
+      opencv_calibration = true;
+    }
+  }
+  for (auto& [name, node] : leaves) {
+    if (name == "camera_matrix") continue;
+    if (opencv_calibration) {
+      // Keys OpenCV's calibration writes that we do not use are accepted and ignored.
+      if (name == "image_width") name = "camera.width";
+      else if (name == "image_height") name = "camera.height";
+      else if (!startsWith(name, "camera.")) continue;
+    }
+    const ParamDef* def = findParam(name);
+    if (!def) {
+      // A section that is not a parameter family of ours (e.g. a scenario's "robot_start") is the
+      // caller's to read; only names inside declared families are checked.
+      const auto family = name.substr(0, name.find('.'));
+      bool declared_family = false;
+      for (const auto& d : paramTable()) declared_family |= startsWith(d.name, family + ".");
+      if (declared_family) throw ConfigError(path + ": unknown key '" + name + "'");
+      continue;
+    }
+    if (node.isString()) {
+      next.setFromText(name, node.string(), path);
+    } else if (node.isInt() || node.isReal()) {
+      next.set(name, node.real(), path);
+    } else {
+      throw ConfigError(path + ": " + name + " must be a single value (allowed " +
+                        describeRange(*def) + ")");
+    }
+    seen.push_back(name);
+  }
+  for (const auto& def : paramTable()) {
+    for (const auto& prefix : required_prefixes) {
+      if (startsWith(def.name, prefix) &&
+          std::find(seen.begin(), seen.end(), def.name) == seen.end())
+        throw ConfigError(path + ": missing key '" + def.name + "' (" + def.description +
+                          ", allowed " + describeRange(def) + ")");
+    }
+  }
+  *this = std::move(next);
+}
+
+void ParamSet::saveFile(const std::string& path, const std::vector<std::string>& prefixes) const {
+  // Group the selected parameters by their dotted path and write nested maps.
+  cv::FileStorage fs(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+  if (!fs.isOpened()) throw ConfigError(path + ": cannot write");
+  std::vector<std::string> open;  // currently open map path
+  for (const auto& def : paramTable()) {
+    bool selected = prefixes.empty();
+    for (const auto& p : prefixes) selected |= startsWith(def.name, p);
+    if (!selected) continue;
+    auto parts = splitDots(def.name);
+    std::vector<std::string> dirs(parts.begin(), parts.end() - 1);
+    size_t common = 0;
+    while (common < open.size() && common < dirs.size() && open[common] == dirs[common]) ++common;
+    for (size_t i = open.size(); i > common; --i) fs << "}";
+    open.resize(common);
+    for (size_t i = common; i < dirs.size(); ++i) {
+      fs << dirs[i] << "{";
+      open.push_back(dirs[i]);
+    }
+    const double v = values_.at(def.name);
+    switch (def.type) {
+      case ParamType::Choice: fs << parts.back() << def.choices.at(size_t(v)); break;
+      case ParamType::Bool: fs << parts.back() << (v != 0.0 ? "true" : "false"); break;
+      case ParamType::Int: fs << parts.back() << int(v); break;
+      case ParamType::Real: fs << parts.back() << v; break;
+    }
+  }
+  for (size_t i = open.size(); i > 0; --i) fs << "}";
+}
+
+}  // namespace visgrasp

@@ -1,0 +1,30 @@
+# One test executable per engine/gui area; every GoogleTest case is discovered by ctest.
+include(GoogleTest)
+
+# visgrasp_add_test_dir(NAME DIR LIBS...): all DIR/*_test.cpp into test executable NAME.
+function(visgrasp_add_test_dir name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main visgrasp::warnings)
+  target_compile_definitions(${name} PRIVATE
+    VISGRASP_CLI_PATH="$<TARGET_FILE:visgrasp-cli>"
+    VISGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_dependencies(${name} visgrasp-cli)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+visgrasp_add_test_dir(config_tests config visgrasp::algo)
+visgrasp_add_test_dir(control_tests control visgrasp::algo)
+visgrasp_add_test_dir(sim_tests sim visgrasp::algo)
+visgrasp_add_test_dir(vision_tests vision visgrasp::algo)
+visgrasp_add_test_dir(behavior_tests behavior visgrasp::algo)
+visgrasp_add_test_dir(robot_tests robot visgrasp::runtime)
+visgrasp_add_test_dir(runtime_tests runtime visgrasp::runtime)
+visgrasp_add_test_dir(cli_tests cli visgrasp::runtime)
+visgrasp_add_test_dir(gui_tests gui visgrasp::plot Qt6::Test)
