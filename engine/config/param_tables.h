@@ -39,6 +39,8 @@ std::vector<ParamDef> robotParams();     // engine/config/model_params.cpp
 std::vector<ParamDef> cameraParams();    // engine/config/model_params.cpp
 std::vector<ParamDef> controlParams();   // engine/control/control_params.cpp
 std::vector<ParamDef> simParams();       // engine/sim/sim_params.cpp
+std::vector<ParamDef> renderParams();    // engine/sim/render_params.cpp
+std::vector<ParamDef> linkParams();      // engine/config/link_params.cpp
 std::vector<ParamDef> visionParams();    // engine/vision/vision_params.cpp
 std::vector<ParamDef> behaviorParams();  // engine/behavior/behavior_params.cpp
 

@@ -1,9 +1,11 @@
 #include "config/params.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <opencv2/core.hpp>
-#include <sstream>
+#include <fstream>
 
 #include "config/param_tables.h"
 
@@ -13,19 +15,19 @@ namespace {
 
 std::vector<ParamDef> buildTable() {
   std::vector<ParamDef> table;
-  for (auto fragment : {robotParams, cameraParams, controlParams, simParams, visionParams,
-                        behaviorParams}) {
+  for (auto fragment : {robotParams, cameraParams, controlParams, simParams, renderParams,
+                        visionParams, behaviorParams, linkParams}) {
     auto defs = fragment();
     table.insert(table.end(), defs.begin(), defs.end());
   }
   return table;
 }
 
+// Shortest text that reads back as the same double.
 std::string formatNumber(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::string("nan");
 }
 
 // Splits "a.b.c" into {"a","b","c"}.
@@ -63,9 +65,17 @@ std::string describeRange(const ParamDef& def) {
       for (const auto& c : def.choices) s += " " + c;
       return s;
     }
-    default:
-      return formatNumber(def.min) + " to " + formatNumber(def.max) +
-             (def.unit.empty() ? "" : " " + def.unit);
+    default: {
+      std::string s = formatNumber(def.min) + " to " + formatNumber(def.max) +
+                      (def.unit.empty() ? "" : " " + def.unit);
+      if (!def.display_unit.empty()) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " (%.6g to %.6g %s)", def.min * def.display_scale,
+                      def.max * def.display_scale, def.display_unit.c_str());
+        s += buf;
+      }
+      return s;
+    }
   }
 }
 
@@ -163,7 +173,8 @@ void collectLeaves(const cv::FileNode& node, const std::string& prefix,
   for (auto it = node.begin(); it != node.end(); ++it) {
     cv::FileNode child = *it;
     std::string name = prefix.empty() ? child.name() : prefix + "." + child.name();
-    if (child.isMap() && child["type_id"].empty()) {
+    const bool opencv_matrix = child.isMap() && !child["rows"].empty() && !child["data"].empty();
+    if (child.isMap() && !opencv_matrix) {
       collectLeaves(child, name, out);
     } else {
       out.emplace_back(name, child);
@@ -247,9 +258,11 @@ void ParamSet::loadFile(const std::string& path, const std::vector<std::string>&
 }
 
 void ParamSet::saveFile(const std::string& path, const std::vector<std::string>& prefixes) const {
-  // Group the selected parameters by their dotted path and write nested maps.
-  cv::FileStorage fs(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-  if (!fs.isOpened()) throw ConfigError(path + ": cannot write");
+  // Plain YAML that cv::FileStorage reads back: nested maps by the dotted names, each value
+  // preceded by a comment line with its description, unit and allowed range.
+  std::ofstream out(path);
+  if (!out) throw ConfigError(path + ": cannot write");
+  out << "%YAML:1.0\n---\n";
   std::vector<std::string> open;  // currently open map path
   for (const auto& def : paramTable()) {
     bool selected = prefixes.empty();
@@ -259,21 +272,23 @@ void ParamSet::saveFile(const std::string& path, const std::vector<std::string>&
     std::vector<std::string> dirs(parts.begin(), parts.end() - 1);
     size_t common = 0;
     while (common < open.size() && common < dirs.size() && open[common] == dirs[common]) ++common;
-    for (size_t i = open.size(); i > common; --i) fs << "}";
     open.resize(common);
     for (size_t i = common; i < dirs.size(); ++i) {
-      fs << dirs[i] << "{";
+      out << std::string(3 * i, ' ') << dirs[i] << ":\n";
       open.push_back(dirs[i]);
     }
+    const std::string indent(3 * dirs.size(), ' ');
+    out << indent << "# " << def.description << " (" << describeRange(def) << ")\n";
     const double v = values_.at(def.name);
+    out << indent << parts.back() << ": ";
     switch (def.type) {
-      case ParamType::Choice: fs << parts.back() << def.choices.at(size_t(v)); break;
-      case ParamType::Bool: fs << parts.back() << (v != 0.0 ? "true" : "false"); break;
-      case ParamType::Int: fs << parts.back() << int(v); break;
-      case ParamType::Real: fs << parts.back() << v; break;
+      case ParamType::Choice: out << def.choices.at(size_t(v)); break;
+      case ParamType::Bool: out << (v != 0.0 ? "true" : "false"); break;
+      default: out << formatNumber(v); break;
     }
+    out << "\n";
   }
-  for (size_t i = open.size(); i > 0; --i) fs << "}";
+  if (!out) throw ConfigError(path + ": write failed");
 }
 
 }  // namespace visgrasp

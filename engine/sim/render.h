@@ -1,0 +1,113 @@
+#pragma once
+// The simulated camera's "rendered" mode: a ray-cast 8-bit grey image of the target on its can,
+// standing on the floor or a table, in front of a wall (docs/rendering.md).
+//
+// Pinhole camera of config/models.h, no distortion: pixel (u, v) (origin at the top-left pixel's
+// centre) sees the ray d_c = ((u - cx) / lx, (v - cy) / ly, 1) from the camera centre; pixel
+// (i, j) integrates the square [i - 0.5, i + 0.5] x [j - 0.5, j + 0.5]. Grey level =
+// offset + gain * radiance (+ noise), radiance = albedo * (ambient + diffuse * max(0, n.l)).
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "config/models.h"
+#include "config/params.h"
+#include "control/kinematics.h"
+#include "sim/target_truth.h"
+#include "vision/target_spec.h"
+
+namespace visgrasp {
+
+// A matte surface with a box-filtered checker texture: albedo * (1 +- contrast).
+struct SurfaceLook {
+  double albedo = 0.5;
+  double contrast = 0.0;  // 0..1
+  double tile = 0.3;      // checker square size, m
+};
+
+// A world-fixed vertical wall: the plane through point_w with horizontal normal_w (unit, pointing
+// to the side the camera is on). Disabled: the scene is open (background_albedo beyond).
+struct WallSpec {
+  bool enabled = false;
+  Eigen::Vector3d point_w = Eigen::Vector3d(0, 0, 10);
+  Eigen::Vector3d normal_w = Eigen::Vector3d(0, 0, -1);
+  SurfaceLook look = {0.6, 0.15, 0.5};
+};
+// The wall `distance` behind the target's axis as seen from `viewer_w` (e.g. the robot's start).
+WallSpec wallBehind(const TargetPlacement& place, const Eigen::Vector3d& viewer_w, double distance,
+                    const SurfaceLook& look);
+
+// An axis-aligned box in {W} (table top, table legs).
+struct BoxSpec {
+  Eigen::Vector3d min_w = Eigen::Vector3d::Zero(), max_w = Eigen::Vector3d::Zero();
+  double albedo = 0.4;
+};
+// A table whose top (y = top_y) is a square of half size `half` centred on the axis at (x, z),
+// `thickness` thick, on four legs down to the floor.
+std::vector<BoxSpec> tableBoxes(double x, double z, double top_y, double floor_y, double half,
+                                double thickness, double albedo);
+
+// One directional light plus ambient. `towards_light_w` is the unit vector to the light.
+struct LightSpec {
+  Eigen::Vector3d towards_light_w = Eigen::Vector3d(0.35, -0.71, -0.61).normalized();
+  double ambient = 0.55, diffuse = 0.45;
+};
+
+// Everything the camera can see.
+struct RenderScene {
+  TargetSpec target;
+  TargetPlacement placement;   // where the pattern is; the can spans its full can_height
+  double support_y = 0.45;     // top of what the can stands on ({W}, y down)
+  double floor_y = 0.45;       // floor plane ({W}: +robot.shoulder_height)
+  SurfaceLook floor = {0.35, 0.3, 0.3};
+  WallSpec wall;
+  std::vector<BoxSpec> boxes;  // table (empty when the can stands on the floor)
+  LightSpec light;
+  double cap_albedo = 0.7;         // the can's top lid (aluminium)
+  double background_albedo = 0.8;  // rays that hit nothing (unlit)
+};
+
+// The scene of the parameters render.*: can standing on the support (placed at (x, z) with the
+// pattern centre where it falls), floor at robot.shoulder_height, a table when the support is
+// above the floor, the wall render.wall_distance behind the target as seen from viewer_w.
+RenderScene makeRenderScene(const ParamSet& p, const TargetSpec& spec, double x, double z,
+                            double yaw, double support_y,
+                            const Eigen::Vector3d& viewer_w = Eigen::Vector3d::Zero());
+// Empty when the scene can be rendered, else what is wrong (e.g. "placement.center_w is NaN").
+std::string checkScene(const RenderScene& scene);
+
+// Image formation settings (render.*).
+struct RenderOptions {
+  double gain = 230.0;       // grey levels per unit radiance
+  double offset = 10.0;      // grey level of radiance 0 (black level)
+  double noise_sigma = 2.0;  // Gaussian sensor noise, grey levels
+  int blur_samples = 1;      // sub-frames averaged between the shutter-open and -close poses
+  int aa = 4;                // edge pixels get aa x aa samples (n-rooks pattern: aa^2 positions)
+  static RenderOptions fromParams(const ParamSet& p);
+};
+
+enum class RenderStatus { Ok, BadPose, BadCamera, BadScene };
+const char* renderStatusText(RenderStatus s);
+
+// Ray-casts frames; keeps its buffers between calls (one per thread of the caller).
+class Renderer {
+ public:
+  // Renders the scene seen from wMc into `out` (CV_8UC1, cam.height x cam.width). With
+  // opt.blur_samples > 1 and wMc_open given, averages sub-frames at poses interpolated from
+  // wMc_open (shutter opens) to wMc (shutter closes). Noise draws from rng (deterministic for a
+  // seed). On bad input returns the reason and an all-black frame (empty if the camera is bad).
+  RenderStatus render(const RenderScene& scene, const CameraModel& cam, const Pose& wMc,
+                      const RenderOptions& opt, std::mt19937& rng, cv::Mat& out,
+                      const Pose* wMc_open = nullptr);
+  // The noise-free radiance image (CV_32FC1, grey levels before noise and rounding).
+  RenderStatus renderRadiance(const RenderScene& scene, const CameraModel& cam, const Pose& wMc,
+                              const RenderOptions& opt, cv::Mat& out,
+                              const Pose* wMc_open = nullptr);
+
+ private:
+  cv::Mat accum_;
+};
+
+}  // namespace visgrasp
