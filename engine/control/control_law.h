@@ -47,8 +47,8 @@ struct LawConfig {
   Law law = Law::Augmented;
   JacobianModel model = JacobianModel::Exact;
   GainConfig gains;
-  double damping_max = 0.05;      // largest damping, relative to the largest singular value
-  double damping_sigma = 0.02;    // damping starts when sigma_min / sigma_max falls below this
+  double damping_max = 0.001;     // largest damping, relative to the largest singular value
+  double damping_sigma = 0.001;   // damping starts when sigma_min / sigma_max falls below this
   double tilt_weight = 1.0;       // weight of the tilt row (augmented law)
   double cond_slow = 1e6;         // thesis law: slow down above this condition number
   double cond_stop = 1e9;         // thesis law: stop above this condition number

@@ -20,12 +20,14 @@ void addBehaviour(std::vector<ParamDef>& t, const std::string& p, const std::str
                    who + ": slope of the adaptive gain at zero error"));
   t.push_back(real(p + ".smooth_start", "1/s", 0.0, 0.0, 100.0,
                    who + ": smooth start rate mu (0 = off): commands start at zero"));
-  t.push_back(real(p + ".damping_max", "", 0.05, 0.0, 1.0,
+  t.push_back(real(p + ".damping_max", "", 0.001, 0.0, 1.0,
                    who + ": largest damping, relative to the largest singular value"));
-  t.push_back(real(p + ".damping_sigma", "", 0.02, 0.0, 1.0,
+  t.push_back(real(p + ".damping_sigma", "", 0.001, 0.0, 1.0,
                    who + ": damping starts below this smallest-to-largest singular value ratio"));
   t.push_back(real(p + ".tilt_weight", "", 1.0, 0.0, 100.0,
                    who + ": weight of the camera-tilt row (augmented law)"));
+  t.push_back(real(p + ".threshold", "px", 8.0, 0.0, 1000.0,
+                   who + ": feature error 1-norm at which the goal counts as reached"));
 }
 }  // namespace
 

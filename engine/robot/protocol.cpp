@@ -245,6 +245,14 @@ void HelloAck::setFirmwareName(std::string_view name) {
   std::copy_n(name.begin(), std::min(name.size(), firmware.size()), firmware.begin());
 }
 
+bool RobotState::operator==(const RobotState& o) const {
+  return time_us == o.time_us && last_command_seq == o.last_command_seq &&
+         left_ticks == o.left_ticks && right_ticks == o.right_ticks && theta1 == o.theta1 &&
+         theta2 == o.theta2 && faults == o.faults && gripper == o.gripper &&
+         range_count == o.range_count && range_count <= kMaxRangeSensors &&
+         std::equal(ranges.begin(), ranges.begin() + range_count, o.ranges.begin());
+}
+
 void ErrorMessage::setText(std::string_view t) {
   text_size = std::uint8_t(std::min(t.size(), kMaxErrorText));
   text_data.fill('\0');

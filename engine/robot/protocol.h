@@ -112,8 +112,8 @@ struct RobotState {
   std::uint16_t faults = 0;                      // Fault bits
   GripperState gripper = GripperState::Unknown;
   std::uint8_t range_count = 0;                   // <= kMaxRangeSensors
-  std::array<float, kMaxRangeSensors> ranges{};  // m, 0 = no echo
-  bool operator==(const RobotState&) const = default;
+  std::array<float, kMaxRangeSensors> ranges{};  // m, 0 = no echo; [range_count, 8) unused
+  bool operator==(const RobotState& o) const;    // compares the used ranges only
 };
 struct ErrorMessage {
   ErrorCode code = ErrorCode::BadFrame;

@@ -1,11 +1,13 @@
 // Property test of the streaming decoder: a million frames, clean or damaged (random bytes, bit
 // flips, truncations, dropped/inserted bytes, concatenations), fed in random chunks (issue 6).
 // Oracle, computed without the decoder: split the stream at 0x00; a chunk is a good frame only
-// if it is exactly the bytes of a clean frame we appended; every other non-empty chunk must be
-// counted as an error, and the decoded frames must be exactly the good ones, in order.
+// if it is exactly the bytes of a frame we encoded; every other non-empty chunk must be counted
+// as an error, and the decoded frames must be exactly the good ones, in order.
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "robot/protocol.h"
@@ -66,9 +68,8 @@ Message randomMessage(std::mt19937_64& rng) {
 }
 
 struct CleanRecord {
-  std::size_t start, end;  // [start, end) in the batch stream, end includes the delimiter
-  bool after_damage;       // the unit before it was damaged (it may be lost with that damage)
-  Frame frame;
+  std::size_t start;  // offset in the batch stream
+  bool after_damage;  // the unit before it was damaged (it may be lost with that damage)
 };
 
 }  // namespace
@@ -84,20 +85,22 @@ TEST(DecoderFuzz, MillionFramesCountedAndResynchronisedWithinOneFrame) {
   Bytes stream;
   std::vector<CleanRecord> clean;
   std::vector<Frame> decoded;
+  std::unordered_map<std::string, Frame> intended;  // wire bytes -> frame, every unit's frame
 
   for (int batch = 0; batch < kBatches; ++batch) {
     stream.clear();
     clean.clear();
     decoded.clear();
+    intended.clear();
     bool previous_damaged = false;
     for (int unit = 0; unit < kUnitsPerBatch; ++unit) {
       const Message m = randomMessage(rng);
       const Bytes wire = encodeFrame(m, seq);
+      intended.emplace(std::string(wire.begin(), wire.end()), Frame{kProtocolVersion, seq, m});
       ++frames_in_stream;
       const unsigned kind = unsigned(rng() % 100);
       if (kind < 55) {  // clean frame (runs of these are concatenations)
-        clean.push_back({stream.size(), stream.size() + wire.size(), previous_damaged,
-                         Frame{kProtocolVersion, seq, m}});
+        clean.push_back({stream.size(), previous_damaged});
         stream.insert(stream.end(), wire.begin(), wire.end());
         previous_damaged = false;
         ++seq;
@@ -117,8 +120,15 @@ TEST(DecoderFuzz, MillionFramesCountedAndResynchronisedWithinOneFrame) {
         bad.resize(rng() % (wire.size() - 1));
       } else if (kind < 95) {  // a byte dropped
         bad.erase(bad.begin() + std::ptrdiff_t(rng() % (bad.size() - 1)));
-      } else {  // a byte inserted
-        bad.insert(bad.begin() + std::ptrdiff_t(rng() % bad.size()), std::uint8_t(rng()));
+      } else {  // a byte inserted inside (a 0x00 at either end would leave the frame intact)
+        bad.insert(bad.begin() + std::ptrdiff_t(1 + rng() % (bad.size() - 2)), std::uint8_t(rng()));
+      }
+      if (bad == wire) {  // e.g. two flips of the same bit: not damaged after all
+        clean.push_back({stream.size(), previous_damaged});
+        stream.insert(stream.end(), wire.begin(), wire.end());
+        previous_damaged = false;
+        ++seq;
+        continue;
       }
       stream.insert(stream.end(), bad.begin(), bad.end());
       previous_damaged = true;
@@ -127,17 +137,22 @@ TEST(DecoderFuzz, MillionFramesCountedAndResynchronisedWithinOneFrame) {
     }
     stream.push_back(0);  // end of batch: flush whatever is pending
 
-    // Oracle: chunks between delimiters.
-    std::size_t next_clean = 0, chunk_start = 0;
-    std::vector<const CleanRecord*> good;
-    for (std::size_t i = 0; i < stream.size(); ++i) {
+    // Oracle: chunks between delimiters. A chunk is good iff its bytes are exactly some unit's
+    // frame (usually a clean one; rarely damage re-forms one, e.g. a truncation to the first
+    // byte followed by a frame that lost its first byte).
+    std::vector<Frame> good;
+    std::vector<std::size_t> good_starts;
+    for (std::size_t i = 0, chunk_start = 0; i < stream.size(); ++i) {
       if (stream[i] != 0) continue;
-      while (next_clean < clean.size() && clean[next_clean].start < chunk_start) ++next_clean;
-      if (next_clean < clean.size() && clean[next_clean].start == chunk_start &&
-          clean[next_clean].end == i + 1) {
-        good.push_back(&clean[next_clean]);
-      } else if (i > chunk_start) {
-        ++expected_errors;
+      if (i > chunk_start) {
+        const auto it = intended.find(std::string(stream.begin() + std::ptrdiff_t(chunk_start),
+                                                  stream.begin() + std::ptrdiff_t(i + 1)));
+        if (it != intended.end()) {
+          good.push_back(it->second);
+          good_starts.push_back(chunk_start);
+        } else {
+          ++expected_errors;
+        }
       }
       chunk_start = i + 1;
     }
@@ -154,17 +169,15 @@ TEST(DecoderFuzz, MillionFramesCountedAndResynchronisedWithinOneFrame) {
 
     ASSERT_EQ(decoded.size(), good.size()) << "batch " << batch;
     for (std::size_t i = 0; i < good.size(); ++i) {
-      ASSERT_EQ(decoded[i].seq, good[i]->frame.seq) << "batch " << batch << " frame " << i;
-      ASSERT_EQ(decoded[i].message, good[i]->frame.message) << describe(decoded[i]);
+      ASSERT_EQ(decoded[i].seq, good[i].seq) << "batch " << batch << " frame " << i;
+      ASSERT_EQ(decoded[i].message, good[i].message) << describe(decoded[i]);
     }
     // Resynchronisation within one frame: a clean frame is lost only if damage came right
     // before it; the frame after that always decodes.
     std::size_t g = 0;
     for (const CleanRecord& c : clean) {
-      if (g < good.size() && good[g] == &c) {
-        ++g;
-        continue;
-      }
+      while (g < good_starts.size() && good_starts[g] < c.start) ++g;
+      if (g < good_starts.size() && good_starts[g] == c.start) continue;
       ASSERT_TRUE(c.after_damage) << "a clean frame after a clean frame was lost, batch " << batch;
       ++lost_after_damage;
     }

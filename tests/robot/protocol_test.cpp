@@ -183,7 +183,7 @@ TEST(Decoder, GarbageBeforeAFrameCostsAtMostThatFrame) {
 TEST(Decoder, CountsEachClassOfBadFrame) {
   Decoder d;
   Bytes crc_bad = encodeFrame(Heartbeat{}, 0);
-  crc_bad[3] ^= 0x10;
+  crc_bad[crc_bad.size() - 2] ^= 0x10;  // a CRC byte
   decodeAll(d, crc_bad);
   EXPECT_EQ(d.stats().crc_errors, 1u);
 

@@ -1,0 +1,636 @@
+#include "sim/render.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "config/param_tables.h"
+
+namespace visgrasp {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// What a ray hit.
+enum : uint8_t { kSky, kFloor, kWall, kBox, kSide, kCap, kInside };
+
+// One ray's result. Planes keep texture coordinates (in checker squares) for box filtering.
+struct Sample {
+  uint8_t id = kSky;
+  float albedo = 0;    // planes: before the texture; side: the printed albedo
+  float shade = 1;     // lighting factor
+  float radiance = 0;  // albedo * shade (planes: without the texture)
+  double s = 0, t = 0;    // planes: texture coordinates; side: h and phi
+  double Ts = 0, Tt = 0;  // planes: triangleWave(s), triangleWave(t) (with_integrals only)
+};
+
+// x mod 2 in [0, 2) for |x| < 1e12 (texture coordinates are clamped to that), without libm.
+inline double mod2(double x) {
+  const double h = 0.5 * x;
+  double f = double(int64_t(h));
+  if (f > h) f -= 1;
+  return x - 2 * f;
+}
+// Square wave of period 2 (+1 on [0,1)) and its integral (a triangle wave).
+inline double squareWave(double x) { return mod2(x) < 1 ? 1.0 : -1.0; }
+inline double triangleWave(double x) {
+  const double m = mod2(x);
+  return m < 1 ? m : 2 - m;
+}
+constexpr double kMaxTexture = 1e12;  // texture coordinates beyond this are clamped
+// Average of the square wave over [x0, x1] given its integral T at both ends.
+inline double squareAverage(double x0, double T0, double x1, double T1) {
+  const double w = x1 - x0;
+  return w > 1e-9 ? (T1 - T0) / w : squareWave(x0);
+}
+
+// Inverse of the standard normal CDF (Acklam's rational approximation, one Halley step).
+double normalQuantile(double p) {
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
+                             -2.759285104469687e+02, 1.383577518672690e+02,
+                             -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02,
+                             -1.556989798598866e+02, 6.680131188771972e+01,
+                             -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01,
+                             -2.400758277161838e+00, -2.549732539343734e+00,
+                             4.374664141464968e+00,  2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01,
+                             2.445134137142996e+00, 3.754408661907416e+00};
+  double x;
+  if (p < 0.02425) {
+    const double q = std::sqrt(-2 * std::log(p));
+    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  } else if (p > 1 - 0.02425) {
+    const double q = std::sqrt(-2 * std::log(1 - p));
+    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  } else {
+    const double q = p - 0.5, r = q * q;
+    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+  }
+  const double e = 0.5 * std::erfc(-x / std::numbers::sqrt2) - p;
+  const double u = e * std::sqrt(2 * std::numbers::pi) * std::exp(0.5 * x * x);
+  return x - u / (1 + 0.5 * x * u);
+}
+
+// 2^16 equiprobable standard normal values: one 16-bit draw gives one Gaussian sample.
+const std::array<float, 65536>& gaussianTable() {
+  static const std::array<float, 65536> table = [] {
+    std::array<float, 65536> t{};
+    for (int k = 0; k < 65536; ++k) t[k] = float(normalQuantile((k + 0.5) / 65536.0));
+    return t;
+  }();
+  return table;
+}
+
+// Image-space bounding box of pixels (inclusive corner indices) where something may appear.
+struct Range {
+  int i0 = 1, i1 = 0, j0 = 1, j1 = 0;  // empty by default
+  bool contains(int i, int j) const { return i >= i0 && i <= i1 && j >= j0 && j <= j1; }
+};
+
+Range projectBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Pose& cMw,
+                 const CameraModel& cam) {
+  Range r;
+  double u0 = kInf, u1 = -kInf, v0 = kInf, v1 = -kInf;
+  int behind = 0;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d p(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(),
+                            k & 4 ? hi.z() : lo.z());
+    const Eigen::Vector3d pc = cMw * p;
+    if (pc.z() <= 1e-6) {
+      ++behind;
+      continue;
+    }
+    u0 = std::min(u0, cam.cx + cam.lx * pc.x() / pc.z());
+    u1 = std::max(u1, cam.cx + cam.lx * pc.x() / pc.z());
+    v0 = std::min(v0, cam.cy + cam.ly * pc.y() / pc.z());
+    v1 = std::max(v1, cam.cy + cam.ly * pc.y() / pc.z());
+  }
+  if (behind == 8) return r;
+  if (behind > 0) return {0, cam.width, 0, cam.height};  // straddles the camera plane
+  // Corner (i, j) sits at pixel coordinates (i - 0.5, j - 0.5); keep a margin of 2 px.
+  auto clampi = [](double x, int lo_i, int hi_i) {
+    return int(std::clamp(x, double(lo_i), double(hi_i)));
+  };
+  r.i0 = clampi(std::floor(u0 - 1.5), 0, cam.width);
+  r.i1 = clampi(std::ceil(u1 + 2.5), 0, cam.width);
+  r.j0 = clampi(std::floor(v0 - 1.5), 0, cam.height);
+  r.j1 = clampi(std::ceil(v1 + 2.5), 0, cam.height);
+  if (u1 < -2 || u0 > cam.width + 1 || v1 < -2 || v0 > cam.height + 1) return Range{};
+  return r;
+}
+
+// Per-frame constants and the ray cast itself. Rays: d_w(x, y) = base + x * dx + y * dy.
+class Tracer {
+ public:
+  Tracer(const RenderScene& sc, const CameraModel& cam, const Pose& wMc)
+      : sc_(sc), spec_(sc.target), o_(wMc.t) {
+    dx_ = wMc.R.col(0) / cam.lx;
+    dy_ = wMc.R.col(1) / cam.ly;
+    base_ = wMc.R.col(2) - cam.cx * dx_ - cam.cy * dy_;
+    const Eigen::Vector3d l = sc.light.towards_light_w.normalized();
+    auto lambert = [&](const Eigen::Vector3d& n) {
+      return float(sc.light.ambient + sc.light.diffuse * std::max(0.0, n.dot(l)));
+    };
+    light_ = l;
+    floor_shade_ = lambert({0, -1, 0});
+    inv_floor_tile_ = 1.0 / sc.floor.tile;
+    inv_wall_tile_ = 1.0 / sc.wall.look.tile;
+    cap_shade_ = floor_shade_;
+    // Target frame: rotation about y by the yaw.
+    cyaw_ = std::cos(sc.placement.yaw);
+    syaw_ = std::sin(sc.placement.yaw);
+    const Eigen::Vector3d rel = o_ - sc.placement.center_w;
+    ot_ = {cyaw_ * rel.x() - syaw_ * rel.z(), rel.y(), syaw_ * rel.x() + cyaw_ * rel.z()};
+    radius_ = spec_.radius();
+    half_h_ = 0.5 * spec_.patternHeight();
+    can_top_ = -half_h_ - spec_.pattern_top;  // y in {T}
+    can_bottom_ = can_top_ + spec_.can_height;
+    cc_ = ot_.x() * ot_.x() + ot_.z() * ot_.z() - radius_ * radius_;
+    inside_can_ = cc_ <= 0 && ot_.y() >= can_top_ && ot_.y() <= can_bottom_;
+    if (sc.wall.enabled) {
+      wall_n_ = sc.wall.normal_w.normalized();
+      wall_side_ = wall_n_.dot(o_ - sc.wall.point_w);
+      wall_tangent_ = {wall_n_.z(), 0, -wall_n_.x()};
+      wall_shade_ = lambert(wall_n_);
+    }
+    for (size_t k = 0; k < sc.boxes.size(); ++k) {
+      std::array<float, 6> shades;  // faces -x, +x, -y, +y, -z, +z
+      for (int a = 0; a < 3; ++a)
+        for (int sgn = 0; sgn < 2; ++sgn) {
+          Eigen::Vector3d n = Eigen::Vector3d::Zero();
+          n[a] = sgn ? 1.0 : -1.0;
+          shades[2 * a + sgn] = lambert(n);
+        }
+      box_shades_.push_back(shades);
+    }
+    // Image regions where the can and the boxes may appear.
+    const Pose cMw = wMc.inverse();
+    const Eigen::Vector3d& c = sc.placement.center_w;
+    can_range_ = projectBox({c.x() - radius_, c.y() + can_top_, c.z() - radius_},
+                            {c.x() + radius_, c.y() + can_bottom_, c.z() + radius_}, cMw, cam);
+    if (!sc.boxes.empty()) {
+      Eigen::Vector3d lo = sc.boxes[0].min_w, hi = sc.boxes[0].max_w;
+      for (const auto& b : sc.boxes) {
+        lo = lo.cwiseMin(b.min_w);
+        hi = hi.cwiseMax(b.max_w);
+      }
+      box_range_ = projectBox(lo, hi, cMw, cam);
+    }
+  }
+
+  Eigen::Vector3d ray(double x, double y) const { return base_ + x * dx_ + y * dy_; }
+  const Range& canRange() const { return can_range_; }
+  const Range& boxRange() const { return box_range_; }
+  bool hasBoxes() const { return !sc_.boxes.empty(); }
+
+  // Casts one ray (d need not be unit length).
+  Sample trace(const Eigen::Vector3d& d, bool test_can, bool test_boxes,
+               bool with_integrals = false) const {
+    Sample s;
+    double best = kInf;
+    if (d.y() > 0 && o_.y() < sc_.floor_y) {
+      best = (sc_.floor_y - o_.y()) / d.y();
+      s.id = kFloor;
+    }
+    if (sc_.wall.enabled && wall_side_ > 0) {
+      const double nd = wall_n_.dot(d);
+      if (nd < 0 && -wall_side_ / nd < best) {
+        best = -wall_side_ / nd;
+        s.id = kWall;
+      }
+    }
+    int box_face = -1;
+    if (test_boxes) {
+      for (size_t k = 0; k < sc_.boxes.size(); ++k) {
+        int face = -1;
+        const double t = boxHit(sc_.boxes[k], d, face);
+        if (t < best) {
+          best = t;
+          s.id = kBox;
+          s.albedo = float(sc_.boxes[k].albedo);
+          box_face = int(k) * 6 + face;
+        }
+      }
+    }
+    if (test_can) {
+      if (inside_can_) {
+        s.id = kInside;
+        s.albedo = 0;
+        s.shade = 0;
+        return s;
+      }
+      if (canHit(d, best, s)) {
+        s.radiance = s.albedo * s.shade;
+        return s;
+      }
+    }
+    const Eigen::Vector3d p = o_ + best * d;
+    switch (s.id) {
+      case kFloor:
+        s.albedo = float(sc_.floor.albedo);
+        s.shade = floor_shade_;
+        s.s = std::clamp(p.x() * inv_floor_tile_, -kMaxTexture, kMaxTexture);
+        s.t = std::clamp(p.z() * inv_floor_tile_, -kMaxTexture, kMaxTexture);
+        break;
+      case kWall:
+        s.albedo = float(sc_.wall.look.albedo);
+        s.shade = wall_shade_;
+        s.s = std::clamp(wall_tangent_.dot(p) * inv_wall_tile_, -kMaxTexture, kMaxTexture);
+        s.t = std::clamp(p.y() * inv_wall_tile_, -kMaxTexture, kMaxTexture);
+        break;
+      case kBox:
+        s.shade = box_shades_[box_face / 6][box_face % 6];
+        break;
+      default:
+        s.albedo = float(sc_.background_albedo);
+        s.shade = 1;
+    }
+    s.radiance = s.albedo * s.shade;
+    if (with_integrals && (s.id == kFloor || s.id == kWall)) {
+      s.Ts = triangleWave(s.s);
+      s.Tt = triangleWave(s.t);
+    }
+    return s;
+  }
+
+  // Point-sampled radiance.
+  double value(const Sample& s) const {
+    switch (s.id) {
+      case kFloor:
+        return s.radiance * (1 + sc_.floor.contrast * squareWave(s.s) * squareWave(s.t));
+      case kWall:
+        return s.radiance * (1 + sc_.wall.look.contrast * squareWave(s.s) * squareWave(s.t));
+      default:
+        return s.radiance;
+    }
+  }
+
+  // Radiance of a textured plane box-filtered over the texture-space bounds of four samples.
+  // The samples must come from trace(..., with_integrals = true).
+  double filtered(const Sample& a, const Sample& b, const Sample& c, const Sample& d) const {
+    const double contrast = a.id == kFloor ? sc_.floor.contrast : sc_.wall.look.contrast;
+    if (contrast == 0) return a.radiance;
+    // Texture-space bounds of the pixel's footprint, with the integrals at the bounds.
+    double s0 = a.s, Ts0 = a.Ts, s1 = a.s, Ts1 = a.Ts, t0 = a.t, Tt0 = a.Tt, t1 = a.t, Tt1 = a.Tt;
+    auto widen = [&](const Sample& q) {
+      if (q.s < s0) s0 = q.s, Ts0 = q.Ts;
+      if (q.s > s1) s1 = q.s, Ts1 = q.Ts;
+      if (q.t < t0) t0 = q.t, Tt0 = q.Tt;
+      if (q.t > t1) t1 = q.t, Tt1 = q.Tt;
+    };
+    widen(b);
+    widen(c);
+    widen(d);
+    return a.radiance *
+           (1 + contrast * squareAverage(s0, Ts0, s1, Ts1) * squareAverage(t0, Tt0, t1, Tt1));
+  }
+
+ private:
+  // Entry distance of the ray into box b (kInf if missed), and the face hit (0..5).
+  double boxHit(const BoxSpec& b, const Eigen::Vector3d& d, int& face) const {
+    double t_enter = 0, t_exit = kInf;
+    for (int a = 0; a < 3; ++a) {
+      if (d[a] == 0) {
+        if (o_[a] < b.min_w[a] || o_[a] > b.max_w[a]) return kInf;
+        continue;
+      }
+      const double inv = 1.0 / d[a];
+      double t0 = (b.min_w[a] - o_[a]) * inv, t1 = (b.max_w[a] - o_[a]) * inv;
+      int f = 2 * a;  // entering through the min face (-axis normal)
+      if (t0 > t1) {
+        std::swap(t0, t1);
+        f = 2 * a + 1;
+      }
+      if (t0 > t_enter) {
+        t_enter = t0;
+        face = f;
+      }
+      t_exit = std::min(t_exit, t1);
+      if (t_enter > t_exit) return kInf;
+    }
+    return face >= 0 ? t_enter : kInf;  // camera inside a box: ignore that box
+  }
+
+  // The can: side (outside only) and top lid. Fills s and returns true when nearer than best.
+  bool canHit(const Eigen::Vector3d& d, double best, Sample& s) const {
+    const double dtx = cyaw_ * d.x() - syaw_ * d.z(), dtz = syaw_ * d.x() + cyaw_ * d.z();
+    const double a = dtx * dtx + dtz * dtz;
+    const double b = ot_.x() * dtx + ot_.z() * dtz;
+    if (cc_ > 0) {
+      const double disc = b * b - a * cc_;
+      if (disc < 0 || b >= 0) return false;  // misses, or points away from the axis
+      const double t = (-b - std::sqrt(disc)) / a;
+      if (t >= best) return false;
+      const double y = ot_.y() + t * d.y();
+      if (y >= can_top_ && y <= can_bottom_) {
+        const double px = ot_.x() + t * dtx, pz = ot_.z() + t * dtz;
+        const double nx = px / radius_, nz = pz / radius_;  // outward normal in {T}
+        s.id = kSide;
+        s.s = y + half_h_;            // h: down from the top of V1
+        s.t = std::atan2(px, -pz);    // phi (target_spec.h)
+        s.albedo = float(targetAlbedo(spec_, s.s, s.t));
+        // Normal back to {W}: n_w = Ryaw n_t.
+        const double nwx = cyaw_ * nx + syaw_ * nz, nwz = -syaw_ * nx + cyaw_ * nz;
+        s.shade = float(sc_.light.ambient +
+                        sc_.light.diffuse * std::max(0.0, nwx * light_.x() + nwz * light_.z()));
+        return true;
+      }
+      if (y > can_top_) return false;  // enters below the lid level: under the can or past it
+    }
+    // Lid: the ray must come down through the plane y = can_top inside the radius.
+    if (ot_.y() < can_top_ && d.y() > 0) {
+      const double t = (can_top_ - ot_.y()) / d.y();
+      if (t >= best) return false;
+      const double px = ot_.x() + t * dtx, pz = ot_.z() + t * dtz;
+      if (px * px + pz * pz <= radius_ * radius_) {
+        s.id = kCap;
+        s.albedo = float(sc_.cap_albedo);
+        s.shade = cap_shade_;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  const RenderScene& sc_;
+  const TargetSpec& spec_;
+  Eigen::Vector3d o_, dx_, dy_, base_, light_;
+  Eigen::Vector3d ot_;  // camera centre in {T}
+  double cyaw_ = 1, syaw_ = 0, radius_ = 0, half_h_ = 0, can_top_ = 0, can_bottom_ = 0, cc_ = 0;
+  bool inside_can_ = false;
+  Eigen::Vector3d wall_n_ = Eigen::Vector3d::Zero(), wall_tangent_ = Eigen::Vector3d::Zero();
+  double wall_side_ = 0;
+  float floor_shade_ = 1, cap_shade_ = 1, wall_shade_ = 1;
+  double inv_floor_tile_ = 1, inv_wall_tile_ = 1;
+  std::vector<std::array<float, 6>> box_shades_;
+  Range can_range_, box_range_;
+};
+
+// Sample offsets from the pixel centre: an aa x aa n-rooks pattern (aa^2 distinct columns and
+// rows, so an axis-aligned edge is located to 1 / aa^2 px).
+std::vector<Eigen::Vector2d> pixelPattern(int aa) {
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < aa; ++i)
+    for (int j = 0; j < aa; ++j)
+      pts.emplace_back((i + (j + 0.5) / aa) / aa - 0.5, (j + (i + 0.5) / aa) / aa - 0.5);
+  return pts;
+}
+
+// Adds weight * radiance of one frame to acc (CV_32FC1). Corner samples sit at pixel corners;
+// a pixel whose corners agree is shaded from them (planes: texture box-filtered over their
+// footprint), a pixel with an edge inside gets the n-rooks supersamples.
+void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& pattern, double weight,
+                     cv::Mat& acc) {
+  const int W = acc.cols, H = acc.rows;
+  std::vector<Sample> top(W + 1), bottom(W + 1);
+  const Range& can = tr.canRange();
+  const Range& box = tr.boxRange();
+  auto cornerRow = [&](int j, std::vector<Sample>& row) {
+    const double y = j - 0.5;
+    for (int i = 0; i <= W; ++i)
+      row[i] = tr.trace(tr.ray(i - 0.5, y), can.contains(i, j), box.contains(i, j), true);
+  };
+  cornerRow(0, top);
+  const double inv_n = 1.0 / double(pattern.size());
+  for (int j = 0; j < H; ++j) {
+    cornerRow(j + 1, bottom);
+    float* out = acc.ptr<float>(j);
+    for (int i = 0; i < W; ++i) {
+      const Sample &a = top[i], &b = top[i + 1], &c = bottom[i], &d = bottom[i + 1];
+      double v;
+      const bool same = a.id == b.id && a.id == c.id && a.id == d.id;
+      if (same && (a.id == kFloor || a.id == kWall)) {
+        v = tr.filtered(a, b, c, d);
+      } else if (same && std::max(std::max(a.albedo, b.albedo), std::max(c.albedo, d.albedo)) -
+                                 std::min(std::min(a.albedo, b.albedo),
+                                          std::min(c.albedo, d.albedo)) <
+                             0.02f) {
+        v = 0.25 * (a.radiance + b.radiance + c.radiance + d.radiance);
+      } else {
+        v = 0;
+        for (const auto& off : pattern)
+          v += tr.value(tr.trace(tr.ray(i + off.x(), j + off.y()), true, tr.hasBoxes()));
+        v *= inv_n;
+      }
+      out[i] += float(weight * v);
+    }
+    std::swap(top, bottom);
+  }
+}
+
+bool validPose(const Pose& p) {
+  if (!p.R.allFinite() || !p.t.allFinite()) return false;
+  return (p.R.transpose() * p.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
+         p.R.determinant() > 0;
+}
+
+bool validCamera(const CameraModel& c) {
+  return std::isfinite(c.lx) && std::isfinite(c.ly) && std::isfinite(c.cx) &&
+         std::isfinite(c.cy) && c.lx > 0 && c.ly > 0;
+}
+
+bool validSize(const CameraModel& c) {
+  return c.width > 0 && c.height > 0 && c.width <= 16384 && c.height <= 16384;
+}
+
+Pose interpolate(const Pose& a, const Pose& b, double s) {
+  const Eigen::Quaterniond qa(a.R), qb(b.R);
+  return {qa.slerp(s, qb).toRotationMatrix(), (1 - s) * a.t + s * b.t};
+}
+
+}  // namespace
+
+WallSpec wallBehind(const TargetPlacement& place, const Eigen::Vector3d& viewer_w, double distance,
+                    const SurfaceLook& look) {
+  Eigen::Vector3d dir(place.center_w.x() - viewer_w.x(), 0, place.center_w.z() - viewer_w.z());
+  if (!(dir.norm() > 1e-9)) dir = {0, 0, 1};
+  dir.normalize();
+  WallSpec w;
+  w.enabled = true;
+  w.point_w = place.center_w + distance * dir;
+  w.normal_w = -dir;
+  w.look = look;
+  return w;
+}
+
+std::vector<BoxSpec> tableBoxes(double x, double z, double top_y, double floor_y, double half,
+                                double thickness, double albedo) {
+  std::vector<BoxSpec> boxes;
+  boxes.push_back({{x - half, top_y, z - half}, {x + half, top_y + thickness, z + half}, albedo});
+  const double leg = std::min(0.04, half * 0.3), under = top_y + thickness;
+  if (floor_y > under) {
+    for (int sx : {-1, 1})
+      for (int sz : {-1, 1}) {
+        const double lx = x + sx * (half - 0.5 * leg), lz = z + sz * (half - 0.5 * leg);
+        boxes.push_back({{lx - 0.5 * leg, under, lz - 0.5 * leg},
+                         {lx + 0.5 * leg, floor_y, lz + 0.5 * leg},
+                         albedo * 0.8});
+      }
+  }
+  return boxes;
+}
+
+RenderScene makeRenderScene(const ParamSet& p, const TargetSpec& spec, double x, double z,
+                            double yaw, double support_y, const Eigen::Vector3d& viewer_w) {
+  RenderScene sc;
+  sc.target = spec;
+  sc.placement = placeOnSupport(spec, x, z, support_y, yaw);
+  sc.support_y = support_y;
+  sc.floor_y = p.get("robot.shoulder_height");
+  sc.floor = {p.get("render.floor_albedo"), p.get("render.floor_contrast"),
+              p.get("render.floor_tile")};
+  if (p.getBool("render.wall"))
+    sc.wall = wallBehind(sc.placement, viewer_w, p.get("render.wall_distance"),
+                         {p.get("render.wall_albedo"), p.get("render.wall_contrast"),
+                          p.get("render.wall_tile")});
+  if (support_y < sc.floor_y - 1e-6)
+    sc.boxes = tableBoxes(x, z, support_y, sc.floor_y, p.get("render.table_half_size"),
+                          p.get("render.table_thickness"), p.get("render.table_albedo"));
+  const double az = p.get("render.light_azimuth"), el = p.get("render.light_elevation");
+  sc.light.towards_light_w = {std::sin(az) * std::cos(el), -std::sin(el),
+                              -std::cos(az) * std::cos(el)};
+  sc.light.ambient = p.get("render.light_ambient");
+  sc.light.diffuse = p.get("render.light_diffuse");
+  sc.cap_albedo = p.get("render.cap_albedo");
+  sc.background_albedo = p.get("render.background_albedo");
+  return sc;
+}
+
+std::string checkScene(const RenderScene& sc) {
+  try {
+    validateTargetSpec(sc.target, "scene.target");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  if (!sc.placement.center_w.allFinite() || !std::isfinite(sc.placement.yaw))
+    return "scene.placement: center_w or yaw is not finite";
+  if (!std::isfinite(sc.floor_y) || !std::isfinite(sc.support_y))
+    return "scene: floor_y or support_y is not finite";
+  if (sc.support_y > sc.floor_y + 1e-9) return "scene: support_y is below the floor (y down)";
+  auto badLook = [](const SurfaceLook& l) {
+    return !(l.albedo >= 0 && l.albedo <= 1 && l.contrast >= 0 && l.contrast <= 1 && l.tile > 0 &&
+             std::isfinite(l.tile));
+  };
+  if (badLook(sc.floor)) return "scene.floor: albedo/contrast must be 0..1 and tile > 0";
+  if (sc.wall.enabled) {
+    if (badLook(sc.wall.look)) return "scene.wall: albedo/contrast must be 0..1 and tile > 0";
+    const Eigen::Vector3d& n = sc.wall.normal_w;
+    if (!sc.wall.point_w.allFinite() || !n.allFinite() || std::abs(n.y()) > 1e-9 ||
+        std::hypot(n.x(), n.z()) < 1e-9)
+      return "scene.wall: point_w must be finite and normal_w finite, horizontal, non-zero";
+  }
+  for (const auto& b : sc.boxes)
+    if (!b.min_w.allFinite() || !b.max_w.allFinite() || (b.max_w - b.min_w).minCoeff() < 0 ||
+        !(b.albedo >= 0 && b.albedo <= 1))
+      return "scene.boxes: a box is not finite, has min > max, or albedo outside 0..1";
+  const LightSpec& l = sc.light;
+  if (!l.towards_light_w.allFinite() || l.towards_light_w.norm() < 1e-9 ||
+      !(l.ambient >= 0 && l.diffuse >= 0 && std::isfinite(l.ambient + l.diffuse)))
+    return "scene.light: direction must be finite and non-zero, ambient/diffuse >= 0";
+  if (!(sc.cap_albedo >= 0 && sc.cap_albedo <= 1 && sc.background_albedo >= 0 &&
+        sc.background_albedo <= 1))
+    return "scene: cap_albedo and background_albedo must be 0..1";
+  return {};
+}
+
+RenderOptions RenderOptions::fromParams(const ParamSet& p) {
+  RenderOptions o;
+  o.gain = p.get("render.gain");
+  o.offset = p.get("render.offset");
+  o.noise_sigma = p.get("render.noise_sigma");
+  o.blur_samples = p.getInt("render.motion_blur_samples");
+  o.aa = p.getInt("render.aa");
+  return o;
+}
+
+const char* renderStatusText(RenderStatus s) {
+  switch (s) {
+    case RenderStatus::Ok:
+      return "ok";
+    case RenderStatus::BadPose:
+      return "camera pose is not finite or not a rotation";
+    case RenderStatus::BadCamera:
+      return "camera model is not finite, or lx, ly, width or height not positive";
+    case RenderStatus::BadScene:
+      return "scene is invalid (see checkScene)";
+  }
+  return "unknown";
+}
+
+RenderStatus Renderer::renderRadiance(const RenderScene& scene, const CameraModel& cam,
+                                      const Pose& wMc, const RenderOptions& opt, cv::Mat& out,
+                                      const Pose* wMc_open) {
+  if (!validSize(cam)) {
+    out.release();
+    return RenderStatus::BadCamera;
+  }
+  out.create(cam.height, cam.width, CV_32FC1);
+  const float black = std::isfinite(opt.offset) ? float(std::clamp(opt.offset, 0.0, 255.0)) : 0.f;
+  out.setTo(0);
+  if (!validCamera(cam)) return RenderStatus::BadCamera;
+  if (!validPose(wMc) || (wMc_open && !validPose(*wMc_open))) return RenderStatus::BadPose;
+  if (!checkScene(scene).empty() || !std::isfinite(opt.gain) || !std::isfinite(opt.offset))
+    return RenderStatus::BadScene;
+  const int aa = std::clamp(opt.aa, 1, 16);
+  const auto pattern = pixelPattern(aa);
+  const int frames = wMc_open ? std::clamp(opt.blur_samples, 1, 64) : 1;
+  for (int k = 0; k < frames; ++k) {
+    // Sub-frame k at the middle of its 1/frames slice of the exposure.
+    const Pose pose = frames == 1 ? wMc : interpolate(*wMc_open, wMc, (k + 0.5) / frames);
+    accumulateFrame(Tracer(scene, cam, pose), pattern, opt.gain / frames, out);
+  }
+  out += black;
+  return RenderStatus::Ok;
+}
+
+RenderStatus Renderer::render(const RenderScene& scene, const CameraModel& cam, const Pose& wMc,
+                              const RenderOptions& opt, std::mt19937& rng, cv::Mat& out,
+                              const Pose* wMc_open) {
+  const RenderStatus st = renderRadiance(scene, cam, wMc, opt, accum_, wMc_open);
+  if (accum_.empty()) {
+    out.release();
+    return st;
+  }
+  out.create(accum_.size(), CV_8UC1);
+  if (st != RenderStatus::Ok) {
+    out.setTo(0);
+    return st;
+  }
+  const double sigma = std::isfinite(opt.noise_sigma) ? std::max(0.0, opt.noise_sigma) : 0.0;
+  const auto& gauss = gaussianTable();
+  const float fsigma = float(sigma);
+  // The caller's generator seeds a fast per-frame stream (splitmix64: four 16-bit Gaussian
+  // samples per draw), so a seed still fixes every frame.
+  uint64_t state = (uint64_t(rng()) << 32) | uint64_t(rng());
+  auto next = [&state] {
+    uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  for (int j = 0; j < accum_.rows; ++j) {
+    const float* in = accum_.ptr<float>(j);
+    uint8_t* o = out.ptr<uint8_t>(j);
+    uint64_t bits = 0;
+    for (int i = 0; i < accum_.cols; ++i) {
+      float v = in[i];
+      if (fsigma > 0) {
+        bits = (i & 3) ? bits >> 16 : next();
+        v += fsigma * gauss[bits & 0xffff];
+      }
+      o[i] = uint8_t(std::clamp(v, 0.f, 255.f) + 0.5f);
+    }
+  }
+  return RenderStatus::Ok;
+}
+
+}  // namespace visgrasp

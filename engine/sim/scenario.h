@@ -1,0 +1,47 @@
+#pragma once
+// A simulation scenario (YAML, docs/scenarios.md): robot start, target and its motion, how the
+// desired features are taken, and any parameter overrides (law, gains, camera, noise...).
+#include <Eigen/Core>
+#include <string>
+
+#include "config/params.h"
+#include "sim/target_truth.h"
+#include "sim/world.h"
+
+namespace visgrasp {
+
+// The desired features of one behaviour, taken as the thesis does: the robot at its start
+// frame with the arm at (theta1, theta2), the target `distance` ahead of the camera (plan
+// distance from the camera centre to the target's axis), at the scenario target's height.
+struct DesiredCapture {
+  double distance = 1.0;  // m
+  ArmState arm;
+  Eigen::Vector4d features = Eigen::Vector4d::Constant(NAN);  // captured [tl, br], px
+  Eigen::Vector2d depths = Eigen::Vector2d::Constant(NAN);    // true depths at capture, m
+  double tilt = 0.0;                                          // theta1 + theta2 at capture
+  bool enabled = false;
+};
+
+struct Scenario {
+  std::string path, name, description;
+  ParamSet params;  // defaults, then the families the file sets (far., near., sim., render. ...)
+  double duration = 30.0;    // s
+  double frame_rate = 30.0;  // frames/s
+  unsigned seed = 1;
+  WorldConfig world;         // robot, start, target, motion, gripper
+  double support_y = 0.45;   // top of what the can stands on, {W}
+  DesiredCapture far, near;
+
+  double dt() const { return 1.0 / frame_rate; }
+};
+
+// Reads a scenario file; throws ConfigError naming the file, the key and the reason. Target
+// spec paths are relative to the scenario's folder, then to resources/targets.
+Scenario loadScenario(const std::string& path);
+// Rebuilds what depends on params (robot model, gripper, desired features) after overrides.
+void finalizeScenario(Scenario& s);
+// Takes the desired features of `capture` for the scenario's target and camera; throws
+// ConfigError (with `where`) when the target is not fully in view there.
+void captureDesired(const Scenario& s, DesiredCapture& capture, const std::string& where);
+
+}  // namespace visgrasp

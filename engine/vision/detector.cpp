@@ -1,0 +1,805 @@
+#include "vision/detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+
+namespace visgrasp::vision {
+
+namespace {
+
+// The thesis's 5x5 corner templates (3.1) on 0/1 pixels: 1 = white, 0 = black.
+int ssdTopLeft(const cv::Mat& bin, int x, int y) {
+  int s = 0;
+  for (int j = -2; j <= 2; ++j) {
+    const unsigned char* row = bin.ptr<unsigned char>(y + j);
+    for (int i = -2; i <= 2; ++i) {
+      const int p = (i >= 0 && j >= 0) ? 0 : 1;
+      s += (row[x + i] - p) * (row[x + i] - p);  // (3.1)
+    }
+  }
+  return s;
+}
+int ssdBottomRight(const cv::Mat& bin, int x, int y) {
+  int s = 0;
+  for (int j = -2; j <= 2; ++j) {
+    const unsigned char* row = bin.ptr<unsigned char>(y + j);
+    for (int i = -2; i <= 2; ++i) {
+      const int p = (i <= 0 && j <= 0) ? 0 : 1;
+      s += (row[x + i] - p) * (row[x + i] - p);  // (3.1)
+    }
+  }
+  return s;
+}
+
+// Least-squares line u = a + b v through points; one pass of outlier rejection.
+bool fitLine(const std::vector<cv::Point2d>& pts, double* a, double* b) {
+  if (pts.size() < 3) return false;
+  std::vector<char> use(pts.size(), 1);
+  for (int pass = 0; pass < 2; ++pass) {
+    double n = 0, sv = 0, su = 0, svv = 0, svu = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      if (!use[i]) continue;
+      n += 1;
+      sv += pts[i].y;
+      su += pts[i].x;
+      svv += pts[i].y * pts[i].y;
+      svu += pts[i].y * pts[i].x;
+    }
+    if (n < 3) return false;
+    const double den = n * svv - sv * sv;
+    if (den < 1e-9) {
+      *b = 0;
+      *a = su / n;
+    } else {
+      *b = (n * svu - sv * su) / den;
+      *a = (su - *b * sv) / n;
+    }
+    if (std::abs(*b) > 0.3) {  // silhouettes of an upright cylinder are near vertical
+      *b = 0;
+      std::vector<double> us;
+      for (size_t i = 0; i < pts.size(); ++i)
+        if (use[i]) us.push_back(pts[i].x);
+      std::nth_element(us.begin(), us.begin() + us.size() / 2, us.end());
+      *a = us[us.size() / 2];
+    }
+    for (size_t i = 0; i < pts.size(); ++i)
+      use[i] = std::abs(pts[i].x - (*a + *b * pts[i].y)) < 0.75;
+  }
+  return true;
+}
+
+}  // namespace
+
+DetectorConfig DetectorConfig::fromParams(const ParamSet& p) {
+  DetectorConfig c;
+  c.mode = p.getChoice("vision.mode") == "thesis" ? Mode::Thesis : Mode::Full;
+  c.thesis_width = p.getInt("vision.thesis_width");
+  c.threshold = p.getChoice("vision.threshold") == "global" ? Threshold::Global
+                                                             : Threshold::Adaptive;
+  c.tile_size = p.getInt("vision.tile_size");
+  c.min_contrast = p.getInt("vision.min_contrast");
+  c.scan_step = p.getInt("vision.scan_step");
+  c.code.ratio = p.get("vision.code_tolerance");
+  c.code.v15 = p.get("vision.v15_tolerance");
+  c.ssd_max = p.getInt("vision.ssd_max");
+  c.ssd_search = p.getInt("vision.ssd_search");
+  c.aspect_tolerance = p.get("vision.aspect_tolerance");
+  c.near_aspect_tolerance = p.get("vision.near_aspect_tolerance");
+  c.near_code_tolerance = p.get("vision.near_code_tolerance");
+  c.stripe_count_tolerance = p.get("vision.stripe_count_tolerance");
+  c.min_far_height = p.getInt("vision.min_far_height");
+  c.min_near_height = p.getInt("vision.min_near_height");
+  c.min_columns = p.getInt("vision.min_columns");
+  c.subpixel = p.getBool("vision.subpixel");
+  c.depth_model = p.getChoice("vision.depth_model") == "thesis" ? DepthModel::Thesis
+                                                                : DepthModel::Cylinder;
+  c.target_id = p.getInt("vision.target_id");
+  c.camera = CameraModel::fromParams(p);
+  return c;
+}
+
+Detector::Detector(DetectorConfig config) : cfg_(std::move(config)) {}
+
+Detection detect(const cv::Mat& grey8, const DetectorConfig& config) {
+  Detector d(config);
+  return d.detect(grey8);
+}
+
+PairDepth silhouetteDepth(double uL, double uR, double R, double lx, double cx, DepthModel model) {
+  PairDepth d;
+  if (!(uR > uL) || !(lx > 0) || !(R > 0)) return d;
+  if (model == DepthModel::Thesis) {
+    d.left = d.right = lx * 2 * R / (uR - uL);  // (3.2) with the reference x d = lx D
+    d.axis = d.left + R;
+    return d;
+  }
+  const double thL = std::atan((uL - cx) / lx), thR = std::atan((uR - cx) / lx);
+  const double half = 0.5 * (thR - thL);
+  d.axis = R / std::sin(half);
+  const double range = std::sqrt(std::max(0.0, d.axis * d.axis - R * R));
+  d.left = range * std::cos(thL);
+  d.right = range * std::cos(thR);
+  return d;
+}
+
+bool calibrateFromView(const Features& far, const TargetSpec& spec, double axis_distance,
+                       double* lx, double* ly) {
+  const double R = spec.radius();
+  if (!far.found || !(axis_distance > R * 1.05)) return false;
+  const double du = far.br.x - far.tl.x, dv = far.br.y - far.tl.y;
+  if (!(du > 0) || !(dv > 0)) return false;
+  // Tangent points at distance d from the axis: depth z = (d^2 - R^2)/d, true width between them
+  // W = 2 R sqrt(d^2 - R^2) / d, true height H (3.4, 3.5).
+  const double d = axis_distance;
+  const double z = (d * d - R * R) / d;
+  const double W = 2 * R * std::sqrt(d * d - R * R) / d;
+  *lx = z * du / W;                    // (3.4)
+  *ly = z * dv / spec.patternHeight();  // (3.5)
+  return true;
+}
+
+double Detector::threshAt(int x, int y) const {
+  if (cfg_.threshold == Threshold::Global) return thr_.at<short>(0, 0);
+  const int T = cfg_.tile_size;
+  return thr_.at<short>(std::min(y / T, thr_.rows - 1), std::min(x / T, thr_.cols - 1));
+}
+
+void Detector::binarise(const cv::Mat& g) {
+  const int W = g.cols, H = g.rows;
+  bin_.create(H, W, CV_8UC1);
+  if (cfg_.threshold == Threshold::Global) {
+    const double t = cv::threshold(g, bin_, 0, 1, cv::THRESH_BINARY | cv::THRESH_OTSU);
+    thr_.create(1, 1, CV_16S);
+    thr_.at<short>(0, 0) = static_cast<short>(t);
+    return;
+  }
+  const int T = std::max(2, cfg_.tile_size);
+  const int tw = (W + T - 1) / T, th = (H + T - 1) / T;
+  tmin_.create(th, tw, CV_8UC1);
+  tmax_.create(th, tw, CV_8UC1);
+  std::vector<unsigned char> cmin(W), cmax(W);
+  for (int ty = 0; ty < th; ++ty) {
+    std::fill(cmin.begin(), cmin.end(), 255);
+    std::fill(cmax.begin(), cmax.end(), 0);
+    for (int y = ty * T; y < std::min(H, ty * T + T); ++y) {
+      const unsigned char* p = g.ptr<unsigned char>(y);
+      for (int x = 0; x < W; ++x) {
+        cmin[x] = std::min(cmin[x], p[x]);
+        cmax[x] = std::max(cmax[x], p[x]);
+      }
+    }
+    unsigned char* mn = tmin_.ptr<unsigned char>(ty);
+    unsigned char* mx = tmax_.ptr<unsigned char>(ty);
+    for (int tx = 0; tx < tw; ++tx) {
+      unsigned char a = 255, b = 0;
+      for (int x = tx * T; x < std::min(W, tx * T + T); ++x) {
+        a = std::min(a, cmin[x]);
+        b = std::max(b, cmax[x]);
+      }
+      mn[tx] = a;
+      mx[tx] = b;
+    }
+  }
+  cv::erode(tmin_, tmin_, cv::Mat());   // 3x3 tiles: the local minimum
+  cv::dilate(tmax_, tmax_, cv::Mat());  // and maximum
+  thr_.create(th, tw, CV_16S);
+  int valid = 0;
+  for (int ty = 0; ty < th; ++ty)
+    for (int tx = 0; tx < tw; ++tx) {
+      const int a = tmin_.at<unsigned char>(ty, tx), b = tmax_.at<unsigned char>(ty, tx);
+      const bool ok = b - a >= cfg_.min_contrast;
+      thr_.at<short>(ty, tx) = static_cast<short>(ok ? (a + b) / 2 : -1);
+      valid += ok;
+    }
+  // Flat tiles take their neighbours' threshold (so a wide white band stays white).
+  if (valid == 0) {
+    double lo, hi;
+    cv::minMaxLoc(g, &lo, &hi);
+    thr_.setTo(static_cast<short>((lo + hi) / 2));
+  } else {
+    for (int pass = 0; pass < tw + th; ++pass) {
+      bool missing = false;
+      for (int ty = 0; ty < th; ++ty)
+        for (int tx = 0; tx < tw; ++tx) {
+          short& t = thr_.at<short>(ty, tx);
+          if (t >= 0) continue;
+          int sum = 0, n = 0;
+          const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+          for (const auto& o : nb) {
+            const int yy = ty + o[0], xx = tx + o[1];
+            if (yy < 0 || xx < 0 || yy >= th || xx >= tw) continue;
+            const short v = thr_.at<short>(yy, xx);
+            if (v >= 0 && (v & 0x4000) == 0) sum += v, ++n;
+          }
+          if (n) t = static_cast<short>((sum / n) | 0x4000);  // mark: filled this pass
+          else missing = true;
+        }
+      for (int ty = 0; ty < th; ++ty)
+        for (int tx = 0; tx < tw; ++tx) {
+          short& t = thr_.at<short>(ty, tx);
+          if (t >= 0) t &= 0x3fff;
+        }
+      if (!missing) break;
+    }
+  }
+  std::vector<unsigned char> trow(W);
+  for (int ty = 0; ty < th; ++ty) {
+    const short* t = thr_.ptr<short>(ty);
+    for (int x = 0; x < W; ++x) trow[x] = static_cast<unsigned char>(std::clamp<int>(t[x / T], 0, 255));
+    for (int y = ty * T; y < std::min(H, ty * T + T); ++y) {
+      const unsigned char* p = g.ptr<unsigned char>(y);
+      unsigned char* b = bin_.ptr<unsigned char>(y);
+      for (int x = 0; x < W; ++x) b[x] = p[x] > trow[x] ? 1 : 0;
+    }
+  }
+}
+
+void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits) {
+  const int W = bin_.cols, H = bin_.rows, step = std::max(1, cfg_.scan_step);
+  const int ncol = (W + step - 1) / step;
+  columns_.resize(ncol);
+  std::vector<int> start(ncol, 0);
+  for (int k = 0; k < ncol; ++k) columns_[k].clear();
+  // Vertical transitions, found a machine word at a time (row y vs row y-1).
+  for (int y = 1; y < H; ++y) {
+    const unsigned char* cur = bin_.ptr<unsigned char>(y);
+    const unsigned char* prev = bin_.ptr<unsigned char>(y - 1);
+    int x = 0;
+    for (; x + 8 <= W; x += 8) {
+      uint64_t a, b;
+      std::memcpy(&a, cur + x, 8);
+      std::memcpy(&b, prev + x, 8);
+      uint64_t d = a ^ b;
+      while (d) {
+        const int byte = __builtin_ctzll(d) >> 3;
+        d &= ~(0xFFull << (byte * 8));
+        const int xx = x + byte;
+        if (xx % step) continue;
+        const int k = xx / step;
+        columns_[k].push_back(Run{start[k], y - start[k], prev[xx] != 0});
+        start[k] = y;
+      }
+    }
+    for (; x < W; ++x) {
+      if (cur[x] == prev[x] || x % step) continue;
+      const int k = x / step;
+      columns_[k].push_back(Run{start[k], y - start[k], prev[x] != 0});
+      start[k] = y;
+    }
+  }
+  for (int k = 0; k < ncol; ++k) {
+    const int x = k * step;
+    const bool last = bin_.at<unsigned char>(H - 1, x) != 0;
+    columns_[k].push_back(Run{start[k], H - start[k], last});
+  }
+  const TargetFamily& fam = cfg_.family;
+  for (int k = 0; k < ncol; ++k) {
+    const auto& r = columns_[k];
+    const int n = static_cast<int>(r.size());
+    for (int i = 1; i + 1 < n; ++i) {
+      if (r[i].white) continue;
+      // Near: a black bar (maybe B W B: a stripe) between white runs.
+      for (int span : {1, 3}) {
+        if (i + span >= n) break;
+        const int top = r[i].start, bottom = r[i + span - 1].end();
+        if (bottom - top < cfg_.min_near_height) continue;
+        if (r[i - 1].length < 2 || r[i + span].length < 2) continue;
+        if (span == 3) {
+          const double frac = double(r[i + 1].length) / (bottom - top);
+          if (frac < 0.2 || frac > 0.9) continue;
+        }
+        ColumnHit h;
+        h.x = k * step;
+        h.k = k;
+        h.edges[0] = top;
+        h.edges[1] = bottom;
+        near_hits.push_back(h);
+      }
+      // Far: V1..V5, V3 maybe split by a stripe into three runs.
+      for (int span : {5, 7}) {
+        if (i + span >= n) break;
+        std::array<double, 5> v;
+        int e[6];
+        e[0] = r[i].start;
+        e[1] = r[i + 1].start;
+        e[2] = r[i + 2].start;
+        if (span == 5) {
+          e[3] = r[i + 3].start;
+          e[4] = r[i + 4].start;
+          e[5] = r[i + 4].end();
+        } else {
+          e[3] = r[i + 5].start;
+          e[4] = r[i + 6].start;
+          e[5] = r[i + 6].end();
+          const double frac = double(r[i + 3].length) / (e[3] - e[2]);
+          if (frac > 0.9) continue;
+        }
+        if (e[5] - e[0] < cfg_.min_far_height) continue;
+        for (int j = 0; j < 5; ++j) v[j] = e[j + 1] - e[j];
+        double err_top = 0, err_bottom = 0;
+        const int a = matchFarCode(v, true, fam, cfg_.code, &err_top);
+        if (a < 0) continue;
+        const int b = matchFarCode(v, false, fam, cfg_.code, &err_bottom);
+        if (b != a) continue;
+        ColumnHit h;
+        h.x = k * step;
+        h.k = k;
+        std::copy(e, e + 6, h.edges);
+        h.family_index = a;
+        h.error = std::max(err_top, err_bottom);
+        far_hits.push_back(h);
+      }
+    }
+  }
+}
+
+namespace {
+
+// Clusters of hits in neighbouring columns with matching edges (one per target candidate).
+struct Cluster {
+  int first = -1, last = -1;  // indices of the leftmost and rightmost hits
+  int count = 0;
+  int last_k = 0;
+};
+
+template <typename Edges>
+std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int bot_i) {
+  std::vector<Cluster> clusters;
+  std::vector<int> active;
+  for (int h = 0; h < static_cast<int>(hits.size()); ++h) {
+    const auto& hit = hits[h];
+    const int height = hit.edges[bot_i] - hit.edges[top_i];
+    const int tol = std::max(2, height / 8);
+    int joined = -1;
+    for (int c : active) {
+      const auto& last = hits[clusters[c].last];
+      if (clusters[c].last_k < hit.k - 2 || clusters[c].last_k == hit.k) continue;
+      if (last.family_index != hit.family_index) continue;
+      if (std::abs(last.edges[top_i] - hit.edges[top_i]) <= tol &&
+          std::abs(last.edges[bot_i] - hit.edges[bot_i]) <= tol) {
+        joined = c;
+        break;
+      }
+    }
+    if (joined < 0) {
+      clusters.push_back(Cluster{h, h, 0, hit.k});
+      joined = static_cast<int>(clusters.size()) - 1;
+      active.push_back(joined);
+    }
+    Cluster& c = clusters[joined];
+    c.last = h;
+    c.last_k = hit.k;
+    c.count++;
+    std::erase_if(active, [&](int a) { return clusters[a].last_k < hit.k - 2; });
+  }
+  return clusters;
+}
+
+}  // namespace
+
+// Sub-pixel silhouettes (grey-level crossings in rows) and top/bottom edges (crossings in
+// columns, extrapolated to the silhouette along the ellipse the circle projects to).
+bool Detector::refineBox(Box& box) const {
+  const cv::Mat& g = grey_;
+  const int W = g.cols, H = g.rows;
+  const int reach = cfg_.scan_step + 4;
+  auto crossing = [&](double g0, double g1, double t) {
+    const double d = g1 - g0;
+    return std::abs(d) < 1e-9 ? 0.5 : std::clamp((t - g0) / d, 0.0, 1.0);
+  };
+  // Silhouette points: from inside (u0) step outwards until the binarised colour changes.
+  auto silhouette = [&](const std::vector<int>& rows, double u0, int dir, double* a, double* b) {
+    std::vector<cv::Point2d> pts;
+    for (int y : rows) {
+      if (y < 0 || y >= H) continue;
+      const unsigned char* bin = bin_.ptr<unsigned char>(y);
+      const unsigned char* p = g.ptr<unsigned char>(y);
+      int x = static_cast<int>(std::lround(u0)) - 2 * dir;
+      if (x < 1 || x >= W - 1) continue;
+      const unsigned char c = bin[x];
+      for (int s = 0; s < reach + 2; ++s, x += dir) {
+        const int nx = x + dir;
+        if (nx < 0 || nx >= W) break;
+        if (bin[nx] != c) {
+          const double t = threshAt(x, y);
+          pts.emplace_back(x + dir * crossing(p[x], p[nx], t), y);
+          break;
+        }
+      }
+    }
+    return fitLine(pts, a, b);
+  };
+  double aL = box.uL, bL = 0, aR = box.uR, bR = 0;
+  if (!silhouette(box.rowsL, box.uL, -1, &aL, &bL)) aL = box.uL, bL = 0;
+  if (!silhouette(box.rowsR, box.uR, +1, &aR, &bR)) aR = box.uR, bR = 0;
+  // Horizontal edge near a side: track from the silhouette inwards, fit v = v_t + s g(delta).
+  auto edge = [&](double v0, bool top, int side, double* vt) {
+    const double vL = v0;
+    const double uS = side < 0 ? aL + bL * vL : aR + bR * vL;
+    const double half = 0.5 * ((aR + bR * vL) - (aL + bL * vL));
+    if (!(half > 2)) return false;
+    double n = 0, sg = 0, sv = 0, sgg = 0, sgv = 0;
+    double v = v0;
+    const int first = static_cast<int>(std::ceil(uS - side * 1.5));
+    for (int i = 0;; ++i) {
+      const int x = first - side * i;
+      const double delta = (x - uS) * -side;
+      if (delta > 0.8 * half) break;
+      if (x < 0 || x >= W) break;
+      // find the transition nearest v within +-3 px
+      int best = -1;
+      double bestd = 1e9;
+      for (int y = static_cast<int>(v) - 3; y <= static_cast<int>(v) + 4; ++y) {
+        if (y < 1 || y >= H) continue;
+        const unsigned char a = bin_.at<unsigned char>(y - 1, x), b = bin_.at<unsigned char>(y, x);
+        if (top ? (a == 1 && b == 0) : (a == 0 && b == 1)) {
+          const double d = std::abs(y - 0.5 - v);
+          if (d < bestd) bestd = d, best = y;
+        }
+      }
+      if (best < 0) {
+        if (i > 3) break;
+        continue;
+      }
+      const double t = threshAt(x, best);
+      const double ve =
+          best - 1 + crossing(g.at<unsigned char>(best - 1, x), g.at<unsigned char>(best, x), t);
+      v = ve;
+      const double gg = std::sqrt(std::max(0.0, delta * (2 * half - delta)));
+      n += 1, sg += gg, sv += ve, sgg += gg * gg, sgv += gg * ve;
+    }
+    if (n < 3) return false;
+    const double den = n * sgg - sg * sg;
+    if (den < 1e-9) {
+      *vt = sv / n;
+      return true;
+    }
+    const double s = (n * sgv - sg * sv) / den;
+    *vt = (sv - s * sg) / n;
+    return true;
+  };
+  double vtl = box.topL, vtr = box.topR, vbl = box.botL, vbr = box.botR;
+  const bool ok_tl = edge(box.topL, true, -1, &vtl);
+  const bool ok_tr = edge(box.topR, true, +1, &vtr);
+  const bool ok_bl = edge(box.botL, false, -1, &vbl);
+  const bool ok_br = edge(box.botR, false, +1, &vbr);
+  box.tl = {aL + bL * vtl, vtl};
+  box.tr = {aR + bR * vtr, vtr};
+  box.bl = {aL + bL * vbl, vbl};
+  box.br = {aR + bR * vbr, vbr};
+  box.has_tr = ok_tr;
+  box.has_bl = ok_bl;
+  return ok_tl && ok_br;
+}
+
+void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
+  const auto clusters = clusterHits(hits, 0, 5);
+  const int r = cfg_.ssd_search, step = std::max(1, cfg_.scan_step);
+  const int W = bin_.cols, H = bin_.rows;
+  struct Corner {
+    int x, y, cluster, fam;
+  };
+  std::vector<Corner> tls, brs;
+  for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
+    const auto& cl = clusters[c];
+    if (cl.count < cfg_.min_columns) continue;
+    const ColumnHit& L = hits[cl.first];
+    const ColumnHit& R = hits[cl.last];
+    const int fam = L.family_index;
+    if (cfg_.target_id >= 0 && cfg_.family.targets[fam].id != cfg_.target_id) continue;
+    // SSD (3.1) around the scanned corner, then the thesis's code check from the corner.
+    auto best = [&](int x0, int x1, int y0, int y1, bool tl) {
+      int bs = 1 << 20, bx = -1, by = -1;
+      for (int y = std::max(2, y0); y <= std::min(H - 3, y1); ++y)
+        for (int x = std::max(2, x0); x <= std::min(W - 3, x1); ++x) {
+          const int s = tl ? ssdTopLeft(bin_, x, y) : ssdBottomRight(bin_, x, y);
+          if (s < bs) bs = s, bx = x, by = y;
+        }
+      return std::array<int, 3>{bx, by, bs};
+    };
+    const auto t = best(L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
+    const auto b = best(R.x - r, R.x + step + r - 1, R.edges[5] - 1 - r, R.edges[5] - 1 + r, false);
+    auto codeFrom = [&](int x, int y, bool down) {
+      // Reads the runs from (x, y) along the column, down or up, and tests the ratio.
+      if (x < 0 || x >= W) return -1;
+      for (int off : {1, 2, 3}) {
+        const int xx = down ? x + off : x - off;
+        if (xx < 0 || xx >= W) break;
+        std::vector<Run> runs;
+        const int y0 = down ? y : 0, n = down ? H - y : y + 1;
+        runLengths(bin_.ptr<unsigned char>(y0) + xx, n, static_cast<int>(bin_.step[0]), y0, runs);
+        if (!down) std::reverse(runs.begin(), runs.end());
+        // runs[0] should be V1 (down) or V5 (up); V3 may carry a stripe.
+        for (int span : {5, 7}) {
+          if (static_cast<int>(runs.size()) < span || runs[0].white) continue;
+          std::array<double, 5> v;
+          if (span == 5) {
+            for (int j = 0; j < 5; ++j) v[j] = runs[j].length;
+          } else {
+            v = {double(runs[0].length), double(runs[1].length),
+                 double(runs[2].length + runs[3].length + runs[4].length),
+                 double(runs[5].length), double(runs[6].length)};
+          }
+          if (!down) std::reverse(v.begin(), v.end());
+          const int m = matchFarCode(v, down, cfg_.family, cfg_.code);
+          if (m == fam) return m;
+        }
+      }
+      return -1;
+    };
+    if (t[0] >= 0 && t[2] <= cfg_.ssd_max && codeFrom(t[0], t[1], true) == fam) {
+      tls.push_back({t[0], t[1], c, fam});
+      out.candidates.push_back({Candidate::FarTopLeft, {double(t[0]), double(t[1])},
+                                cfg_.family.targets[fam].id});
+    }
+    if (b[0] >= 0 && b[2] <= cfg_.ssd_max && codeFrom(b[0], b[1], false) == fam) {
+      brs.push_back({b[0], b[1], c, fam});
+      out.candidates.push_back({Candidate::FarBottomRight, {double(b[0]), double(b[1])},
+                                cfg_.family.targets[fam].id});
+    }
+  }
+  // Of all TL/BR pairs, the aspect ratio closest to the expected one, within tolerance (3.3.1).
+  double best_err = cfg_.aspect_tolerance;
+  int bi = -1, bj = -1;
+  for (int i = 0; i < static_cast<int>(tls.size()); ++i)
+    for (int j = 0; j < static_cast<int>(brs.size()); ++j) {
+      if (tls[i].fam != brs[j].fam) continue;
+      const double w = brs[j].x - tls[i].x + 1, h = brs[j].y - tls[i].y + 1;
+      if (w < 2 || h < 2) continue;
+      const TargetSpec& s = cfg_.family.targets[tls[i].fam];
+      const double rho = std::clamp(w / (2 * cam_.lx), 0.0, 0.9);  // ~ R / d for the factor
+      const double expected =
+          s.aspect() * cam_.lx / cam_.ly * std::sqrt(1 - rho * rho / (1 + rho * rho));
+      const double err = std::abs((w / h) / expected - 1);
+      if (err <= best_err) best_err = err, bi = i, bj = j;
+    }
+  if (bi < 0) return;
+  const auto& L = hits[clusters[tls[bi].cluster].first];
+  const auto& Rh = hits[clusters[brs[bj].cluster].last];
+  Box box;
+  box.uL = tls[bi].x - 0.5;
+  box.uR = brs[bj].x + 0.5;
+  box.topL = tls[bi].y - 0.5;
+  box.botR = brs[bj].y + 0.5;
+  const auto& Lr = hits[clusters[brs[bj].cluster].first];
+  const auto& Rt = hits[clusters[tls[bi].cluster].last];
+  box.topR = Rt.edges[0] - 0.5;
+  box.botL = Lr.edges[5] - 0.5;
+  for (const ColumnHit* h : {&L, &Rh}) {
+    std::vector<int>& rows = (h == &L) ? box.rowsL : box.rowsR;
+    for (int band : {0, 1, 3, 4}) {
+      const int y0 = h->edges[band], y1 = h->edges[band + 1];
+      const int stride = std::max(1, (y1 - y0) / 6);
+      for (int y = y0 + 1; y < y1 - 1; y += stride) rows.push_back(y);
+    }
+  }
+  Features f;
+  if (!cfg_.subpixel || !refineBox(box)) {
+    box.tl = {double(tls[bi].x), double(tls[bi].y)};
+    box.br = {double(brs[bj].x), double(brs[bj].y)};
+    box.tr = {double(brs[bj].x), double(Rt.edges[0])};
+    box.bl = {double(tls[bi].x), double(Lr.edges[5] - 1)};
+    box.has_tr = box.has_bl = true;
+  }
+  f.found = true;
+  f.tl = box.tl;
+  f.br = box.br;
+  f.tr = box.tr;
+  f.bl = box.bl;
+  f.has_tr = box.has_tr;
+  f.has_bl = box.has_bl;
+  f.id = cfg_.family.targets[tls[bi].fam].id;
+  f.aspect_error = best_err;
+  const double code_err = std::max(L.error, Rh.error);
+  f.confidence = std::clamp(
+      1 - 0.5 * (best_err / cfg_.aspect_tolerance + code_err / cfg_.code.ratio), 0.0, 1.0);
+  out.far = f;
+}
+
+void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
+  const auto clusters = clusterHits(hits, 0, 1);
+  const int r = cfg_.ssd_search, step = std::max(1, cfg_.scan_step);
+  const int W = bin_.cols, H = bin_.rows;
+  const TargetFamily& fam = cfg_.family;
+  double best_err = cfg_.near_aspect_tolerance;
+  Box best_box;
+  int best_fam = -1;
+  for (const auto& cl : clusters) {
+    if (cl.count < std::max(3, cfg_.min_columns)) continue;
+    const ColumnHit& L = hits[cl.first];
+    const ColumnHit& R = hits[cl.last];
+    auto search = [&](int x0, int x1, int y0, int y1, bool tl) {
+      int bs = 1 << 20, bx = -1, by = -1;
+      for (int y = std::max(2, y0); y <= std::min(H - 3, y1); ++y)
+        for (int x = std::max(2, x0); x <= std::min(W - 3, x1); ++x) {
+          const int s = tl ? ssdTopLeft(bin_, x, y) : ssdBottomRight(bin_, x, y);
+          if (s < bs) bs = s, bx = x, by = y;
+        }
+      return std::array<int, 3>{bx, by, bs};
+    };
+    const auto t = search(L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
+    const auto b = search(R.x - r, R.x + step + r - 1, R.edges[1] - 1 - r, R.edges[1] - 1 + r, false);
+    if (t[0] < 0 || b[0] < 0 || t[2] > cfg_.ssd_max || b[2] > cfg_.ssd_max) continue;
+    const int uL = t[0], uR = b[0], vT = t[1], vB = b[1];
+    const int w = uR - uL + 1, h = vB - vT + 1;
+    if (w < 8 || h < cfg_.min_near_height) continue;
+    out.candidates.push_back({Candidate::NearTopLeft, {double(uL), double(vT)}, -1});
+    out.candidates.push_back({Candidate::NearBottomRight, {double(uR), double(vB)}, -1});
+    // Three horizontal codes (up, centre, down) between the corners (3.3.2 step 1).
+    std::vector<Run> codes[3];
+    const double fr[3] = {0.35, 0.5, 0.65};
+    const int trim = std::max(1, w / 10);
+    for (int c = 0; c < 3; ++c) {
+      const int y = vT + static_cast<int>(std::lround(fr[c] * (h - 1)));
+      runLengths(bin_.ptr<unsigned char>(y) + uL, w, 1, uL, runs_);
+      codes[c] = stripeRuns(runs_, uL + trim, uR - trim);
+    }
+    const double tol = std::max(2.0, cfg_.near_code_tolerance * w);
+    if (codes[1].size() < 2) continue;
+    if (!nearCodesEqual(codes[0], codes[1], tol) && !nearCodesEqual(codes[2], codes[1], tol))
+      continue;
+    // Stripe count -> ID; the stripes must be regular.
+    std::vector<double> centres;
+    for (const Run& s : codes[1]) centres.push_back(s.start + 0.5 * (s.length - 1));
+    const double n_est = estimateStripeCount(centres, uL - 0.5, uR + 0.5, cam_.lx, cam_.cx);
+    int fi = -1;
+    double nerr = cfg_.stripe_count_tolerance;
+    for (int i = 0; i < static_cast<int>(fam.targets.size()); ++i) {
+      const double e = std::abs(n_est / fam.targets[i].stripe_count - 1);
+      if (e <= nerr) nerr = e, fi = i;
+    }
+    if (fi < 0) continue;
+    if (cfg_.target_id >= 0 && fam.targets[fi].id != cfg_.target_id) continue;
+    const TargetSpec& s = fam.targets[fi];
+    // The black margins above and below the stripes must be solid between the silhouettes.
+    const int margin = static_cast<int>(std::floor(h * s.stripe_margin / s.bands[2]));
+    bool solid = true;
+    for (int y : {vT + margin / 2, vB - margin / 2}) {
+      if (margin < 2) break;
+      int white = 0;
+      const unsigned char* row = bin_.ptr<unsigned char>(y);
+      for (int x = uL + trim; x <= uR - trim; ++x) white += row[x];
+      solid &= white <= std::max(1, (w - 2 * trim) / 10);
+    }
+    if (!solid) continue;
+    // Aspect ratio of the V3 box against the expected one (3.3.2 step 2).
+    const double rho = std::clamp(w / (2 * cam_.lx), 0.0, 0.9);
+    const double expected =
+        s.nearAspect() * cam_.lx / cam_.ly * std::sqrt(1 - rho * rho / (1 + rho * rho));
+    const double err = std::abs((double(w) / h) / expected - 1);
+    if (err > best_err) continue;
+    best_err = err;
+    best_fam = fi;
+    Box box;
+    box.uL = uL - 0.5;
+    box.uR = uR + 0.5;
+    box.topL = vT - 0.5;
+    box.botR = vB + 0.5;
+    box.topR = R.edges[0] - 0.5;
+    box.botL = L.edges[1] - 0.5;
+    box.tl = {double(uL), double(vT)};
+    box.br = {double(uR), double(vB)};
+    box.tr = {double(uR), double(R.edges[0])};
+    box.bl = {double(uL), double(L.edges[1] - 1)};
+    const int gap = std::max(1, margin - 1);
+    const int v2 = static_cast<int>(h * s.bands[1] / s.bands[2]);
+    const int v4 = static_cast<int>(h * s.bands[3] / s.bands[2]);
+    for (std::vector<int>* rows : {&box.rowsL, &box.rowsR}) {
+      for (int y = vT + 1; y < vT + gap; ++y) rows->push_back(y);
+      for (int y = vB - gap + 1; y < vB; ++y) rows->push_back(y);
+      for (int y = vT - v2 + 2; y < vT - 1; y += std::max(1, v2 / 6)) rows->push_back(y);
+      for (int y = vB + 2; y < vB + v4 - 1; y += std::max(1, v4 / 6)) rows->push_back(y);
+    }
+    best_box = box;
+  }
+  if (best_fam < 0) return;
+  Box box = best_box;
+  const cv::Point2d tl0 = box.tl, br0 = box.br, tr0 = box.tr, bl0 = box.bl;
+  if (!cfg_.subpixel || !refineBox(box)) {
+    box.tl = tl0, box.br = br0, box.tr = tr0, box.bl = bl0;
+    box.has_tr = box.has_bl = true;
+  }
+  Features f;
+  f.found = true;
+  f.tl = box.tl;
+  f.br = box.br;
+  f.tr = box.tr;
+  f.bl = box.bl;
+  f.has_tr = box.has_tr;
+  f.has_bl = box.has_bl;
+  f.id = fam.targets[best_fam].id;
+  f.aspect_error = best_err;
+  f.confidence = std::clamp(1 - best_err / cfg_.near_aspect_tolerance, 0.0, 1.0);
+  out.near = f;
+}
+
+void Detector::toInput(Features& f) const {
+  if (!f.found) return;
+  for (cv::Point2d* p : {&f.tl, &f.br, &f.tr, &f.bl}) {
+    p->x = (p->x + 0.5) * scale_ - 0.5;
+    p->y = (p->y + 0.5) * scale_ - 0.5;
+  }
+  const TargetSpec* s = cfg_.family.find(f.id);
+  const double R = s ? s->radius() : 0.035;
+  CameraModel cam = cfg_.camera;
+  if (cam.width > 0 && cam.width != static_cast<int>(std::lround(grey_.cols * scale_))) {
+    const double k = grey_.cols * scale_ / cam.width;
+    cam.lx *= k;
+    cam.cx = (cam.cx + 0.5) * k - 0.5;
+  }
+  // Per-point depth (thesis 3.4 / its simulation 2): the top pair gives TL's, the bottom BR's.
+  const PairDepth top = silhouetteDepth(f.tl.x, f.tr.x, R, cam.lx, cam.cx, cfg_.depth_model);
+  const PairDepth bot = silhouetteDepth(f.bl.x, f.br.x, R, cam.lx, cam.cx, cfg_.depth_model);
+  f.depth_tl = top.left;
+  f.depth_br = bot.right;
+  if (cfg_.depth_model == DepthModel::Thesis) {
+    f.depth = silhouetteDepth(f.tl.x, f.br.x, R, cam.lx, cam.cx, DepthModel::Thesis).left;  // (3.2)
+  } else {
+    f.depth = 0.5 * (f.depth_tl + f.depth_br);
+  }
+}
+
+Detection Detector::detect(const cv::Mat& grey8) {
+  Detection out;
+  if (grey8.empty()) {
+    out.status = DetectStatus::BadInput;
+    out.message = "empty image";
+    return out;
+  }
+  if (grey8.type() != CV_8UC1) {
+    out.status = DetectStatus::BadInput;
+    out.message = "image type must be 8-bit single channel (CV_8UC1), got " +
+                  cv::typeToString(grey8.type());
+    return out;
+  }
+  if (grey8.cols < 16 || grey8.rows < 16) {
+    out.status = DetectStatus::BadInput;
+    out.message = "image too small (" + std::to_string(grey8.cols) + "x" +
+                  std::to_string(grey8.rows) + ", need at least 16x16)";
+    return out;
+  }
+  cam_ = cfg_.camera;
+  if (cfg_.camera.width > 0 && cfg_.camera.width != grey8.cols) {
+    // camera model given at another resolution: scale it to this image
+    const double s = double(grey8.cols) / cfg_.camera.width;
+    cam_.lx *= s, cam_.ly *= s;
+    cam_.cx = (cam_.cx + 0.5) * s - 0.5;
+    cam_.cy = (cam_.cy + 0.5) * s - 0.5;
+  }
+  scale_ = 1.0;
+  if (cfg_.mode == Mode::Thesis && grey8.cols > cfg_.thesis_width) {
+    scale_ = double(grey8.cols) / cfg_.thesis_width;
+    const int h = std::max(16, static_cast<int>(std::lround(grey8.rows / scale_)));
+    cv::resize(grey8, small_, cv::Size(cfg_.thesis_width, h), 0, 0, cv::INTER_AREA);
+    grey_ = small_;
+    cam_.lx /= scale_, cam_.ly /= scale_;
+    cam_.cx = (cam_.cx + 0.5) / scale_ - 0.5;
+    cam_.cy = (cam_.cy + 0.5) / scale_ - 0.5;
+  } else {
+    grey_ = grey8;
+  }
+  binarise(grey_);
+  far_hits_.clear();
+  near_hits_.clear();
+  scanColumns(far_hits_, near_hits_);
+  findFar(far_hits_, out);
+  findNear(near_hits_, out);
+  toInput(out.far);
+  toInput(out.near);
+  for (Candidate& c : out.candidates) {
+    c.p.x = (c.p.x + 0.5) * scale_ - 0.5;
+    c.p.y = (c.p.y + 0.5) * scale_ - 0.5;
+  }
+  out.found = out.far.found || out.near.found;
+  const Features& used = out.far.found ? out.far : out.near;
+  if (out.found) {
+    out.id = used.id;
+    out.depth_m = used.depth;
+    out.confidence = used.confidence;
+  }
+  return out;
+}
+
+}  // namespace visgrasp::vision

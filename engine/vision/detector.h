@@ -1,0 +1,153 @@
+#pragma once
+// The band-pattern target detector of thesis chapter 3 (far and near features, ID, depth), at
+// full resolution with adaptive binarisation and sub-pixel corners. Plain C++ and OpenCV, no
+// clocks: the caller measures the time. Reuses its buffers (no allocation per frame after the
+// first at a given image size).
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "config/models.h"
+#include "config/params.h"
+#include "vision/run_code.h"
+#include "vision/target_spec.h"
+
+namespace visgrasp::vision {
+
+enum class Mode { Full, Thesis };              // 640x480 as given, or the thesis's 160x120
+enum class Threshold { Adaptive, Global };     // tile min/max threshold, or one Otsu threshold
+enum class DepthModel { Cylinder, Thesis };    // exact silhouette geometry, or x' = x d / d' (3.2)
+
+// Every threshold of the detector (declared in vision_params.cpp as "vision.*").
+struct DetectorConfig {
+  Mode mode = Mode::Full;
+  int thesis_width = 160;        // processing width in thesis mode, px
+  Threshold threshold = Threshold::Adaptive;
+  int tile_size = 8;             // adaptive threshold tile, px (processing resolution)
+  int min_contrast = 24;         // grey levels; tiles with less take their neighbours' threshold
+  int scan_step = 2;             // column scan step, px
+  CodeTolerance code;            // far ratio test (3.3.1)
+  int ssd_max = 7;               // SSD (3.1) on 0/1 pixels: max mismatches of 25 for a corner
+  int ssd_search = 2;            // corner search radius around a scanned edge, px
+  double aspect_tolerance = 0.3;        // far: |aspect / expected - 1| allowed (3.3.1 step 2)
+  double near_aspect_tolerance = 0.3;   // near: the same for the V3 box (3.3.2 step 2)
+  double near_code_tolerance = 0.05;    // near: stripe edges agree within this x bar width
+  double stripe_count_tolerance = 0.12; // near ID: |N_measured / N - 1| allowed
+  int min_far_height = 12;       // smallest pattern height searched, px (processing resolution)
+  int min_near_height = 8;       // smallest V3 height searched, px
+  int min_columns = 2;           // scanned columns a pattern must span
+  bool subpixel = true;          // sub-pixel refinement of the corners
+  DepthModel depth_model = DepthModel::Cylinder;
+  int target_id = -1;            // the ID to servo to; -1 accepts any ID of the family
+  TargetFamily family = defaultTargetFamily();
+  CameraModel camera;            // lx, cx for depth and the near ID; at the input resolution
+
+  // Reads the "vision.*" parameters and the camera model from a ParamSet.
+  static DetectorConfig fromParams(const ParamSet& p);
+};
+
+// Four corners of a box on the cylinder (pixel coordinates of the input image, origin at the
+// top-left pixel's centre) and their depths (camera z, m).
+struct Features {
+  bool found = false;
+  cv::Point2d tl, br, tr, bl;
+  bool has_tr = false, has_bl = false;
+  int id = -1;                 // target ID
+  double depth_tl = 0, depth_br = 0;  // per-point depth, m (top row, bottom row)
+  double depth = 0;            // one depth for both points (thesis 3.4), m
+  double aspect_error = 0;     // relative aspect-ratio error of the chosen pair
+  double confidence = 0;       // 0..1
+};
+
+// What the detector considered (for display).
+struct Candidate {
+  enum Kind { FarTopLeft, FarBottomRight, NearTopLeft, NearBottomRight };
+  Kind kind;
+  cv::Point2d p;
+  int id;
+};
+
+enum class DetectStatus { Ok, BadInput };
+
+// One frame's result.
+struct Detection {
+  DetectStatus status = DetectStatus::Ok;
+  std::string message;         // why BadInput
+  bool found = false;          // far or near features found
+  Features far, near;
+  int id = -1;                 // ID of the features found (far first)
+  double depth_m = 0;          // depth of the features (far if found, else near), m
+  double confidence = 0;
+  std::vector<Candidate> candidates;
+};
+
+// The detector with its reusable buffers.
+class Detector {
+ public:
+  explicit Detector(DetectorConfig config = {});
+  const DetectorConfig& config() const { return cfg_; }
+  void setConfig(const DetectorConfig& config) { cfg_ = config; }
+
+  // Detects the target in an 8-bit grey image (CV_8UC1, at least 16x16). Never throws on bad
+  // input: returns status BadInput and a message.
+  Detection detect(const cv::Mat& grey8);
+
+  // The binarised image of the last frame (0/1, processing resolution), for display and tests.
+  const cv::Mat& binary() const { return bin_; }
+
+ private:
+  // A column scan that read a band code: far (V1..V5 edges) or near (the V3 bar's two edges).
+  struct ColumnHit {
+    int x = 0;            // column, px
+    int k = 0;            // column index (x / scan_step)
+    int edges[6] = {};    // far: tops of V1..V5 and bottom of V5; near: top, bottom of V3
+    int family_index = -1;
+    double error = 0;
+    int top() const { return edges[0]; }
+  };
+
+  // A box found on the cylinder: approximate corners, then refined.
+  struct Box {
+    double uL = 0, uR = 0;                  // approximate silhouettes
+    double topL = 0, topR = 0, botL = 0, botR = 0;  // approximate top/bottom edge rows
+    std::vector<int> rowsL, rowsR;          // rows where the silhouettes can be measured
+    cv::Point2d tl, tr, bl, br;
+    bool has_tr = false, has_bl = false;
+  };
+  void binarise(const cv::Mat& g);
+  void scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits);
+  void findFar(const std::vector<ColumnHit>& hits, Detection& out);
+  void findNear(const std::vector<ColumnHit>& hits, Detection& out);
+  bool refineBox(Box& box) const;
+  double threshAt(int x, int y) const;
+  void toInput(Features& f) const;  // processing -> input pixel coordinates, and depths
+
+  DetectorConfig cfg_;
+  double scale_ = 1.0;  // input pixels per processing pixel
+  CameraModel cam_;     // at the processing resolution
+  cv::Mat small_, grey_, bin_, tmin_, tmax_, thr_;
+  std::vector<std::vector<Run>> columns_;
+  std::vector<Run> runs_;
+  std::vector<ColumnHit> far_hits_, near_hits_;
+};
+
+// Convenience: one-shot detection with a temporary Detector.
+Detection detect(const cv::Mat& grey8, const DetectorConfig& config);
+
+// Depth of a silhouette pair on the cylinder (3.2): camera z of the points at the left and
+// right silhouettes uL, uR (px) of a cylinder of radius R, with the camera's lx, cx.
+// Cylinder model: d = R / sin(half angle), z = sqrt(d^2 - R^2) cos(theta). Thesis model:
+// z = lx * 2R / (uR - uL) for both.
+struct PairDepth {
+  double left = 0, right = 0, axis = 0;  // m
+};
+PairDepth silhouetteDepth(double uL, double uR, double R, double lx, double cx, DepthModel model);
+
+// Camera calibration from one view at a known distance (3.4, 3.5): lx = z (u2-u1)/W and
+// ly = z (v2-v1)/H, with W, H the target's true width and height between the far corners and z
+// their depth; `axis_distance` is the camera-to-axis distance (m). Returns false if the view is
+// unusable.
+bool calibrateFromView(const Features& far, const TargetSpec& spec, double axis_distance,
+                       double* lx, double* ly);
+
+}  // namespace visgrasp::vision

@@ -1,0 +1,27 @@
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <cstdio>
+#include "vision/detector.h"
+#include "vision_fixture.h"
+using namespace visgrasp;
+TEST(Explore, Sweep) {
+  ParamSet p;
+  std::mt19937 rng(1);
+  vision::Detector det;
+  for (double d : {0.10, 0.15, 0.25, 0.35, 0.45, 0.8, 1.2, 1.6, 2.0, 2.4}) {
+    for (bool near : {false, true}) {
+      int n = 0, ok = 0; double err = 0;
+      for (int i = 0; i < 20; ++i) {
+        auto s = test::randomShot(p, defaultTargetSpec(), d, near, rng);
+        const auto& cs = near ? s.truth.near : s.truth.far;
+        if (!cs.allVisible()) continue;
+        ++n;
+        auto r = det.detect(s.image);
+        const auto& f = near ? r.near : r.far;
+        if (f.found) { ++ok; err += std::hypot(f.tl.x - cs.tl.px.x(), f.tl.y - cs.tl.px.y()); }
+        if (i == 0) cv::imwrite("/tmp/vis_" + std::to_string(int(d*100)) + (near?"n":"f") + ".png", s.image);
+      }
+      printf("d=%.2f %s: %d/%d mean tl err %.2f\n", d, near?"near":"far", ok, n, ok?err/ok:0.0);
+    }
+  }
+}
