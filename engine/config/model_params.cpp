@@ -8,9 +8,9 @@ namespace visgrasp {
 // Defaults: a small lab robot (the thesis gives no dimensions; see docs/parameters.md).
 std::vector<ParamDef> robotParams() {
   return {
-      real("robot.L1", "m", 0.30, 0.05, 1.5, "Upper arm length, shoulder to elbow", "cm", 100),
+      real("robot.L1", "m", 0.40, 0.05, 1.5, "Upper arm length, shoulder to elbow", "cm", 100),
       real("robot.L2", "m", 0.25, 0.05, 1.5, "Forearm length, elbow to camera link", "cm", 100),
-      real("robot.L3", "m", 0.06, 0.0, 0.5, "Camera offset from the forearm axis (down)", "cm",
+      real("robot.L3", "m", 0.15, 0.0, 0.5, "Camera offset from the forearm axis (down)", "cm",
            100),
       angle("robot.theta_x", 0.0, -15, 15, "Camera mounting yaw error about its Y axis"),
       real("robot.shoulder_height", "m", 0.45, 0.05, 2.0, "Shoulder axis height above the floor",

@@ -6,7 +6,7 @@ namespace visgrasp {
 
 // Two-wheel base, 2-joint arm in the vertical plane, camera on the last link (method.md 1-2).
 struct RobotModel {
-  double L1 = 0.30, L2 = 0.25, L3 = 0.06;  // m
+  double L1 = 0.40, L2 = 0.25, L3 = 0.15;  // m
   double theta_x = 0.0;                    // camera mounting yaw about its Y axis, rad
   double shoulder_height = 0.45;           // shoulder axis above the floor, m
   double wheel_base = 0.40, wheel_radius = 0.075;  // m

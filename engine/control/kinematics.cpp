@@ -38,6 +38,18 @@ Pose cameraInWorld(const RobotModel& m, const BasePose& base, const ArmState& ar
   return baseInWorld(base) * cameraInBase(m, arm);
 }
 
+std::optional<ArmState> armForCamera(const RobotModel& m, double y, double tilt) {
+  // y = L3 c12 - L2 s12 - L1 s1 with theta1 + theta2 = tilt.
+  const double s1 = (m.L3 * std::cos(tilt) - m.L2 * std::sin(tilt) - y) / m.L1;
+  if (!(std::abs(s1) <= 1.0)) return std::nullopt;
+  ArmState a{std::asin(s1), 0.0};
+  a.theta2 = tilt - a.theta1;
+  if (a.theta1 < m.theta1_min || a.theta1 > m.theta1_max || a.theta2 < m.theta2_min ||
+      a.theta2 > m.theta2_max)
+    return std::nullopt;
+  return a;
+}
+
 Matrix64 robotJacobian(const RobotModel& m, const ArmState& arm) {
   const double s1 = std::sin(arm.theta1), c1 = std::cos(arm.theta1);
   const double s12 = std::sin(arm.theta1 + arm.theta2), c12 = std::cos(arm.theta1 + arm.theta2);

@@ -8,6 +8,7 @@
 // Names follow ViSP: bMc is the pose of {C} in {B} (p_b = bRc p_c + btc), cJi the image
 // Jacobian, bJr the robot Jacobian (2.25), cVb the twist transform from {B} to {C}.
 #include <Eigen/Core>
+#include <optional>
 
 #include "config/models.h"
 
@@ -48,6 +49,10 @@ Pose cameraInBase(const RobotModel& m, const ArmState& arm);
 Pose baseInWorld(const BasePose& base);
 // wMc = wMb * bMc.
 Pose cameraInWorld(const RobotModel& m, const BasePose& base, const ArmState& arm);
+
+// The arm angles that put the camera centre at height y in {B} (y down) with the given tilt
+// (theta1 + theta2), from (2.17); nullopt when out of reach or beyond the joint bounds.
+std::optional<ArmState> armForCamera(const RobotModel& m, double y, double tilt);
 
 // bJr (6x4), (2.25): u -> [linear velocity of the camera origin; angular velocity of {C}], both
 // expressed in {B}.

@@ -149,6 +149,7 @@ void SerialLink::tryOpen() {
   if (!port_.open(QIODevice::ReadWrite)) return;  // onPortError has scheduled the retry
   port_.clear();  // stale bytes of an earlier session
   if (was_streaming_) ++stats_.reconnects;
+  last_port_error_.clear();
   qCInfo(lcLink) << "opened" << settings_.port << settings_.baud << "baud";
   beginHandshake();
 }
@@ -156,8 +157,11 @@ void SerialLink::tryOpen() {
 void SerialLink::onPortError(QSerialPort::SerialPortError error) {
   if (error == QSerialPort::NoError || error == QSerialPort::TimeoutError) return;
   const QString message = tr("%1: %2").arg(settings_.port, port_.errorString());
-  qCWarning(lcLink) << "port error" << error << message;
-  emit portError(message);
+  if (message != last_port_error_) {  // once per kind of failure, not once per retry
+    last_port_error_ = message;
+    qCWarning(lcLink) << "port error" << error << message;
+    emit portError(message);
+  }
   if (state_ == LinkState::Closed) return;
   watchdog_.stop();
   heartbeat_timer_.stop();
@@ -250,9 +254,20 @@ void SerialLink::onReadyRead() {
 }
 
 void SerialLink::handleFrame(const Frame& f) {
-  if (last_rx_seq_) stats_.rx_seq_gaps += std::uint16_t(f.seq - *last_rx_seq_ - 1);
-  last_rx_seq_ = f.seq;
   if (tracing()) emit trafficLine(QStringLiteral("RX ") + QString::fromStdString(describe(f)));
+  const bool is_ack = std::holds_alternative<HelloAck>(f.message);
+  if (last_rx_seq_ && !is_ack) {
+    const std::uint16_t ahead = std::uint16_t(f.seq - *last_rx_seq_);
+    if (ahead == 0 || ahead > 0x8000) {
+      ++stats_.rx_out_of_order;  // late (delayed, reordered) or repeated: older than we have
+      if (std::holds_alternative<RobotState>(f.message)) return;  // never go back in time
+    } else {
+      stats_.rx_seq_gaps += ahead - 1u;
+      last_rx_seq_ = f.seq;
+    }
+  } else {
+    last_rx_seq_ = f.seq;  // first frame, or a HelloAck (a rebooted robot restarts its count)
+  }
 
   if (const auto* ack = std::get_if<HelloAck>(&f.message)) {
     if (ack->protocol_version != kProtocolVersion) {

@@ -47,6 +47,7 @@ struct LinkStats {
   quint64 resyncs = 0;      // bad frames skipped (sum of the four above)
   quint64 dropped = 0;      // queued velocity/heartbeat frames dropped before sending
   quint64 rx_seq_gaps = 0;  // robot frames missing according to their seq counter
+  quint64 rx_out_of_order = 0;  // robot frames older than the newest seen (late states ignored)
   quint64 reconnects = 0;   // successful re-opens of the port after a loss
   bool operator==(const LinkStats&) const = default;
 };
@@ -95,7 +96,7 @@ class SerialLink : public QObject {
   void stateReceived(const visgrasp::robot::RobotState& state);
   void helloReceived(const visgrasp::robot::HelloAck& capabilities);
   void errorReceived(int code, const QString& text);  // Error messages from the robot
-  void portError(const QString& message);             // errors of the port itself
+  void portError(const QString& message);  // port errors, once each until the port opens again
   void statsChanged(const visgrasp::robot::LinkStats& stats);  // at most every 100 ms
   // Traffic monitor: one line per frame, "TX VEL #12 seq=40 v=..." or "RX STATE #3 ...";
   // formatted only while something is connected.
@@ -135,6 +136,7 @@ class SerialLink : public QObject {
   std::uint32_t last_command_seq_ = 0;
   int unanswered_hellos_ = 0;
   bool was_streaming_ = false;  // for counting reconnects
+  QString last_port_error_;     // portError is emitted when this changes
   LinkStats stats_;
   DecoderStats decoder_base_;  // decoder counters already folded into stats_
 

@@ -262,6 +262,45 @@ class Tracer {
     return s;
   }
 
+  // Corner samples of one row (pixel y) where only the floor, wall and background can appear:
+  // the same result as trace(ray(i - 0.5, y), false, false, true) for i in [i0, i1), lean.
+  void backgroundRow(double y, int i0, int i1, Sample* row) const {
+    const Eigen::Vector3d r0 = base_ + y * dy_;
+    const double floor_num = sc_.floor_y - o_.y();
+    const bool floor_ok = floor_num > 0, wall_ok = sc_.wall.enabled && wall_side_ > 0;
+    const float floor_albedo = float(sc_.floor.albedo), wall_albedo = float(sc_.wall.look.albedo);
+    const float floor_rad = floor_albedo * floor_shade_, wall_rad = wall_albedo * wall_shade_;
+    for (int i = i0; i < i1; ++i) {
+      const double x = i - 0.5;
+      const double dX = r0.x() + x * dx_.x(), dY = r0.y() + x * dx_.y(), dZ = r0.z() + x * dx_.z();
+      const double tf = floor_ok && dY > 0 ? floor_num / dY : kInf;
+      const double nd = wall_n_.x() * dX + wall_n_.z() * dZ;
+      const double tw = wall_ok && nd < 0 ? -wall_side_ / nd : kInf;
+      Sample& s = row[i];
+      if (tf <= tw && tf < kInf) {
+        s.id = kFloor;
+        s.albedo = floor_albedo;
+        s.radiance = floor_rad;
+        s.s = std::clamp((o_.x() + tf * dX) * inv_floor_tile_, -kMaxTexture, kMaxTexture);
+        s.t = std::clamp((o_.z() + tf * dZ) * inv_floor_tile_, -kMaxTexture, kMaxTexture);
+      } else if (tw < kInf) {
+        s.id = kWall;
+        s.albedo = wall_albedo;
+        s.radiance = wall_rad;
+        const double px = o_.x() + tw * dX, pz = o_.z() + tw * dZ;
+        s.s = std::clamp((wall_tangent_.x() * px + wall_tangent_.z() * pz) * inv_wall_tile_,
+                         -kMaxTexture, kMaxTexture);
+        s.t = std::clamp((o_.y() + tw * dY) * inv_wall_tile_, -kMaxTexture, kMaxTexture);
+      } else {
+        s.id = kSky;
+        s.albedo = s.radiance = float(sc_.background_albedo);
+        s.s = s.t = 0;
+      }
+      s.Ts = triangleWave(s.s);
+      s.Tt = triangleWave(s.t);
+    }
+  }
+
   // Point-sampled radiance.
   double value(const Sample& s) const {
     switch (s.id) {
@@ -396,8 +435,12 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
   const Range& box = tr.boxRange();
   auto cornerRow = [&](int j, std::vector<Sample>& row) {
     const double y = j - 0.5;
-    for (int i = 0; i <= W; ++i)
-      row[i] = tr.trace(tr.ray(i - 0.5, y), can.contains(i, j), box.contains(i, j), true);
+    tr.backgroundRow(y, 0, W + 1, row.data());
+    // Where the can or a box may be, cast the full ray.
+    for (const Range* r : {&can, &box})
+      if (j >= r->j0 && j <= r->j1)
+        for (int i = r->i0; i <= r->i1; ++i)
+          row[i] = tr.trace(tr.ray(i - 0.5, y), can.contains(i, j), box.contains(i, j), true);
   };
   cornerRow(0, top);
   const double inv_n = 1.0 / double(pattern.size());

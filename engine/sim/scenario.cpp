@@ -69,6 +69,16 @@ std::string resolveTargetFile(const std::string& scenario_path, const std::strin
 
 void captureDesired(const Scenario& s, DesiredCapture& c, const std::string& where) {
   const RobotModel& robot = s.world.robot;
+  if (c.solve_arm) {
+    const double y = s.world.target_start.center_w.y() + c.camera_height;
+    const auto arm = armForCamera(robot, y, c.camera_tilt);
+    if (!arm)
+      throw ConfigError(where + ": the arm cannot hold the camera " + std::to_string(y) +
+                        " m below the shoulder with tilt " + std::to_string(c.camera_tilt) +
+                        " rad within its joint bounds (theta1 " + std::to_string(robot.theta1_min) +
+                        " to " + std::to_string(robot.theta1_max) + " rad)");
+    c.arm = *arm;
+  }
   const CameraModel cam = CameraModel::fromParams(s.params);
   const Pose wMc = cameraInWorld(robot, BasePose{}, c.arm);
   TargetPlacement place = s.world.target_start;
@@ -126,14 +136,17 @@ Scenario loadScenario(const std::string& path) {
   const std::string spec_name = tg.text("spec", "default.yaml");
   const std::string spec_file = resolveTargetFile(path, spec_name);
   const int id = static_cast<int>(tg.number("id", -1, -1, 1e6));
-  if (id < 0) {
-    s.world.target = loadTargetSpec(spec_file);
-  } else {
-    const TargetFamily family = loadTargetFamily(spec_file);
-    const TargetSpec* spec = family.find(id);
-    if (!spec) throw ConfigError(tg.where("id") + ": no target with ID " + std::to_string(id) +
-                                 " in " + spec_file);
-    s.world.target = *spec;
+  try {
+    if (id < 0) {
+      s.world.target = loadTargetSpec(spec_file);
+    } else {
+      const TargetFamily family = loadTargetFamily(spec_file);
+      const TargetSpec* spec = family.find(id);
+      if (!spec) throw ConfigError("no target with ID " + std::to_string(id) + " in " + spec_file);
+      s.world.target = *spec;
+    }
+  } catch (const ConfigError& e) {
+    throw ConfigError(tg.where("spec") + ": " + e.what());
   }
   const double floor_y = s.params.get("robot.shoulder_height");
   const double yaw = tg.number("yaw", 0.0, -10, 10);
@@ -187,7 +200,15 @@ Scenario loadScenario(const std::string& path) {
     const Section d(desired[which], path, std::string("desired.") + which);
     c.enabled = true;
     c.distance = d.number("distance", 1.0, 0.05, 20.0);
-    c.arm = {d.number("theta1", 0, -1.6, 1.6), d.number("theta2", 0, -3.2, 3.2)};
+    if (d.has("height") || d.has("tilt")) {
+      // The camera `height` below the target's reference point (y down; 0 = level with the
+      // pattern centre) with the given tilt: solve the arm (2.17) for it.
+      c.camera_height = d.number("height", 0.0, -2.0, 2.0);
+      c.camera_tilt = d.number("tilt", 0.0, -1.5, 1.5);
+      c.solve_arm = true;
+    } else {
+      c.arm = {d.number("theta1", 0, -1.6, 1.6), d.number("theta2", 0, -3.2, 3.2)};
+    }
   };
   readCapture("far", s.far);
   readCapture("near", s.near);

@@ -20,6 +20,10 @@ struct DesiredCapture {
   Eigen::Vector2d depths = Eigen::Vector2d::Constant(NAN);    // true depths at capture, m
   double tilt = 0.0;                                          // theta1 + theta2 at capture
   bool enabled = false;
+  // Alternatively the camera pose: height below the target's reference point and tilt; the arm
+  // angles then follow from the kinematics (armForCamera).
+  bool solve_arm = false;
+  double camera_height = 0.0, camera_tilt = 0.0;
 };
 
 struct Scenario {

@@ -153,6 +153,8 @@ void World::step(double dt) {
     const double rate = m.gripper_time > 0 ? dt / m.gripper_time : 1.0;
     const double before = gripper_progress_;
     gripper_progress_ = std::clamp(gripper_progress_ + (close_ ? rate : -rate), 0.0, 1.0);
+    if (gripper_progress_ > 1.0 - 1e-9) gripper_progress_ = 1.0;  // summed steps round short
+    if (gripper_progress_ < 1e-9) gripper_progress_ = 0.0;
     if (close_ && before < 1.0 && gripper_progress_ >= 1.0) {
       const TargetPlacement t = targetAt(time_ + dt);
       const Eigen::Vector3d jaw = jawCenter();

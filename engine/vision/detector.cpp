@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
+#include <cstdio>
+#include <cstdlib>
 
 namespace visgrasp::vision {
 
@@ -80,6 +82,7 @@ DetectorConfig DetectorConfig::fromParams(const ParamSet& p) {
                                                              : Threshold::Adaptive;
   c.tile_size = p.getInt("vision.tile_size");
   c.min_contrast = p.getInt("vision.min_contrast");
+  c.black_ratio = p.get("vision.black_ratio");
   c.scan_step = p.getInt("vision.scan_step");
   c.code.ratio = p.get("vision.code_tolerance");
   c.code.v15 = p.get("vision.v15_tolerance");
@@ -142,7 +145,7 @@ bool calibrateFromView(const Features& far, const TargetSpec& spec, double axis_
 
 double Detector::threshAt(int x, int y) const {
   if (cfg_.threshold == Threshold::Global) return thr_.at<short>(0, 0);
-  const int T = cfg_.tile_size;
+  const int T = tile_;
   return thr_.at<short>(std::min(y / T, thr_.rows - 1), std::min(x / T, thr_.cols - 1));
 }
 
@@ -155,7 +158,7 @@ void Detector::binarise(const cv::Mat& g) {
     thr_.at<short>(0, 0) = static_cast<short>(t);
     return;
   }
-  const int T = std::max(2, cfg_.tile_size);
+  const int T = tile_;
   const int tw = (W + T - 1) / T, th = (H + T - 1) / T;
   tmin_.create(th, tw, CV_8UC1);
   tmax_.create(th, tw, CV_8UC1);
@@ -182,16 +185,28 @@ void Detector::binarise(const cv::Mat& g) {
       mx[tx] = b;
     }
   }
-  cv::erode(tmin_, tmin_, cv::Mat());   // 3x3 tiles: the local minimum
-  cv::dilate(tmax_, tmax_, cv::Mat());  // and maximum
+  // Threshold per tile = (min + max) / 2 over the smallest neighbourhood (3x3, 7x7, 15x15
+  // tiles) that holds both a real black and a real white (min <= ratio * max): shading that
+  // varies across a wide white band then does not split it.
+  cv::Mat mn[3], mx[3];
+  cv::erode(tmin_, mn[0], cv::Mat());
+  cv::dilate(tmax_, mx[0], cv::Mat());
+  cv::erode(mn[0], mn[1], cv::Mat(), cv::Point(-1, -1), 2);
+  cv::dilate(mx[0], mx[1], cv::Mat(), cv::Point(-1, -1), 2);
+  cv::erode(mn[1], mn[2], cv::Mat(), cv::Point(-1, -1), 4);
+  cv::dilate(mx[1], mx[2], cv::Mat(), cv::Point(-1, -1), 4);
   thr_.create(th, tw, CV_16S);
   int valid = 0;
   for (int ty = 0; ty < th; ++ty)
     for (int tx = 0; tx < tw; ++tx) {
-      const int a = tmin_.at<unsigned char>(ty, tx), b = tmax_.at<unsigned char>(ty, tx);
-      const bool ok = b - a >= cfg_.min_contrast;
-      thr_.at<short>(ty, tx) = static_cast<short>(ok ? (a + b) / 2 : -1);
-      valid += ok;
+      short t = -1;
+      for (int lv = 0; lv < 3 && t < 0; ++lv) {
+        const int a = mn[lv].at<unsigned char>(ty, tx), b = mx[lv].at<unsigned char>(ty, tx);
+        if (b - a >= cfg_.min_contrast && a <= cfg_.black_ratio * b)
+          t = static_cast<short>((a + b) / 2);
+      }
+      thr_.at<short>(ty, tx) = t;
+      valid += t >= 0;
     }
   // Flat tiles take their neighbours' threshold (so a wide white band stays white).
   if (valid == 0) {
@@ -275,6 +290,7 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
     columns_[k].push_back(Run{start[k], H - start[k], last});
   }
   const TargetFamily& fam = cfg_.family;
+  if (getenv("VISDBG")) { const char* kk = getenv("VISK"); if (kk) { int k = atoi(kk); for (auto& r : columns_[k]) fprintf(stderr, "[%d %d %d] ", r.start, r.length, r.white); fprintf(stderr, "\n"); } }
   for (int k = 0; k < ncol; ++k) {
     const auto& r = columns_[k];
     const int n = static_cast<int>(r.size());
@@ -320,6 +336,7 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         for (int j = 0; j < 5; ++j) v[j] = e[j + 1] - e[j];
         double err_top = 0, err_bottom = 0;
         const int a = matchFarCode(v, true, fam, cfg_.code, &err_top);
+        if (getenv("VISK") && k == atoi(getenv("VISK"))) fprintf(stderr, "k %d span %d v %g %g %g %g %g a %d\n", k, span, v[0], v[1], v[2], v[3], v[4], a);
         if (a < 0) continue;
         const int b = matchFarCode(v, false, fam, cfg_.code, &err_bottom);
         if (b != a) continue;
@@ -476,6 +493,7 @@ bool Detector::refineBox(Box& box) const {
 
 void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
   const auto clusters = clusterHits(hits, 0, 5);
+  if (getenv("VISDBG")) for (auto& h : hits) fprintf(stderr, "hit x %d k %d e %d %d %d %d %d %d fam %d\n", h.x, h.k, h.edges[0], h.edges[1], h.edges[2], h.edges[3], h.edges[4], h.edges[5], h.family_index);
   const int r = cfg_.ssd_search, step = std::max(1, cfg_.scan_step);
   const int W = bin_.cols, H = bin_.rows;
   struct Corner {
@@ -529,6 +547,7 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
       }
       return -1;
     };
+    if (getenv("VISDBG")) fprintf(stderr, "cluster %d cols %d L(%d,%d) R(%d,%d) tl(%d,%d,%d) code %d br(%d,%d,%d) code %d\n", c, cl.count, L.x, L.edges[0], R.x, R.edges[5], t[0], t[1], t[2], codeFrom(t[0], t[1], true), b[0], b[1], b[2], codeFrom(b[0], b[1], false));
     if (t[0] >= 0 && t[2] <= cfg_.ssd_max && codeFrom(t[0], t[1], true) == fam) {
       tls.push_back({t[0], t[1], c, fam});
       out.candidates.push_back({Candidate::FarTopLeft, {double(t[0]), double(t[1])},
@@ -780,6 +799,7 @@ Detection Detector::detect(const cv::Mat& grey8) {
   } else {
     grey_ = grey8;
   }
+  tile_ = std::max(2, static_cast<int>(std::lround(cfg_.tile_size / scale_)));
   binarise(grey_);
   far_hits_.clear();
   near_hits_.clear();

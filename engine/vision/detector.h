@@ -23,8 +23,9 @@ struct DetectorConfig {
   Mode mode = Mode::Full;
   int thesis_width = 160;        // processing width in thesis mode, px
   Threshold threshold = Threshold::Adaptive;
-  int tile_size = 8;             // adaptive threshold tile, px (processing resolution)
+  int tile_size = 8;             // adaptive threshold tile, px (at the input resolution)
   int min_contrast = 24;         // grey levels; tiles with less take their neighbours' threshold
+  double black_ratio = 0.5;      // a neighbourhood's min must be <= this x its max (real black)
   int scan_step = 2;             // column scan step, px
   CodeTolerance code;            // far ratio test (3.3.1)
   int ssd_max = 7;               // SSD (3.1) on 0/1 pixels: max mismatches of 25 for a corner
@@ -124,6 +125,7 @@ class Detector {
 
   DetectorConfig cfg_;
   double scale_ = 1.0;  // input pixels per processing pixel
+  int tile_ = 8;        // threshold tile at the processing resolution
   CameraModel cam_;     // at the processing resolution
   cv::Mat small_, grey_, bin_, tmin_, tmax_, thr_;
   std::vector<std::vector<Run>> columns_;

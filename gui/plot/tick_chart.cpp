@@ -50,7 +50,7 @@ QColor behaviorColor(Behavior b) {
 
 // Colours of the thesis's Fig. 4.13 (a): far tl blue, far br red, near tl green, near br purple.
 const QColor kBlue(31, 119, 180), kRed(214, 39, 40), kGreen(44, 160, 44), kPurple(148, 103, 189),
-    kOrange(255, 127, 14), kGrey(90, 90, 90);
+    kGrey(90, 90, 90);
 
 bool finitePoint(const QPointF& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
@@ -148,6 +148,7 @@ TickChart::TickChart(ChartKind kind, QGraphicsItem* parent) : QChart(parent), ki
   setTitleFont(title_font);
   setTitle(defaultTitle(kind));
   legend()->setAlignment(Qt::AlignBottom);
+  legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);  // lines show their dash style
   QFont legend_font = legend()->font();
   legend_font.setPointSizeF(9.0);
   legend()->setFont(legend_font);
@@ -232,10 +233,11 @@ void TickChart::build() {
       };
       for (int set = 0; set < 2; ++set) {
         Channel& c = addChannel(set == 0 ? tr("desired far") : tr("desired near"),
-                                set == 0 ? QColor(Qt::black) : kOrange, nullptr);
+                                Qt::black, nullptr);
         c.mode = Mode::Latest;
         c.scatter = true;
-        c.shape = QScatterSeries::MarkerShapeRectangle;
+        c.shape = set == 0 ? QScatterSeries::MarkerShapeRectangle
+                           : QScatterSeries::MarkerShapeRotatedRectangle;
         c.marker_size = 13.0;
         c.hollow = true;
         c.values = desired(set);
@@ -605,6 +607,11 @@ void TickChart::fitAxes() {
   }
   setLinearRange(static_cast<QValueAxis*>(x_axis_), t0, t1, 8);
 
+  struct Range {
+    QValueAxis* axis;
+    double lo, hi;
+  };
+  std::vector<Range> linear;
   for (const bool right : {false, true}) {
     QAbstractAxis* axis = right ? y_axis_right_ : y_axis_;
     if (!axis) continue;
@@ -628,11 +635,33 @@ void TickChart::fitAxes() {
       continue;
     }
     if (!(lo <= hi)) lo = -1.0, hi = 1.0;
-    const double pad = std::max(0.08 * (hi - lo), std::max(1e-3, 0.05 * std::abs(hi)));
-    if (hi - lo < 1e-9) lo -= pad, hi += pad;
-    else lo -= 0.08 * (hi - lo), hi += 0.08 * (hi - lo);
-    setLinearRange(static_cast<QValueAxis*>(axis), lo, hi, 6);
+    if (hi - lo < 1e-9) {
+      const double pad = std::max(1e-3, 0.05 * std::abs(hi));
+      lo -= pad, hi += pad;
+    } else {
+      const double pad = 0.06 * (hi - lo);
+      lo -= pad, hi += pad;
+    }
+    linear.push_back({static_cast<QValueAxis*>(axis), lo, hi});
   }
+  if (linear.size() == 2) {
+    // Two value axes (velocities): put their zeros at the same height, so that one zero line and
+    // one grid serve both. Each range becomes [-f S, (1 - f) S] with the same share f below zero.
+    double f = 0.0;
+    for (Range& r : linear) {
+      r.lo = std::min(r.lo, 0.0), r.hi = std::max(r.hi, 0.0);
+      f = std::max(f, -r.lo / (r.hi - r.lo));
+    }
+    f = std::clamp(f, 0.0, 1.0);
+    for (Range& r : linear) {
+      double s = 0.0;
+      if (f > 0.0) s = std::max(s, -r.lo / f);
+      if (f < 1.0) s = std::max(s, r.hi / (1.0 - f));
+      r.lo = -f * s, r.hi = (1.0 - f) * s;
+    }
+    linear[1].axis->setGridLineVisible(false);
+  }
+  for (const Range& r : linear) setLinearRange(r.axis, r.lo, r.hi, 6);
 }
 
 void TickChart::fitEqualAspect() {

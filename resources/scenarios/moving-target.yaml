@@ -21,14 +21,15 @@ target:
    motion: velocity
    velocity: [ 0.03, 0.0 ]
 desired:
+   # the camera 3 cm above the pattern centre, tilted down 0.1 rad, 0.30 m from the axis
    far:
       distance: 0.30
-      theta1: -0.2
-      theta2: 0.0
+      height: -0.03
+      tilt: -0.1
    near:
-      distance: 0.12
-      theta1: -0.2
-      theta2: 0.0
+      distance: 0.15
+      height: -0.03
+      tilt: -0.1
 sim:
    camera: rendered
    depth: width

@@ -19,7 +19,11 @@ TEST(Explore, Sweep) {
         auto r = det.detect(s.image);
         const auto& f = near ? r.near : r.far;
         if (f.found) { ++ok; err += std::hypot(f.tl.x - cs.tl.px.x(), f.tl.y - cs.tl.px.y()); }
-        if (i == 0) cv::imwrite("/tmp/vis_" + std::to_string(int(d*100)) + (near?"n":"f") + ".png", s.image);
+        if (i == 0) { cv::imwrite("/tmp/vis_" + std::to_string(int(d*100)) + (near?"n":"f") + ".png", s.image);
+          cv::imwrite("/tmp/visb_" + std::to_string(int(d*100)) + (near?"n":"f") + ".png", det.binary()*255);
+          printf("  truth tl %.1f %.1f br %.1f %.1f; cands %zu found %d (%.1f %.1f)\n", cs.tl.px.x(), cs.tl.px.y(), cs.br.px.x(), cs.br.px.y(), r.candidates.size(), f.found, f.tl.x, f.tl.y);
+          for (auto& c : r.candidates) printf("    cand %d %.0f %.0f\n", c.kind, c.p.x, c.p.y);
+        }
       }
       printf("d=%.2f %s: %d/%d mean tl err %.2f\n", d, near?"near":"far", ok, n, ok?err/ok:0.0);
     }

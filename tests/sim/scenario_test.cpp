@@ -1,0 +1,150 @@
+// Scenarios: the shipped ones load and converge; malformed ones are refused clearly; runs are
+// deterministic for a seed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "sim/sim_run.h"
+
+namespace visgrasp {
+namespace {
+
+std::string scenarioPath(const std::string& name) {
+  return std::string(VISGRASP_RESOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+struct LawCase {
+  const char* scenario;
+  const char* law;
+};
+
+class ThesisSimulations : public ::testing::TestWithParam<LawCase> {};
+
+TEST_P(ThesisSimulations, ConvergeInIdealModeWithEveryLaw) {
+  Scenario sc = loadScenario(scenarioPath(GetParam().scenario));
+  sc.params.setFromText("far.law", GetParam().law, "test");
+  finalizeScenario(sc);
+  const RunResult r = runApproach(sc);
+  EXPECT_TRUE(r.summary.converged) << r.summary.outcome;
+  EXPECT_LT(r.summary.final_error_px, sc.params.get("far.threshold"));
+  // Stopped about where the desired features were taken (1 m), within the depth-estimate error.
+  EXPECT_NEAR(r.summary.final_distance, sc.far.distance, 0.05);
+  for (const auto& t : r.ticks) ASSERT_TRUE(t.u.allFinite());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Laws, ThesisSimulations,
+    ::testing::Values(LawCase{"thesis-sim1", "thesis"}, LawCase{"thesis-sim1", "dls"},
+                      LawCase{"thesis-sim1", "augmented"}, LawCase{"thesis-sim2", "thesis"},
+                      LawCase{"thesis-sim2", "dls"}, LawCase{"thesis-sim2", "augmented"}),
+    [](const auto& info) {
+      std::string n = std::string(info.param.scenario) + "_" + info.param.law;
+      for (char& c : n)
+        if (c == '-') c = '_';
+      return n;
+    });
+
+TEST(ThesisSimulations, DefaultLawCutsTheThesisArmOvershoot) {
+  auto run = [](const char* law) {
+    Scenario sc = loadScenario(scenarioPath("thesis-sim1"));
+    sc.params.setFromText("far.law", law, "test");
+    finalizeScenario(sc);
+    return runApproach(sc).summary;
+  };
+  const RunSummary thesis = run("thesis"), def = run("augmented");
+  // The thesis reports large overshoot with (2.32); the tilt row removes it.
+  EXPECT_GT(thesis.max_overshoot, 0.1);
+  EXPECT_LT(def.max_overshoot, 0.25 * thesis.max_overshoot);
+}
+
+TEST(ThesisSimulations, TrueDepthsReduceTheThesisOvershoot) {
+  auto run = [](const char* name) {
+    Scenario sc = loadScenario(scenarioPath(name));
+    sc.params.setFromText("far.law", "thesis", "test");
+    finalizeScenario(sc);
+    return runApproach(sc).summary;
+  };
+  EXPECT_LT(run("thesis-sim2").max_overshoot, run("thesis-sim1").max_overshoot);
+}
+
+TEST(Scenarios, EveryShippedScenarioLoads) {
+  for (const auto& e : std::filesystem::directory_iterator(std::string(VISGRASP_RESOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(loadScenario(e.path().string())) << e.path();
+  }
+}
+
+TEST(Scenarios, SameSeedSameRunOtherSeedOtherRun) {
+  Scenario sc = loadScenario(scenarioPath("thesis-sim1"));
+  sc.params.set("sim.ideal_noise_px", 0.5);
+  sc.params.set("sim.ideal_dropout", 0.05);
+  sc.duration = 3.0;
+  auto features = [&](unsigned seed) {
+    sc.seed = seed;
+    std::vector<double> out;
+    for (const auto& t : runApproach(sc).ticks) out.push_back(t.far_found ? t.far[0] : -1.0);
+    return out;
+  };
+  EXPECT_EQ(features(7), features(7));
+  EXPECT_NE(features(7), features(8));
+}
+
+class BadScenario : public ::testing::Test {
+ protected:
+  std::string dir_ = (std::filesystem::temp_directory_path() /
+                      ("visgrasp_scen_" + std::to_string(::getpid()))).string();
+  void SetUp() override { std::filesystem::create_directories(dir_); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // Writes the sim1 scenario with one text replacement and returns the loader's message.
+  std::string refusal(const std::string& from, const std::string& to) {
+    std::ifstream in(scenarioPath("thesis-sim1"));
+    std::string s((std::istreambuf_iterator<char>(in)), {});
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) s.replace(at, from.size(), to);
+    const std::string path = dir_ + "/bad.yaml";
+    std::ofstream(path) << s;
+    try {
+      loadScenario(path);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  }
+};
+
+TEST_F(BadScenario, IsRefusedWithFileKeyAndReason) {
+  struct Case {
+    std::string from, to, expect;
+  };
+  const Case cases[] = {
+      {"duration: 60", "duration: -3", "scenario.duration"},
+      {"duration: 60", "duration: soon", "scenario.duration must be a number"},
+      {"position: [ 1.0, 0.05, 5.0 ]", "position: [ 1.0, 5.0 ]", "target.position needs three"},
+      {"position: [ 1.0, 0.05, 5.0 ]", "position: [ 1.0, 0.9, 5.0 ]", "below the floor"},
+      {"spec: default.yaml", "spec: nosuch.yaml", "nosuch.yaml"},
+      {"camera: ideal", "camera: infrared", "sim.camera"},
+      {"depth: width", "depth: width\n   nonsense: 3", "unknown key 'sim.nonsense'"},
+      {"distance: 1.0", "distance: 0.01", "desired.far.distance"},
+      {"theta1: 0\n      theta2: 0\nsim", "theta1: 1.5\n      theta2: 0\nsim", "not fully in view"},
+      {"target:", "targets:", "missing section 'target'"},
+      {"   x: 0\n", "   x: .nan\n", "robot_start.x"},
+  };
+  for (const auto& c : cases) {
+    const std::string msg = refusal(c.from, c.to);
+    EXPECT_NE(msg.find("bad.yaml"), std::string::npos) << c.to << " -> " << msg;
+    EXPECT_NE(msg.find(c.expect), std::string::npos) << c.to << " -> " << msg;
+  }
+}
+
+TEST_F(BadScenario, NotYamlAtAllIsRefused) {
+  const std::string path = dir_ + "/garbage.yaml";
+  std::ofstream(path) << "\x01\x02 this is: [not yaml\n";
+  EXPECT_THROW(loadScenario(path), ConfigError);
+  EXPECT_THROW(loadScenario(dir_ + "/missing.yaml"), ConfigError);
+}
+
+}  // namespace
+}  // namespace visgrasp
