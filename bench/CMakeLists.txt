@@ -6,3 +6,8 @@ foreach(src ${bench_sources})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE visgrasp::algo benchmark::benchmark visgrasp::warnings)
 endforeach()
+
+# link_bench (robot link latency over a pty) needs the runtime library: Qt Core + SerialPort.
+if(TARGET link_bench)
+  target_link_libraries(link_bench PRIVATE visgrasp::runtime)
+endif()

@@ -25,6 +25,8 @@ QJsonObject summaryJson(const Scenario& sc, const RunSummary& s) {
   o["outcome"] = QString::fromStdString(s.outcome);
   o["converged"] = s.converged;
   o["time_to_converge_s"] = number(s.time_to_converge);
+  o["time_to_grasp_s"] = number(s.time_to_grasp);
+  o["frames_without_detection"] = double(s.frames_without_detection);
   o["final_error_px"] = number(s.final_error_px);
   o["max_arm_overshoot_rad"] = s.max_overshoot;
   o["max_arm_overshoot_deg"] = s.max_overshoot * 180.0 / M_PI;
@@ -80,10 +82,18 @@ int runSimulate(const QStringList& args) {
     QTextStream(stderr) << "visgrasp-cli simulate: cannot create " << dir << "\n";
     return 1;
   }
-  const RunResult run = runApproach(sc);
+  const RunResult run = runScenario(sc);
   try {
     TelemetryWriter telemetry((dir + "/telemetry.csv").toStdString());
     for (const auto& r : run.ticks) telemetry.write(r);
+    QFile events(dir + "/events.csv");
+    if (!events.open(QIODevice::WriteOnly | QIODevice::Text))
+      throw ConfigError((dir + "/events.csv: cannot write").toStdString());
+    QTextStream ev(&events);
+    ev << "time[s],kind,text\n";
+    for (const auto& e : run.events)
+      ev << e.time << "," << QString::fromStdString(e.kind) << ",\""
+         << QString::fromStdString(e.text).replace('"', "'") << "\"\n";
     sc.params.saveFile((dir + "/config.yaml").toStdString());
   } catch (const ConfigError& e) {
     QTextStream(stderr) << "visgrasp-cli simulate: " << e.what() << "\n";

@@ -24,8 +24,8 @@ std::vector<ParamDef> linkParams() {
            "Robot-side watchdog asked for in Hello: no command for this long stops the motors; "
            "the host sends Stop itself when no velocity came for this long",
            "ms", 1000),
-      real("link.state_period", "s", 0.02, 0.005, 1.0,
-           "Robot state period asked for in Hello", "ms", 1000),
+      real("link.state_period", "s", 0.02, 0.005, 1.0, "Robot state period asked for in Hello",
+           "ms", 1000),
   };
 }
 

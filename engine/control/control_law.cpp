@@ -155,7 +155,7 @@ ControlOutput IbvsController::step(const ControlInput& in) {
   if (!in.features.allFinite() || !in.desired.allFinite() || !in.depths.allFinite() ||
       !(in.depths.minCoeff() > 0.0) || !std::isfinite(in.arm.theta1) ||
       !std::isfinite(in.arm.theta2) || !std::isfinite(in.tilt_desired) ||
-      !std::isfinite(in.time) || !(in.dt > 0.0))
+      !std::isfinite(in.time) || !(in.dt > 0.0) || !in.feedforward.allFinite())
     return stop(ControlStatus::InvalidInput);
 
   const Eigen::Vector4d f = centerFeatures(in.features, camera_);
@@ -166,7 +166,9 @@ ControlOutput IbvsController::step(const ControlInput& in) {
   if (!finite(out.J)) return stop(ControlStatus::InvalidInput);
 
   out.gain_factor = config_.gains.factor(out.error.lpNorm<Eigen::Infinity>());
-  Command v = Command::Zero();  // J^-1 e (or its bounded variant), before gains
+  Command v = Command::Zero();   // J^-1 e (or its bounded variant), before gains
+  Command vff = Command::Zero();  // J^-1 feedforward
+  const bool ff = in.feedforward.allFinite() && !in.feedforward.isZero();
   switch (config_.law) {
     case Law::Thesis: {
       Eigen::JacobiSVD<Eigen::Matrix4d> svd(out.J, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -178,12 +180,14 @@ ControlOutput IbvsController::step(const ControlInput& in) {
         flag(ControlStatus::SlowingNearSingularity);
       }
       v = svd.solve(out.error) * out.slow_factor;
+      if (ff) vff = svd.solve(in.feedforward) * out.slow_factor;
       break;
     }
     case Law::Dls: {
       Eigen::JacobiSVD<Eigen::Matrix4d> svd(out.J, Eigen::ComputeFullU | Eigen::ComputeFullV);
       out.cond = conditionOf(svd);
       v = dampedSolve(svd, out.error, config_.damping_sigma, config_.damping_max, out.damping);
+      if (ff) vff = dampedSolve(svd, in.feedforward, config_.damping_sigma, config_.damping_max, out.damping);
       if (out.damping > 0.0) flag(ControlStatus::SlowingNearSingularity);
       break;
     }
@@ -200,11 +204,16 @@ ControlOutput IbvsController::step(const ControlInput& in) {
                                                                 Eigen::ComputeThinV);
       out.cond = conditionOf(svd);
       v = dampedSolve(svd, ea, config_.damping_sigma, config_.damping_max, out.damping);
+      if (ff) {
+        Eigen::Matrix<double, 5, 1> fa;
+        fa << in.feedforward, 0.0;
+        vff = dampedSolve(svd, fa, config_.damping_sigma, config_.damping_max, out.damping);
+      }
       if (out.damping > 0.0) flag(ControlStatus::SlowingNearSingularity);
       break;
     }
   }
-  Command u = config_.gains.k.cwiseProduct(v) * out.gain_factor;
+  Command u = config_.gains.k.cwiseProduct(v) * out.gain_factor - vff;
 
   if (config_.gains.smooth_start > 0.0) {
     if (!started_) {

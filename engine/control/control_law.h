@@ -63,6 +63,9 @@ struct ControlInput {
   Eigen::Vector2d depths;     // z1, z2 (m)
   ArmState arm;               // measured joint angles
   double tilt_desired = 0.0;  // camera tilt recorded with the desired features (rad)
+  // Image motion not caused by the robot (a moving target), px/s: compensated as
+  // u = K J^+ e - J^+ feedforward (ViSP's eye-in-hand tracking term).
+  Eigen::Vector4d feedforward = Eigen::Vector4d::Zero();
   double time = 0.0;          // s, for the smooth start
   double dt = 1.0 / 30.0;     // s, the control period (for joint bounds)
 };

@@ -78,7 +78,9 @@ void writePayload(Writer& w, const GripperCommand& m) {
   w.u32(m.seq);
   w.u8(static_cast<std::uint8_t>(m.action));
 }
-void writePayload(Writer& w, const StopCommand& m) { w.u32(m.seq); }
+void writePayload(Writer& w, const StopCommand& m) {
+  w.u32(m.seq);
+}
 void writePayload(Writer& w, const HelloAck& m) {
   w.u8(m.protocol_version);
   w.u8(m.capabilities);
@@ -261,8 +263,8 @@ void ErrorMessage::setText(std::string_view t) {
 
 MessageType typeOf(const Message& m) {
   static constexpr MessageType kTypes[] = {
-      MessageType::Hello,    MessageType::Heartbeat, MessageType::Velocity, MessageType::Gripper,
-      MessageType::Stop,     MessageType::HelloAck,  MessageType::State,    MessageType::Error};
+      MessageType::Hello, MessageType::Heartbeat, MessageType::Velocity, MessageType::Gripper,
+      MessageType::Stop,  MessageType::HelloAck,  MessageType::State,    MessageType::Error};
   static_assert(std::size(kTypes) == std::variant_size_v<Message>);
   return kTypes[m.index()];
 }
@@ -429,14 +431,15 @@ std::string describe(const Frame& f) {
                  double(m.w), double(m.dtheta1), double(m.dtheta2));
     }
     std::string operator()(const GripperCommand& m) const {
-      return fmt(" seq=%u %s", unsigned(m.seq), m.action == GripperAction::Close ? "close" : "open");
+      return fmt(" seq=%u %s", unsigned(m.seq),
+                 m.action == GripperAction::Close ? "close" : "open");
     }
     std::string operator()(const StopCommand& m) const { return fmt(" seq=%u", unsigned(m.seq)); }
     std::string operator()(const HelloAck& m) const {
       return fmt(" v%u caps=0x%02x ranges=%u timeout=%ums period=%ums fw=\"%s\"",
-                 unsigned(m.protocol_version), unsigned(m.capabilities),
-                 unsigned(m.range_sensors), unsigned(m.command_timeout_ms),
-                 unsigned(m.state_period_ms), printable(m.firmwareName()).c_str());
+                 unsigned(m.protocol_version), unsigned(m.capabilities), unsigned(m.range_sensors),
+                 unsigned(m.command_timeout_ms), unsigned(m.state_period_ms),
+                 printable(m.firmwareName()).c_str());
     }
     std::string operator()(const RobotState& m) const {
       std::string s = fmt(" t=%uus cmd=%u ticks=%d/%d th1=%.4f th2=%.4f grip=%s faults=0x%04x",

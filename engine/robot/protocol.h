@@ -14,12 +14,12 @@
 namespace visgrasp::robot {
 
 inline constexpr std::uint8_t kProtocolVersion = 1;
-inline constexpr std::size_t kHeaderSize = 4;         // version u8, type u8, seq u16
-inline constexpr std::size_t kCrcSize = 4;            // CRC-32C, little-endian
-inline constexpr std::size_t kMaxPayload = 72;        // largest payload of any v1 message
+inline constexpr std::size_t kHeaderSize = 4;   // version u8, type u8, seq u16
+inline constexpr std::size_t kCrcSize = 4;      // CRC-32C, little-endian
+inline constexpr std::size_t kMaxPayload = 72;  // largest payload of any v1 message
 inline constexpr std::size_t kMaxRawFrame = kHeaderSize + kMaxPayload + kCrcSize;  // 80
 // COBS adds one byte per started 254-byte block; frames are shorter than one block.
-inline constexpr std::size_t kMaxEncodedFrame = kMaxRawFrame + 1;  // without the delimiter
+inline constexpr std::size_t kMaxEncodedFrame = kMaxRawFrame + 1;   // without the delimiter
 inline constexpr std::size_t kMaxWireFrame = kMaxEncodedFrame + 1;  // with the 0x00 delimiter
 inline constexpr std::size_t kMaxRangeSensors = 8;
 inline constexpr std::size_t kMaxErrorText = 64;
@@ -59,9 +59,9 @@ enum class ErrorCode : std::uint8_t {
   BadFrame = 1,            // a frame failed its CRC or length check
   UnsupportedVersion = 2,  // header version byte not supported
   UnknownType = 3,
-  InvalidCommand = 4,      // non-finite or out-of-range value: the robot stopped
-  NotReady = 5,            // command before a successful Hello: send Hello first
-  CommandTimeout = 6,      // the robot-side watchdog stopped the motors
+  InvalidCommand = 4,  // non-finite or out-of-range value: the robot stopped
+  NotReady = 5,        // command before a successful Hello: send Hello first
+  CommandTimeout = 6,  // the robot-side watchdog stopped the motors
   HardwareFault = 7,
 };
 
@@ -111,7 +111,7 @@ struct RobotState {
   float theta1 = 0, theta2 = 0;                  // rad
   std::uint16_t faults = 0;                      // Fault bits
   GripperState gripper = GripperState::Unknown;
-  std::uint8_t range_count = 0;                   // <= kMaxRangeSensors
+  std::uint8_t range_count = 0;                  // <= kMaxRangeSensors
   std::array<float, kMaxRangeSensors> ranges{};  // m, 0 = no echo; [range_count, 8) unused
   bool operator==(const RobotState& o) const;    // compares the used ranges only
 };
@@ -149,7 +149,8 @@ std::size_t cobsEncode(std::span<const std::uint8_t> in, std::span<std::uint8_t>
 std::ptrdiff_t cobsDecode(std::span<const std::uint8_t> in, std::span<std::uint8_t> out);
 
 // Serialises header + payload + CRC (no COBS). Returns the raw size (<= kMaxRawFrame).
-std::size_t encodeRaw(const Message& m, std::uint16_t seq, std::span<std::uint8_t, kMaxRawFrame> out);
+std::size_t encodeRaw(const Message& m, std::uint16_t seq,
+                      std::span<std::uint8_t, kMaxRawFrame> out);
 // Full wire frame: COBS(raw) followed by the 0x00 delimiter. Returns bytes written.
 std::size_t encodeFrame(const Message& m, std::uint16_t seq,
                         std::span<std::uint8_t, kMaxWireFrame> out);

@@ -48,7 +48,9 @@ RobotEndpoint::RobotEndpoint(EndpointSettings settings, QObject* parent)
   });
 }
 
-RobotEndpoint::~RobotEndpoint() { close(); }
+RobotEndpoint::~RobotEndpoint() {
+  close();
+}
 
 bool RobotEndpoint::openSerial(const QString& port, qint32 baud, QString* error) {
   close();
@@ -75,8 +77,9 @@ bool RobotEndpoint::attachFd(int fd, bool take_ownership) {
   if (flags < 0 || ::fcntl(fd, F_SETFL, flags | O_NONBLOCK) < 0) return false;
   fd_ = fd;
   own_fd_ = take_ownership;
-  read_notifier_ = std::make_unique<QSocketNotifier>(fd, QSocketNotifier::Read);
-  write_notifier_ = std::make_unique<QSocketNotifier>(fd, QSocketNotifier::Write);
+  // Children, so that moveToThread() takes them along.
+  read_notifier_ = std::make_unique<QSocketNotifier>(fd, QSocketNotifier::Read, this);
+  write_notifier_ = std::make_unique<QSocketNotifier>(fd, QSocketNotifier::Write, this);
   write_notifier_->setEnabled(false);
   connect(read_notifier_.get(), &QSocketNotifier::activated, this, &RobotEndpoint::readFd);
   connect(write_notifier_.get(), &QSocketNotifier::activated, this, &RobotEndpoint::flushFd);
@@ -86,7 +89,9 @@ bool RobotEndpoint::attachFd(int fd, bool take_ownership) {
   return true;
 }
 
-bool RobotEndpoint::isOpen() const { return fd_ >= 0 || port_.isOpen(); }
+bool RobotEndpoint::isOpen() const {
+  return fd_ >= 0 || port_.isOpen();
+}
 
 void RobotEndpoint::close() {
   const bool was_open = isOpen();
@@ -218,8 +223,8 @@ void RobotEndpoint::handleFrame(const Frame& f) {
     timeout_fault_ = invalid_fault_ = false;
     HelloAck ack;
     ack.capabilities = settings_.capabilities;
-    ack.range_sensors = std::uint8_t(std::min<std::size_t>(settings_.range_sensors,
-                                                           kMaxRangeSensors));
+    ack.range_sensors =
+        std::uint8_t(std::min<std::size_t>(settings_.range_sensors, kMaxRangeSensors));
     ack.command_timeout_ms = command_timeout_ms_;
     ack.state_period_ms = state_period_ms_;
     ack.setFirmwareName(settings_.firmware);

@@ -21,7 +21,7 @@ struct FaultInjection {
   double tx_corrupt = 0;  // share of outgoing frames with one bit flipped
   double tx_delay = 0;    // share of outgoing frames sent delay_ms late (so out of order)
   int delay_ms = 50;
-  double rx_drop = 0;     // share of incoming valid frames ignored
+  double rx_drop = 0;  // share of incoming valid frames ignored
   std::uint64_t seed = 1;
   bool silent = false;       // send nothing at all (commands are still applied)
   double close_after_s = 0;  // > 0: close the transport this long after it was opened

@@ -19,12 +19,16 @@ constexpr qint64 kPortHighWater = 2 * qint64(kMaxWireFrame);
 // to another device by now.
 constexpr int kHellosBeforeReopen = 3;
 
-bool isVelocity(const Message& m) { return std::holds_alternative<VelocityCommand>(m); }
+bool isVelocity(const Message& m) {
+  return std::holds_alternative<VelocityCommand>(m);
+}
 bool isDroppable(const Message& m) {
   return isVelocity(m) || std::holds_alternative<Heartbeat>(m);
 }
 
-int ms(double seconds) { return int(std::lround(seconds * 1000.0)); }
+int ms(double seconds) {
+  return int(std::lround(seconds * 1000.0));
+}
 
 Hello helloFor(const LinkSettings& s) {
   return Hello{std::uint16_t(std::clamp(s.robot_command_timeout_ms, 0, 65535)),
@@ -38,7 +42,7 @@ LinkSettings LinkSettings::fromParams(const ParamSet& p, const QString& port) {
   s.port = port;
   s.baud = p.getInt("link.baud");
   const std::string& parity = p.getChoice("link.parity");
-  s.parity = parity == "even" ? QSerialPort::EvenParity
+  s.parity = parity == "even"  ? QSerialPort::EvenParity
              : parity == "odd" ? QSerialPort::OddParity
                                : QSerialPort::NoParity;
   s.stop_bits = p.getChoice("link.stop_bits") == "2" ? QSerialPort::TwoStop : QSerialPort::OneStop;
@@ -71,9 +75,13 @@ SerialLink::SerialLink(QObject* parent) : QObject(parent) {
   connect(&stats_timer_, &QTimer::timeout, this, &SerialLink::publishStats);
 }
 
-SerialLink::~SerialLink() { close(); }
+SerialLink::~SerialLink() {
+  close();
+}
 
-QList<QSerialPortInfo> SerialLink::availablePorts() { return QSerialPortInfo::availablePorts(); }
+QList<QSerialPortInfo> SerialLink::availablePorts() {
+  return QSerialPortInfo::availablePorts();
+}
 
 QString SerialLink::stateName(LinkState s) {
   switch (s) {
@@ -147,7 +155,7 @@ void SerialLink::tryOpen() {
   port_.setFlowControl(settings_.flow_control);
   port_.clearError();
   if (!port_.open(QIODevice::ReadWrite)) return;  // onPortError has scheduled the retry
-  port_.clear();  // stale bytes of an earlier session
+  port_.clear();                                  // stale bytes of an earlier session
   if (was_streaming_) ++stats_.reconnects;
   last_port_error_.clear();
   qCInfo(lcLink) << "opened" << settings_.port << settings_.baud << "baud";
@@ -208,9 +216,8 @@ void SerialLink::onRetryTimer() {
         closePort();
         setState(LinkState::Reconnecting);
         tryOpen();
-      } else if (std::none_of(queue_.begin(), queue_.end(), [](const Message& m) {
-                   return std::holds_alternative<Hello>(m);
-                 })) {
+      } else if (std::none_of(queue_.begin(), queue_.end(),
+                              [](const Message& m) { return std::holds_alternative<Hello>(m); })) {
         enqueue(helloFor(settings_));
       }
       break;
@@ -245,9 +252,9 @@ void SerialLink::onHeartbeatTimer() {
 void SerialLink::onReadyRead() {
   const QByteArray data = port_.readAll();
   const std::uint64_t errors_before = decoder_.stats().errors();
-  decoder_.feed(std::span(reinterpret_cast<const std::uint8_t*>(data.constData()),
-                          std::size_t(data.size())),
-                [this](const Frame& f) { handleFrame(f); });
+  decoder_.feed(
+      std::span(reinterpret_cast<const std::uint8_t*>(data.constData()), std::size_t(data.size())),
+      [this](const Frame& f) { handleFrame(f); });
   const std::uint64_t bad = decoder_.stats().errors() - errors_before;
   if (bad > 0 && tracing()) emit trafficLine(tr("RX %n bad frame(s) skipped", "", int(bad)));
   scheduleStats();
@@ -301,8 +308,8 @@ void SerialLink::handleFrame(const Frame& f) {
     return;
   }
   if (const auto* err = std::get_if<ErrorMessage>(&f.message)) {
-    emit errorReceived(int(err->code), QString::fromUtf8(err->text().data(),
-                                                         qsizetype(err->text().size())));
+    emit errorReceived(int(err->code),
+                       QString::fromUtf8(err->text().data(), qsizetype(err->text().size())));
     if (err->code == ErrorCode::NotReady &&
         (state_ == LinkState::Streaming || state_ == LinkState::Lost)) {
       beginHandshake();  // the robot has lost our session (it rebooted)

@@ -44,21 +44,21 @@ struct LinkStats {
   quint64 frames_sent = 0, bytes_sent = 0;
   quint64 frames_received = 0, bytes_received = 0;
   quint64 crc_errors = 0, malformed = 0, oversize = 0, unknown = 0;  // unknown: type or version
-  quint64 resyncs = 0;      // bad frames skipped (sum of the four above)
-  quint64 dropped = 0;      // queued velocity/heartbeat frames dropped before sending
-  quint64 rx_seq_gaps = 0;  // robot frames missing according to their seq counter
+  quint64 resyncs = 0;          // bad frames skipped (sum of the four above)
+  quint64 dropped = 0;          // queued velocity/heartbeat frames dropped before sending
+  quint64 rx_seq_gaps = 0;      // robot frames missing according to their seq counter
   quint64 rx_out_of_order = 0;  // robot frames older than the newest seen (late states ignored)
-  quint64 reconnects = 0;   // successful re-opens of the port after a loss
+  quint64 reconnects = 0;       // successful re-opens of the port after a loss
   bool operator==(const LinkStats&) const = default;
 };
 
 // What a wrapper (the engine's serial Robot) needs each tick; safe to read from any thread.
 struct LinkSnapshot {
   LinkState state = LinkState::Closed;
-  std::optional<HelloAck> hello;        // capabilities of the robot, once handshaken
-  std::optional<RobotState> robot;      // last state received
-  qint64 robot_state_received_ns = 0;   // QElapsedTimer::msecsSinceReference()-style clock, ns
-  LinkStats stats;                      // refreshed at most every 100 ms
+  std::optional<HelloAck> hello;       // capabilities of the robot, once handshaken
+  std::optional<RobotState> robot;     // last state received
+  qint64 robot_state_received_ns = 0;  // QElapsedTimer::msecsSinceReference()-style clock, ns
+  LinkStats stats;                     // refreshed at most every 100 ms
 };
 
 class SerialLink : public QObject {

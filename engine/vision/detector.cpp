@@ -290,7 +290,6 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
     columns_[k].push_back(Run{start[k], H - start[k], last});
   }
   const TargetFamily& fam = cfg_.family;
-  if (getenv("VISDBG")) { const char* kk = getenv("VISK"); if (kk) { int k = atoi(kk); for (auto& r : columns_[k]) fprintf(stderr, "[%d %d %d] ", r.start, r.length, r.white); fprintf(stderr, "\n"); } }
   for (int k = 0; k < ncol; ++k) {
     const auto& r = columns_[k];
     const int n = static_cast<int>(r.size());
@@ -313,24 +312,21 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         h.edges[1] = bottom;
         near_hits.push_back(h);
       }
-      // Far: V1..V5, V3 maybe split by a stripe into three runs.
-      for (int span : {5, 7}) {
+      // Far: V1..V5, V3 maybe split by stripes (or their ragged edges) into 3 or 5 runs.
+      for (int span : {5, 7, 9}) {
         if (i + span >= n) break;
         std::array<double, 5> v;
         int e[6];
         e[0] = r[i].start;
         e[1] = r[i + 1].start;
         e[2] = r[i + 2].start;
-        if (span == 5) {
-          e[3] = r[i + 3].start;
-          e[4] = r[i + 4].start;
-          e[5] = r[i + 4].end();
-        } else {
-          e[3] = r[i + 5].start;
-          e[4] = r[i + 6].start;
-          e[5] = r[i + 6].end();
-          const double frac = double(r[i + 3].length) / (e[3] - e[2]);
-          if (frac > 0.9) continue;
+        e[3] = r[i + span - 2].start;
+        e[4] = r[i + span - 1].start;
+        e[5] = r[i + span - 1].end();
+        if (span > 5) {
+          int white = 0;
+          for (int j = i + 3; j < i + span - 3; j += 2) white += r[j].length;
+          if (white > 0.9 * (e[3] - e[2])) continue;
         }
         if (e[5] - e[0] < cfg_.min_far_height) continue;
         for (int j = 0; j < 5; ++j) v[j] = e[j + 1] - e[j];
@@ -338,7 +334,7 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         const int a = matchFarCode(v, true, fam, cfg_.code, &err_top);
         if (getenv("VISK") && k == atoi(getenv("VISK"))) fprintf(stderr, "k %d span %d v %g %g %g %g %g a %d\n", k, span, v[0], v[1], v[2], v[3], v[4], a);
         if (a < 0) continue;
-        const int b = matchFarCode(v, false, fam, cfg_.code, &err_bottom);
+        const int b = matchFarCode(v, false, fam, cfg_.code, &err_bottom, a);
         if (b != a) continue;
         ColumnHit h;
         h.x = k * step;
@@ -361,6 +357,8 @@ struct Cluster {
   int last_k = 0;
 };
 
+constexpr int kMaxGap = 4;  // scanned columns a cluster may skip (stripe edges, noise)
+
 template <typename Edges>
 std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int bot_i) {
   std::vector<Cluster> clusters;
@@ -372,7 +370,7 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
     int joined = -1;
     for (int c : active) {
       const auto& last = hits[clusters[c].last];
-      if (clusters[c].last_k < hit.k - 2 || clusters[c].last_k == hit.k) continue;
+      if (clusters[c].last_k < hit.k - kMaxGap || clusters[c].last_k == hit.k) continue;
       if (last.family_index != hit.family_index) continue;
       if (std::abs(last.edges[top_i] - hit.edges[top_i]) <= tol &&
           std::abs(last.edges[bot_i] - hit.edges[bot_i]) <= tol) {
@@ -389,7 +387,7 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
     c.last = h;
     c.last_k = hit.k;
     c.count++;
-    std::erase_if(active, [&](int a) { return clusters[a].last_k < hit.k - 2; });
+    std::erase_if(active, [&](int a) { return clusters[a].last_k < hit.k - kMaxGap; });
   }
   return clusters;
 }
@@ -530,18 +528,15 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
         runLengths(bin_.ptr<unsigned char>(y0) + xx, n, static_cast<int>(bin_.step[0]), y0, runs);
         if (!down) std::reverse(runs.begin(), runs.end());
         // runs[0] should be V1 (down) or V5 (up); V3 may carry a stripe.
-        for (int span : {5, 7}) {
+        for (int span : {5, 7, 9}) {
           if (static_cast<int>(runs.size()) < span || runs[0].white) continue;
           std::array<double, 5> v;
-          if (span == 5) {
-            for (int j = 0; j < 5; ++j) v[j] = runs[j].length;
-          } else {
-            v = {double(runs[0].length), double(runs[1].length),
-                 double(runs[2].length + runs[3].length + runs[4].length),
-                 double(runs[5].length), double(runs[6].length)};
-          }
+          double mid = 0;
+          for (int j = 2; j < span - 2; ++j) mid += runs[j].length;
+          v = {double(runs[0].length), double(runs[1].length), mid,
+               double(runs[span - 2].length), double(runs[span - 1].length)};
           if (!down) std::reverse(v.begin(), v.end());
-          const int m = matchFarCode(v, down, cfg_.family, cfg_.code);
+          const int m = matchFarCode(v, down, cfg_.family, cfg_.code, nullptr, fam);
           if (m == fam) return m;
         }
       }

@@ -11,7 +11,7 @@ double farRatio(const std::array<double, 5>& b, bool from_top) {
 }
 
 int matchFarCode(const std::array<double, 5>& runs, bool from_top, const TargetFamily& family,
-                 const CodeTolerance& tol, double* error) {
+                 const CodeTolerance& tol, double* error, int only) {
   for (double r : runs)
     if (!(r > 0)) return -1;
   if (std::abs(runs[0] / runs[4] - 1.0) > tol.v15) return -1;
@@ -19,6 +19,7 @@ int matchFarCode(const std::array<double, 5>& runs, bool from_top, const TargetF
   int best = -1;
   double best_err = tol.ratio;
   for (size_t i = 0; i < family.targets.size(); ++i) {
+    if (only >= 0 && static_cast<int>(i) != only) continue;
     const double expected = farRatio(family.targets[i].bands, from_top);
     const double err = std::abs(measured / expected - 1.0);
     if (err <= best_err) {

@@ -25,9 +25,10 @@ struct CodeTolerance {
 // Far code check on the five runs V1..V5 read top to bottom. `from_top`: the thesis ratio
 // (V1+V2)/(V3+V4) read scanning down from a top-left corner; otherwise (V5+V4)/(V3+V2), read
 // scanning up from a bottom-right corner. Returns the family index of the best match within
-// tolerance (-1 if none) and its relative ratio error in *error.
+// tolerance (-1 if none) and its relative ratio error in *error. One ratio alone may fit two IDs
+// (the top ratio tells V2 apart, the bottom one V4): `only` >= 0 tests that index alone.
 int matchFarCode(const std::array<double, 5>& runs, bool from_top, const TargetFamily& family,
-                 const CodeTolerance& tol, double* error = nullptr);
+                 const CodeTolerance& tol, double* error = nullptr, int only = -1);
 
 // Thesis ratio of a spec: (V1+V2)/(V3+V4) (from_top) or (V5+V4)/(V3+V2).
 double farRatio(const std::array<double, 5>& bands, bool from_top);

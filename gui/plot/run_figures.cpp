@@ -15,7 +15,9 @@ namespace visgrasp::plot {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("visgrasp::plot", text); }
+QString tr(const char* text) {
+  return QCoreApplication::translate("visgrasp::plot", text);
+}
 
 void fail(QString* error, const QString& message) {
   if (error) *error = message;
@@ -35,10 +37,8 @@ void settleLayout(QChart* chart) {
 bool saveChartPng(QChart* chart, const QString& path, QSize size, QString* error) {
   if (!chart) return fail(error, tr("no chart to save to %1").arg(path)), false;
   if (size.width() <= 0 || size.height() <= 0 || size.width() > 20000 || size.height() > 20000)
-    return fail(error, tr("bad figure size %1x%2 for %3")
-                           .arg(size.width())
-                           .arg(size.height())
-                           .arg(path)),
+    return fail(error,
+                tr("bad figure size %1x%2 for %3").arg(size.width()).arg(size.height()).arg(path)),
            false;
   if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
     return fail(error, tr("saving %1 needs a QApplication (use QT_QPA_PLATFORM=offscreen "

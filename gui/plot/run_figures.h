@@ -16,10 +16,10 @@ namespace visgrasp::plot {
 
 // What the figures need beyond the ticks.
 struct RunFigureInfo {
-  QSize image_size{640, 480};           // camera image size, px (feature chart axes)
-  std::optional<QPointF> target_xz;     // target on the floor plane: x lateral, z forward, m
-  QString title;                        // scenario or run name, appended to each chart title
-  QSize figure_size{960, 600};          // PNG size of the time charts, px
+  QSize image_size{640, 480};        // camera image size, px (feature chart axes)
+  std::optional<QPointF> target_xz;  // target on the floor plane: x lateral, z forward, m
+  QString title;                     // scenario or run name, appended to each chart title
+  QSize figure_size{960, 600};       // PNG size of the time charts, px
 };
 
 // Renders a chart offscreen (its own QGraphicsScene, white background) at `size` and writes a

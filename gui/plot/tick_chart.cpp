@@ -20,30 +20,43 @@ constexpr int kReplotMs = 40;  // PlotJuggler's replot period
 
 QString behaviorLabel(Behavior b) {
   switch (b) {
-    case Behavior::Idle: return QCoreApplication::translate("visgrasp::plot", "idle");
-    case Behavior::Search: return QCoreApplication::translate("visgrasp::plot", "search");
+    case Behavior::Idle:
+      return QCoreApplication::translate("visgrasp::plot", "idle");
+    case Behavior::Search:
+      return QCoreApplication::translate("visgrasp::plot", "search");
     case Behavior::ApproachFar:
       return QCoreApplication::translate("visgrasp::plot", "approach far");
     case Behavior::ApproachNear:
       return QCoreApplication::translate("visgrasp::plot", "approach near");
-    case Behavior::Grasp: return QCoreApplication::translate("visgrasp::plot", "grasp");
-    case Behavior::Avoid: return QCoreApplication::translate("visgrasp::plot", "avoid");
-    case Behavior::Safety: return QCoreApplication::translate("visgrasp::plot", "safety");
-    case Behavior::Done: return QCoreApplication::translate("visgrasp::plot", "done");
+    case Behavior::Grasp:
+      return QCoreApplication::translate("visgrasp::plot", "grasp");
+    case Behavior::Avoid:
+      return QCoreApplication::translate("visgrasp::plot", "avoid");
+    case Behavior::Safety:
+      return QCoreApplication::translate("visgrasp::plot", "safety");
+    case Behavior::Done:
+      return QCoreApplication::translate("visgrasp::plot", "done");
   }
   return QStringLiteral("?");
 }
 
 QColor behaviorColor(Behavior b) {
   switch (b) {
-    case Behavior::ApproachFar: return QColor(31, 119, 180);
-    case Behavior::ApproachNear: return QColor(214, 39, 40);
-    case Behavior::Grasp: return QColor(44, 160, 44);
-    case Behavior::Avoid: return QColor(255, 127, 14);
-    case Behavior::Safety: return QColor(140, 86, 75);
-    case Behavior::Search: return QColor(148, 103, 189);
+    case Behavior::ApproachFar:
+      return QColor(31, 119, 180);
+    case Behavior::ApproachNear:
+      return QColor(214, 39, 40);
+    case Behavior::Grasp:
+      return QColor(44, 160, 44);
+    case Behavior::Avoid:
+      return QColor(255, 127, 14);
+    case Behavior::Safety:
+      return QColor(140, 86, 75);
+    case Behavior::Search:
+      return QColor(148, 103, 189);
     case Behavior::Idle:
-    case Behavior::Done: return QColor(127, 127, 127);
+    case Behavior::Done:
+      return QColor(127, 127, 127);
   }
   return Qt::gray;
 }
@@ -52,7 +65,9 @@ QColor behaviorColor(Behavior b) {
 const QColor kBlue(31, 119, 180), kRed(214, 39, 40), kGreen(44, 160, 44), kPurple(148, 103, 189),
     kGrey(90, 90, 90);
 
-bool finitePoint(const QPointF& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+bool finitePoint(const QPointF& p) {
+  return std::isfinite(p.x()) && std::isfinite(p.y());
+}
 
 QPointF nanPoint() {
   const double n = std::numeric_limits<double>::quiet_NaN();
@@ -71,7 +86,9 @@ void setLinearRange(QValueAxis* axis, double lo, double hi, int ticks) {
   const double step = niceStep(hi - lo, ticks);
   const int decimals = std::clamp(int(-std::floor(std::log10(step) + 1e-9)), 0, 6);
   axis->setTickType(QValueAxis::TicksDynamic);
-  axis->setTickAnchor(0.0);
+  // Anchored a hair above 0: ticks are accumulated in floating point, and a zero tick at -1e-17
+  // would be labelled "-0.0".
+  axis->setTickAnchor(step * 1e-7);
   axis->setTickInterval(step);
   axis->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
   axis->setRange(lo, hi);
@@ -90,12 +107,18 @@ int featureSetUsed(const TickRecord& r) {
 
 const char* chartKindName(ChartKind kind) {
   switch (kind) {
-    case ChartKind::Features: return "features";
-    case ChartKind::Velocities: return "velocities";
-    case ChartKind::Path: return "path";
-    case ChartKind::Joints: return "joints";
-    case ChartKind::Depth: return "depth";
-    case ChartKind::Error: return "error";
+    case ChartKind::Features:
+      return "features";
+    case ChartKind::Velocities:
+      return "velocities";
+    case ChartKind::Path:
+      return "path";
+    case ChartKind::Joints:
+      return "joints";
+    case ChartKind::Depth:
+      return "depth";
+    case ChartKind::Error:
+      return "error";
   }
   return "?";
 }
@@ -160,12 +183,18 @@ TickChart::~TickChart() = default;
 
 QString TickChart::defaultTitle(ChartKind kind) {
   switch (kind) {
-    case ChartKind::Features: return tr("Feature trajectories (image plane)");
-    case ChartKind::Velocities: return tr("Velocity commands");
-    case ChartKind::Path: return tr("Robot path (top view)");
-    case ChartKind::Joints: return tr("Arm joints and camera tilt");
-    case ChartKind::Depth: return tr("Target depth: estimated and true");
-    case ChartKind::Error: return tr("Feature error");
+    case ChartKind::Features:
+      return tr("Feature trajectories (image plane)");
+    case ChartKind::Velocities:
+      return tr("Velocity commands");
+    case ChartKind::Path:
+      return tr("Robot path (top view)");
+    case ChartKind::Joints:
+      return tr("Arm joints and camera tilt");
+    case ChartKind::Depth:
+      return tr("Target depth: estimated and true");
+    case ChartKind::Error:
+      return tr("Feature error");
   }
   return {};
 }
@@ -232,8 +261,8 @@ void TickChart::build() {
         };
       };
       for (int set = 0; set < 2; ++set) {
-        Channel& c = addChannel(set == 0 ? tr("desired far") : tr("desired near"),
-                                Qt::black, nullptr);
+        Channel& c =
+            addChannel(set == 0 ? tr("desired far") : tr("desired near"), Qt::black, nullptr);
         c.mode = Mode::Latest;
         c.scatter = true;
         c.shape = set == 0 ? QScatterSeries::MarkerShapeRectangle
@@ -311,10 +340,10 @@ void TickChart::build() {
                  timeValue([](auto& r) { return r.depth_est[0]; }));
       addChannel(tr("estimated z2 (bottom-right)"), kRed,
                  timeValue([](auto& r) { return r.depth_est[1]; }));
-      addChannel(tr("true z1"), kBlue, timeValue([](auto& r) { return r.depth_true[0]; }))
-          .style = Qt::DashLine;
-      addChannel(tr("true z2"), kRed, timeValue([](auto& r) { return r.depth_true[1]; }))
-          .style = Qt::DashLine;
+      addChannel(tr("true z1"), kBlue, timeValue([](auto& r) { return r.depth_true[0]; })).style =
+          Qt::DashLine;
+      addChannel(tr("true z2"), kRed, timeValue([](auto& r) { return r.depth_true[1]; })).style =
+          Qt::DashLine;
       break;
     }
     case ChartKind::Error: {

@@ -17,10 +17,12 @@ namespace {
 constexpr double kDragThreshold = 4.0;  // widget px the pointer must travel to start a drag
 
 // Overlay colours: bright enough on grey frames, matching the chart's corner colours in hue.
-const QColor kFarTl(0, 170, 255), kFarBr(255, 70, 70), kNearTl(70, 230, 70),
-    kNearBr(210, 110, 255), kCandidate(255, 220, 0), kErrorVector(255, 255, 255);
+const QColor kFarTl(0, 170, 255), kFarBr(255, 70, 70), kNearTl(70, 230, 70), kNearBr(210, 110, 255),
+    kCandidate(255, 220, 0), kErrorVector(255, 255, 255);
 
-bool finite2(double a, double b) { return std::isfinite(a) && std::isfinite(b); }
+bool finite2(double a, double b) {
+  return std::isfinite(a) && std::isfinite(b);
+}
 
 }  // namespace
 
@@ -28,10 +30,17 @@ QImage matToQImage(const cv::Mat& mat) {
   if (mat.empty() || mat.depth() != CV_8U || mat.dims != 2) return {};
   QImage::Format format;
   switch (mat.channels()) {
-    case 1: format = QImage::Format_Grayscale8; break;
-    case 3: format = QImage::Format_BGR888; break;
-    case 4: format = QImage::Format_ARGB32; break;  // B G R A bytes on little-endian machines
-    default: return {};
+    case 1:
+      format = QImage::Format_Grayscale8;
+      break;
+    case 3:
+      format = QImage::Format_BGR888;
+      break;
+    case 4:
+      format = QImage::Format_ARGB32;
+      break;  // B G R A bytes on little-endian machines
+    default:
+      return {};
   }
   // A second header on the same buffer keeps the pixels alive as long as the QImage needs them.
   auto* keep = new cv::Mat(mat);

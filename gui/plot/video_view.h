@@ -27,15 +27,15 @@ QImage matToQImage(const cv::Mat& mat);
 
 // What the overlays show; NaN / empty / -1 means "not shown".
 struct VideoOverlay {
-  std::vector<QPointF> candidates;  // corner candidates, px
+  std::vector<QPointF> candidates;                       // corner candidates, px
   Eigen::Vector4d far = Eigen::Vector4d::Constant(NAN);  // [u1 v1 u2 v2] top-left, bottom-right
   Eigen::Vector4d near = Eigen::Vector4d::Constant(NAN);
   Eigen::Vector4d desired_far = Eigen::Vector4d::Constant(NAN);
   Eigen::Vector4d desired_near = Eigen::Vector4d::Constant(NAN);
-  int detected_id = -1;   // target ID decoded from the run code
-  double depth = NAN;     // depth estimate, m
-  QString behavior;       // active behaviour
-  QString status;         // control status text
+  int detected_id = -1;  // target ID decoded from the run code
+  double depth = NAN;    // depth estimate, m
+  QString behavior;      // active behaviour
+  QString status;        // control status text
 
   // Features, the desired ones of the set in use, depth, behaviour and status of a tick.
   static VideoOverlay fromTick(const TickRecord& r);
@@ -54,7 +54,7 @@ class VideoView : public QWidget {
     NearFeatures = 0x04,
     DesiredFeatures = 0x08,
     ErrorVectors = 0x10,
-    InfoText = 0x20,     // detected ID, depth, behaviour, status
+    InfoText = 0x20,  // detected ID, depth, behaviour, status
     CursorReadout = 0x40,
     AllLayers = 0x7f,
   };
@@ -121,8 +121,8 @@ class VideoView : public QWidget {
   std::optional<QPointF> first_corner_;  // image px, after the first click
   std::optional<QPointF> press_;         // image px of the press inside the frame
   QPointF press_widget_;
-  std::optional<QPointF> drag_to_;       // image px while dragging a rectangle
-  std::optional<QPointF> hover_;         // image px under the cursor
+  std::optional<QPointF> drag_to_;  // image px while dragging a rectangle
+  std::optional<QPointF> hover_;    // image px under the cursor
 };
 
 Q_DECLARE_OPERATORS_FOR_FLAGS(VideoView::Layers)

@@ -26,10 +26,11 @@ desired:
       distance: 0.30
       height: -0.03
       tilt: -0.1
+   # level with the pattern centre, so the bar stays in view between the jaws
    near:
       distance: 0.15
-      height: -0.03
-      tilt: -0.1
+      height: 0.0
+      tilt: 0.0
 sim:
    camera: rendered
    depth: width

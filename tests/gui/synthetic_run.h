@@ -23,8 +23,10 @@ inline SyntheticRun syntheticApproach() {
   run.target_x = 0.25;
   run.target_z = 2.0;
   const Eigen::Vector3d c(run.target_x, 0.31, run.target_z);  // centre of the target face
-  const Eigen::Vector3d far_tl = c + Eigen::Vector3d(-0.06, -0.06, 0), far_br = c + Eigen::Vector3d(0.06, 0.06, 0);
-  const Eigen::Vector3d near_tl = c + Eigen::Vector3d(-0.02, -0.02, 0), near_br = c + Eigen::Vector3d(0.02, 0.02, 0);
+  const Eigen::Vector3d far_tl = c + Eigen::Vector3d(-0.06, -0.06, 0),
+                        far_br = c + Eigen::Vector3d(0.06, 0.06, 0);
+  const Eigen::Vector3d near_tl = c + Eigen::Vector3d(-0.02, -0.02, 0),
+                        near_br = c + Eigen::Vector3d(0.02, 0.02, 0);
 
   auto look = [&](const BasePose& b, const ArmState& a, const Eigen::Vector3d& p1,
                   const Eigen::Vector3d& p2, Eigen::Vector2d* z) {
@@ -77,7 +79,14 @@ inline SyntheticRun syntheticApproach() {
     r.base = base;
     r.behavior = behavior;
     if (behavior == Behavior::ApproachFar || behavior == Behavior::ApproachNear) {
-      ControlInput in{r.features, r.desired, r.depth_est, arm, 0.0, r.time, dt};
+      ControlInput in;
+      in.features = r.features;
+      in.desired = r.desired;
+      in.depths = r.depth_est;
+      in.arm = arm;
+      in.tilt_desired = 0.0;
+      in.time = r.time;
+      in.dt = dt;
       const ControlOutput o = law.step(in);
       r.u = o.u;
       r.status = o.status;

@@ -10,6 +10,7 @@
 #include <QLineSeries>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QValueAxis>
 #include <memory>
 
@@ -91,8 +92,8 @@ TEST(TickChart, PathChartHasEqualAspectWithForwardUp) {
   ASSERT_NE(s, nullptr);
   const QPointF a = l.chart->mapToPosition({0.0, 0.0}, s);
   const QPointF b = l.chart->mapToPosition({1.0, 1.0}, s);
-  EXPECT_GT(b.x() - a.x(), 10.0);               // x lateral to the right
-  EXPECT_GT(a.y() - b.y(), 10.0);               // z forward upwards
+  EXPECT_GT(b.x() - a.x(), 10.0);                  // x lateral to the right
+  EXPECT_GT(a.y() - b.y(), 10.0);                  // z forward upwards
   EXPECT_NEAR(b.x() - a.x(), a.y() - b.y(), 1.0);  // one metre is as long both ways
   // Everything is inside: the start and the target.
   const QRectF area = l.chart->plotArea().adjusted(-0.5, -0.5, 0.5, 0.5);
@@ -204,6 +205,40 @@ TEST(TickChart, PathIsSplitByBehaviourWithOneLegendEntryEach) {
   auto* a = static_cast<QLineSeries*>(chart.series()[int(chart.series().size()) - 2]);
   auto* b = static_cast<QLineSeries*>(chart.series()[int(chart.series().size()) - 1]);
   EXPECT_EQ(a->at(a->count() - 1), b->at(0));
+}
+
+TEST(TickChartView, RubberBandZoomStopsFollowingAndRightClickResumes) {
+  auto* chart = new TickChart(ChartKind::Error);  // owned by the view
+  chart->setLogScale(false);
+  TickChartView view(chart);
+  view.resize(800, 500);
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  for (int i = 0; i <= 100; ++i) chart->append(recordAt(i * 0.1));
+  chart->replot();
+  auto* x = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).front());
+  ASSERT_NEAR(x->max(), 10.0, 1e-9);
+  // Drag a rubber band over the middle of the plot.
+  const QRectF area = chart->plotArea();
+  const QPoint from = view.mapFromScene(area.center() - QPointF(100, 60));
+  const QPoint to = view.mapFromScene(area.center() + QPointF(100, 60));
+  QTest::mousePress(view.viewport(), Qt::LeftButton, {}, from);
+  QTest::mouseMove(view.viewport(), from + QPoint(50, 30));
+  QTest::mouseMove(view.viewport(), to);
+  QTest::mouseRelease(view.viewport(), Qt::LeftButton, {}, to);
+  EXPECT_TRUE(chart->isZoomed());
+  EXPECT_FALSE(chart->isFollowing());
+  const double zoomed_max = x->max();
+  EXPECT_LT(zoomed_max, 9.0);
+  EXPECT_GT(x->min(), 1.0);
+  // New data do not move the zoomed axes.
+  for (int i = 101; i <= 150; ++i) chart->append(recordAt(i * 0.1));
+  chart->replot();
+  EXPECT_DOUBLE_EQ(x->max(), zoomed_max);
+  // Right click: follow the data again.
+  QTest::mouseClick(view.viewport(), Qt::RightButton, {}, view.mapFromScene(area.center()));
+  EXPECT_TRUE(chart->isFollowing());
+  EXPECT_NEAR(x->max(), 15.0, 1e-9);
 }
 
 TEST(SaveChartPng, RendersAChartOfTheRequestedSizeWithItsData) {

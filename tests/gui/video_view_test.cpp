@@ -26,7 +26,9 @@ QImage gradientFrame() {
 // and centred, leaving bars of (1000 - 640 s) / 2 left and right.
 constexpr double kScale = 500.0 / 480.0;
 constexpr double kBar = (1000.0 - 640.0 * kScale) / 2.0;
-QPointF expectedImagePoint(QPoint w) { return {(w.x() - kBar) / kScale - 0.5, w.y() / kScale - 0.5}; }
+QPointF expectedImagePoint(QPoint w) {
+  return {(w.x() - kBar) / kScale - 0.5, w.y() / kScale - 0.5};
+}
 
 class VideoViewTest : public ::testing::Test {
  protected:
@@ -135,6 +137,21 @@ TEST_F(VideoViewTest, CursorReadoutGivesThePixelAndItsGreyValue) {
   EXPECT_EQ(left.count(), 1);
 }
 
+TEST_F(VideoViewTest, OverlayLayersCanBeSwitchedOff) {
+  QImage black(640, 480, QImage::Format_Grayscale8);
+  black.fill(0);
+  view.setFrame(black);
+  VideoOverlay o;
+  o.far = Eigen::Vector4d(100, 100, 500, 100);
+  o.desired_far = Eigen::Vector4d(100, 300, 500, 300);  // vectors straight down
+  view.setOverlay(o);
+  view.setLayers(VideoView::ErrorVectors);
+  const QPoint mid = view.imageToWidget({100, 200}).toPoint();  // halfway along the first
+  EXPECT_GT(qGray(view.grab().toImage().pixel(mid)), 128);
+  view.setLayerVisible(VideoView::ErrorVectors, false);
+  EXPECT_EQ(qGray(view.grab().toImage().pixel(mid)), 0);
+}
+
 TEST(MatToQImage, WrapsGreyAndColourMatsWithoutCopying) {
   cv::Mat grey(48, 64, CV_8UC1);
   for (int v = 0; v < grey.rows; ++v)
@@ -184,12 +201,14 @@ TEST(VideoOverlay, TakesTheDesiredFeaturesOfTheSetInUse) {
 
 // Not a check: with VISGRASP_FIGURE_DIR set, writes the view with every overlay for a person.
 TEST_F(VideoViewTest, GrabWithOverlays) {
-  if (!qEnvironmentVariableIsSet("VISGRASP_FIGURE_DIR")) GTEST_SKIP() << "VISGRASP_FIGURE_DIR unset";
+  if (!qEnvironmentVariableIsSet("VISGRASP_FIGURE_DIR"))
+    GTEST_SKIP() << "VISGRASP_FIGURE_DIR unset";
   const auto run = testing::syntheticApproach();
   TickRecord r = run.ticks[run.ticks.size() / 3];
   QImage frame(640, 480, QImage::Format_Grayscale8);
   for (int v = 0; v < 480; ++v)
-    for (int u = 0; u < 640; ++u) frame.scanLine(v)[u] = uchar(90 + 60 * std::sin(u * 0.02) * std::cos(v * 0.015));
+    for (int u = 0; u < 640; ++u)
+      frame.scanLine(v)[u] = uchar(90 + 60 * std::sin(u * 0.02) * std::cos(v * 0.015));
   view.setFrame(frame);
   VideoOverlay o = VideoOverlay::fromTick(r);
   o.near = Eigen::Vector4d(300, 250, 340, 290);

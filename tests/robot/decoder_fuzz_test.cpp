@@ -161,9 +161,8 @@ TEST(DecoderFuzz, MillionFramesCountedAndResynchronisedWithinOneFrame) {
     // Decoder, fed in random chunk sizes.
     for (std::size_t pos = 0; pos < stream.size();) {
       const std::size_t n = std::min<std::size_t>(1 + rng() % 512, stream.size() - pos);
-      decoder.feed(std::span(stream).subspan(pos, n), [&](const Frame& f) {
-        decoded.push_back(f);
-      });
+      decoder.feed(std::span(stream).subspan(pos, n),
+                   [&](const Frame& f) { decoded.push_back(f); });
       pos += n;
     }
 
@@ -197,9 +196,9 @@ TEST(DecoderFuzz, MillionFramesCountedAndResynchronisedWithinOneFrame) {
       "oversize %llu, bad version %llu, unknown type %llu, resyncs %llu, bytes skipped %llu, "
       "clean frames lost right after damage %llu\n",
       (unsigned long long)frames_in_stream, (unsigned long long)damaged_units,
-      (unsigned long long)s.bytes, (unsigned long long)s.frames,
-      (unsigned long long)s.crc_errors, (unsigned long long)s.malformed,
-      (unsigned long long)s.oversize, (unsigned long long)s.bad_version,
-      (unsigned long long)s.unknown_type, (unsigned long long)s.resyncs,
-      (unsigned long long)s.bytes_skipped, (unsigned long long)lost_after_damage);
+      (unsigned long long)s.bytes, (unsigned long long)s.frames, (unsigned long long)s.crc_errors,
+      (unsigned long long)s.malformed, (unsigned long long)s.oversize,
+      (unsigned long long)s.bad_version, (unsigned long long)s.unknown_type,
+      (unsigned long long)s.resyncs, (unsigned long long)s.bytes_skipped,
+      (unsigned long long)lost_after_damage);
 }

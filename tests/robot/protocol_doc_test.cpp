@@ -106,9 +106,9 @@ TEST(ProtocolDoc, ExampleFramesDecodeAsDocumented) {
     EXPECT_EQ(encodeFrame(frames[0].message, frames[0].seq), e.wire);
     seen.insert(typeOf(frames[0].message));
   }
-  for (MessageType t : {MessageType::Hello, MessageType::Heartbeat, MessageType::Velocity,
-                        MessageType::Gripper, MessageType::Stop, MessageType::HelloAck,
-                        MessageType::State, MessageType::Error}) {
+  for (MessageType t :
+       {MessageType::Hello, MessageType::Heartbeat, MessageType::Velocity, MessageType::Gripper,
+        MessageType::Stop, MessageType::HelloAck, MessageType::State, MessageType::Error}) {
     EXPECT_TRUE(seen.count(t)) << "no example frame for " << typeName(t);
   }
 }

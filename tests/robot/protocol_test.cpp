@@ -123,9 +123,15 @@ TEST(Protocol, EveryMessageRoundTrips) {
   err.setText(std::string(100, 'x'));  // truncated to 64
   RobotState no_ranges = sampleState();
   no_ranges.range_count = 0;
-  const std::vector<Message> messages = {
-      Hello{250, 20},  Heartbeat{}, VelocityCommand{0xFFFFFFFFu, 0.3f, -1.0f, 0.8f, -1.0f},
-      GripperCommand{5, GripperAction::Close}, StopCommand{9}, ack, sampleState(), no_ranges, err};
+  const std::vector<Message> messages = {Hello{250, 20},
+                                         Heartbeat{},
+                                         VelocityCommand{0xFFFFFFFFu, 0.3f, -1.0f, 0.8f, -1.0f},
+                                         GripperCommand{5, GripperAction::Close},
+                                         StopCommand{9},
+                                         ack,
+                                         sampleState(),
+                                         no_ranges,
+                                         err};
   std::uint16_t seq = 65530;  // crosses the wrap
   for (const Message& m : messages) {
     const Bytes wire = encodeFrame(m, seq);

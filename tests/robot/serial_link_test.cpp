@@ -110,6 +110,19 @@ TEST_F(LinkTest, VelocityCommandsArriveWithTheirSequence) {
   EXPECT_EQ(applied.size(), std::size_t(kCount));
 }
 
+TEST_F(LinkTest, GripperCommandsArrive) {
+  openHost();
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
+  std::vector<std::pair<GripperAction, std::uint32_t>> got;
+  QObject::connect(robot.get(), &RobotEndpoint::gripperCommanded,
+                   [&](GripperAction a, std::uint32_t seq) { got.emplace_back(a, seq); });
+  ASSERT_TRUE(host.sendGripper(GripperAction::Close, 11));
+  ASSERT_TRUE(host.sendGripper(GripperAction::Open, 12));
+  ASSERT_TRUE(waitFor([&] { return got.size() == 2; }, 1000));
+  EXPECT_EQ(got[0], std::make_pair(GripperAction::Close, 11u));
+  EXPECT_EQ(got[1], std::make_pair(GripperAction::Open, 12u));
+}
+
 TEST_F(LinkTest, HostStopsTheRobotWhenTheEngineStopsCommanding) {
   openHost();
   ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
@@ -237,7 +250,8 @@ TEST_F(LinkTest, QueueDropsOldestVelocitiesAndStopJumpsIt) {
 
   // No event loop between these calls: the port cannot write, so the queue overflows.
   constexpr std::uint32_t kCount = 100;
-  for (std::uint32_t i = 0; i < kCount; ++i) ASSERT_TRUE(host.sendVelocity(Command(0.1, 0, 0, 0), i));
+  for (std::uint32_t i = 0; i < kCount; ++i)
+    ASSERT_TRUE(host.sendVelocity(Command(0.1, 0, 0, 0), i));
   const quint64 dropped_before_stop = host.stats().dropped;
   EXPECT_GT(dropped_before_stop, 0u);
   ASSERT_TRUE(host.sendStop(5000));
@@ -283,7 +297,8 @@ TEST_F(LinkTest, QueueKeepsTheNewestVelocitiesWhenFull) {
   robot->close();
   Pty::drainDiscard(pty->master());
   constexpr std::uint32_t kCount = 50;
-  for (std::uint32_t i = 0; i < kCount; ++i) ASSERT_TRUE(host.sendVelocity(Command(0.1, 0, 0, 0), i));
+  for (std::uint32_t i = 0; i < kCount; ++i)
+    ASSERT_TRUE(host.sendVelocity(Command(0.1, 0, 0, 0), i));
   Decoder d;
   std::vector<std::uint32_t> seqs;
   ASSERT_TRUE(waitFor(

@@ -25,8 +25,9 @@ TEST_P(ThesisSimulations, ConvergeInIdealModeWithEveryLaw) {
   Scenario sc = loadScenario(scenarioPath(GetParam().scenario));
   sc.params.setFromText("far.law", GetParam().law, "test");
   finalizeScenario(sc);
-  const RunResult r = runApproach(sc);
-  EXPECT_TRUE(r.summary.converged) << r.summary.outcome;
+  const RunResult r = runScenario(sc);
+  EXPECT_EQ(r.summary.outcome, "reached");
+  EXPECT_TRUE(r.summary.converged);
   EXPECT_LT(r.summary.final_error_px, sc.params.get("far.threshold"));
   // Stopped about where the desired features were taken (1 m), within the depth-estimate error.
   EXPECT_NEAR(r.summary.final_distance, sc.far.distance, 0.05);
@@ -50,7 +51,7 @@ TEST(ThesisSimulations, DefaultLawCutsTheThesisArmOvershoot) {
     Scenario sc = loadScenario(scenarioPath("thesis-sim1"));
     sc.params.setFromText("far.law", law, "test");
     finalizeScenario(sc);
-    return runApproach(sc).summary;
+    return runScenario(sc).summary;
   };
   const RunSummary thesis = run("thesis"), def = run("augmented");
   // The thesis reports large overshoot with (2.32); the tilt row removes it.
@@ -63,7 +64,7 @@ TEST(ThesisSimulations, TrueDepthsReduceTheThesisOvershoot) {
     Scenario sc = loadScenario(scenarioPath(name));
     sc.params.setFromText("far.law", "thesis", "test");
     finalizeScenario(sc);
-    return runApproach(sc).summary;
+    return runScenario(sc).summary;
   };
   EXPECT_LT(run("thesis-sim2").max_overshoot, run("thesis-sim1").max_overshoot);
 }
@@ -83,7 +84,7 @@ TEST(Scenarios, SameSeedSameRunOtherSeedOtherRun) {
   auto features = [&](unsigned seed) {
     sc.seed = seed;
     std::vector<double> out;
-    for (const auto& t : runApproach(sc).ticks) out.push_back(t.far_found ? t.far[0] : -1.0);
+    for (const auto& t : runScenario(sc).ticks) out.push_back(t.far_found ? t.far[0] : -1.0);
     return out;
   };
   EXPECT_EQ(features(7), features(7));

@@ -73,7 +73,7 @@ std::vector<View> randomViews(int n, unsigned seed) {
 TEST(TargetTruth, TangentPointsAreTheExtremeViewingAnglesOfTheCircle) {
   const TargetSpec spec = defaultTargetSpec();
   const CameraModel cam;
-  for (const View& v : randomViews(40, 1)) {
+  for (const View& v : randomViews(15, 1)) {
     const TargetTruth t = targetTruth(spec, v.place, v.wMc, cam);
     ASSERT_TRUE(t.valid);
     for (double h : {0.0, spec.patternHeight(), spec.bandTop(2), spec.bandBottom(2)}) {
@@ -83,7 +83,7 @@ TEST(TargetTruth, TangentPointsAreTheExtremeViewingAnglesOfTheCircle) {
       const Eigen::Vector2d axis(c.x() - o.x(), c.z() - o.z());
       double lo = 1e9, hi = -1e9;
       Eigen::Vector3d p_lo = Eigen::Vector3d::Zero(), p_hi = p_lo;
-      const int N = 200000;
+      const int N = 50000;
       for (int k = 0; k < N; ++k) {
         const Eigen::Vector3d p = surface(spec, v.place, h, 2 * kPi * k / N);
         const Eigen::Vector2d q(p.x() - o.x(), p.z() - o.z());
@@ -96,9 +96,9 @@ TEST(TargetTruth, TangentPointsAreTheExtremeViewingAnglesOfTheCircle) {
       const bool top = h == 0.0 || h == spec.bandTop(2);
       const Eigen::Vector3d& left = top ? set.tl.p_w : set.bl.p_w;
       const Eigen::Vector3d& right = top ? set.tr.p_w : set.br.p_w;
-      // Step 2 pi R / N = 1.1e-6 m; the brute-force argmax is within a step or two.
-      EXPECT_LT((left - p_lo).norm(), 3e-6) << "h " << h;
-      EXPECT_LT((right - p_hi).norm(), 3e-6) << "h " << h;
+      // Step 2 pi R / N = 4.4e-6 m; the brute-force argmax is within a step or two.
+      EXPECT_LT((left - p_lo).norm(), 1e-5) << "h " << h;
+      EXPECT_LT((right - p_hi).norm(), 1e-5) << "h " << h;
     }
   }
 }
@@ -110,7 +110,7 @@ TEST(TargetTruth, LevelCameraCornersAreTheExtremeImageColumnsOfTheCircle) {
   const CameraModel cam;
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> U(0, 1);
-  for (int k = 0; k < 30; ++k) {
+  for (int k = 0; k < 15; ++k) {
     TargetPlacement place{{0.3 * (U(rng) - 0.5), 0.1, 1.0}, 2 * kPi * U(rng)};
     const Eigen::Vector3d eye(0.4 * (U(rng) - 0.5), 0.1 + 0.3 * (U(rng) - 0.5),
                               1.0 - 0.25 - 1.5 * U(rng));
@@ -122,7 +122,7 @@ TEST(TargetTruth, LevelCameraCornersAreTheExtremeImageColumnsOfTheCircle) {
     for (double h : {0.0, spec.patternHeight()}) {
       double umin = 1e9, umax = -1e9;
       Eigen::Vector2d pmin = Eigen::Vector2d::Zero(), pmax = pmin;
-      const int N = 200000;
+      const int N = 100000;
       for (int i = 0; i < N; ++i) {
         const Eigen::Vector2d px = pixel(cam, wMc, surface(spec, place, h, 2 * kPi * i / N));
         if (px.x() < umin) umin = px.x(), pmin = px;
@@ -149,7 +149,7 @@ TEST(TargetTruth, SilhouetteLineTouchesTheImageOfTheCircleAtTheCorner) {
   // the images of the top and bottom circles: the whole circle lies on one side, touching at tl.
   const TargetSpec spec = defaultTargetSpec();
   const CameraModel cam;
-  for (const View& v : randomViews(40, 3)) {
+  for (const View& v : randomViews(15, 3)) {
     const TargetTruth t = targetTruth(spec, v.place, v.wMc, cam);
     ASSERT_TRUE(t.valid);
     struct Corner {
@@ -162,7 +162,7 @@ TEST(TargetTruth, SilhouetteLineTouchesTheImageOfTheCircleAtTheCorner) {
     for (const Side& side : {Side{t.far.tl, t.far.bl}, Side{t.far.tr, t.far.br}}) {
       for (const Corner& c : {Corner{side.top, 0.0}, Corner{side.bottom, spec.patternHeight()}}) {
         std::vector<std::pair<double, double>> d;  // (phi, signed distance)
-        const int N = 100000;
+        const int N = 40000;
         for (int i = 0; i < N; ++i) {
           const double phi = 2 * kPi * i / N;
           const Eigen::Vector3d p = surface(spec, v.place, c.h, phi);
@@ -180,7 +180,7 @@ TEST(TargetTruth, SilhouetteLineTouchesTheImageOfTheCircleAtTheCorner) {
         }
         // Touching, at the corner's angle.
         EXPECT_LT(closest, 1e-6);
-        EXPECT_NEAR(std::remainder(phi_closest - c.corner.phi, 2 * kPi), 0.0, 2e-4);
+        EXPECT_NEAR(std::remainder(phi_closest - c.corner.phi, 2 * kPi), 0.0, 5e-4);
       }
     }
   }

@@ -1,0 +1,288 @@
+#include "behavior/arbiter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace visgrasp {
+
+const char* outcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::Running: return "running";
+    case Outcome::Reached: return "reached";
+    case Outcome::Grasped: return "grasped";
+    case Outcome::Missed: return "missed";
+    case Outcome::GripperTimeout: return "gripper_timeout";
+    case Outcome::TargetLost: return "target_lost";
+    case Outcome::Stopped: return "stopped";
+  }
+  return "?";
+}
+
+BehaviorConfig BehaviorConfig::fromParams(const ParamSet& p) {
+  BehaviorConfig c;
+  c.far = LawConfig::fromParams(p, "far");
+  c.near = LawConfig::fromParams(p, "near");
+  c.far_threshold = p.get("far.threshold");
+  c.near_threshold = p.get("near.threshold");
+  c.near_enter_frames = p.getInt("behavior.near_enter_frames");
+  c.near_exit_frames = p.getInt("behavior.near_exit_frames");
+  c.lost_hold = p.get("behavior.lost_hold");
+  c.search = p.getBool("behavior.search");
+  c.search_rate = p.get("behavior.search_rate");
+  c.stale_frame_age = p.get("behavior.stale_frame_age");
+  c.avoid_distance = p.get("behavior.avoid_distance");
+  c.avoid_turn = p.getChoice("behavior.avoid_mode") == "turn";
+  c.avoid_turn_rate = p.get("behavior.avoid_turn_rate");
+  c.grasp_distance = p.get("grasp.forward_distance");
+  c.grasp_speed = p.get("grasp.forward_speed");
+  c.grasp_timeout = p.get("grasp.close_timeout");
+  c.track_moving = p.getBool("behavior.track_moving");
+  c.track_filter = p.get("behavior.track_filter");
+  c.target_id = p.getInt("behavior.target_id");
+  return c;
+}
+
+Arbiter::Arbiter(const RobotModel& robot, const CameraModel& camera, const BehaviorConfig& config)
+    : robot_(robot),
+      camera_(camera),
+      config_(config),
+      far_(robot, camera, config.far),
+      near_(robot, camera, config.near) {}
+
+void Arbiter::setConfig(const BehaviorConfig& config) {
+  config_ = config;
+  far_.setConfig(config.far);
+  near_.setConfig(config.near);
+}
+
+void Arbiter::reset() {
+  active_ = Behavior::Idle;
+  outcome_ = Outcome::Running;
+  near_seen_ = near_missed_ = 0;
+  near_mode_ = false;
+  have_last_ = have_last_robot_ = false;
+  grasp_closing_ = false;
+  target_rate_.setZero();
+  last_u_.setZero();
+  far_.reset();
+  near_.reset();
+}
+
+std::vector<BehaviorEvent> Arbiter::takeEvents() {
+  std::vector<BehaviorEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+void Arbiter::switchTo(Behavior b, double time, const std::string& reason) {
+  if (b == active_) return;
+  events_.push_back({time, "switch",
+                     std::string(behaviorName(active_)) + " -> " + behaviorName(b) + ": " + reason});
+  if (b == Behavior::ApproachFar) far_.reset();
+  if (b == Behavior::ApproachNear) near_.reset();
+  active_ = b;
+}
+
+Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedback& robot,
+                           double time, double dt) {
+  Decision d;
+  d.behavior = near ? Behavior::ApproachNear : Behavior::ApproachFar;
+  const bool found = near ? seen.near_found : seen.far_found;
+  const Eigen::Vector4d& measured = near ? seen.near : seen.far;
+  d.desired = near ? desired_.near : desired_.far;
+  d.tilt_desired = near ? desired_.near_tilt : desired_.far_tilt;
+  IbvsController& law = near ? near_ : far_;
+
+  // The robot's own motion over the last tick, from its encoders (for the target-motion estimate).
+  Command moved = Command::Zero();
+  if (have_last_robot_ && dt > 0) {
+    const BasePose& a = last_robot_.odometry;
+    const BasePose& b = robot.odometry;
+    const double ds = std::hypot(b.x - a.x, b.z - a.z);
+    const double fwd = std::sin(a.heading) * (b.x - a.x) + std::cos(a.heading) * (b.z - a.z);
+    moved = Command((fwd >= 0 ? ds : -ds) / dt, (b.heading - a.heading) / dt,
+                    (robot.arm.theta1 - last_robot_.arm.theta1) / dt,
+                    (robot.arm.theta2 - last_robot_.arm.theta2) / dt);
+  }
+
+  Eigen::Vector4d f;
+  Eigen::Vector2d z;
+  if (found) {
+    f = measured;
+    z = near ? seen.near_depths : seen.far_depths;
+    if (config_.track_moving && have_last_ && last_near_ == near && time - last_seen_time_ < 2 * dt + 1e-9) {
+      // Image motion the robot did not cause: measured change minus J * (measured robot motion).
+      const auto fj = featureJacobian(robot_, camera_, last_robot_.arm,
+                                      centerFeatures(last_features_, camera_), last_depths_,
+                                      law.config().model);
+      const Eigen::Vector4d rate = (f - last_features_) / (time - last_seen_time_) - fj.J * moved;
+      const double a = dt / (config_.track_filter + dt);
+      if (rate.allFinite()) target_rate_ += a * (rate - target_rate_);
+    } else if (!have_last_ || last_near_ != near) {
+      target_rate_.setZero();
+    }
+    have_last_ = true;
+    last_near_ = near;
+    last_features_ = f;
+    last_depths_ = z;
+    last_seen_time_ = time;
+  } else {
+    // Lost: predict from the last features with the robot's measured motion and the target's.
+    const auto fj = featureJacobian(robot_, camera_, robot.arm, centerFeatures(last_features_, camera_),
+                                    last_depths_, law.config().model);
+    last_features_ += (fj.J * moved + target_rate_) * dt;
+    f = last_features_;
+    z = last_depths_;
+    d.predicted = true;
+  }
+  ControlInput in;
+  in.features = f;
+  in.desired = d.desired;
+  in.depths = z;
+  in.arm = robot.arm;
+  in.tilt_desired = d.tilt_desired;
+  in.time = time;
+  in.dt = dt;
+  if (config_.track_moving) in.feedforward = target_rate_;
+  d.control = law.step(in);
+  d.u = d.control.u;
+  d.features = f;
+  d.depths = z;
+  return d;
+}
+
+Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
+                       const SafetyInputs& safety, double time, double dt) {
+  Perception seen = seen_in;
+  if (config_.target_id >= 0 && seen.id >= 0 && seen.id != config_.target_id)
+    seen.far_found = seen.near_found = false;  // another target: not ours
+  Decision d;
+  auto finish = [&](Decision& out) {
+    out.outcome = outcome_;
+    out.behavior = active_;
+    if (!out.u.allFinite()) out.u.setZero();
+    last_u_ = out.u;
+    last_robot_ = robot;
+    have_last_robot_ = true;
+    return out;
+  };
+
+  // Safety: e-stop, link lost, joint fault, stale or missing frames: zero velocity.
+  std::string unsafe;
+  if (safety.estop) unsafe = "emergency stop";
+  else if (!robot.link_ok) unsafe = "robot link lost";
+  else if (robot.joint_fault) unsafe = "joint fault";
+  else if (safety.frame_missing) unsafe = "no camera frame";
+  else if (seen.frame_age > config_.stale_frame_age) unsafe = "stale camera frame";
+  if (!unsafe.empty()) {
+    if (active_ != Behavior::Safety) events_.push_back({time, "safety", unsafe});
+    switchTo(Behavior::Safety, time, unsafe);
+    d.close_gripper = grasp_closing_;
+    return finish(d);
+  }
+  if (outcome_ != Outcome::Running) {
+    switchTo(Behavior::Done, time, outcomeName(outcome_));
+    d.close_gripper = outcome_ == Outcome::Grasped;
+    return finish(d);
+  }
+
+  // Avoid: an obstacle closer than the threshold on a range sensor.
+  if (config_.avoid_distance > 0 && active_ != Behavior::Grasp) {
+    for (double r : robot.ranges) {
+      if (std::isfinite(r) && r < config_.avoid_distance) {
+        switchTo(Behavior::Avoid, time, "obstacle at " + std::to_string(r) + " m");
+        if (config_.avoid_turn) d.u = Command(0, config_.avoid_turn_rate, 0, 0);
+        return finish(d);
+      }
+    }
+  }
+
+  // Grasp: drive forward by odometry, close, confirm. While the near features are in view the
+  // near law keeps steering (yaw and arm), so a moving target stays between the jaws.
+  if (active_ == Behavior::Grasp) {
+    const double driven = std::hypot(robot.odometry.x - grasp_start_.x, robot.odometry.z - grasp_start_.z);
+    Command steer = Command::Zero();
+    if (seen.near_found) {
+      const Decision n = approach(true, seen, robot, time, dt);
+      steer = n.u;
+      d.features = n.features;
+      d.desired = n.desired;
+      d.depths = n.depths;
+      d.control = n.control;
+    }
+    if (!grasp_closing_) {
+      if (driven < config_.grasp_distance) {
+        d.u = Command(std::min(config_.grasp_speed, robot_.v_max), steer[1], steer[2], steer[3]);
+        return finish(d);
+      }
+      grasp_closing_ = true;
+      grasp_close_time_ = time;
+      events_.push_back({time, "grasp", "drove " + std::to_string(driven) + " m: closing the gripper"});
+    }
+    d.close_gripper = true;
+    d.u = Command(std::clamp(steer[0], 0.0, config_.grasp_speed), steer[1], steer[2], steer[3]);
+    if (robot.gripper == GripperState::Holding) {
+      d.u.setZero();
+      outcome_ = Outcome::Grasped;
+      events_.push_back({time, "grasp", "gripper closed on the target: grasped"});
+    } else if (robot.gripper == GripperState::Closed) {
+      outcome_ = Outcome::Missed;
+      events_.push_back({time, "grasp", "gripper closed empty: missed"});
+    } else if (time - grasp_close_time_ > config_.grasp_timeout) {
+      outcome_ = Outcome::GripperTimeout;
+      events_.push_back({time, "grasp", "gripper did not close in time"});
+    }
+    if (outcome_ != Outcome::Running) switchTo(Behavior::Done, time, outcomeName(outcome_));
+    return finish(d);
+  }
+
+  // Approach_near suppresses Approach_far once near features are seen, with hysteresis.
+  if (seen.near_found) {
+    near_seen_ = std::min(near_seen_ + 1, 1 << 20);
+    near_missed_ = 0;
+  } else {
+    near_missed_ = std::min(near_missed_ + 1, 1 << 20);
+    near_seen_ = 0;
+  }
+  if (!near_mode_ && desired_.hasNear() && near_seen_ >= config_.near_enter_frames) near_mode_ = true;
+  if (near_mode_ && near_missed_ >= config_.near_exit_frames && seen.far_found) near_mode_ = false;
+
+  const bool found = near_mode_ ? seen.near_found : seen.far_found;
+  const bool can_predict = have_last_ && last_near_ == near_mode_ && time - last_seen_time_ <= config_.lost_hold;
+  const bool has_goal = near_mode_ ? desired_.hasNear() : desired_.hasFar();
+  if (has_goal && (found || can_predict)) {
+    const Behavior b = near_mode_ ? Behavior::ApproachNear : Behavior::ApproachFar;
+    switchTo(b, time,
+             near_mode_ ? "near features seen for " + std::to_string(config_.near_enter_frames) + " frames"
+                        : (active_ == Behavior::ApproachNear ? "near features lost" : "far features seen"));
+    d = approach(near_mode_, seen, robot, time, dt);
+    if (found && near_mode_ && d.control.error_norm1 < config_.near_threshold) {
+      switchTo(Behavior::Grasp, time,
+               "near feature error " + std::to_string(d.control.error_norm1) + " px under the threshold");
+      grasp_start_ = robot.odometry;
+      grasp_closing_ = false;
+      d.u = Command::Zero();
+    } else if (found && !near_mode_ && !desired_.hasNear() &&
+               d.control.error_norm1 < config_.far_threshold) {
+      outcome_ = Outcome::Reached;
+      events_.push_back({time, "reached", "far feature error " + std::to_string(d.control.error_norm1) +
+                                              " px under the threshold; no near goal"});
+      switchTo(Behavior::Done, time, "far goal reached");
+      d.u = Command::Zero();
+    }
+    return finish(d);
+  }
+  // Lost (or no goal): search, or stop.
+  if (config_.search && has_goal) {
+    if (have_last_) search_dir_ = last_features_[0] + last_features_[2] > 2 * camera_.cx ? 1.0 : -1.0;
+    switchTo(Behavior::Search, time, found ? "searching" : "target not in view");
+    d.u = Command(0, search_dir_ * config_.search_rate, 0, 0);
+  } else {
+    const bool was_running = active_ == Behavior::ApproachFar || active_ == Behavior::ApproachNear;
+    switchTo(Behavior::Idle, time, has_goal ? "target not in view" : "no desired features");
+    if (was_running) events_.push_back({time, "lost", "target lost after the prediction time"});
+  }
+  return finish(d);
+}
+
+}  // namespace visgrasp

@@ -1,0 +1,89 @@
+#pragma once
+// Writes a run folder (docs/runs.md): every frame as a lossless PNG in frames/ (the copy that
+// survives a crash and that replay reads) and in video.avi (MJPG, for viewing), one telemetry.csv
+// row per tick, events.csv, config.yaml and run.json. Each row and frame is on disk (in the
+// kernel's page cache) before record() returns, so a killed process loses at most the tick in
+// progress.
+//
+// Threads: construct, record() and stop() on one thread (the engine's); event() may be called
+// from any thread.
+#include <QFile>
+#include <QString>
+#include <memory>
+#include <mutex>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+#include <vector>
+
+#include "behavior/telemetry_csv.h"
+#include "behavior/tick_record.h"
+#include "config/params.h"
+#include "runtime/frame_source.h"
+
+namespace visgrasp::runtime {
+
+// What run.json says about a run besides times and counts.
+struct RunInfo {
+  QString source;        // frame source URI
+  QString robot;         // robot profile name
+  QString scenario;      // scenario name (simulation), empty otherwise
+  cv::Size frame_size;   // px; 0x0: taken from the first frame
+  double frame_rate = 0.0;  // frames/s; 0: unknown (video.avi is then stamped 30 fps)
+};
+
+// One row of events.csv.
+struct RunEvent {
+  double time = 0.0;  // s since the run started (the telemetry clock)
+  QString kind;       // "behavior", "link", "error", "info", ...
+  QString text;
+};
+
+class Recorder {
+ public:
+  // Creates `dir` (which must not exist or be empty), writes config.yaml (`params`), run.json,
+  // and the headers of telemetry.csv and events.csv. Throws ConfigError naming the file.
+  Recorder(const QString& dir, const RunInfo& info, const ParamSet& params);
+  ~Recorder();  // stop() if not stopped
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  // Records one tick: its frame (frames/NNNNNN.png, NNNNNN = ticks() before the call, and
+  // video.avi), then its telemetry row. False with a message (disk full, frame size changed,
+  // after stop()); the run folder stays readable up to the last successful call.
+  bool record(const Frame& frame, const TickRecord& tick, QString* error);
+  // One events.csv row, flushed. `kind` must not be empty; text may hold any characters.
+  void event(double time, const QString& kind, const QString& text);
+  // Finishes video.avi (writes its index) and run.json (end time, counts). False with a
+  // message if a file could not be finished; idempotent.
+  bool stop(QString* error);
+
+  long ticks() const { return ticks_; }
+  const QString& dir() const { return dir_; }
+
+ private:
+  bool writeRunJson(QString* error);
+  bool writeFrame(const cv::Mat& grey, QString* error);
+
+  QString dir_;
+  RunInfo info_;
+  QString start_time_, end_time_;
+  long ticks_ = 0;
+  bool stopped_ = false;
+  std::unique_ptr<TelemetryWriter> telemetry_;
+  cv::VideoWriter video_;
+  QString video_backend_;
+  std::vector<uchar> png_;  // encode buffer, reused
+
+  std::mutex events_mutex_;  // guards events_
+  QFile events_;
+};
+
+// A fresh run folder name under `parent`: PARENT/run-YYYYMMDD-HHMMSS (UTC), with "-2", "-3"...
+// appended when taken.
+QString newRunDir(const QString& parent);
+
+// Reads events.csv. A last row cut short is skipped and counted in `truncated`; any other
+// malformed row throws ConfigError naming the file and line.
+std::vector<RunEvent> readEvents(const QString& path, int* truncated = nullptr);
+
+}  // namespace visgrasp::runtime
