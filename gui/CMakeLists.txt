@@ -6,3 +6,8 @@ set_target_properties(visgrasp_plot PROPERTIES AUTOMOC ON LINKER_LANGUAGE CXX)
 target_include_directories(visgrasp_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(visgrasp_plot PUBLIC visgrasp::algo Qt6::Widgets Qt6::Charts
                       PRIVATE visgrasp::warnings)
+
+# The operator window (visgrasp) and its library.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+  add_subdirectory(app)
+endif()

@@ -1,4 +1,5 @@
 // visgrasp-cli simulate: a scenario's closed loop, faster than real time, into a run folder.
+#include <QApplication>
 #include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -8,6 +9,7 @@
 #include "behavior/telemetry_csv.h"
 #include "cli_common.h"
 #include "command.h"
+#include "plot/run_figures.h"
 #include "sim/sim_run.h"
 
 namespace visgrasp::cli {
@@ -50,6 +52,7 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"law", "Control law of both behaviours.", "thesis|dls|augmented"});
   parser.addOption({"seed", "Random seed (noise, dropouts).", "N"});
   parser.addOption({"param", "Override a declared parameter (repeatable).", "KEY=VALUE"});
+  parser.addOption({"no-figures", "Skip the PNG figures."});
   int code = 0;
   if (!parseArgs(parser, name, args, code)) return code;
   if (parser.positionalArguments().size() != 1)
@@ -98,6 +101,24 @@ int runSimulate(const QStringList& args) {
   } catch (const ConfigError& e) {
     QTextStream(stderr) << "visgrasp-cli simulate: " << e.what() << "\n";
     return 1;
+  }
+  if (!parser.isSet("no-figures")) {
+    // Qt Charts draw through widgets: a QApplication, offscreen when there is no display.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    int argc = 1;
+    char arg0[] = "visgrasp-cli";
+    char* argv[] = {arg0, nullptr};
+    QApplication app(argc, argv);
+    plot::RunFigureInfo info;
+    const CameraModel cam = CameraModel::fromParams(sc.params);
+    info.image_size = QSize(cam.width, cam.height);
+    info.target_xz = QPointF(sc.world.target_start.center_w.x(), sc.world.target_start.center_w.z());
+    info.title = QString::fromStdString(sc.name) + " (" + QString::fromStdString(run.summary.law) + ")";
+    QString error;
+    if (!plot::writeRunFigures(run.ticks, info, dir, &error)) {
+      QTextStream(stderr) << "visgrasp-cli simulate: figures: " << error << "\n";
+      return 1;
+    }
   }
   QFile summary(dir + "/summary.json");
   if (!summary.open(QIODevice::WriteOnly)) {

@@ -57,7 +57,7 @@ struct LinkSnapshot {
   LinkState state = LinkState::Closed;
   std::optional<HelloAck> hello;       // capabilities of the robot, once handshaken
   std::optional<RobotState> robot;     // last state received
-  qint64 robot_state_received_ns = 0;  // QElapsedTimer::msecsSinceReference()-style clock, ns
+  qint64 robot_state_received_ns = 0;  // SerialLink::nowNs() (steady clock) at reception
   LinkStats stats;                     // refreshed at most every 100 ms
 };
 

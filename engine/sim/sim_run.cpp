@@ -6,6 +6,7 @@
 #include <random>
 
 #include "sim/render.h"
+#include "behavior/tick_core.h"
 #include "vision/detector.h"
 
 namespace visgrasp {
@@ -47,8 +48,6 @@ Eigen::Vector2d boxDepths(const std::string& mode, const CornerSet& truth, const
   const auto d = vision::silhouetteDepth(f[0], f[2], radius, cam.lx, cam.cx, vision::DepthModel::Thesis);
   return {d.left, d.left};
 }
-
-Eigen::Vector4d tlbr(const vision::Features& f) { return {f.tl.x, f.tl.y, f.br.x, f.br.y}; }
 
 }  // namespace
 
@@ -103,9 +102,6 @@ RunResult runScenario(const Scenario& sc) {
   Pose previous_camera = world.cameraPose();
 
   for (long i = 0; i <= n; ++i) {
-    TickRecord r;
-    r.time = world.time();
-    r.frame = i;
     const TargetPlacement target = world.target();
     const Pose wMc = world.cameraPose();
     const TargetTruth truth = targetTruth(sc.world.target, target, wMc, cam);
@@ -114,22 +110,7 @@ RunResult runScenario(const Scenario& sc) {
       scene.placement = target;
       renderer->render(scene, cam, wMc, render_opt, rng, frame,
                        render_opt.blur_samples > 1 ? &previous_camera : nullptr);
-      const vision::Detection det = detector->detect(frame);
-      seen.far_found = det.far.found;
-      seen.near_found = det.near.found;
-      seen.id = det.id;
-      if (seen.far_found) {
-        seen.far = tlbr(det.far);
-        seen.far_depths = depth_mode == "true"     ? truth.far.depths()
-                          : depth_mode == "points" ? Eigen::Vector2d(det.far.depth_tl, det.far.depth_br)
-                                                   : Eigen::Vector2d(det.far.depth, det.far.depth);
-      }
-      if (seen.near_found) {
-        seen.near = tlbr(det.near);
-        seen.near_depths = depth_mode == "true"     ? truth.near.depths()
-                           : depth_mode == "points" ? Eigen::Vector2d(det.near.depth_tl, det.near.depth_br)
-                                                    : Eigen::Vector2d(det.near.depth, det.near.depth);
-      }
+      seen = perceptionFromDetection(detector->detect(frame), depth_mode, &truth);
     } else {
       const IdealFeatures f = idealFeatures(truth, ideal, rng);
       seen.far_found = f.far_ok;
@@ -152,30 +133,13 @@ RunResult runScenario(const Scenario& sc) {
     fb.odometry = world.sensors().odometry;
     fb.gripper = world.sensors().gripper;
     fb.joint_fault = world.sensors().joint_fault;
-    const Decision d = arbiter.tick(seen, fb, SafetyInputs{}, r.time, dt);
+    const Decision d = arbiter.tick(seen, fb, SafetyInputs{}, world.time(), dt);
     for (auto& e : arbiter.takeEvents()) result.events.push_back(e);
 
-    r.far_found = seen.far_found;
-    r.near_found = seen.near_found;
-    if (seen.far_found) r.far = seen.far;
-    if (seen.near_found) r.near = seen.near;
-    const bool near = d.behavior == Behavior::ApproachNear;
-    r.depth_true = near ? truth.near.depths() : truth.far.depths();
-    r.target_distance = truth.axis_distance;
-    r.arm = fb.arm;
-    r.base = world.truth().base;
-    r.behavior = d.behavior;
-    r.features = d.features;
-    r.desired = d.desired;
-    r.depth_est = d.depths;
-    r.tilt_desired = d.tilt_desired;
-    r.u = d.u;
+    TickRecord r = makeTickRecord(world.time(), i, seen, d, fb, &truth);
+    r.base = world.truth().base;  // the simulator knows the true pose
     if (d.behavior == Behavior::ApproachFar || d.behavior == Behavior::ApproachNear) {
       ever_approached = true;
-      r.status = d.control.status;
-      r.cond = d.control.cond;
-      r.damping = d.control.damping;
-      r.error_norm1 = d.control.error_norm1;
       sum.final_error_px = r.error_norm1;
     }
     if (d.behavior == Behavior::Grasp && std::isnan(sum.time_to_converge)) sum.time_to_converge = r.time;

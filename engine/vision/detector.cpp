@@ -330,18 +330,22 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         }
         if (e[5] - e[0] < cfg_.min_far_height) continue;
         for (int j = 0; j < 5; ++j) v[j] = e[j + 1] - e[j];
-        double err_top = 0, err_bottom = 0;
-        const int a = matchFarCode(v, true, fam, cfg_.code, &err_top);
-        if (getenv("VISK") && k == atoi(getenv("VISK"))) fprintf(stderr, "k %d span %d v %g %g %g %g %g a %d\n", k, span, v[0], v[1], v[2], v[3], v[4], a);
+        // Both ratios (read down and read up) must fit the same ID: each alone may fit two.
+        int a = -1;
+        double err = cfg_.code.ratio;
+        for (int f = 0; f < static_cast<int>(fam.targets.size()); ++f) {
+          double e_top = 0, e_bottom = 0;
+          if (matchFarCode(v, true, fam, cfg_.code, &e_top, f) < 0) continue;
+          if (matchFarCode(v, false, fam, cfg_.code, &e_bottom, f) < 0) continue;
+          if (std::max(e_top, e_bottom) <= err) err = std::max(e_top, e_bottom), a = f;
+        }
         if (a < 0) continue;
-        const int b = matchFarCode(v, false, fam, cfg_.code, &err_bottom, a);
-        if (b != a) continue;
         ColumnHit h;
         h.x = k * step;
         h.k = k;
         std::copy(e, e + 6, h.edges);
         h.family_index = a;
-        h.error = std::max(err_top, err_bottom);
+        h.error = err;
         far_hits.push_back(h);
       }
     }
@@ -489,6 +493,30 @@ bool Detector::refineBox(Box& box) const {
   return ok_tl && ok_br;
 }
 
+bool Detector::straightSide(const int* edges, int nbands, int x0, int dir) const {
+  // Each band ends at the silhouette (all at one column, the can's side is a vertical line) or
+  // goes on past it (when the background has the band's colour); at least two must end.
+  const int W = bin_.cols, reach = std::max(1, cfg_.scan_step) + 4;
+  double lo = 1e9, hi = -1e9;
+  int ended = 0;
+  for (int b = 0; b < nbands; ++b) {
+    const int y = (edges[b] + edges[b + 1]) / 2;
+    const unsigned char* row = bin_.ptr<unsigned char>(y);
+    const unsigned char c = row[x0];
+    for (int s = 1; s <= reach; ++s) {
+      const int x = x0 + dir * s;
+      if (x < 0 || x >= W) break;
+      if (row[x] != c) {
+        lo = std::min(lo, double(x)), hi = std::max(hi, double(x));
+        ++ended;
+        break;
+      }
+    }
+  }
+  const double height = edges[nbands] - edges[0];
+  return ended >= 2 && hi - lo <= 2 + 0.08 * height;
+}
+
 void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
   const auto clusters = clusterHits(hits, 0, 5);
   if (getenv("VISDBG")) for (auto& h : hits) fprintf(stderr, "hit x %d k %d e %d %d %d %d %d %d fam %d\n", h.x, h.k, h.edges[0], h.edges[1], h.edges[2], h.edges[3], h.edges[4], h.edges[5], h.family_index);
@@ -504,6 +532,8 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     const ColumnHit& L = hits[cl.first];
     const ColumnHit& R = hits[cl.last];
     const int fam = L.family_index;
+    if (cl.count * 2 < (R.k - L.k + 1)) continue;  // most columns across the can read the code
+    if (!straightSide(L.edges, 5, L.x, -1) || !straightSide(R.edges, 5, R.x, +1)) continue;
     if (cfg_.target_id >= 0 && cfg_.family.targets[fam].id != cfg_.target_id) continue;
     // SSD (3.1) around the scanned corner, then the thesis's code check from the corner.
     auto best = [&](int x0, int x1, int y0, int y1, bool tl) {
@@ -559,7 +589,8 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
   int bi = -1, bj = -1;
   for (int i = 0; i < static_cast<int>(tls.size()); ++i)
     for (int j = 0; j < static_cast<int>(brs.size()); ++j) {
-      if (tls[i].fam != brs[j].fam) continue;
+      // One cluster of columns is one can: its own TL and BR make the pair.
+      if (tls[i].cluster != brs[j].cluster) continue;
       const double w = brs[j].x - tls[i].x + 1, h = brs[j].y - tls[i].y + 1;
       if (w < 2 || h < 2) continue;
       const TargetSpec& s = cfg_.family.targets[tls[i].fam];

@@ -120,6 +120,7 @@ class Detector {
   void findFar(const std::vector<ColumnHit>& hits, Detection& out);
   void findNear(const std::vector<ColumnHit>& hits, Detection& out);
   bool refineBox(Box& box) const;
+  bool straightSide(const int* edges, int nbands, int x0, int dir) const;
   double threshAt(int x, int y) const;
   void toInput(Features& f) const;  // processing -> input pixel coordinates, and depths
 

@@ -16,13 +16,21 @@ int matchFarCode(const std::array<double, 5>& runs, bool from_top, const TargetF
     if (!(r > 0)) return -1;
   if (std::abs(runs[0] / runs[4] - 1.0) > tol.v15) return -1;
   const double measured = farRatio(runs, from_top);
+  // Beyond the thesis's ratio: every adjacent black+white pair, relative to V1+..+V4 (all
+  // invariant to a threshold bias), must fit too, so textures rarely pass.
+  auto pairs = [](const std::array<double, 5>& b, int j) {
+    return (b[j] + b[j + 1]) / (b[0] + b[1] + b[2] + b[3]);
+  };
   int best = -1;
   double best_err = tol.ratio;
   for (size_t i = 0; i < family.targets.size(); ++i) {
     if (only >= 0 && static_cast<int>(i) != only) continue;
     const double expected = farRatio(family.targets[i].bands, from_top);
     const double err = std::abs(measured / expected - 1.0);
-    if (err <= best_err) {
+    bool pairs_ok = true;
+    for (int j = 0; j < 4; ++j)
+      pairs_ok &= std::abs(pairs(runs, j) / pairs(family.targets[i].bands, j) - 1.0) <= tol.ratio;
+    if (pairs_ok && err <= best_err) {
       best_err = err;
       best = static_cast<int>(i);
     }

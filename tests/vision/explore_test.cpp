@@ -21,7 +21,7 @@ TEST(Explore, Sweep) {
         double e1 = f.found ? std::hypot(f.tl.x - cs.tl.px.x(), f.tl.y - cs.tl.px.y()) : -1;
         if (f.found) { ++ok; err += e1; }
         static int dumped = 0;
-        if ((e1 < 0 || e1 > 3) && dumped < 40) { ++dumped; char nm[100]; snprintf(nm, 100, "/tmp/fail_%03d_%s_%d.png", int(d*100), near?"n":"f", i); cv::imwrite(nm, s.image);
+        if ((e1 < 0 || e1 > 3) && dumped < 40 && !near && d > 0.7) { ++dumped; char nm[100]; snprintf(nm, 100, "/tmp/fail_%03d_%s_%d.png", int(d*100), near?"n":"f", i); cv::imwrite(nm, s.image);
           printf("FAIL %s truth tl %.1f %.1f br %.1f %.1f got %d %.1f %.1f %.1f %.1f\n", nm, cs.tl.px.x(), cs.tl.px.y(), cs.br.px.x(), cs.br.px.y(), f.found, f.tl.x, f.tl.y, f.br.x, f.br.y); }
         if (false) { cv::imwrite("/tmp/vis_" + std::to_string(int(d*100)) + (near?"n":"f") + ".png", s.image);
           cv::imwrite("/tmp/visb_" + std::to_string(int(d*100)) + (near?"n":"f") + ".png", det.binary()*255);

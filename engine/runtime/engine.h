@@ -1,0 +1,139 @@
+#pragma once
+// The engine: one tick per frame (features, control, arbitration, command) on its own thread.
+// It never touches a widget; observers get an immutable snapshot per tick, and everything they
+// change (parameters, desired features, start/stop, e-stop) is applied at the next tick boundary.
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
+
+#include "behavior/arbiter.h"
+#include "behavior/tick_record.h"
+#include "config/params.h"
+#include "sim/target_truth.h"
+#include "vision/detector.h"
+
+namespace visgrasp {
+
+class Robot;
+class Renderer;
+struct RenderScene;
+struct SimCamera;
+namespace runtime {
+class FrameSource;
+class FrameGrabber;
+class Recorder;
+}  // namespace runtime
+
+// Everything one tick did, immutable once published.
+struct EngineSnapshot {
+  long tick = 0;
+  cv::Mat frame;                    // CV_8UC1, this tick's frame (shared, never written again)
+  vision::Detection detection;      // with candidates, for display
+  TickRecord record;                // features, desired, depth, command, joints, behaviour...
+  DesiredFeatures desired;
+  std::optional<TargetTruth> truth;  // simulation only
+  std::vector<BehaviorEvent> events;  // events of this tick
+  double detect_ms = 0, control_ms = 0, tick_ms = 0;  // timings of this tick
+  double latency_ms = 0;            // frame capture to command sent
+  long frames_dropped = 0;          // total so far (live sources: newest frame wins)
+  double frame_rate = 0, tick_rate = 0;  // measured, 1/s
+  bool recording = false;
+  bool running = false;
+  bool estop = false;
+  QString source, robot, link_state;
+};
+using SnapshotPtr = std::shared_ptr<const EngineSnapshot>;
+
+// How the engine paces its ticks.
+enum class Pace {
+  RealTime,  // live sources tick when a frame arrives; simulated and file sources at frame rate
+  Fast,      // as fast as possible (headless simulation, batch replays)
+};
+
+class Engine : public QObject {
+  Q_OBJECT
+ public:
+  explicit Engine(QObject* parent = nullptr);
+  ~Engine() override;
+
+  // ---- Thread-safe (any thread): take effect at the next tick boundary. ----
+  void setParams(const ParamSet& params);
+  void setDesired(const DesiredFeatures& desired);
+  // Emergency stop: zero velocity at once, latched until clearEmergencyStop().
+  void emergencyStop();
+  void clearEmergencyStop();
+  bool emergencyStopped() const { return estop_.load(); }
+  // The newest snapshot (nullptr before the first tick).
+  SnapshotPtr latest() const;
+  ParamSet params() const;
+
+ public slots:
+  // ---- Engine thread (invoke with Qt::QueuedConnection from elsewhere). ----
+  // Opens a source by URI (sim:SCENARIO, file:VIDEO, images:DIR, camera:N, gst:PIPELINE,
+  // run:DIR) and the robot ("sim" = the simulated robot of a sim: source; "serial:DEVICE").
+  // Emits failed(message) and returns false when either cannot be opened.
+  bool open(const QString& source_uri, const QString& robot_uri, Pace pace = Pace::RealTime);
+  void start();   // tick
+  void pause();   // stop ticking, robot stopped
+  void stopRun(); // pause and close the recording
+  void close();   // stop, release source and robot
+  // Records into a run folder from the next tick on (false + failed() when it cannot).
+  bool startRecording(const QString& dir);
+  void stopRecording();
+  // Runs ticks synchronously until the source ends, the outcome is final or `seconds` of
+  // engine time have passed (headless `run`, tests). Returns the number of ticks.
+  long runFor(double seconds);
+  // One tick now (tests, stepping a paused replay).
+  bool tickOnce();
+
+ signals:
+  // Emitted at most once per tick, only when the previous snapshot was taken (latest()),
+  // so a slow observer never queues snapshots up.
+  void snapshotReady();
+  void event(double time, const QString& kind, const QString& text);
+  void failed(const QString& message);
+  void finished(const QString& outcome);
+
+ private:
+  bool tick();
+  bool nextFrame(cv::Mat& frame, std::optional<TargetTruth>& truth, double& age_s);
+
+  // Pending changes (guarded by pending_mutex_), applied at the tick boundary.
+  mutable std::mutex pending_mutex_;
+  std::optional<ParamSet> pending_params_;
+  std::optional<DesiredFeatures> pending_desired_;
+  ParamSet params_;                 // engine thread
+  std::atomic<bool> estop_{false};
+  std::atomic<bool> snapshot_taken_{true};
+  mutable std::mutex latest_mutex_;
+  SnapshotPtr latest_;
+
+  // Engine thread only.
+  QTimer timer_;
+  Pace pace_ = Pace::RealTime;
+  QString source_uri_, robot_uri_;
+  std::unique_ptr<Robot> robot_;
+  std::unique_ptr<runtime::FrameSource> source_;
+  std::unique_ptr<runtime::FrameGrabber> grabber_;
+  std::unique_ptr<runtime::Recorder> recorder_;
+  std::unique_ptr<Arbiter> arbiter_;
+  std::unique_ptr<vision::Detector> detector_;
+  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<RenderScene> scene_;
+  std::unique_ptr<SimCamera> sim_;
+  CameraModel camera_;
+  double time_ = 0.0, dt_ = 1.0 / 30;
+  long ticks_ = 0;
+  quint32 seq_ = 0;
+  bool running_ = false;
+  Outcome last_outcome_ = Outcome::Running;
+  double rate_t0_ = 0;  // for the tick-rate estimate
+};
+
+}  // namespace visgrasp

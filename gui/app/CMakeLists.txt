@@ -1,0 +1,42 @@
+# The operator and tuning window: library visgrasp_app (everything but main.cpp, so the tests
+# link the window without its main) and the executable visgrasp.
+file(GLOB VISGRASP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM VISGRASP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(visgrasp_app STATIC ${VISGRASP_APP_SOURCES})
+add_library(visgrasp::app ALIAS visgrasp_app)
+set_target_properties(visgrasp_app PROPERTIES AUTOMOC ON LINKER_LANGUAGE CXX)
+target_compile_features(visgrasp_app PUBLIC cxx_std_20)
+target_include_directories(visgrasp_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(visgrasp_app PUBLIC visgrasp::plot visgrasp::runtime Qt6::Widgets
+                      Qt6::SerialPort PRIVATE visgrasp::warnings)
+# VISGRASP_HAVE_APP: tests/gui/window*_test.cpp compile to nothing in a test binary without it.
+target_compile_definitions(visgrasp_app PUBLIC VISGRASP_HAVE_APP
+  VISGRASP_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
+
+# Translations: the .qm files are embedded in the library under :/i18n. lupdate scans the
+# window's sources and the plot library's (their titles and legends appear in the window).
+file(GLOB VISGRASP_PLOT_TR_SOURCES ${PROJECT_SOURCE_DIR}/gui/plot/*.cpp)
+qt_add_translations(visgrasp_app
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/visgrasp_zh_TW.ts
+  SOURCES ${VISGRASP_APP_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
+          ${VISGRASP_PLOT_TR_SOURCES}
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -no-obsolete -locations none)
+
+add_executable(visgrasp main.cpp)
+target_link_libraries(visgrasp PRIVATE visgrasp::app visgrasp::warnings)
+
+# Temporary, until gui_tests links visgrasp::app: the window tests on their own.
+file(GLOB VISGRASP_APP_TEST_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/tests/gui/window*_test.cpp)
+if(VISGRASP_APP_TEST_SOURCES)
+  include(GoogleTest)
+  add_executable(visgrasp_app_tests ${VISGRASP_APP_TEST_SOURCES}
+                 ${PROJECT_SOURCE_DIR}/tests/gui/qt_environment.cpp)
+  set_target_properties(visgrasp_app_tests PROPERTIES AUTOMOC ON)
+  target_include_directories(visgrasp_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(visgrasp_app_tests PRIVATE visgrasp::app Qt6::Test GTest::gtest_main
+                        visgrasp::warnings)
+  gtest_discover_tests(visgrasp_app_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
