@@ -108,6 +108,8 @@ void BM_LinkCommandLatency(benchmark::State& state) {
   std::sort(samples.begin(), samples.end());
   auto pct = [&](double p) { return samples[std::size_t(p * double(samples.size() - 1))] * 1e6; };
   state.counters["p50_us"] = pct(0.5);
+  state.counters["p90_us"] = pct(0.9);
+  state.counters["p95_us"] = pct(0.95);
   state.counters["p99_us"] = pct(0.99);
   state.counters["max_us"] = samples.back() * 1e6;
   state.counters["wire_us_115200"] = 30 * 10 / 115200.0 * 1e6;

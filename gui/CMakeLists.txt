@@ -8,6 +8,6 @@ target_link_libraries(visgrasp_plot PUBLIC visgrasp::algo Qt6::Widgets Qt6::Char
                       PRIVATE visgrasp::warnings)
 
 # The operator window (visgrasp) and its library.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
   add_subdirectory(app)
 endif()

@@ -96,7 +96,7 @@ class Engine : public QObject {
   // Emitted at most once per tick, only when the previous snapshot was taken (latest()),
   // so a slow observer never queues snapshots up.
   void snapshotReady();
-  void event(double time, const QString& kind, const QString& text);
+  void engineEvent(double time, const QString& kind, const QString& text);
   void failed(const QString& message);
   void finished(const QString& outcome);
 
@@ -110,7 +110,7 @@ class Engine : public QObject {
   std::optional<DesiredFeatures> pending_desired_;
   ParamSet params_;                 // engine thread
   std::atomic<bool> estop_{false};
-  std::atomic<bool> snapshot_taken_{true};
+  mutable std::atomic<bool> snapshot_taken_{true};
   mutable std::mutex latest_mutex_;
   SnapshotPtr latest_;
 

@@ -15,7 +15,7 @@ namespace visgrasp::runtime {
 
 namespace {
 
-constexpr int kPngCompression = 1;  // fastest zlib level: ~3x faster than the default 3, ~10% larger
+constexpr int kPngCompression = 1;  // fastest zlib level, with the RLE strategy (docs/runs.md)
 constexpr double kDefaultVideoRate = 30.0;
 
 QString nowIsoUtc() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs); }
@@ -86,15 +86,33 @@ bool Recorder::writeRunJson(QString* error) {
   return true;
 }
 
-bool Recorder::writeFrame(const cv::Mat& grey, QString* error) {
+bool Recorder::openVideo(cv::Size size, QString* error) {
+  const std::string path = QDir(dir_).filePath("video.avi").toStdString();
+  const double fps = info_.frame_rate > 0.0 ? info_.frame_rate : kDefaultVideoRate;
+  const int fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  // FFmpeg's MJPG encoder first; OpenCV's built-in MJPEG writer if FFmpeg is unavailable.
+  for (int api : {int(cv::CAP_FFMPEG), int(cv::CAP_OPENCV_MJPEG)}) {
+    if (video_.open(path, api, fourcc, fps, size, /*isColor=*/false)) {
+      video_backend_ = QString::fromStdString(video_.getBackendName());
+      return true;
+    }
+  }
+  if (error) *error = QString::fromStdString(path) + ": cannot open an MJPG writer";
+  return false;
+}
+
+bool Recorder::writeFrame(const FrameJob& job, QString* error) {
   const auto fail = [&](const QString& what) {
     if (error) *error = what;
     return false;
   };
   // Lossless copy first, written under a temporary name and renamed: a kill leaves either a
   // whole frames/NNNNNN.png or an ignored NNNNNN.png.part, never a torn frame.
-  const QString name = QDir(dir_).filePath(QString("frames/%1.png").arg(ticks_, 6, 10, QChar('0')));
-  if (!cv::imencode(".png", grey, png_, {cv::IMWRITE_PNG_COMPRESSION, kPngCompression}))
+  const QString name =
+      QDir(dir_).filePath(QString("frames/%1.png").arg(job.index, 6, 10, QChar('0')));
+  if (!cv::imencode(".png", job.grey, png_,
+                    {cv::IMWRITE_PNG_COMPRESSION, kPngCompression, cv::IMWRITE_PNG_STRATEGY,
+                     cv::IMWRITE_PNG_STRATEGY_RLE}))
     return fail(name + ": PNG encoding failed");
   QFile part(name + ".part");
   if (!part.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
@@ -104,22 +122,34 @@ bool Recorder::writeFrame(const cv::Mat& grey, QString* error) {
   part.close();
   if (!QFile::rename(part.fileName(), name))
     return fail(name + ": cannot rename from " + QFileInfo(part.fileName()).fileName());
-
-  if (!video_.isOpened()) {
-    const std::string path = QDir(dir_).filePath("video.avi").toStdString();
-    const double fps = info_.frame_rate > 0.0 ? info_.frame_rate : kDefaultVideoRate;
-    const int fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
-    // FFmpeg's MJPG encoder first; OpenCV's built-in MJPEG writer if FFmpeg is unavailable.
-    for (int api : {int(cv::CAP_FFMPEG), int(cv::CAP_OPENCV_MJPEG)}) {
-      if (video_.open(path, api, fourcc, fps, grey.size(), /*isColor=*/false)) {
-        video_backend_ = QString::fromStdString(video_.getBackendName());
-        break;
-      }
-    }
-    if (!video_.isOpened()) return fail(QString::fromStdString(path) + ": cannot open an MJPG writer");
-  }
-  video_.write(grey);
+  video_.write(job.grey);
   return true;
+}
+
+void Recorder::writerLoop() {
+  for (;;) {
+    FrameJob job;
+    bool failed;
+    {
+      std::unique_lock lock(queue_mutex_);
+      queue_cv_.wait(lock, [&] { return !queue_.empty() || closing_; });
+      if (queue_.empty()) return;  // closing, all written
+      job = std::move(queue_.front());
+      queue_.pop_front();
+      failed = !writer_error_.isEmpty();
+    }
+    queue_cv_.notify_all();  // room in the queue
+    if (failed) continue;    // keep frames/ contiguous: nothing is written after a failure
+    QString error;
+    if (!writeFrame(job, &error)) {
+      qCWarning(lcRecorder).noquote() << error;
+      {
+        std::lock_guard lock(queue_mutex_);
+        writer_error_ = error;
+      }
+      queue_cv_.notify_all();
+    }
+  }
 }
 
 bool Recorder::record(const Frame& frame, const TickRecord& tick, QString* error) {
@@ -130,11 +160,8 @@ bool Recorder::record(const Frame& frame, const TickRecord& tick, QString* error
   if (stopped_) return fail("already stopped");
   if (frame.grey.empty() || frame.grey.type() != CV_8UC1)
     return fail(QString("frame %1 is not an 8-bit grey image").arg(frame.index));
-  if (info_.frame_size.empty()) {
-    info_.frame_size = frame.grey.size();
-    QString why;
-    if (!writeRunJson(&why)) return fail(why);
-  } else if (frame.grey.size() != info_.frame_size) {
+  if (!video_.isOpened() && info_.frame_size.empty()) info_.frame_size = frame.grey.size();
+  if (frame.grey.size() != info_.frame_size) {
     return fail(QString("frame %1 is %2x%3 px, the run is %4x%5 px")
                     .arg(frame.index)
                     .arg(frame.grey.cols)
@@ -143,7 +170,17 @@ bool Recorder::record(const Frame& frame, const TickRecord& tick, QString* error
                     .arg(info_.frame_size.height));
   }
   QString why;
-  if (!writeFrame(frame.grey, &why)) return fail(why);
+  if (!video_.isOpened()) {
+    if (!openVideo(info_.frame_size, &why) || !writeRunJson(&why)) return fail(why);
+    writer_ = std::thread([this] { writerLoop(); });
+  }
+  {
+    std::unique_lock lock(queue_mutex_);
+    queue_cv_.wait(lock, [&] { return queue_.size() < kFrameQueue || !writer_error_.isEmpty(); });
+    if (!writer_error_.isEmpty()) return fail(writer_error_);
+    queue_.push_back({ticks_, frame.grey.clone()});
+  }
+  queue_cv_.notify_all();
   try {
     telemetry_->write(tick);
   } catch (const std::exception& e) {
@@ -166,6 +203,14 @@ void Recorder::event(double time, const QString& kind, const QString& text) {
 bool Recorder::stop(QString* error) {
   if (stopped_) return true;
   stopped_ = true;
+  if (writer_.joinable()) {
+    {
+      std::lock_guard lock(queue_mutex_);
+      closing_ = true;
+    }
+    queue_cv_.notify_all();
+    writer_.join();
+  }
   end_time_ = nowIsoUtc();
   if (video_.isOpened()) video_.release();
   {
@@ -174,7 +219,12 @@ bool Recorder::stop(QString* error) {
   }
   telemetry_.reset();
   qCInfo(lcRecorder).noquote() << "recorded" << ticks_ << "ticks to" << dir_;
-  return writeRunJson(error);
+  const bool json_ok = writeRunJson(error);
+  if (!writer_error_.isEmpty()) {
+    if (error) *error = "recorder " + dir_ + ": " + writer_error_;
+    return false;
+  }
+  return json_ok;
 }
 
 QString newRunDir(const QString& parent) {

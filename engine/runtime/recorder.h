@@ -1,16 +1,20 @@
 #pragma once
 // Writes a run folder (docs/runs.md): every frame as a lossless PNG in frames/ (the copy that
 // survives a crash and that replay reads) and in video.avi (MJPG, for viewing), one telemetry.csv
-// row per tick, events.csv, config.yaml and run.json. Each row and frame is on disk (in the
-// kernel's page cache) before record() returns, so a killed process loses at most the tick in
-// progress.
+// row per tick, events.csv, config.yaml and run.json. Rows are on disk (in the kernel's page
+// cache) when record() returns; frames are encoded and written by the recorder's own thread
+// through a bounded queue (kFrameQueue frames; record() waits when it is full, never drops), so
+// a killed process loses at most the frames still queued.
 //
 // Threads: construct, record() and stop() on one thread (the engine's); event() may be called
-// from any thread.
+// from any thread; the writer thread owns the PNG encoding and video.avi writes.
 #include <QFile>
 #include <QString>
+#include <condition_variable>
+#include <deque>
 #include <memory>
 #include <mutex>
+#include <thread>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 #include <vector>
@@ -40,6 +44,8 @@ struct RunEvent {
 
 class Recorder {
  public:
+  static constexpr size_t kFrameQueue = 16;  // frames waiting for the writer thread, at most
+
   // Creates `dir` (which must not exist or be empty), writes config.yaml (`params`), run.json,
   // and the headers of telemetry.csv and events.csv. Throws ConfigError naming the file.
   Recorder(const QString& dir, const RunInfo& info, const ParamSet& params);
@@ -47,32 +53,50 @@ class Recorder {
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  // Records one tick: its frame (frames/NNNNNN.png, NNNNNN = ticks() before the call, and
-  // video.avi), then its telemetry row. False with a message (disk full, frame size changed,
-  // after stop()); the run folder stays readable up to the last successful call.
+  // Records one tick: queues its frame (frames/NNNNNN.png, NNNNNN = ticks() before the call,
+  // and video.avi) and writes its telemetry row. False with a message (frame size changed, a
+  // write failed — possibly for an earlier frame, reported here —, after stop()); the run folder
+  // stays readable up to the failure.
   bool record(const Frame& frame, const TickRecord& tick, QString* error);
   // One events.csv row, flushed. `kind` must not be empty; text may hold any characters.
   void event(double time, const QString& kind, const QString& text);
-  // Finishes video.avi (writes its index) and run.json (end time, counts). False with a
-  // message if a file could not be finished; idempotent.
+  // Writes the queued frames, finishes video.avi (writes its index) and run.json (end time,
+  // counts). False with a message if something could not be written; idempotent.
   bool stop(QString* error);
 
   long ticks() const { return ticks_; }
   const QString& dir() const { return dir_; }
 
  private:
+  struct FrameJob {
+    long index;
+    cv::Mat grey;
+  };
   bool writeRunJson(QString* error);
-  bool writeFrame(const cv::Mat& grey, QString* error);
+  bool openVideo(cv::Size size, QString* error);
+  void writerLoop();
+  bool writeFrame(const FrameJob& job, QString* error);  // writer thread
 
+  // Engine thread.
   QString dir_;
   RunInfo info_;
   QString start_time_, end_time_;
   long ticks_ = 0;
   bool stopped_ = false;
   std::unique_ptr<TelemetryWriter> telemetry_;
-  cv::VideoWriter video_;
   QString video_backend_;
-  std::vector<uchar> png_;  // encode buffer, reused
+
+  // Opened by the engine thread at the first frame, then written only by the writer thread
+  // until stop() has joined it.
+  cv::VideoWriter video_;
+  std::vector<uchar> png_;  // writer thread: encode buffer, reused
+  std::thread writer_;
+
+  std::mutex queue_mutex_;  // guards the four below
+  std::condition_variable queue_cv_;
+  std::deque<FrameJob> queue_;
+  bool closing_ = false;
+  QString writer_error_;  // first write failure; later frames are not written
 
   std::mutex events_mutex_;  // guards events_
   QFile events_;

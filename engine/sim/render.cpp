@@ -156,6 +156,8 @@ class Tracer {
     can_bottom_ = can_top_ + spec_.can_height;
     cc_ = ot_.x() * ot_.x() + ot_.z() * ot_.z() - radius_ * radius_;
     inside_can_ = cc_ <= 0 && ot_.y() >= can_top_ && ot_.y() <= can_bottom_;
+    stripe_top_ = spec_.bandTop(2) + spec_.stripe_margin - 1e-9;
+    stripe_bottom_ = spec_.bandBottom(2) - spec_.stripe_margin + 1e-9;
     if (sc.wall.enabled) {
       wall_n_ = sc.wall.normal_w.normalized();
       wall_side_ = wall_n_.dot(o_ - sc.wall.point_w);
@@ -301,6 +303,22 @@ class Tracer {
     }
   }
 
+  // Radiance of a pixel whose four corners are on the can's side: the print box-filtered over
+  // the footprint's bounds in (h, phi), times the mean lighting.
+  double sideFiltered(const Sample& a, const Sample& b, const Sample& c, const Sample& d) const {
+    const double phi_a = std::atan2(a.Ts, -a.Tt);
+    double h0 = a.s, h1 = a.s, p0 = phi_a, p1 = phi_a;
+    for (const Sample* q : {&b, &c, &d}) {
+      h0 = std::min(h0, q->s);
+      h1 = std::max(h1, q->s);
+      const double phi = phi_a + std::remainder(std::atan2(q->Ts, -q->Tt) - phi_a,
+                                                2 * std::numbers::pi);
+      p0 = std::min(p0, phi);
+      p1 = std::max(p1, phi);
+    }
+    return targetAlbedoBox(spec_, h0, h1, p0, p1) * 0.25 * (a.shade + b.shade + c.shade + d.shade);
+  }
+
   // Point-sampled radiance.
   double value(const Sample& s) const {
     switch (s.id) {
@@ -374,9 +392,12 @@ class Tracer {
         const double px = ot_.x() + t * dtx, pz = ot_.z() + t * dtz;
         const double nx = px / radius_, nz = pz / radius_;  // outward normal in {T}
         s.id = kSide;
-        s.s = y + half_h_;            // h: down from the top of V1
-        s.t = std::atan2(px, -pz);    // phi (target_spec.h)
-        s.albedo = float(targetAlbedo(spec_, s.s, s.t));
+        s.s = y + half_h_;  // h: down from the top of V1
+        s.Ts = px;          // plan position in {T}, for phi (target_spec.h) when needed
+        s.Tt = pz;
+        // The angle only matters on the stripe rows of V3 (atan2 is the dearest step here).
+        const bool stripes = s.s >= stripe_top_ && s.s <= stripe_bottom_;
+        s.albedo = float(targetAlbedo(spec_, s.s, stripes ? std::atan2(px, -pz) : 0.0));
         // Normal back to {W}: n_w = Ryaw n_t.
         const double nwx = cyaw_ * nx + syaw_ * nz, nwz = -syaw_ * nx + cyaw_ * nz;
         s.shade = float(sc_.light.ambient +
@@ -405,6 +426,7 @@ class Tracer {
   Eigen::Vector3d o_, dx_, dy_, base_, light_;
   Eigen::Vector3d ot_;  // camera centre in {T}
   double cyaw_ = 1, syaw_ = 0, radius_ = 0, half_h_ = 0, can_top_ = 0, can_bottom_ = 0, cc_ = 0;
+  double stripe_top_ = 0, stripe_bottom_ = 0;
   bool inside_can_ = false;
   Eigen::Vector3d wall_n_ = Eigen::Vector3d::Zero(), wall_tangent_ = Eigen::Vector3d::Zero();
   double wall_side_ = 0;
@@ -458,6 +480,8 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
                                           std::min(c.albedo, d.albedo)) <
                              0.02f) {
         v = 0.25 * (a.radiance + b.radiance + c.radiance + d.radiance);
+      } else if (same && a.id == kSide) {
+        v = tr.sideFiltered(a, b, c, d);
       } else {
         v = 0;
         for (const auto& off : pattern)

@@ -19,7 +19,7 @@ file(GLOB VISGRASP_PLOT_TR_SOURCES ${PROJECT_SOURCE_DIR}/gui/plot/*.cpp)
 qt_add_translations(visgrasp_app
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/visgrasp_zh_TW.ts
   SOURCES ${VISGRASP_APP_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
-          ${VISGRASP_PLOT_TR_SOURCES}
+          ${VISGRASP_PLOT_TR_SOURCES} ${PROJECT_SOURCE_DIR}/engine/robot/serial_link.cpp
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -no-obsolete -locations none)
 

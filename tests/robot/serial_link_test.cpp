@@ -20,6 +20,9 @@ TEST_F(LinkTest, HandshakeReachesStreaming) {
   std::vector<QString> names;
   std::vector<HelloAck> hellos;
   std::vector<QString> traffic;
+  std::vector<LinkStats> stats;
+  QObject::connect(&host, &SerialLink::statsChanged,
+                   [&](const LinkStats& s) { stats.push_back(s); });
   QObject::connect(&host, &SerialLink::linkStateChanged,
                    [&](LinkState, const QString& name) { names.push_back(name); });
   QObject::connect(&host, &SerialLink::helloReceived,
@@ -66,6 +69,12 @@ TEST_F(LinkTest, HandshakeReachesStreaming) {
   EXPECT_TRUE(seen("RX HELLO_ACK #"));
   EXPECT_TRUE(seen("RX STATE #"));
   EXPECT_EQ(host.stats().crc_errors, 0u);
+  // Statistics are published, coalesced (at most every 100 ms), and they grow.
+  ASSERT_TRUE(waitFor([&] { return stats.size() >= 2; }, 1000));
+  EXPECT_GT(stats.back().frames_received, stats.front().frames_received);
+  EXPECT_GT(stats.back().bytes_received, 0u);
+  EXPECT_GE(stats.back().frames_sent, 1u);
+  EXPECT_LE(stats.size(), std::size_t(states));  // fewer updates than frames
 }
 
 TEST_F(LinkTest, VelocityCommandsArriveWithTheirSequence) {

@@ -23,8 +23,11 @@ struct Shot {
 // One view: camera at the world origin pitched by `pitch` (rad, positive looks up); target axis
 // at plan distance d, seen at horizontal angle az (rad, positive right), pattern centre at
 // height dy in {W} (y down), turned by yaw. Light and noise from the params.
+// `table`: the can stands on a table (whose front edge hides the can's bottom when the camera is
+// below the table top); otherwise the can stands on nothing (so it can be anywhere in view).
 inline Shot renderShot(const ParamSet& params, const TargetSpec& spec, double d, double az,
-                       double dy, double yaw, double pitch, std::mt19937& rng) {
+                       double dy, double yaw, double pitch, std::mt19937& rng,
+                       bool table = false) {
   static thread_local Renderer renderer;
   const CameraModel cam = CameraModel::fromParams(params);
   Pose wMc;
@@ -32,6 +35,7 @@ inline Shot renderShot(const ParamSet& params, const TargetSpec& spec, double d,
   const double x = d * std::sin(az), z = d * std::cos(az);
   const double support_y = dy + spec.can_height - spec.referenceBelowCanTop();
   RenderScene scene = makeRenderScene(params, spec, x, z, yaw, support_y);
+  if (!table) scene.boxes.clear();
   Shot s;
   s.distance = d;
   renderer.render(scene, cam, wMc, RenderOptions::fromParams(params), rng, s.image);

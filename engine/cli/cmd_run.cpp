@@ -1,0 +1,91 @@
+// visgrasp-cli run: the engine headless, on any frame source, with a robot, optionally recording.
+#include <QCoreApplication>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+#include <cmath>
+
+#include "cli_common.h"
+#include "command.h"
+#include "runtime/engine.h"
+
+namespace visgrasp::cli {
+namespace {
+
+int runRun(const QStringList& args) {
+  const QString name = "run";
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "Runs the engine without a window: frames from --source, commands to --robot, one tick "
+      "per frame; prints each behaviour event and, at the end, a JSON summary line.");
+  parser.addOption({"source", "Frame source: sim:SCENARIO, file:VIDEO, images:DIR, camera:N, "
+                              "gst:PIPELINE or run:DIR.", "URI"});
+  parser.addOption({"robot", "Robot: sim (the simulator of a sim: source) or none.", "ROBOT",
+                    "sim"});
+  parser.addOption({"record", "Record the run into this folder.", "DIR"});
+  parser.addOption({"duration", "Stop after this many seconds of engine time.", "S", "60"});
+  parser.addOption({"realtime", "Tick at the source's frame rate instead of as fast as possible."});
+  parser.addOption({"param", "Override a declared parameter (repeatable).", "KEY=VALUE"});
+  int code = 0;
+  if (!parseArgs(parser, name, args, code)) return code;
+  if (!parser.isSet("source")) return usageError(name, "--source URI is required");
+  bool ok = false;
+  const double duration = parser.value("duration").toDouble(&ok);
+  if (!ok || !(duration > 0)) return usageError(name, "--duration needs a positive number (s)");
+  ParamSet params;
+  try {
+    for (const QString& a : parser.values("param")) params.applyOverride(a.toStdString());
+  } catch (const ConfigError& e) {
+    return usageError(name, QString::fromStdString(e.what()));
+  }
+
+  int argc = 1;
+  char arg0[] = "visgrasp-cli";
+  char* argv[] = {arg0, nullptr};
+  QCoreApplication app(argc, argv);
+  Engine engine;
+  QTextStream out(stdout), err(stderr);
+  QString failure;
+  QObject::connect(&engine, &Engine::failed, [&](const QString& m) {
+    failure = m;
+    err << "visgrasp-cli run: " << m << "\n";
+    err.flush();
+  });
+  QObject::connect(&engine, &Engine::engineEvent, [&](double t, const QString& kind, const QString& text) {
+    out << QString::number(t, 'f', 3) << " " << kind << ": " << text << "\n";
+    out.flush();
+  });
+  QString outcome = "running";
+  QObject::connect(&engine, &Engine::finished, [&](const QString& o) { outcome = o; });
+  if (!params.modified().empty()) engine.setParams(params);
+  const Pace pace = parser.isSet("realtime") ? Pace::RealTime : Pace::Fast;
+  if (!engine.open(parser.value("source"), parser.value("robot"), pace)) return 1;
+  if (parser.isSet("record") && !engine.startRecording(parser.value("record"))) return 1;
+  long ticks = 0;
+  if (pace == Pace::Fast) {
+    ticks = engine.runFor(duration);
+  } else {
+    engine.start();
+    QObject::connect(&engine, &Engine::finished, &app, &QCoreApplication::quit);
+    QTimer::singleShot(int(duration * 1000), &app, &QCoreApplication::quit);
+    app.exec();
+  }
+  engine.stopRun();
+  const SnapshotPtr last = engine.latest();
+  if (last) ticks = last->tick + 1;
+  QJsonObject summary;
+  summary["outcome"] = outcome;
+  summary["ticks"] = double(ticks);
+  summary["time_s"] = last ? last->record.time : 0.0;
+  summary["frames_dropped"] = last ? double(last->frames_dropped) : 0.0;
+  if (last && std::isfinite(last->record.target_distance))
+    summary["final_distance_m"] = last->record.target_distance;
+  out << QJsonDocument(summary).toJson(QJsonDocument::Compact) << "\n";
+  engine.close();
+  return failure.isEmpty() ? 0 : 1;
+}
+
+const Registrar reg("run", "Run the engine headless on a frame source and a robot", runRun);
+
+}  // namespace
+}  // namespace visgrasp::cli

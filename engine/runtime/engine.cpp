@@ -1,0 +1,392 @@
+#include "runtime/engine.h"
+
+#include <QElapsedTimer>
+#include <QLoggingCategory>
+#include <chrono>
+#include <random>
+
+#include "behavior/tick_core.h"
+#include "runtime/frame_grabber.h"
+#include "runtime/frame_source.h"
+#include "runtime/recorder.h"
+#include "runtime/robot.h"
+#include "sim/render.h"
+#include "sim/scenario.h"
+
+Q_LOGGING_CATEGORY(lcEngine, "visgrasp.engine")
+
+namespace visgrasp {
+
+// The simulator as a frame source: renders the simulated robot's current view of its world.
+struct SimCamera {
+  Scenario scenario;
+  RenderScene scene;
+  RenderOptions options;
+  std::mt19937 rng;
+  Renderer renderer;
+  Pose previous;
+  bool has_previous = false;
+};
+
+namespace {
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+Engine::Engine(QObject* parent) : QObject(parent) {
+  timer_.setTimerType(Qt::PreciseTimer);
+  connect(&timer_, &QTimer::timeout, this, [this] { tick(); });
+}
+
+Engine::~Engine() { close(); }
+
+void Engine::setParams(const ParamSet& params) {
+  std::lock_guard lock(pending_mutex_);
+  pending_params_ = params;
+}
+
+void Engine::setDesired(const DesiredFeatures& desired) {
+  std::lock_guard lock(pending_mutex_);
+  pending_desired_ = desired;
+}
+
+ParamSet Engine::params() const {
+  std::lock_guard lock(pending_mutex_);
+  return pending_params_ ? *pending_params_ : params_;
+}
+
+void Engine::emergencyStop() {
+  estop_.store(true);
+  // The shortest path to the robot: the engine thread handles it as soon as the current tick
+  // ends, whatever the caller's thread is doing; the next ticks send zero while latched.
+  QMetaObject::invokeMethod(this, [this] {
+    if (robot_) robot_->stop();
+    emit engineEvent(time_, "safety", tr("emergency stop"));
+  }, Qt::QueuedConnection);
+}
+
+void Engine::clearEmergencyStop() { estop_.store(false); }
+
+SnapshotPtr Engine::latest() const {
+  std::lock_guard lock(latest_mutex_);
+  snapshot_taken_.store(true);
+  return latest_;
+}
+
+bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace) {
+  close();
+  pace_ = pace;
+  source_uri_ = source_uri;
+  robot_uri_ = robot_uri.isEmpty() ? QStringLiteral("sim") : robot_uri;
+  QString error;
+  DesiredFeatures desired;
+  {
+    std::lock_guard lock(pending_mutex_);
+    if (pending_params_) params_ = *pending_params_;
+    pending_params_.reset();
+  }
+  try {
+    if (source_uri.startsWith("sim:")) {
+      sim_ = std::make_unique<SimCamera>();
+      Scenario& sc = sim_->scenario;
+      sc = loadScenario(source_uri.mid(4).toStdString());
+      // Overrides the user set (GUI tuning) win over the scenario's own values.
+      for (const auto& name : params_.modified()) sc.params.set(name, params_.get(name), "engine");
+      finalizeScenario(sc);
+      params_ = sc.params;
+      sim_->rng.seed(sc.seed);
+      const TargetPlacement& p = sc.world.target_start;
+      sim_->scene = makeRenderScene(sc.params, sc.world.target, p.center_w.x(), p.center_w.z(),
+                                    p.yaw, sc.support_y);
+      sim_->options = RenderOptions::fromParams(sc.params);
+      dt_ = sc.dt();
+      if (sc.far.enabled) desired.far = sc.far.features, desired.far_tilt = sc.far.tilt;
+      if (sc.near.enabled) desired.near = sc.near.features, desired.near_tilt = sc.near.tilt;
+      if (robot_uri_ == "sim") {
+        robot_ = std::make_unique<SimRobot>(sc.world);
+      }
+    } else {
+      source_ = runtime::makeFrameSource(source_uri, &error);
+      if (!source_ || !source_->open(&error)) {
+        emit failed(tr("Cannot open the source %1: %2").arg(source_uri, error));
+        close();
+        return false;
+      }
+      dt_ = source_->frameRate() > 0 ? 1.0 / source_->frameRate() : 1.0 / 30;
+      if (source_->live()) {
+        grabber_ = std::make_unique<runtime::FrameGrabber>(std::move(source_));
+        connect(grabber_.get(), &runtime::FrameGrabber::frameReady, this, [this] {
+          if (running_ && pace_ == Pace::RealTime) tick();
+        });
+        connect(grabber_.get(), &runtime::FrameGrabber::sourceError, this,
+                [this](const QString& m) {
+                  if (robot_) robot_->stop();
+                  emit failed(tr("Camera: %1").arg(m));
+                });
+        if (!grabber_->start(&error)) {
+          emit failed(tr("Cannot start the camera %1: %2").arg(source_uri, error));
+          close();
+          return false;
+        }
+      }
+    }
+  } catch (const ConfigError& e) {
+    emit failed(QString::fromStdString(e.what()));
+    close();
+    return false;
+  }
+  if (!robot_ && robot_uri_ != "none" && robot_uri_ != "sim") {
+    emit failed(tr("Unknown robot '%1' (use sim or none)").arg(robot_uri_));
+    close();
+    return false;
+  }
+  if (robot_) {
+    connect(robot_.get(), &Robot::problem, this, [this](const QString& m) {
+      emit engineEvent(time_, "robot", m);
+    });
+    if (!robot_->start(&error)) {
+      emit failed(tr("Cannot start the robot %1: %2").arg(robot_uri_, error));
+      close();
+      return false;
+    }
+  }
+  {
+    std::lock_guard lock(pending_mutex_);
+    if (pending_desired_) desired = *pending_desired_;
+    pending_desired_.reset();
+  }
+  camera_ = CameraModel::fromParams(params_);
+  const RobotModel model = RobotModel::fromParams(params_);
+  arbiter_ = std::make_unique<Arbiter>(model, camera_, BehaviorConfig::fromParams(params_));
+  arbiter_->setDesired(desired);
+  vision::DetectorConfig dc = vision::DetectorConfig::fromParams(params_);
+  if (sim_) {
+    TargetFamily family;
+    family.targets.push_back(sim_->scenario.world.target);
+    dc.family = family;
+  }
+  detector_ = std::make_unique<vision::Detector>(dc);
+  time_ = 0;
+  ticks_ = 0;
+  seq_ = 0;
+  last_outcome_ = Outcome::Running;
+  timer_.setInterval(pace_ == Pace::Fast ? 0 : int(std::lround(dt_ * 1000)));
+  qCInfo(lcEngine) << "opened" << source_uri << "robot" << robot_uri_ << "dt" << dt_;
+  return true;
+}
+
+void Engine::start() {
+  if (!arbiter_) return;
+  running_ = true;
+  if (!grabber_ || pace_ == Pace::Fast) timer_.start();
+}
+
+void Engine::pause() {
+  running_ = false;
+  timer_.stop();
+  if (robot_) robot_->stop();
+}
+
+void Engine::stopRun() {
+  pause();
+  stopRecording();
+}
+
+void Engine::close() {
+  stopRun();
+  if (grabber_) grabber_->stop();
+  grabber_.reset();
+  source_.reset();
+  robot_.reset();
+  sim_.reset();
+  arbiter_.reset();
+  detector_.reset();
+}
+
+bool Engine::startRecording(const QString& dir) {
+  runtime::RunInfo info;
+  info.source = source_uri_;
+  info.robot = robot_uri_;
+  info.frame_rate = 1.0 / dt_;
+  if (sim_) info.scenario = QString::fromStdString(sim_->scenario.name);
+  try {
+    recorder_ = std::make_unique<runtime::Recorder>(dir, info, params_);
+  } catch (const std::exception& e) {
+    emit failed(tr("Cannot record into %1: %2").arg(dir, QString::fromStdString(e.what())));
+    recorder_.reset();
+    return false;
+  }
+  return true;
+}
+
+void Engine::stopRecording() {
+  if (!recorder_) return;
+  QString error;
+  if (!recorder_->stop(&error)) emit failed(tr("Recording: %1").arg(error));
+  recorder_.reset();
+}
+
+long Engine::runFor(double seconds) {
+  if (!arbiter_) return 0;
+  running_ = true;
+  long n = 0;
+  while (running_ && time_ < seconds - 1e-9 && last_outcome_ == Outcome::Running) {
+    if (!tick()) break;
+    ++n;
+  }
+  if (robot_) robot_->stop();
+  return n;
+}
+
+bool Engine::tickOnce() { return arbiter_ && tick(); }
+
+bool Engine::nextFrame(cv::Mat& frame, std::optional<TargetTruth>& truth, double& age_s) {
+  age_s = 0;
+  if (sim_) {
+    auto* sim_robot = dynamic_cast<SimRobot*>(robot_.get());
+    if (!sim_robot) return false;
+    const World& world = sim_robot->world();
+    const Pose wMc = world.cameraPose();
+    sim_->scene.placement = world.target();
+    const bool blur = sim_->options.blur_samples > 1 && sim_->has_previous;
+    sim_->renderer.render(sim_->scene, camera_, wMc, sim_->options, sim_->rng, frame,
+                          blur ? &sim_->previous : nullptr);
+    sim_->previous = wMc;
+    sim_->has_previous = true;
+    truth = targetTruth(sim_->scenario.world.target, world.target(), wMc, camera_);
+    return true;
+  }
+  QString error;
+  std::optional<runtime::Frame> f;
+  if (grabber_) {
+    f = grabber_->takeNewest();
+  } else if (source_) {
+    f = source_->read(&error);
+    for (const QString& w : source_->takeWarnings()) emit engineEvent(time_, "source", w);
+  }
+  if (!f) {
+    if (!error.isEmpty()) emit failed(tr("Source: %1").arg(error));
+    return false;
+  }
+  frame = f->grey;
+  return !frame.empty();
+}
+
+bool Engine::tick() {
+  const auto t0 = std::chrono::steady_clock::now();
+  // Tick boundary: parameters and desired features change here, atomically.
+  {
+    std::lock_guard lock(pending_mutex_);
+    if (pending_params_) {
+      params_ = *pending_params_;
+      pending_params_.reset();
+      arbiter_->setConfig(BehaviorConfig::fromParams(params_));
+      vision::DetectorConfig dc = vision::DetectorConfig::fromParams(params_);
+      dc.family = detector_->config().family;
+      detector_->setConfig(dc);
+    }
+    if (pending_desired_) {
+      arbiter_->setDesired(*pending_desired_);
+      pending_desired_.reset();
+    }
+  }
+  auto snap = std::make_shared<EngineSnapshot>();
+  double age = 0;
+  const bool have_frame = nextFrame(snap->frame, snap->truth, age);
+  if (!have_frame && !grabber_) {
+    // The source ended (or failed): stop the robot and the run.
+    if (robot_) robot_->stop();
+    running_ = false;
+    timer_.stop();
+    emit finished(tr("source ended"));
+    return false;
+  }
+  const auto t_detect = std::chrono::steady_clock::now();
+  if (have_frame) snap->detection = detector_->detect(snap->frame);
+  snap->detect_ms = msSince(t_detect);
+
+  const TargetTruth* truth = snap->truth ? &*snap->truth : nullptr;
+  Perception seen = perceptionFromDetection(snap->detection, params_.getChoice("sim.depth"), truth);
+  seen.frame_age = age;
+  RobotFeedback fb;
+  if (robot_) fb = robot_->feedback();
+  if (auto* run = dynamic_cast<runtime::RunSource*>(source_.get()); run && !robot_) {
+    // Replaying a run without a robot: the recorded joint states stand in for the encoders.
+    const auto& rec = run->recordedTicks();
+    if (ticks_ < long(rec.size())) {
+      fb.arm = rec[size_t(ticks_)].arm;
+      fb.odometry = rec[size_t(ticks_)].base;
+    }
+  }
+  SafetyInputs safety;
+  safety.estop = estop_.load();
+  safety.frame_missing = !have_frame;
+  const auto t_control = std::chrono::steady_clock::now();
+  const Decision d = arbiter_->tick(seen, fb, safety, time_, dt_);
+  snap->control_ms = msSince(t_control);
+  if (robot_) {
+    if (estop_.load()) robot_->stop();
+    else robot_->send(d.u, d.close_gripper, ++seq_);
+  }
+  snap->record = makeTickRecord(time_, ticks_, seen, d, fb, truth);
+  if (estop_.load()) snap->record.u.setZero();
+  if (sim_) {
+    if (auto* sim_robot = dynamic_cast<SimRobot*>(robot_.get()))
+      snap->record.base = sim_robot->world().truth().base;
+  }
+  snap->desired = arbiter_->desired();
+  snap->events = arbiter_->takeEvents();
+  for (const auto& e : snap->events)
+    emit engineEvent(e.time, QString::fromStdString(e.kind), QString::fromStdString(e.text));
+
+  if (recorder_) {
+    QString error;
+    runtime::Frame f{snap->frame, ticks_, time_};
+    if (!recorder_->record(f, snap->record, &error)) {
+      emit failed(tr("Recording stopped: %1").arg(error));
+      recorder_.reset();
+    } else {
+      for (const auto& e : snap->events)
+        recorder_->event(e.time, QString::fromStdString(e.kind), QString::fromStdString(e.text));
+    }
+  }
+  if (robot_) robot_->advance(dt_);
+
+  snap->tick = ticks_;
+  snap->tick_ms = msSince(t0);
+  snap->latency_ms = snap->tick_ms + age * 1000;
+  snap->frames_dropped = grabber_ ? grabber_->dropped() : 0;
+  {
+    static thread_local QElapsedTimer wall;
+    if (!wall.isValid()) wall.start();
+    const double now = wall.nsecsElapsed() * 1e-9;
+    const double interval = now - rate_t0_;
+    rate_t0_ = now;
+    const double prev = latest_ ? latest_->tick_rate : 0;
+    const double rate = interval > 0 ? 1.0 / interval : 0;
+    snap->tick_rate = prev > 0 ? 0.9 * prev + 0.1 * rate : rate;
+    snap->frame_rate = snap->tick_rate;
+  }
+  snap->recording = recorder_ != nullptr;
+  snap->running = running_;
+  snap->estop = estop_.load();
+  snap->source = source_uri_;
+  snap->robot = robot_ ? robot_->describe() : tr("no robot");
+  {
+    std::lock_guard lock(latest_mutex_);
+    latest_ = std::move(snap);
+  }
+  ++ticks_;
+  time_ += dt_;
+  const Outcome outcome = d.outcome;
+  if (outcome != Outcome::Running && last_outcome_ == Outcome::Running) {
+    last_outcome_ = outcome;
+    if (robot_) robot_->stop();
+    emit finished(QString::fromLatin1(outcomeName(outcome)));
+  }
+  if (snapshot_taken_.exchange(false)) emit snapshotReady();
+  return true;
+}
+
+}  // namespace visgrasp

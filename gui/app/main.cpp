@@ -1,0 +1,150 @@
+// visgrasp: the operator and tuning window. With no arguments it opens on the simulator's demo
+// scenario, running. --screenshot FILE --quit-after SECONDS saves a picture of the window.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QLocale>
+#include <QSettings>
+#include <QTimer>
+#include <QTranslator>
+#include <cstdio>
+
+#include "app/engine_host.h"
+#include "app/main_window.h"
+#include "app/source_dialog.h"
+#include "app/translation.h"
+
+namespace {
+
+// Prints the engine's tick statistics since the first tick: ticks, seconds, ticks/s.
+struct RateMeter {
+  long first_tick = -1, last_tick = -1;
+  QElapsedTimer clock;
+  void see(const visgrasp::SnapshotPtr& s) {
+    if (!s) return;
+    if (first_tick < 0) {
+      first_tick = s->tick;
+      clock.start();
+    }
+    last_tick = s->tick;
+  }
+  void print(const char* mode) const {
+    const double secs = clock.isValid() ? clock.nsecsElapsed() * 1e-9 : 0.0;
+    const long n = last_tick - first_tick;
+    std::printf("%s: %ld ticks in %.3f s = %.2f ticks/s\n", mode, n, secs, secs > 0 ? n / secs : 0.0);
+    std::fflush(stdout);
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("visgrasp");
+  QApplication::setApplicationName("visgrasp");
+  QApplication::setApplicationVersion(QStringLiteral(VISGRASP_VERSION));
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("visgrasp: the operator and tuning window");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption screenshot("screenshot", "Save a picture of the window to FILE.png.",
+                                      "FILE");
+  const QCommandLineOption quit_after("quit-after", "Quit after SECONDS (screenshot then).",
+                                      "SECONDS");
+  const QCommandLineOption scenario("scenario", "Simulator scenario FILE (default: the demo).",
+                                    "FILE");
+  const QCommandLineOption source("source", "Frame source URI (sim:FILE, camera:N, run:DIR...).",
+                                  "URI");
+  const QCommandLineOption robot("robot", "Robot URI: sim or serial:DEVICE.", "URI");
+  const QCommandLineOption lang("lang", "Language: en or zh_TW (default: settings, then the "
+                                        "system locale).", "LANG");
+  const QCommandLineOption pace("pace", "realtime (default) or fast (as fast as possible).",
+                                "PACE", "realtime");
+  const QCommandLineOption headless("headless", "No window: run the engine alone (with "
+                                                "--quit-after and --print-rate, for comparison).");
+  const QCommandLineOption print_rate("print-rate", "Print the engine's tick rate at exit.");
+  parser.addOptions(
+      {screenshot, quit_after, scenario, source, robot, lang, pace, headless, print_rate});
+  parser.process(app);
+
+  const bool shot = parser.isSet(screenshot);
+  const bool scripted = shot || parser.isSet(quit_after) || parser.isSet(headless);
+  QTranslator translator;
+  const QString language = visgrasp::app::chooseLanguage(
+      parser.isSet(lang) ? parser.value(lang) : QSettings().value("language").toString(),
+      QLocale::system().name());
+  if (!visgrasp::app::loadTranslation(translator, language))
+    std::fprintf(stderr, "visgrasp: no translation for language '%s'; using English\n",
+                 qPrintable(language));
+  else
+    QApplication::installTranslator(&translator);
+
+  visgrasp::app::WindowOptions options;
+  if (parser.isSet(source)) options.source = parser.value(source);
+  else if (parser.isSet(scenario))
+    options.source = "sim:" + QFileInfo(parser.value(scenario)).absoluteFilePath();
+  else if (scripted)
+    options.source = "sim:" + visgrasp::app::demoScenario();  // reproducible pictures
+  if (parser.isSet(robot)) options.robot = parser.value(robot);
+  else if (scripted) options.robot = "sim";
+  const QString p = parser.value(pace).toLower();
+  if (p != "realtime" && p != "fast") {
+    std::fprintf(stderr, "visgrasp: --pace must be realtime or fast, not '%s'\n", qPrintable(p));
+    return 2;
+  }
+  options.pace = p == "fast" ? visgrasp::Pace::Fast : visgrasp::Pace::RealTime;
+  // Scripted runs (screenshots, measurements) neither read nor change the user's settings.
+  options.persist = !scripted;
+
+  double seconds = 0;
+  if (parser.isSet(quit_after)) {
+    bool ok = false;
+    seconds = parser.value(quit_after).toDouble(&ok);
+    if (!ok || seconds <= 0) {
+      std::fprintf(stderr, "visgrasp: --quit-after needs a positive number of seconds\n");
+      return 2;
+    }
+  }
+  RateMeter meter;
+
+  if (parser.isSet(headless)) {
+    // The same engine thread and snapshot traffic, without a window (the tick-rate baseline).
+    visgrasp::app::EngineHost host;
+    QObject::connect(host.engine(), &visgrasp::Engine::snapshotReady, &app,
+                     [&] { meter.see(host.engine()->latest()); }, Qt::QueuedConnection);
+    QObject::connect(host.engine(), &visgrasp::Engine::failed, &app, [](const QString& m) {
+      std::fprintf(stderr, "visgrasp: %s\n", qPrintable(m));
+    }, Qt::QueuedConnection);
+    host.open(options.source.isEmpty() ? "sim:" + visgrasp::app::demoScenario() : options.source,
+              options.robot.isEmpty() ? "sim" : options.robot, options.pace, true);
+    QTimer::singleShot(int((seconds > 0 ? seconds : 10) * 1000), &app, &QApplication::quit);
+    const int rc = app.exec();
+    if (parser.isSet(print_rate)) meter.print("headless");
+    return rc;
+  }
+
+  visgrasp::app::MainWindow window(options);
+  QObject::connect(window.engine(), &visgrasp::Engine::snapshotReady, &app,
+                   [&] { meter.see(window.shownSnapshot()); }, Qt::QueuedConnection);
+  window.show();
+  if (seconds > 0) {
+    const QString file = parser.value(screenshot);
+    QTimer::singleShot(int(seconds * 1000), &window, [&, file] {
+      if (!file.isEmpty()) {
+        window.redraw();
+        if (!window.grab().save(file)) {
+          std::fprintf(stderr, "visgrasp: cannot write %s\n", qPrintable(file));
+          QApplication::exit(1);
+          return;
+        }
+      }
+      QApplication::quit();
+    });
+  }
+  const int rc = app.exec();
+  if (parser.isSet(print_rate)) meter.print("window");
+  return rc;
+}

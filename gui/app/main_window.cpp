@@ -1,0 +1,676 @@
+#include "app/main_window.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QShortcut>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "app/calibration_dialog.h"
+#include "app/desired_panel.h"
+#include "app/plots_panel.h"
+#include "app/profile.h"
+#include "app/replay_bar.h"
+#include "app/serial_panel.h"
+#include "app/source_dialog.h"
+#include "app/status_panel.h"
+#include "app/tuning_panel.h"
+#include "plot/video_view.h"
+#include "runtime/recorder.h"
+
+namespace visgrasp::app {
+
+namespace {
+
+constexpr int kRedrawMs = 30;  // batches redraws: at most ~33 a second, whatever the tick rate
+
+QString defaultRunParent() { return QDir::home().filePath("visgrasp-runs"); }
+
+bool isRun(const QString& uri) { return uri.startsWith(QStringLiteral("run:")); }
+
+}  // namespace
+
+MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
+    : QMainWindow(parent), options_(options) {
+  setWindowTitle(tr("visgrasp — visual servoing and grasping"));
+  setObjectName("visgrasp_main_window");
+  setDockNestingEnabled(true);
+  redraw_timer_.setSingleShot(true);
+  redraw_timer_.setInterval(kRedrawMs);
+  connect(&redraw_timer_, &QTimer::timeout, this, &MainWindow::redraw);
+
+  // Central area: the video (with the message line and the replay bar) beside the plots.
+  auto* splitter = new QSplitter(Qt::Horizontal, this);
+  splitter->setObjectName("central_splitter");
+  auto* left = new QWidget(splitter);
+  auto* lv = new QVBoxLayout(left);
+  lv->setContentsMargins(0, 0, 0, 0);
+  lv->setSpacing(0);
+  message_ = new QLabel(left);
+  message_->setWordWrap(true);
+  message_->setVisible(false);
+  message_->setContentsMargins(8, 4, 8, 4);
+  video_ = new plot::VideoView(left);
+  replay_ = new ReplayBar(&host_, left);
+  replay_->setVisible(false);
+  lv->addWidget(message_);
+  lv->addWidget(video_, 1);
+  lv->addWidget(replay_);
+  plots_ = new PlotsPanel(splitter);
+  splitter->addWidget(left);
+  splitter->addWidget(plots_);
+  splitter->setStretchFactor(0, 1);
+  splitter->setStretchFactor(1, 1);
+  splitter->setSizes({640, 620});
+  setCentralWidget(splitter);
+
+  status_ = new StatusPanel(statusBar());
+  buildDocks();
+  buildActions();
+  buildMenus();
+  buildToolBar();
+
+  Engine* e = host_.engine();
+  connect(e, &Engine::snapshotReady, this, &MainWindow::onSnapshotReady, Qt::QueuedConnection);
+  connect(e, &Engine::event, this,
+          [this](double t, const QString& kind, const QString& text) {
+            log(kind, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
+          }, Qt::QueuedConnection);
+  connect(e, &Engine::failed, this, [this](const QString& m) {
+    log(tr("error"), m);
+    showMessage(m, true);
+  }, Qt::QueuedConnection);
+  connect(e, &Engine::finished, this, [this](const QString& outcome) {
+    log(tr("run"), tr("finished: %1").arg(outcome));
+    showMessage(tr("Run finished: %1").arg(outcome), false);
+    updateActions();
+  }, Qt::QueuedConnection);
+  connect(&host_, &EngineHost::opened, this, &MainWindow::onOpened);
+  connect(&host_, &EngineHost::recordingChanged, this, [this](bool on, const QString& dir) {
+    status_->setRecording(on, dir);
+    QSignalBlocker b(record_action_);
+    record_action_->setChecked(on);
+    if (on) log(tr("record"), tr("recording into %1").arg(dir));
+  });
+
+  connect(tuning_, &TuningPanel::paramsEdited, this, [this](const ParamSet& p) {
+    engine()->setParams(p);
+    serial_->setParams(p);
+  });
+  connect(tuning_, &TuningPanel::message, this, &MainWindow::showMessage);
+  connect(desired_, &DesiredPanel::desiredEdited, this, [this](const DesiredFeatures& d) {
+    engine()->setDesired(d);
+    log(tr("desired"), tr("desired features sent to the engine"));
+  });
+  connect(desired_, &DesiredPanel::message, this, &MainWindow::showMessage);
+  connect(serial_, &SerialPanel::linkStateChanged, this, [this](const QString& name) {
+    if (!host_.robot().startsWith("serial:")) status_->setLinkState(name);
+  });
+
+  resize(1600, 1000);
+  if (options_.persist) restoreSettings();
+  QString source = options_.source, robot = options_.robot;
+  if (options_.persist && source.isEmpty()) {
+    QSettings st;
+    source = st.value("source/uri").toString();
+    robot = robot.isEmpty() ? st.value("robot/uri").toString() : robot;
+  }
+  if (source.isEmpty()) source = QStringLiteral("sim:") + demoScenario();
+  if (robot.isEmpty()) robot = QStringLiteral("sim");
+  openSource(source, robot, options_.autostart);
+}
+
+MainWindow::~MainWindow() {
+  redraw_timer_.stop();
+  engine()->emergencyStop();  // never leave a robot moving behind a closed window
+}
+
+void MainWindow::buildDocks() {
+  auto makeDock = [this](const QString& title, const QString& name, QWidget* w,
+                         Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(w);
+    d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                   QDockWidget::DockWidgetClosable);
+    addDockWidget(area, d);
+    docks_ << d;
+    return d;
+  };
+  // Tuning with the profile buttons.
+  auto* tuning_box = new QWidget(this);
+  auto* tv = new QVBoxLayout(tuning_box);
+  tv->setContentsMargins(2, 2, 2, 2);
+  tuning_ = new TuningPanel(tuning_box);
+  tv->addWidget(tuning_, 1);
+  auto* profile_row = new QHBoxLayout;
+  auto* load = new QPushButton(tr("Load profile…"), tuning_box);
+  auto* save = new QPushButton(tr("Save profile…"), tuning_box);
+  profile_row->addWidget(load);
+  profile_row->addWidget(save);
+  tv->addLayout(profile_row);
+  auto* tuning_dock = makeDock(tr("Tuning"), "dock_tuning", tuning_box, Qt::LeftDockWidgetArea);
+  desired_ = new DesiredPanel(video_, this);
+  auto* desired_dock =
+      makeDock(tr("Desired features"), "dock_desired", desired_, Qt::LeftDockWidgetArea);
+  splitDockWidget(tuning_dock, desired_dock, Qt::Vertical);
+  resizeDocks({tuning_dock}, {370}, Qt::Horizontal);
+
+  serial_ = new SerialPanel(this);
+  auto* serial_dock = makeDock(tr("Robot link"), "dock_serial", serial_, Qt::BottomDockWidgetArea);
+  log_ = new QPlainTextEdit(this);
+  log_->setReadOnly(true);
+  log_->setMaximumBlockCount(5000);
+  auto* log_dock = makeDock(tr("Events"), "dock_events", log_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(log_dock, serial_dock);
+  log_dock->raise();
+  resizeDocks({log_dock}, {190}, Qt::Vertical);
+
+  connect(load, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Load tuning profile"), QSettings().value("profile/last").toString(),
+        tr("Profiles (*.yaml *.yml)"));
+    QString error;
+    if (!path.isEmpty() && !loadProfile(path, &error)) showMessage(error, true);
+  });
+  connect(save, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save tuning profile"),
+        QSettings().value("profile/last", QDir::home().filePath("visgrasp-profile.yaml")).toString(),
+        tr("Profiles (*.yaml *.yml)"));
+    QString error;
+    if (!path.isEmpty() && !saveProfile(path, &error)) showMessage(error, true);
+  });
+}
+
+void MainWindow::buildActions() {
+  QStyle* st = style();
+  source_action_ = new QAction(st->standardIcon(QStyle::SP_DirOpenIcon), tr("&Source and robot…"), this);
+  source_action_->setShortcut(QKeySequence::Open);
+  connect(source_action_, &QAction::triggered, this, &MainWindow::chooseSource);
+  open_run_action_ = new QAction(tr("Open recorded &run…"), this);
+  open_run_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  connect(open_run_action_, &QAction::triggered, this, &MainWindow::chooseRun);
+
+  start_action_ = new QAction(st->standardIcon(QStyle::SP_MediaPlay), tr("Start"), this);
+  start_action_->setToolTip(tr("Start the run (opens the source and the robot)"));
+  start_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  connect(start_action_, &QAction::triggered, this, &MainWindow::startRun);
+  pause_action_ = new QAction(st->standardIcon(QStyle::SP_MediaPause), tr("Pause"), this);
+  pause_action_->setShortcut(QKeySequence(Qt::Key_Space));
+  pause_action_->setToolTip(tr("Pause / resume (Space); the robot stops while paused"));
+  connect(pause_action_, &QAction::triggered, this, &MainWindow::togglePause);
+  stop_action_ = new QAction(st->standardIcon(QStyle::SP_MediaStop), tr("Stop"), this);
+  stop_action_->setToolTip(tr("Stop the run and close the recording"));
+  connect(stop_action_, &QAction::triggered, this, &MainWindow::stopRun);
+  record_action_ = new QAction(tr("● Record"), this);
+  record_action_->setCheckable(true);
+  record_action_->setToolTip(tr("Record the run into a folder (frames, telemetry, events)"));
+  connect(record_action_, &QAction::triggered, this, [this](bool on) {
+    if (on) {
+      QString dir = runtime::newRunDir(defaultRunParent());
+      if (!options_.persist) {
+        startRecording(dir);
+        return;
+      }
+      dir = QFileDialog::getSaveFileName(this, tr("Record into folder"), dir, QString(), nullptr,
+                                         QFileDialog::ShowDirsOnly);
+      if (dir.isEmpty()) {
+        QSignalBlocker b(record_action_);
+        record_action_->setChecked(false);
+        return;
+      }
+      startRecording(dir);
+    } else {
+      stopRecording();
+    }
+  });
+  step_fwd_action_ = new QAction(tr("Next frame"), this);
+  step_fwd_action_->setShortcut(QKeySequence(Qt::Key_Right));
+  connect(step_fwd_action_, &QAction::triggered, replay_, &ReplayBar::stepForward);
+  step_back_action_ = new QAction(tr("Previous frame"), this);
+  step_back_action_->setShortcut(QKeySequence(Qt::Key_Left));
+  connect(step_back_action_, &QAction::triggered, replay_, &ReplayBar::stepBack);
+
+  // E-stop: an application-wide Esc that calls the engine directly (thread-safe), so it works
+  // whichever widget or dialog has the focus and however busy the GUI thread's queue is.
+  estop_action_ = new QAction(tr("EMERGENCY STOP"), this);
+  estop_action_->setToolTip(tr("Emergency stop (Esc): zero velocity at once, latched"));
+  connect(estop_action_, &QAction::triggered, this, &MainWindow::emergencyStop);
+  auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+  esc->setContext(Qt::ApplicationShortcut);
+  connect(esc, &QShortcut::activated, this, &MainWindow::emergencyStop);
+  clear_estop_action_ = new QAction(tr("Release emergency stop"), this);
+  clear_estop_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+  connect(clear_estop_action_, &QAction::triggered, this, &MainWindow::clearEmergencyStop);
+
+  load_profile_action_ = new QAction(tr("Load tuning profile…"), this);
+  save_profile_action_ = new QAction(tr("Save tuning profile…"), this);
+  save_profile_action_->setShortcut(QKeySequence::Save);
+  export_plots_action_ = new QAction(tr("Export all plots…"), this);
+  connect(export_plots_action_, &QAction::triggered, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export plots"));
+    QString error;
+    if (!dir.isEmpty() && !plots_->exportAll(dir, &error)) showMessage(error, true);
+  });
+  calibrate_action_ = new QAction(tr("Camera calibration…"), this);
+  connect(calibrate_action_, &QAction::triggered, this, [this] {
+    auto* d = new CalibrationDialog([this] { return engine()->latest(); },
+                                    [this] { return engine()->params(); }, this);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    connect(d, &CalibrationDialog::apply, this, [this](const ParamSet& p) {
+      tuning_->setAll(p);
+      log(tr("calibration"), tr("camera lx = %1 px, ly = %2 px applied")
+                                 .arg(p.get("camera.lx"), 0, 'f', 2)
+                                 .arg(p.get("camera.ly"), 0, 'f', 2));
+    });
+    d->show();
+  });
+  quit_action_ = new QAction(tr("&Quit"), this);
+  quit_action_->setShortcut(QKeySequence::Quit);
+  connect(quit_action_, &QAction::triggered, this, &QWidget::close);
+
+  // Overlay layers of the video view.
+  const std::pair<plot::VideoView::Layer, QString> layers[] = {
+      {plot::VideoView::Candidates, tr("Corner candidates")},
+      {plot::VideoView::FarFeatures, tr("Far features")},
+      {plot::VideoView::NearFeatures, tr("Near features")},
+      {plot::VideoView::DesiredFeatures, tr("Desired features")},
+      {plot::VideoView::ErrorVectors, tr("Error vectors")},
+      {plot::VideoView::InfoText, tr("Info text (ID, depth, behaviour)")},
+      {plot::VideoView::CursorReadout, tr("Cursor pixel readout")},
+  };
+  for (const auto& [layer, name] : layers) {
+    auto* a = new QAction(name, this);
+    a->setCheckable(true);
+    a->setChecked(video_->layers().testFlag(layer));
+    a->setData(int(layer));
+    connect(a, &QAction::toggled, this, [this, layer = layer](bool on) {
+      video_->setLayerVisible(layer, on);
+    });
+    layer_actions_ << a;
+  }
+  // Profiles from the menu use the same dialogs as the buttons.
+  connect(load_profile_action_, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load tuning profile"), {},
+                                                      tr("Profiles (*.yaml *.yml)"));
+    QString error;
+    if (!path.isEmpty() && !loadProfile(path, &error)) showMessage(error, true);
+  });
+  connect(save_profile_action_, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save tuning profile"), {},
+                                                      tr("Profiles (*.yaml *.yml)"));
+    QString error;
+    if (!path.isEmpty() && !saveProfile(path, &error)) showMessage(error, true);
+  });
+  addActions({start_action_, pause_action_, stop_action_, step_fwd_action_, step_back_action_,
+              clear_estop_action_});
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(source_action_);
+  file->addAction(open_run_action_);
+  file->addSeparator();
+  file->addAction(load_profile_action_);
+  file->addAction(save_profile_action_);
+  file->addAction(export_plots_action_);
+  file->addSeparator();
+  file->addAction(quit_action_);
+
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
+  run->addAction(start_action_);
+  run->addAction(pause_action_);
+  run->addAction(stop_action_);
+  run->addAction(record_action_);
+  run->addSeparator();
+  run->addAction(step_back_action_);
+  run->addAction(step_fwd_action_);
+  run->addSeparator();
+  run->addAction(estop_action_);
+  run->addAction(clear_estop_action_);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QMenu* overlays = view->addMenu(tr("Overlays"));
+  overlays->addActions(layer_actions_);
+  view->addSeparator();
+  for (QDockWidget* d : docks_) view->addAction(d->toggleViewAction());
+  view->addSeparator();
+  QMenu* lang = view->addMenu(tr("Language"));
+  auto* group = new QActionGroup(lang);
+  const QString current = QSettings().value("language", "system").toString();
+  for (const auto& [code, name] : {std::pair<QString, QString>{"system", tr("System default")},
+                                   {"en", QStringLiteral("English")},
+                                   {"zh_TW", QStringLiteral("繁體中文")}}) {
+    QAction* a = lang->addAction(name);
+    a->setCheckable(true);
+    a->setChecked(code == current);
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [this, code = code] {
+      QSettings().setValue("language", code);
+      showMessage(tr("The language changes at the next start."), false);
+    });
+  }
+
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  tools->addAction(calibrate_action_);
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("Keyboard shortcuts"), this, [this] {
+    QMessageBox::information(
+        this, tr("Keyboard shortcuts"),
+        tr("Esc\temergency stop (anywhere in the application)\n"
+           "Ctrl+Shift+E\trelease the emergency stop\n"
+           "Space\tpause / resume (replay: play / pause)\n"
+           "Ctrl+R\tstart\n"
+           "Left / Right\tprevious / next frame of a replay\n"
+           "Ctrl+O\tsource and robot\n"
+           "Ctrl+S\tsave the tuning profile"));
+  });
+  help->addAction(tr("About visgrasp"), this, [this] {
+    QMessageBox::about(this, tr("About visgrasp"),
+                       tr("<b>visgrasp %1</b><br>Vision-guided grasping for a mobile manipulator "
+                          "(image-based visual servoing).")
+                           .arg(QStringLiteral(VISGRASP_VERSION)));
+  });
+}
+
+void MainWindow::buildToolBar() {
+  QToolBar* tb = addToolBar(tr("Run"));
+  tb->setObjectName("toolbar_run");
+  tb->setMovable(false);
+  tb->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  tb->setIconSize(QSize(20, 20));
+  tb->addAction(source_action_);
+  tb->addSeparator();
+  tb->addAction(start_action_);
+  tb->addAction(pause_action_);
+  tb->addAction(stop_action_);
+  tb->addAction(record_action_);
+  tb->addSeparator();
+  auto* overlays = new QToolButton(tb);
+  overlays->setText(tr("Overlays"));
+  overlays->setPopupMode(QToolButton::InstantPopup);
+  auto* menu = new QMenu(overlays);
+  menu->addActions(layer_actions_);
+  overlays->setMenu(menu);
+  tb->addWidget(overlays);
+  tb->addAction(calibrate_action_);
+  auto* spacer = new QWidget(tb);
+  spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  tb->addWidget(spacer);
+  source_label_ = new QLabel(tb);
+  source_label_->setContentsMargins(8, 0, 12, 0);
+  tb->addWidget(source_label_);
+  estop_button_ = new QPushButton(tr("EMERGENCY STOP  (Esc)"), tb);
+  estop_button_->setObjectName("estop");
+  estop_button_->setToolTip(estop_action_->toolTip());
+  estop_button_->setFocusPolicy(Qt::NoFocus);
+  estop_button_->setMinimumSize(200, 38);
+  estop_button_->setStyleSheet(
+      "QPushButton#estop { background: #d0201a; color: white; font-weight: bold; "
+      "font-size: 14px; border: 2px solid #7a0f0b; border-radius: 5px; padding: 4px 14px; }"
+      "QPushButton#estop:hover { background: #e8322b; }"
+      "QPushButton#estop:pressed { background: #9e140f; }");
+  connect(estop_button_, &QPushButton::clicked, this, &MainWindow::emergencyStop);
+  tb->addWidget(estop_button_);
+}
+
+// ---- engine ----
+
+void MainWindow::openSource(const QString& source, const QString& robot, bool start) {
+  if (robot.startsWith("serial:") && serial_->state() != robot::LinkState::Closed &&
+      QFileInfo(serial_->port()).canonicalFilePath() ==
+          QFileInfo(robot.mid(7)).canonicalFilePath()) {
+    serial_->disconnectLink();
+    log(tr("link"), tr("serial panel disconnected: the engine takes the port"));
+  }
+  latest_.reset();
+  last_tick_ = -1;
+  desired_synced_ = false;
+  target_set_ = false;
+  plots_->clear();
+  replay_->unload();
+  replay_->setVisible(isRun(source));
+  if (isRun(source)) {
+    QString error;
+    if (!replay_->load(source.mid(4), &error)) showMessage(error, true);
+  }
+  message_->setVisible(false);
+  host_.open(source, robot, options_.pace, start && !isRun(source));
+  source_label_->setText(describeSource());
+  log(tr("open"), tr("%1 with robot %2").arg(source, robot));
+  updateActions();
+}
+
+void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) {
+  if (!ok) {
+    updateActions();
+    return;
+  }
+  const ParamSet p = engine()->params();
+  tuning_->setBaseline(p);
+  serial_->setParams(p);
+  plots_->setImageSize(QSize(p.getInt("camera.width"), p.getInt("camera.height")));
+  if (!robot.startsWith("serial:")) status_->setLinkState(tr("simulated"));
+  if (options_.persist) {
+    QSettings st;
+    st.setValue("source/uri", source);
+    st.setValue("robot/uri", robot);
+  }
+  if (isRun(source)) host_.tickOnce();  // show the first frame of a replay
+  updateActions();
+}
+
+void MainWindow::onSnapshotReady() {
+  SnapshotPtr s = engine()->latest();  // taking it re-arms the engine's signal
+  if (!s) return;
+  const bool fresh = s->tick != last_tick_;
+  latest_ = s;
+  last_tick_ = s->tick;
+  if (fresh) {
+    status_->addSample(*s);
+    plots_->append(s->record);
+    if (replay_->loaded()) replay_->frameShown(s->record.frame, s->record.time);
+  }
+  desired_->setSnapshot(s);
+  if (!desired_synced_) {
+    desired_->show(s->desired);
+    desired_synced_ = true;
+  }
+  if (!target_set_ && s->truth && s->truth->valid) {
+    const Eigen::Vector3d c = 0.5 * (s->truth->far.tl.p_w + s->truth->far.br.p_w);
+    plots_->setTarget(QPointF(c.x(), c.z()));
+    target_set_ = true;
+  }
+  if (!redraw_timer_.isActive()) redraw_timer_.start();
+}
+
+void MainWindow::redraw() {
+  const SnapshotPtr s = latest_;
+  if (!s) return;
+  video_->setFrame(plot::matToQImage(s->frame));
+  plot::VideoOverlay o = plot::VideoOverlay::fromTick(s->record);
+  o.candidates.reserve(s->detection.candidates.size());
+  for (const auto& c : s->detection.candidates) o.candidates.emplace_back(c.p.x, c.p.y);
+  o.desired_far = s->desired.far;
+  o.desired_near = s->desired.near;
+  o.detected_id = s->detection.id;
+  video_->setOverlay(o);
+  status_->show(*s);
+  updateActions();
+  emit snapshotShown(s->tick);
+}
+
+void MainWindow::emergencyStop() {
+  engine()->emergencyStop();  // thread-safe: reaches the robot without waiting for the queue
+  if (serial_->state() == robot::LinkState::Streaming) serial_->link().sendStop(0);
+  estop_button_->setText(tr("E-STOPPED — Ctrl+Shift+E to release"));
+  log(tr("safety"), tr("EMERGENCY STOP"));
+  showMessage(tr("Emergency stop: the robot is stopped. Release with Run ▸ Release emergency "
+                 "stop (Ctrl+Shift+E)."),
+              true);
+  updateActions();
+}
+
+void MainWindow::clearEmergencyStop() {
+  engine()->clearEmergencyStop();
+  estop_button_->setText(tr("EMERGENCY STOP  (Esc)"));
+  log(tr("safety"), tr("emergency stop released"));
+  message_->setVisible(false);
+  updateActions();
+}
+
+void MainWindow::startRun() {
+  if (isRun(host_.source()) && replay_->loaded()) {
+    replay_->play();
+    return;
+  }
+  if (!host_.isOpen()) {
+    openSource(host_.source(), host_.robot(), true);
+    return;
+  }
+  host_.start();
+}
+
+void MainWindow::togglePause() {
+  if (replay_->loaded()) {
+    replay_->togglePlay();
+    return;
+  }
+  if (latest_ && latest_->running) host_.pause();
+  else startRun();
+}
+
+void MainWindow::stopRun() {
+  replay_->pause();
+  host_.stopRun();
+  status_->setRecording(false, {});
+}
+
+void MainWindow::startRecording(const QString& dir) {
+  const QString d = dir.isEmpty() ? runtime::newRunDir(defaultRunParent()) : dir;
+  QDir().mkpath(QFileInfo(d).absolutePath());
+  host_.startRecording(d);
+}
+
+void MainWindow::stopRecording() { host_.stopRecording(); }
+
+bool MainWindow::saveProfile(const QString& path, QString* error) {
+  if (!app::saveProfile(path, tuning_->params(), desired_->desired(), error)) return false;
+  if (options_.persist) QSettings().setValue("profile/last", path);
+  log(tr("profile"), tr("saved %1").arg(path));
+  return true;
+}
+
+bool MainWindow::loadProfile(const QString& path, QString* error) {
+  ParamSet p = tuning_->params();
+  DesiredFeatures d;
+  if (!app::loadProfile(path, &p, &d, error)) return false;
+  tuning_->setAll(p);
+  if (d.hasFar() || d.hasNear()) desired_->set(d);
+  if (options_.persist) QSettings().setValue("profile/last", path);
+  log(tr("profile"), tr("loaded %1").arg(path));
+  return true;
+}
+
+// ---- dialogs, messages ----
+
+void MainWindow::chooseSource() {
+  SourceDialog dialog(this);
+  dialog.setSourceUri(host_.source());
+  dialog.setRobotUri(host_.robot());
+  if (dialog.exec() != QDialog::Accepted) return;
+  openSource(dialog.sourceUri(), dialog.robotUri(), !isRun(dialog.sourceUri()));
+}
+
+void MainWindow::chooseRun() {
+  const QString dir =
+      QFileDialog::getExistingDirectory(this, tr("Open recorded run"), defaultRunParent());
+  if (dir.isEmpty()) return;
+  openSource(QStringLiteral("run:") + dir, host_.robot(), false);
+}
+
+void MainWindow::log(const QString& kind, const QString& text) {
+  log_->appendPlainText(QStringLiteral("%1  %2  %3")
+                            .arg(QDateTime::currentDateTime().toString("HH:mm:ss"), kind, text));
+}
+
+void MainWindow::showMessage(const QString& text, bool error) {
+  message_->setText(text);
+  message_->setStyleSheet(error ? "background: #fbe3e1; color: #8a1510; border-bottom: 1px solid #e6a8a3;"
+                                : "background: #e4f1e6; color: #1d5a27; border-bottom: 1px solid #a9d3b0;");
+  message_->setVisible(true);
+}
+
+QString MainWindow::describeSource() const {
+  const QString src = host_.source();
+  QString what = src;
+  if (src.startsWith("sim:")) what = tr("simulator: %1").arg(QFileInfo(src.mid(4)).baseName());
+  else if (isRun(src)) what = tr("replay: %1").arg(QFileInfo(src.mid(4)).fileName());
+  const QString robot =
+      host_.robot() == "sim" ? tr("simulated robot") : tr("robot on %1").arg(host_.robot().mid(7));
+  return QStringLiteral("<span style=\"color:#555\">%1 · %2</span>").arg(what, robot);
+}
+
+void MainWindow::updateActions() {
+  const bool running = latest_ && latest_->running;
+  const bool replay = replay_->loaded();
+  pause_action_->setText(replay ? (replay_->playing() ? tr("Pause") : tr("Play"))
+                                : (running ? tr("Pause") : tr("Resume")));
+  stop_action_->setEnabled(running || replay);
+  step_fwd_action_->setEnabled(replay);
+  step_back_action_->setEnabled(replay);
+  record_action_->setEnabled(host_.isOpen());
+  clear_estop_action_->setEnabled(engine()->emergencyStopped());
+}
+
+// ---- settings ----
+
+void MainWindow::restoreSettings() {
+  QSettings st;
+  if (st.contains("window/geometry")) restoreGeometry(st.value("window/geometry").toByteArray());
+  if (st.contains("window/state")) restoreState(st.value("window/state").toByteArray());
+  if (auto* sp = findChild<QSplitter*>("central_splitter"); sp && st.contains("window/splitter"))
+    sp->restoreState(st.value("window/splitter").toByteArray());
+  plots_->setTimeWindow(st.value("plots/window", 20.0).toDouble());
+  for (QAction* a : layer_actions_)
+    a->setChecked(st.value(QStringLiteral("overlays/%1").arg(a->data().toInt()), a->isChecked()).toBool());
+  serial_->loadSettings();
+}
+
+void MainWindow::saveSettings() const {
+  QSettings st;
+  st.setValue("window/geometry", saveGeometry());
+  st.setValue("window/state", saveState());
+  if (auto* sp = findChild<QSplitter*>("central_splitter")) st.setValue("window/splitter", sp->saveState());
+  st.setValue("plots/window", plots_->timeWindow());
+  for (QAction* a : layer_actions_)
+    st.setValue(QStringLiteral("overlays/%1").arg(a->data().toInt()), a->isChecked());
+  serial_->saveSettings();
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (options_.persist) saveSettings();
+  engine()->emergencyStop();
+  QMainWindow::closeEvent(e);
+}
+
+}  // namespace visgrasp::app

@@ -1,0 +1,129 @@
+#pragma once
+// The operator and tuning window (issue 7): video with overlays, live plots, status, source and
+// robot, serial link, gain tuning, desired features, recording and replay, calibration. Built on
+// the engine's snapshots; it never computes control. Lives in the GUI thread.
+#include <QMainWindow>
+#include <QTimer>
+
+#include "app/engine_host.h"
+#include "runtime/engine.h"
+
+class QAction;
+class QLabel;
+class QPlainTextEdit;
+class QPushButton;
+class QDockWidget;
+
+namespace visgrasp::plot {
+class VideoView;
+}
+
+namespace visgrasp::app {
+
+class DesiredPanel;
+class PlotsPanel;
+class ReplayBar;
+class SerialPanel;
+class StatusPanel;
+class TuningPanel;
+
+struct WindowOptions {
+  QString source;  // engine source URI; empty: the last one used (settings), else the demo
+  QString robot;   // robot URI; empty: the last one used, else "sim"
+  bool autostart = true;   // open and start at once (a run: source opens paused)
+  bool persist = true;     // read and write QSettings (layout, source, robot, serial)
+  Pace pace = Pace::RealTime;
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(const WindowOptions& options = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  EngineHost& host() { return host_; }
+  Engine* engine() const { return host_.engine(); }
+  SnapshotPtr shownSnapshot() const { return latest_; }
+
+  plot::VideoView* videoView() const { return video_; }
+  TuningPanel* tuningPanel() const { return tuning_; }
+  DesiredPanel* desiredPanel() const { return desired_; }
+  SerialPanel* serialPanel() const { return serial_; }
+  PlotsPanel* plotsPanel() const { return plots_; }
+  ReplayBar* replayBar() const { return replay_; }
+  StatusPanel* statusPanel() const { return status_; }
+  QPushButton* estopButton() const { return estop_button_; }
+  QAction* estopAction() const { return estop_action_; }
+
+  // Opens a source and robot (URIs as for Engine::open); a run: source opens the replay bar.
+  void openSource(const QString& source, const QString& robot, bool start);
+  // Profiles (tuning parameters + desired features).
+  bool saveProfile(const QString& path, QString* error);
+  bool loadProfile(const QString& path, QString* error);
+  // Records into `dir` (empty: a new ~/visgrasp-runs/run-... folder).
+  void startRecording(const QString& dir = {});
+  void stopRecording();
+  // Draws the newest snapshot now (the redraw timer does this otherwise).
+  void redraw();
+
+ public slots:
+  void emergencyStop();
+  void clearEmergencyStop();
+  void startRun();
+  void togglePause();
+  void stopRun();
+
+ signals:
+  void snapshotShown(long tick);
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void buildActions();
+  void buildMenus();
+  void buildToolBar();
+  void buildDocks();
+  void onSnapshotReady();
+  void onOpened(bool ok, const QString& source, const QString& robot);
+  void log(const QString& kind, const QString& text);
+  void showMessage(const QString& text, bool error);
+  void chooseSource();
+  void chooseRun();
+  void updateActions();
+  void restoreSettings();
+  void saveSettings() const;
+  QString describeSource() const;
+
+  WindowOptions options_;
+  EngineHost host_;
+  SnapshotPtr latest_;
+  long last_tick_ = -1;
+  bool desired_synced_ = false;
+  bool target_set_ = false;
+  QTimer redraw_timer_;
+
+  plot::VideoView* video_ = nullptr;
+  ReplayBar* replay_ = nullptr;
+  PlotsPanel* plots_ = nullptr;
+  TuningPanel* tuning_ = nullptr;
+  DesiredPanel* desired_ = nullptr;
+  SerialPanel* serial_ = nullptr;
+  StatusPanel* status_ = nullptr;
+  QPlainTextEdit* log_ = nullptr;
+  QLabel* message_ = nullptr;
+  QLabel* source_label_ = nullptr;
+  QPushButton* estop_button_ = nullptr;
+  QList<QDockWidget*> docks_;
+
+  QAction *start_action_ = nullptr, *pause_action_ = nullptr, *stop_action_ = nullptr,
+          *record_action_ = nullptr, *estop_action_ = nullptr, *clear_estop_action_ = nullptr,
+          *source_action_ = nullptr, *open_run_action_ = nullptr, *load_profile_action_ = nullptr,
+          *save_profile_action_ = nullptr, *export_plots_action_ = nullptr,
+          *calibrate_action_ = nullptr, *quit_action_ = nullptr, *step_fwd_action_ = nullptr,
+          *step_back_action_ = nullptr;
+  QList<QAction*> layer_actions_;
+};
+
+}  // namespace visgrasp::app

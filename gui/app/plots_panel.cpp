@@ -1,0 +1,163 @@
+#include "app/plots_panel.h"
+
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "plot/run_figures.h"
+
+namespace visgrasp::app {
+
+namespace {
+constexpr QSize kExportSize{960, 600};
+}
+
+PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  auto* bar = new QHBoxLayout;
+  bar->setContentsMargins(4, 2, 4, 0);
+  pause_ = new QToolButton(this);
+  pause_->setText(tr("Pause plots"));
+  pause_->setCheckable(true);
+  pause_->setToolTip(tr("Freeze the plots; data keep being collected"));
+  auto* follow = new QToolButton(this);
+  follow->setText(tr("Reset zoom"));
+  follow->setToolTip(tr("Axes follow the data again (drag a rectangle on a plot to zoom, right "
+                        "click to follow)"));
+  auto* clear = new QToolButton(this);
+  clear->setText(tr("Clear"));
+  auto* exp = new QToolButton(this);
+  exp->setText(tr("Export PNG"));
+  exp->setPopupMode(QToolButton::InstantPopup);
+  auto* menu = new QMenu(exp);
+  exp->setMenu(menu);
+  window_ = new QDoubleSpinBox(this);
+  window_->setRange(0, 3600);
+  window_->setDecimals(0);
+  window_->setSingleStep(5);
+  window_->setSuffix(tr(" s"));
+  window_->setSpecialValueText(tr("whole run"));
+  window_->setToolTip(tr("Rolling window of run time shown (0: the whole run)"));
+  window_->setKeyboardTracking(false);
+  bar->addWidget(pause_);
+  bar->addWidget(follow);
+  bar->addWidget(clear);
+  bar->addSpacing(12);
+  bar->addWidget(new QLabel(tr("Window"), this));
+  bar->addWidget(window_);
+  bar->addStretch(1);
+  bar->addWidget(exp);
+  layout->addLayout(bar);
+
+  auto* grid = new QGridLayout;
+  grid->setContentsMargins(0, 0, 0, 0);
+  grid->setSpacing(0);
+  // Features and path (image and floor plane) on top, the time series below.
+  const plot::ChartKind order[] = {plot::ChartKind::Features, plot::ChartKind::Path,
+                                   plot::ChartKind::Error,    plot::ChartKind::Depth,
+                                   plot::ChartKind::Joints,   plot::ChartKind::Velocities};
+  int i = 0;
+  for (plot::ChartKind kind : order) {
+    auto* chart = new plot::TickChart(kind);
+    chart->setMargins(QMargins(2, 2, 2, 2));
+    QFont f = chart->titleFont();
+    f.setPointSizeF(f.pointSizeF() * 0.95);
+    f.setBold(true);
+    chart->setTitleFont(f);
+    auto* view = new plot::TickChartView(chart, this);
+    view->setMinimumSize(240, 170);
+    grid->addWidget(view, i / 2, i % 2);
+    charts_.push_back(chart);
+    menu->addAction(plot::TickChart::defaultTitle(kind) + QStringLiteral("…"), this,
+                    [this, chart] { exportOne(chart); });
+    ++i;
+  }
+  menu->addSeparator();
+  menu->addAction(tr("All plots into a folder…"), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export plots"));
+    if (dir.isEmpty()) return;
+    QString error;
+    if (!exportAll(dir, &error)) QMessageBox::warning(this, tr("Export plots"), error);
+  });
+  layout->addLayout(grid, 1);
+
+  connect(pause_, &QToolButton::toggled, this, &PlotsPanel::setPaused);
+  connect(follow, &QToolButton::clicked, this, [this] {
+    for (auto* c : charts_) c->setFollow(true);
+  });
+  connect(clear, &QToolButton::clicked, this, &PlotsPanel::clear);
+  connect(window_, &QDoubleSpinBox::valueChanged, this, &PlotsPanel::setTimeWindow);
+}
+
+void PlotsPanel::append(const TickRecord& r) {
+  for (auto* c : charts_) c->append(r);
+}
+
+void PlotsPanel::clear() {
+  for (auto* c : charts_) c->clear();
+}
+
+void PlotsPanel::setPaused(bool paused) {
+  for (auto* c : charts_) c->setPaused(paused);
+  QSignalBlocker b(pause_);
+  pause_->setChecked(paused);
+}
+
+bool PlotsPanel::paused() const { return pause_->isChecked(); }
+
+void PlotsPanel::setTimeWindow(double seconds) {
+  for (auto* c : charts_) {
+    // The image-plane and floor-plane charts keep the whole run (a trajectory, not a series).
+    if (c->kind() == plot::ChartKind::Features || c->kind() == plot::ChartKind::Path) continue;
+    c->setTimeWindow(seconds);
+  }
+  QSignalBlocker b(window_);
+  window_->setValue(seconds);
+}
+
+double PlotsPanel::timeWindow() const { return window_->value(); }
+
+void PlotsPanel::setImageSize(QSize size) {
+  chart(plot::ChartKind::Features)->setImageSize(size);
+}
+
+void PlotsPanel::setTarget(std::optional<QPointF> target_xz) {
+  chart(plot::ChartKind::Path)->setTarget(target_xz);
+}
+
+plot::TickChart* PlotsPanel::chart(plot::ChartKind kind) const {
+  for (auto* c : charts_)
+    if (c->kind() == kind) return c;
+  return nullptr;
+}
+
+void PlotsPanel::exportOne(plot::TickChart* chart) {
+  const QString name = QString::fromLatin1(plot::chartKindName(chart->kind())) + ".png";
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), name,
+                                                    tr("PNG images (*.png)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!plot::saveChartPng(chart, path, kExportSize, &error))
+    QMessageBox::warning(this, tr("Export plot"), error);
+}
+
+bool PlotsPanel::exportAll(const QString& dir, QString* error) const {
+  QDir().mkpath(dir);
+  for (auto* c : charts_) {
+    const QString path =
+        QDir(dir).filePath(QString::fromLatin1(plot::chartKindName(c->kind())) + ".png");
+    if (!plot::saveChartPng(c, path, kExportSize, error)) return false;
+  }
+  return true;
+}
+
+}  // namespace visgrasp::app

@@ -1,0 +1,48 @@
+#pragma once
+// The status bar's read-outs, all from the tick snapshots: camera frame rate, engine tick rate,
+// latency (median and 95th percentile over the last ticks), robot link state, recording,
+// condition number, behaviour and e-stop.
+#include <QObject>
+#include <deque>
+
+#include "runtime/engine.h"
+
+class QLabel;
+class QStatusBar;
+
+namespace visgrasp::app {
+
+// Median and 95th percentile of a window of samples (nearest rank).
+struct LatencyStats {
+  double median = 0, p95 = 0;
+  int count = 0;
+};
+LatencyStats latencyStats(const std::deque<double>& samples);
+
+class StatusPanel : public QObject {
+  Q_OBJECT
+
+ public:
+  static constexpr int kLatencyWindow = 300;  // ticks (10 s at 30 Hz)
+
+  explicit StatusPanel(QStatusBar* bar);
+
+  // Every snapshot (for the latency window); cheap.
+  void addSample(const EngineSnapshot& s);
+  // Redraws the labels from the newest snapshot.
+  void show(const EngineSnapshot& s);
+  void setLinkState(const QString& text);  // link panel state when not in a run
+  void setRecording(bool on, const QString& dir);
+  const std::deque<double>& latencies() const { return latency_; }
+  QString linkText() const;
+
+ private:
+  QLabel* make(const QString& tip);
+
+  QStatusBar* bar_;
+  QLabel *behavior_, *fps_, *tick_, *latency_label_, *cond_, *link_, *rec_, *estop_;
+  std::deque<double> latency_;
+  bool recording_ = false;
+};
+
+}  // namespace visgrasp::app
