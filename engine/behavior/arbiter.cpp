@@ -154,8 +154,8 @@ Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedbac
 Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
                        const SafetyInputs& safety, double time, double dt) {
   Perception seen = seen_in;
-  if (config_.target_id >= 0 && seen.id >= 0 && seen.id != config_.target_id)
-    seen.far_found = seen.near_found = false;  // another target: not ours
+  if (config_.target_id >= 0 && seen.id != config_.target_id)
+    seen.far_found = seen.near_found = false;  // another (or an unidentified) target: not ours
   Decision d;
   auto finish = [&](Decision& out) {
     out.outcome = outcome_;

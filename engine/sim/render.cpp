@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -24,8 +25,8 @@ struct Sample {
   float albedo = 0;    // planes: before the texture; side: the printed albedo
   float shade = 1;     // lighting factor
   float radiance = 0;  // albedo * shade (planes: without the texture)
-  double s = 0, t = 0;    // planes: texture coordinates; side: h and phi
-  double Ts = 0, Tt = 0;  // planes: triangleWave(s), triangleWave(t) (with_integrals only)
+  double s = 0, t = 0;    // planes: texture coordinates; side: s = h
+  double Ts = 0, Tt = 0;  // side: the hit's plan position (x, z) in {T}
 };
 
 // x mod 2 in [0, 2) for |x| < 1e12 (texture coordinates are clamped to that), without libm.
@@ -42,10 +43,10 @@ inline double triangleWave(double x) {
   return m < 1 ? m : 2 - m;
 }
 constexpr double kMaxTexture = 1e12;  // texture coordinates beyond this are clamped
-// Average of the square wave over [x0, x1] given its integral T at both ends.
-inline double squareAverage(double x0, double T0, double x1, double T1) {
+// Average of the square wave over [x0, x1].
+inline double squareAverage(double x0, double x1) {
   const double w = x1 - x0;
-  return w > 1e-9 ? (T1 - T0) / w : squareWave(x0);
+  return w > 1e-9 ? (triangleWave(x1) - triangleWave(x0)) / w : squareWave(x0);
 }
 
 // Inverse of the standard normal CDF (Acklam's rational approximation, one Halley step).
@@ -179,24 +180,16 @@ class Tracer {
     const Eigen::Vector3d& c = sc.placement.center_w;
     can_range_ = projectBox({c.x() - radius_, c.y() + can_top_, c.z() - radius_},
                             {c.x() + radius_, c.y() + can_bottom_, c.z() + radius_}, cMw, cam);
-    if (!sc.boxes.empty()) {
-      Eigen::Vector3d lo = sc.boxes[0].min_w, hi = sc.boxes[0].max_w;
-      for (const auto& b : sc.boxes) {
-        lo = lo.cwiseMin(b.min_w);
-        hi = hi.cwiseMax(b.max_w);
-      }
-      box_range_ = projectBox(lo, hi, cMw, cam);
-    }
+    for (const auto& b : sc.boxes) box_ranges_.push_back(projectBox(b.min_w, b.max_w, cMw, cam));
   }
 
   Eigen::Vector3d ray(double x, double y) const { return base_ + x * dx_ + y * dy_; }
   const Range& canRange() const { return can_range_; }
-  const Range& boxRange() const { return box_range_; }
-  bool hasBoxes() const { return !sc_.boxes.empty(); }
+  const std::vector<Range>& boxRanges() const { return box_ranges_; }
 
-  // Casts one ray (d need not be unit length).
-  Sample trace(const Eigen::Vector3d& d, bool test_can, bool test_boxes,
-               bool with_integrals = false) const {
+  // Casts one ray (d need not be unit length), testing the can if asked and the boxes whose bit
+  // is set in `boxes`.
+  Sample trace(const Eigen::Vector3d& d, bool test_can, uint32_t boxes) const {
     Sample s;
     double best = kInf;
     if (d.y() > 0 && o_.y() < sc_.floor_y) {
@@ -211,10 +204,12 @@ class Tracer {
       }
     }
     int box_face = -1;
-    if (test_boxes) {
-      for (size_t k = 0; k < sc_.boxes.size(); ++k) {
+    if (boxes) {
+      const Eigen::Vector3d inv = d.cwiseInverse();
+      for (uint32_t rest = boxes; rest; rest &= rest - 1) {
+        const int k = std::countr_zero(rest);
         int face = -1;
-        const double t = boxHit(sc_.boxes[k], d, face);
+        const double t = boxHit(sc_.boxes[k], d, inv, face);
         if (t < best) {
           best = t;
           s.id = kBox;
@@ -257,15 +252,11 @@ class Tracer {
         s.shade = 1;
     }
     s.radiance = s.albedo * s.shade;
-    if (with_integrals && (s.id == kFloor || s.id == kWall)) {
-      s.Ts = triangleWave(s.s);
-      s.Tt = triangleWave(s.t);
-    }
     return s;
   }
 
   // Corner samples of one row (pixel y) where only the floor, wall and background can appear:
-  // the same result as trace(ray(i - 0.5, y), false, false, true) for i in [i0, i1), lean.
+  // the same result as trace(ray(i - 0.5, y), false, 0) for i in [i0, i1), lean.
   void backgroundRow(double y, int i0, int i1, Sample* row) const {
     const Eigen::Vector3d r0 = base_ + y * dy_;
     const double floor_num = sc_.floor_y - o_.y();
@@ -298,8 +289,6 @@ class Tracer {
         s.albedo = s.radiance = float(sc_.background_albedo);
         s.s = s.t = 0;
       }
-      s.Ts = triangleWave(s.s);
-      s.Tt = triangleWave(s.t);
     }
   }
 
@@ -332,36 +321,28 @@ class Tracer {
   }
 
   // Radiance of a textured plane box-filtered over the texture-space bounds of four samples.
-  // The samples must come from trace(..., with_integrals = true).
   double filtered(const Sample& a, const Sample& b, const Sample& c, const Sample& d) const {
     const double contrast = a.id == kFloor ? sc_.floor.contrast : sc_.wall.look.contrast;
     if (contrast == 0) return a.radiance;
-    // Texture-space bounds of the pixel's footprint, with the integrals at the bounds.
-    double s0 = a.s, Ts0 = a.Ts, s1 = a.s, Ts1 = a.Ts, t0 = a.t, Tt0 = a.Tt, t1 = a.t, Tt1 = a.Tt;
-    auto widen = [&](const Sample& q) {
-      if (q.s < s0) s0 = q.s, Ts0 = q.Ts;
-      if (q.s > s1) s1 = q.s, Ts1 = q.Ts;
-      if (q.t < t0) t0 = q.t, Tt0 = q.Tt;
-      if (q.t > t1) t1 = q.t, Tt1 = q.Tt;
-    };
-    widen(b);
-    widen(c);
-    widen(d);
-    return a.radiance *
-           (1 + contrast * squareAverage(s0, Ts0, s1, Ts1) * squareAverage(t0, Tt0, t1, Tt1));
+    // Texture-space bounds of the pixel's footprint (branch-free min / max).
+    const double s0 = std::min(std::min(a.s, b.s), std::min(c.s, d.s));
+    const double s1 = std::max(std::max(a.s, b.s), std::max(c.s, d.s));
+    const double t0 = std::min(std::min(a.t, b.t), std::min(c.t, d.t));
+    const double t1 = std::max(std::max(a.t, b.t), std::max(c.t, d.t));
+    return a.radiance * (1 + contrast * squareAverage(s0, s1) * squareAverage(t0, t1));
   }
 
  private:
   // Entry distance of the ray into box b (kInf if missed), and the face hit (0..5).
-  double boxHit(const BoxSpec& b, const Eigen::Vector3d& d, int& face) const {
+  double boxHit(const BoxSpec& b, const Eigen::Vector3d& d, const Eigen::Vector3d& inv,
+                int& face) const {
     double t_enter = 0, t_exit = kInf;
     for (int a = 0; a < 3; ++a) {
       if (d[a] == 0) {
         if (o_[a] < b.min_w[a] || o_[a] > b.max_w[a]) return kInf;
         continue;
       }
-      const double inv = 1.0 / d[a];
-      double t0 = (b.min_w[a] - o_[a]) * inv, t1 = (b.max_w[a] - o_[a]) * inv;
+      double t0 = (b.min_w[a] - o_[a]) * inv[a], t1 = (b.max_w[a] - o_[a]) * inv[a];
       int f = 2 * a;  // entering through the min face (-axis normal)
       if (t0 > t1) {
         std::swap(t0, t1);
@@ -433,7 +414,8 @@ class Tracer {
   float floor_shade_ = 1, cap_shade_ = 1, wall_shade_ = 1;
   double inv_floor_tile_ = 1, inv_wall_tile_ = 1;
   std::vector<std::array<float, 6>> box_shades_;
-  Range can_range_, box_range_;
+  Range can_range_;
+  std::vector<Range> box_ranges_;
 };
 
 // Sample offsets from the pixel centre: an aa x aa n-rooks pattern (aa^2 distinct columns and
@@ -454,15 +436,27 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
   const int W = acc.cols, H = acc.rows;
   std::vector<Sample> top(W + 1), bottom(W + 1);
   const Range& can = tr.canRange();
-  const Range& box = tr.boxRange();
+  const std::vector<Range>& boxes = tr.boxRanges();
+  std::vector<int> active;  // boxes whose range covers the current corner row
   auto cornerRow = [&](int j, std::vector<Sample>& row) {
     const double y = j - 0.5;
     tr.backgroundRow(y, 0, W + 1, row.data());
-    // Where the can or a box may be, cast the full ray.
-    for (const Range* r : {&can, &box})
-      if (j >= r->j0 && j <= r->j1)
-        for (int i = r->i0; i <= r->i1; ++i)
-          row[i] = tr.trace(tr.ray(i - 0.5, y), can.contains(i, j), box.contains(i, j), true);
+    // Where the can or a box may be, cast the full ray (testing only what may be there).
+    int i0 = W + 1, i1 = -1;
+    if (j >= can.j0 && j <= can.j1) i0 = can.i0, i1 = can.i1;
+    active.clear();
+    for (size_t k = 0; k < boxes.size() && k < 32; ++k)
+      if (j >= boxes[k].j0 && j <= boxes[k].j1) {
+        active.push_back(int(k));
+        i0 = std::min(i0, boxes[k].i0);
+        i1 = std::max(i1, boxes[k].i1);
+      }
+    for (int i = i0; i <= i1; ++i) {
+      uint32_t mask = 0;
+      for (int k : active) mask |= uint32_t(i >= boxes[k].i0 && i <= boxes[k].i1) << k;
+      const bool with_can = i >= can.i0 && i <= can.i1 && j >= can.j0 && j <= can.j1;
+      if (mask || with_can) row[i] = tr.trace(tr.ray(i - 0.5, y), with_can, mask);
+    }
   };
   cornerRow(0, top);
   const double inv_n = 1.0 / double(pattern.size());
@@ -483,9 +477,14 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
       } else if (same && a.id == kSide) {
         v = tr.sideFiltered(a, b, c, d);
       } else {
+        // Only what may be there: the ranges hold a margin of 2 px around each object.
+        uint32_t mask = 0;
+        for (size_t k = 0; k < boxes.size() && k < 32; ++k)
+          mask |= uint32_t(boxes[k].contains(i, j) || boxes[k].contains(i + 1, j + 1)) << k;
+        const bool with_can = can.contains(i, j) || can.contains(i + 1, j + 1);
         v = 0;
         for (const auto& off : pattern)
-          v += tr.value(tr.trace(tr.ray(i + off.x(), j + off.y()), true, tr.hasBoxes()));
+          v += tr.value(tr.trace(tr.ray(i + off.x(), j + off.y()), with_can, mask));
         v *= inv_n;
       }
       out[i] += float(weight * v);
@@ -595,6 +594,7 @@ std::string checkScene(const RenderScene& sc) {
         std::hypot(n.x(), n.z()) < 1e-9)
       return "scene.wall: point_w must be finite and normal_w finite, horizontal, non-zero";
   }
+  if (sc.boxes.size() > 32) return "scene.boxes: at most 32 boxes";
   for (const auto& b : sc.boxes)
     if (!b.min_w.allFinite() || !b.max_w.allFinite() || (b.max_w - b.min_w).minCoeff() < 0 ||
         !(b.albedo >= 0 && b.albedo <= 1))

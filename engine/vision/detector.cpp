@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
-#include <cstdio>
-#include <cstdlib>
 
 namespace visgrasp::vision {
 
@@ -162,13 +161,24 @@ void Detector::binarise(const cv::Mat& g) {
   const int tw = (W + T - 1) / T, th = (H + T - 1) / T;
   tmin_.create(th, tw, CV_8UC1);
   tmax_.create(th, tw, CV_8UC1);
-  std::vector<unsigned char> cmin(W), cmax(W);
+  cmin_.resize(W);
+  cmax_.resize(W);
+  std::vector<unsigned char>& cmin = cmin_;
+  std::vector<unsigned char>& cmax = cmax_;
   for (int ty = 0; ty < th; ++ty) {
     std::fill(cmin.begin(), cmin.end(), 255);
     std::fill(cmax.begin(), cmax.end(), 0);
     for (int y = ty * T; y < std::min(H, ty * T + T); ++y) {
       const unsigned char* p = g.ptr<unsigned char>(y);
-      for (int x = 0; x < W; ++x) {
+      int x = 0;
+#if CV_SIMD128
+      for (; x + 16 <= W; x += 16) {
+        const cv::v_uint8x16 v = cv::v_load(p + x);
+        cv::v_store(cmin.data() + x, cv::v_min(cv::v_load(cmin.data() + x), v));
+        cv::v_store(cmax.data() + x, cv::v_max(cv::v_load(cmax.data() + x), v));
+      }
+#endif
+      for (; x < W; ++x) {
         cmin[x] = std::min(cmin[x], p[x]);
         cmax[x] = std::max(cmax[x], p[x]);
       }
@@ -214,39 +224,40 @@ void Detector::binarise(const cv::Mat& g) {
     cv::minMaxLoc(g, &lo, &hi);
     thr_.setTo(static_cast<short>((lo + hi) / 2));
   } else {
-    for (int pass = 0; pass < tw + th; ++pass) {
-      bool missing = false;
-      for (int ty = 0; ty < th; ++ty)
-        for (int tx = 0; tx < tw; ++tx) {
-          short& t = thr_.at<short>(ty, tx);
-          if (t >= 0) continue;
-          int sum = 0, n = 0;
-          const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
-          for (const auto& o : nb) {
-            const int yy = ty + o[0], xx = tx + o[1];
-            if (yy < 0 || xx < 0 || yy >= th || xx >= tw) continue;
-            const short v = thr_.at<short>(yy, xx);
-            if (v >= 0 && (v & 0x4000) == 0) sum += v, ++n;
-          }
-          if (n) t = static_cast<short>((sum / n) | 0x4000);  // mark: filled this pass
-          else missing = true;
+    // Multi-source breadth-first fill: each flat tile takes the nearest set tile's threshold.
+    queue_.clear();
+    for (int t = 0; t < tw * th; ++t)
+      if (thr_.at<short>(t / tw, t % tw) >= 0) queue_.push_back(t);
+    for (size_t q = 0; q < queue_.size(); ++q) {
+      const int t = queue_[q], ty = t / tw, tx = t % tw;
+      const short v = thr_.at<short>(ty, tx);
+      const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+      for (const auto& o : nb) {
+        const int yy = ty + o[0], xx = tx + o[1];
+        if (yy < 0 || xx < 0 || yy >= th || xx >= tw) continue;
+        short& n = thr_.at<short>(yy, xx);
+        if (n < 0) {
+          n = v;
+          queue_.push_back(yy * tw + xx);
         }
-      for (int ty = 0; ty < th; ++ty)
-        for (int tx = 0; tx < tw; ++tx) {
-          short& t = thr_.at<short>(ty, tx);
-          if (t >= 0) t &= 0x3fff;
-        }
-      if (!missing) break;
+      }
     }
   }
-  std::vector<unsigned char> trow(W);
+  trow_.resize(W);
+  std::vector<unsigned char>& trow = trow_;
   for (int ty = 0; ty < th; ++ty) {
     const short* t = thr_.ptr<short>(ty);
     for (int x = 0; x < W; ++x) trow[x] = static_cast<unsigned char>(std::clamp<int>(t[x / T], 0, 255));
     for (int y = ty * T; y < std::min(H, ty * T + T); ++y) {
       const unsigned char* p = g.ptr<unsigned char>(y);
       unsigned char* b = bin_.ptr<unsigned char>(y);
-      for (int x = 0; x < W; ++x) b[x] = p[x] > trow[x] ? 1 : 0;
+      int x = 0;
+#if CV_SIMD128
+      const cv::v_uint8x16 one = cv::v_setall_u8(1);
+      for (; x + 16 <= W; x += 16)
+        cv::v_store(b + x, (cv::v_load(p + x) > cv::v_load(trow.data() + x)) & one);
+#endif
+      for (; x < W; ++x) b[x] = p[x] > trow[x] ? 1 : 0;
     }
   }
 }
@@ -519,7 +530,6 @@ bool Detector::straightSide(const int* edges, int nbands, int x0, int dir) const
 
 void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
   const auto clusters = clusterHits(hits, 0, 5);
-  if (getenv("VISDBG")) for (auto& h : hits) fprintf(stderr, "hit x %d k %d e %d %d %d %d %d %d fam %d\n", h.x, h.k, h.edges[0], h.edges[1], h.edges[2], h.edges[3], h.edges[4], h.edges[5], h.family_index);
   const int r = cfg_.ssd_search, step = std::max(1, cfg_.scan_step);
   const int W = bin_.cols, H = bin_.rows;
   struct Corner {
@@ -572,7 +582,6 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
       }
       return -1;
     };
-    if (getenv("VISDBG")) fprintf(stderr, "cluster %d cols %d L(%d,%d) R(%d,%d) tl(%d,%d,%d) code %d br(%d,%d,%d) code %d\n", c, cl.count, L.x, L.edges[0], R.x, R.edges[5], t[0], t[1], t[2], codeFrom(t[0], t[1], true), b[0], b[1], b[2], codeFrom(b[0], b[1], false));
     if (t[0] >= 0 && t[2] <= cfg_.ssd_max && codeFrom(t[0], t[1], true) == fam) {
       tls.push_back({t[0], t[1], c, fam});
       out.candidates.push_back({Candidate::FarTopLeft, {double(t[0]), double(t[1])},

@@ -131,6 +131,8 @@ class Detector {
   cv::Mat small_, grey_, bin_, tmin_, tmax_, thr_;
   std::vector<std::vector<Run>> columns_;
   std::vector<Run> runs_;
+  std::vector<int> queue_;
+  std::vector<unsigned char> cmin_, cmax_, trow_;
   std::vector<ColumnHit> far_hits_, near_hits_;
 };
 

@@ -90,7 +90,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
 
   Engine* e = host_.engine();
   connect(e, &Engine::snapshotReady, this, &MainWindow::onSnapshotReady, Qt::QueuedConnection);
-  connect(e, &Engine::event, this,
+  connect(e, qOverload<double, const QString&, const QString&>(&Engine::event), this,
           [this](double t, const QString& kind, const QString& text) {
             log(kind, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
           }, Qt::QueuedConnection);

@@ -3,7 +3,7 @@
 #include <QFile>
 #include <QTextStream>
 #include <cmath>
-#include <opencv2/core/persistence.hpp>
+#include <opencv2/core.hpp>
 
 namespace visgrasp::app {
 

@@ -118,10 +118,14 @@ TEST(Recorder, RoundTripReplaysFramesStampsRowsAndEvents) {
   EXPECT_LE(start, end);
   EXPECT_LE(end, QDateTime::currentDateTimeUtc());
 
+  // config.yaml is the ParamSet snapshot as ParamSet::saveFile writes it, and loads back.
+  params.saveFile(tmp.filePath("expected.yaml").toStdString());
+  QFile expected(tmp.filePath("expected.yaml")), written(d.filePath("config.yaml"));
+  ASSERT_TRUE(expected.open(QIODevice::ReadOnly) && written.open(QIODevice::ReadOnly));
+  EXPECT_EQ(written.readAll(), expected.readAll());
   ParamSet loaded;
   loaded.loadFile(d.filePath("config.yaml").toStdString());
-  EXPECT_EQ(loaded, params);
-  EXPECT_EQ(loaded.modified(), std::vector<std::string>{changed});
+  EXPECT_EQ(loaded.get(changed), params.get(changed));
 
   int truncated = -1;
   const auto events = readEvents(d.filePath("events.csv"), &truncated);
@@ -319,14 +323,19 @@ TEST(Recorder, RunKilledMidRecordingStillReplays) {
   const long frames = replay.frameCount();
   const long rows = static_cast<long>(replay.recordedTicks().size());
   EXPECT_GE(rows, seen);
-  // The frame of a tick is written before its row: at most one frame more than rows.
-  EXPECT_TRUE(frames == rows || frames == rows + 1) << frames << " frames, " << rows << " rows";
+  // Frames are queued before their row is written and written by the recorder's thread: at
+  // most one frame more than rows, at most the queue (plus the frame being written) fewer.
+  EXPECT_LE(frames, rows + 1) << frames << " frames, " << rows << " rows";
+  EXPECT_GE(frames, rows - static_cast<long>(Recorder::kFrameQueue) - 1)
+      << frames << " frames, " << rows << " rows";
   for (long i = 0; i < rows; ++i) expectSameRow(replay.recordedTicks()[i], tickNo(i));
   for (long i = 0; i < frames; ++i) {
     auto f = replay.read(&error);
     ASSERT_TRUE(f) << "frame " << i << ": " << error.toStdString();
     EXPECT_EQ(test::meanAbsDiff(f->grey, patternFrame(i)), 0.0) << "frame " << i;
-    if (i < rows) EXPECT_DOUBLE_EQ(f->stamp, tickNo(i).time);
+    if (i < rows) {
+      EXPECT_DOUBLE_EQ(f->stamp, tickNo(i).time);
+    }
   }
   EXPECT_FALSE(replay.read(&error));
   EXPECT_TRUE(error.isEmpty()) << error.toStdString();

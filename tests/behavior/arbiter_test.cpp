@@ -1,0 +1,238 @@
+// Behaviour arbitration: which layer acts, the far/near hysteresis, loss and prediction, the
+// grasp sequence, safety; and a whole grasp in the simulator.
+#include <gtest/gtest.h>
+
+#include "behavior/arbiter.h"
+#include "sim/sim_run.h"
+
+namespace visgrasp {
+namespace {
+
+struct ArbiterFixture : ::testing::Test {
+  RobotModel robot;
+  CameraModel camera;
+  BehaviorConfig config;
+  DesiredFeatures desired;
+  double time = 0, dt = 1.0 / 30;
+
+  ArbiterFixture() {
+    desired.far = {290, 180, 350, 300};
+    desired.near = {200, 150, 440, 330};
+  }
+  Arbiter make() {
+    Arbiter a(robot, camera, config);
+    a.setDesired(desired);
+    return a;
+  }
+  static Perception far(double shift = 20) {
+    Perception p;
+    p.far_found = true;
+    p.far = {300 + shift, 200, 340 + shift, 280};
+    p.far_depths = {1.0, 1.0};
+    return p;
+  }
+  static Perception near(Perception p, double shift = 20) {
+    p.near_found = true;
+    p.near = {210 + shift, 160, 430 + shift, 320};
+    p.near_depths = {0.2, 0.2};
+    return p;
+  }
+  Decision step(Arbiter& a, const Perception& p, RobotFeedback fb = {}, SafetyInputs s = {}) {
+    const Decision d = a.tick(p, fb, s, time, dt);
+    time += dt;
+    return d;
+  }
+};
+
+TEST_F(ArbiterFixture, FarFeaturesDriveApproachFar) {
+  Arbiter a = make();
+  const Decision d = step(a, far());
+  EXPECT_EQ(d.behavior, Behavior::ApproachFar);
+  EXPECT_GT(d.u.norm(), 0.0);
+  const auto events = a.takeEvents();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NE(events[0].text.find("approach_far"), std::string::npos);
+}
+
+TEST_F(ArbiterFixture, NearSuppressesFarOnlyAfterEnoughFramesAndFallsBackWithHysteresis) {
+  config.near_enter_frames = 3;
+  config.near_exit_frames = 5;
+  Arbiter a = make();
+  EXPECT_EQ(step(a, near(far())).behavior, Behavior::ApproachFar);
+  EXPECT_EQ(step(a, near(far())).behavior, Behavior::ApproachFar);
+  EXPECT_EQ(step(a, near(far())).behavior, Behavior::ApproachNear);
+  // A flickering near detection does not chatter back to far...
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(step(a, far()).behavior, Behavior::ApproachNear) << i;
+  EXPECT_EQ(step(a, near(far())).behavior, Behavior::ApproachNear);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(step(a, far()).behavior, Behavior::ApproachNear) << i;
+  // ...but five misses in a row with far features in view do.
+  EXPECT_EQ(step(a, far()).behavior, Behavior::ApproachFar);
+  const auto events = a.takeEvents();
+  EXPECT_EQ(events.back().text, "approach_near -> approach_far: near features lost");
+}
+
+TEST_F(ArbiterFixture, LostFeaturesArePredictedForTheHoldTimeThenTheRobotStops) {
+  config.lost_hold = 0.3;
+  Arbiter a = make();
+  step(a, far());
+  Perception none;
+  int predicted = 0;
+  Decision d;
+  for (int i = 0; i < 30; ++i) {
+    d = step(a, none);
+    if (d.predicted) {
+      ++predicted;
+      EXPECT_EQ(d.behavior, Behavior::ApproachFar);
+      EXPECT_TRUE(d.features.allFinite());
+    }
+  }
+  EXPECT_EQ(predicted, int(config.lost_hold / dt));  // 9 frames of prediction
+  EXPECT_EQ(d.behavior, Behavior::Idle);
+  EXPECT_EQ(d.u, Command::Zero());
+}
+
+TEST_F(ArbiterFixture, SearchTurnsTowardsWhereTheTargetWasLastSeen) {
+  config.search = true;
+  config.lost_hold = 0.0;
+  Arbiter a = make();
+  step(a, far(200));  // target on the right of the image
+  Decision d;
+  for (int i = 0; i < 3; ++i) d = step(a, Perception{});
+  EXPECT_EQ(d.behavior, Behavior::Search);
+  EXPECT_GT(d.u[1], 0.0);  // positive w turns towards +x (right)
+  EXPECT_EQ(d.u[0], 0.0);
+}
+
+TEST_F(ArbiterFixture, SafetyOverridesEverything) {
+  Arbiter a = make();
+  step(a, far());
+  SafetyInputs estop;
+  estop.estop = true;
+  Decision d = step(a, far(), {}, estop);
+  EXPECT_EQ(d.behavior, Behavior::Safety);
+  EXPECT_EQ(d.u, Command::Zero());
+  RobotFeedback lost;
+  lost.link_ok = false;
+  EXPECT_EQ(step(a, far(), lost).u, Command::Zero());
+  Perception stale = far();
+  stale.frame_age = 1.0;
+  EXPECT_EQ(step(a, stale).behavior, Behavior::Safety);
+  RobotFeedback fault;
+  fault.joint_fault = true;
+  EXPECT_EQ(step(a, far(), fault).behavior, Behavior::Safety);
+  // Back to work when it clears.
+  EXPECT_EQ(step(a, far()).behavior, Behavior::ApproachFar);
+}
+
+TEST_F(ArbiterFixture, AvoidStopsOrTurnsAwayFromACloseObstacle) {
+  config.avoid_distance = 0.3;
+  Arbiter a = make();
+  RobotFeedback fb;
+  fb.ranges = {1.0, 0.2};
+  Decision d = step(a, far(), fb);
+  EXPECT_EQ(d.behavior, Behavior::Avoid);
+  EXPECT_EQ(d.u, Command::Zero());
+  config.avoid_turn = true;
+  Arbiter b = make();
+  d = step(b, far(), fb);
+  EXPECT_GT(std::abs(d.u[1]), 0.0);
+  EXPECT_EQ(d.u[0], 0.0);
+}
+
+TEST_F(ArbiterFixture, GraspDrivesTheSetDistanceClosesAndConfirms) {
+  config.near_enter_frames = 1;
+  config.grasp_distance = 0.05;
+  Arbiter a = make();
+  // Near features at their goal: Grasp starts.
+  Perception at_goal = far();
+  at_goal.near_found = true;
+  at_goal.near = desired.near;
+  at_goal.near_depths = {0.15, 0.15};
+  step(a, at_goal);
+  Decision d = step(a, at_goal);
+  EXPECT_EQ(d.behavior, Behavior::Grasp);
+  RobotFeedback fb;
+  // Driving: forward until the odometry says 5 cm.
+  for (double z = 0; z < 0.05; z += 0.01) {
+    fb.odometry.z = z;
+    d = step(a, at_goal, fb);
+    EXPECT_GT(d.u[0], 0.0);
+    EXPECT_FALSE(d.close_gripper);
+  }
+  fb.odometry.z = 0.051;
+  d = step(a, at_goal, fb);
+  EXPECT_TRUE(d.close_gripper);
+  fb.gripper = GripperState::Closing;
+  EXPECT_EQ(step(a, at_goal, fb).outcome, Outcome::Running);
+  fb.gripper = GripperState::Holding;
+  d = step(a, at_goal, fb);
+  EXPECT_EQ(d.outcome, Outcome::Grasped);
+  EXPECT_EQ(d.u, Command::Zero());
+  EXPECT_EQ(step(a, at_goal, fb).behavior, Behavior::Done);
+}
+
+TEST_F(ArbiterFixture, AGripperThatClosesEmptyIsAMiss) {
+  config.near_enter_frames = 1;
+  config.grasp_distance = 0.0;
+  Arbiter a = make();
+  Perception at_goal = far();
+  at_goal.near_found = true;
+  at_goal.near = desired.near;
+  at_goal.near_depths = {0.15, 0.15};
+  step(a, at_goal);
+  step(a, at_goal);
+  RobotFeedback fb;
+  fb.gripper = GripperState::Closed;
+  step(a, at_goal, fb);
+  EXPECT_EQ(step(a, at_goal, fb).outcome, Outcome::Missed);
+}
+
+TEST_F(ArbiterFixture, AnotherTargetIdIsIgnored) {
+  config.target_id = 2;
+  Arbiter a = make();
+  Perception other = far();
+  other.id = 1;
+  EXPECT_EQ(step(a, other).behavior, Behavior::Idle);
+  other.id = 2;
+  EXPECT_EQ(step(a, other).behavior, Behavior::ApproachFar);
+}
+
+TEST_F(ArbiterFixture, ParametersChangeOnlyBetweenTicks) {
+  Arbiter a = make();
+  const Decision before = step(a, far());
+  BehaviorConfig faster = config;
+  faster.far.gains.k *= 0.5;
+  a.setConfig(faster);
+  const Decision after = a.tick(far(), {}, {}, time, dt);
+  EXPECT_NEAR(after.control.u.norm(), 0.5 * before.control.u.norm(), 0.05 * before.control.u.norm());
+}
+
+std::string scenarioPath(const std::string& name) {
+  return std::string(VISGRASP_RESOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+TEST(GraspEndToEnd, TheThesisExperimentEndsInAGraspWithTheIdealCamera) {
+  Scenario sc = loadScenario(scenarioPath("thesis-experiment"));
+  sc.params.setFromText("sim.camera", "ideal", "test");
+  const RunResult r = runScenario(sc);
+  EXPECT_EQ(r.summary.outcome, "grasped");
+  bool saw_near = false, saw_grasp = false;
+  for (const auto& e : r.events) {
+    saw_near |= e.text.find("-> approach_near") != std::string::npos;
+    saw_grasp |= e.text.find("-> grasp") != std::string::npos;
+  }
+  EXPECT_TRUE(saw_near);
+  EXPECT_TRUE(saw_grasp);
+}
+
+TEST(GraspEndToEnd, AMovingTargetIsTrackedAndGrasped) {
+  Scenario sc = loadScenario(scenarioPath("moving-target"));
+  sc.params.setFromText("sim.camera", "ideal", "test");
+  EXPECT_EQ(runScenario(sc).summary.outcome, "grasped");
+  // Without the moving-target feedforward the same run misses.
+  sc.params.set("behavior.track_moving", 0.0);
+  EXPECT_NE(runScenario(sc).summary.outcome, "grasped");
+}
+
+}  // namespace
+}  // namespace visgrasp
