@@ -36,9 +36,15 @@ void renderFrame(benchmark::State& state, double distance, double support_y, int
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_RenderFar(benchmark::State& st) { renderFrame(st, 1.0, 0.45, 1); }
-void BM_RenderNear(benchmark::State& st) { renderFrame(st, 0.3, 0.45 - 0.33, 1); }
-void BM_RenderBlur4(benchmark::State& st) { renderFrame(st, 1.0, 0.45, 4); }
+void BM_RenderFar(benchmark::State& st) {
+  renderFrame(st, 1.0, 0.45, 1);
+}
+void BM_RenderNear(benchmark::State& st) {
+  renderFrame(st, 0.3, 0.45 - 0.33, 1);
+}
+void BM_RenderBlur4(benchmark::State& st) {
+  renderFrame(st, 1.0, 0.45, 4);
+}
 
 BENCHMARK(BM_RenderFar)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderNear)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();

@@ -1,15 +1,19 @@
 // visgrasp-cli simulate: a scenario's closed loop, faster than real time, into a run folder.
 #include <QApplication>
 #include <QDir>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "behavior/telemetry_csv.h"
 #include "cli_common.h"
 #include "command.h"
 #include "plot/run_figures.h"
+#include "sim/batch.h"
 #include "sim/sim_run.h"
 
 namespace visgrasp::cli {
@@ -40,6 +44,78 @@ QJsonObject summaryJson(const Scenario& sc, const RunSummary& s) {
   return o;
 }
 
+
+QJsonObject statsJson(const LawStats& s) {
+  QJsonObject o;
+  o["law"] = QString::fromStdString(s.law);
+  o["runs"] = s.runs;
+  o["grasped"] = s.grasped;
+  o["success_rate"] = s.runs ? double(s.grasped) / s.runs : 0.0;
+  o["static_success_rate"] = s.static_runs ? double(s.static_grasped) / s.static_runs : QJsonValue();
+  o["moving_success_rate"] = s.moving_runs ? double(s.moving_grasped) / s.moving_runs : QJsonValue();
+  o["static_runs"] = s.static_runs;
+  o["moving_runs"] = s.moving_runs;
+  o["median_time_to_grasp_s"] = number(s.median_time_to_grasp);
+  o["p95_time_to_grasp_s"] = number(s.p95_time_to_grasp);
+  o["median_arm_overshoot_deg"] = number(s.median_overshoot * 180 / M_PI);
+  o["max_arm_overshoot_deg"] = number(s.max_overshoot * 180 / M_PI);
+  QJsonObject f;
+  for (const auto& [cause, n] : s.failures) f[QString::fromStdString(cause)] = n;
+  o["failures"] = f;
+  return o;
+}
+
+// Runs every scenario with every law on all cores; prints one table row (or JSON) per law.
+int runBatch(const Scenario& base, const BatchOptions& opt, QStringList laws, bool json) {
+  if (laws.isEmpty()) laws << QString::fromStdString(base.params.getChoice("far.law"));
+  const std::vector<Scenario> cases = makeBatch(base, opt);
+  QTextStream out(stdout);
+  QJsonArray all;
+  if (!json)
+    out << QString("%1 %2 %3 %4 %5 %6 %7 %8  %9\n")
+               .arg("law", -10).arg("runs", 5).arg("grasp%", 7).arg("static%", 8).arg("moving%", 8)
+               .arg("t_med[s]", 9).arg("t_p95[s]", 9).arg("overshoot_max[deg]", 19).arg("failures");
+  for (const QString& law : laws) {
+    std::vector<BatchRun> runs(cases.size());
+    std::atomic<size_t> next{0};
+    auto worker = [&] {
+      for (size_t i; (i = next.fetch_add(1)) < cases.size();) {
+        Scenario sc = cases[i];
+        sc.params.setFromText("far.law", law.toStdString(), "--law");
+        sc.params.setFromText("near.law", law.toStdString(), "--law");
+        runs[i].moving = sc.world.motion.kind != TargetMotion::Kind::Static;
+        runs[i].summary = runScenario(sc).summary;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+    const LawStats st = summarizeBatch(law.toStdString(), runs);
+    if (json) {
+      all.append(statsJson(st));
+      continue;
+    }
+    QString failures;
+    for (const auto& [cause, n] : st.failures) failures += QString("%1=%2 ").arg(QString::fromStdString(cause)).arg(n);
+    auto pct = [](int a, int b) { return b ? QString::number(100.0 * a / b, 'f', 1) : QString("-"); };
+    out << QString("%1 %2 %3 %4 %5 %6 %7 %8  %9\n")
+               .arg(law, -10).arg(st.runs, 5).arg(pct(st.grasped, st.runs), 7)
+               .arg(pct(st.static_grasped, st.static_runs), 8).arg(pct(st.moving_grasped, st.moving_runs), 8)
+               .arg(st.median_time_to_grasp, 9, 'f', 2).arg(st.p95_time_to_grasp, 9, 'f', 2)
+               .arg(st.max_overshoot * 180 / M_PI, 19, 'f', 2).arg(failures.isEmpty() ? "none" : failures);
+    out.flush();
+  }
+  if (json) {
+    QJsonObject o;
+    o["count"] = int(cases.size());
+    o["seed"] = double(opt.seed);
+    o["camera"] = QString::fromStdString(base.params.getChoice("sim.camera"));
+    o["laws"] = all;
+    out << QJsonDocument(o).toJson(QJsonDocument::Compact) << "\n";
+  }
+  return 0;
+}
+
 int runSimulate(const QStringList& args) {
   const QString name = "simulate";
   QCommandLineParser parser;
@@ -53,18 +129,24 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"seed", "Random seed (noise, dropouts).", "N"});
   parser.addOption({"param", "Override a declared parameter (repeatable).", "KEY=VALUE"});
   parser.addOption({"no-figures", "Skip the PNG figures."});
+  parser.addOption({"batch", "Run N randomised scenarios built on SCENARIO (default: the demo) "
+                             "and print a table per law (--law may repeat).", "N"});
+  parser.addOption({"json", "With --batch: print JSON instead of the table."});
   int code = 0;
   if (!parseArgs(parser, name, args, code)) return code;
-  if (parser.positionalArguments().size() != 1)
-    return usageError(name, "needs exactly one SCENARIO file");
-  if (!parser.isSet("out")) return usageError(name, "--out DIR is required");
+  const bool batch = parser.isSet("batch");
+  QStringList positional = parser.positionalArguments();
+  if (batch && positional.isEmpty())
+    positional << QString(VISGRASP_RESOURCE_DIR) + "/scenarios/demo.yaml";
+  if (positional.size() != 1) return usageError(name, "needs exactly one SCENARIO file");
+  if (!batch && !parser.isSet("out")) return usageError(name, "--out DIR is required");
 
   Scenario sc;
   try {
-    sc = loadScenario(parser.positionalArguments().first().toStdString());
+    sc = loadScenario(positional.first().toStdString());
     if (parser.isSet("camera"))
       sc.params.setFromText("sim.camera", parser.value("camera").toStdString(), "--camera");
-    if (parser.isSet("law")) {
+    if (parser.isSet("law") && !batch) {
       sc.params.setFromText("far.law", parser.value("law").toStdString(), "--law");
       sc.params.setFromText("near.law", parser.value("law").toStdString(), "--law");
     }
@@ -78,6 +160,17 @@ int runSimulate(const QStringList& args) {
   } catch (const ConfigError& e) {
     QTextStream(stderr) << "visgrasp-cli simulate: " << e.what() << "\n";
     return 2;
+  }
+  if (batch) {
+    BatchOptions opt;
+    bool ok = false;
+    opt.count = parser.value("batch").toInt(&ok);
+    if (!ok || opt.count < 1) return usageError(name, "--batch needs a positive whole number");
+    opt.seed = sc.seed;
+    for (const QString& law : parser.values("law"))
+      if (law != "thesis" && law != "dls" && law != "augmented")
+        return usageError(name, "--law must be thesis, dls or augmented");
+    return runBatch(sc, opt, parser.values("law"), parser.isSet("json"));
   }
 
   const QString dir = parser.value("out");

@@ -8,7 +8,7 @@ std::vector<ParamDef> linkParams() {
       integer("link.baud", "baud", 115200, 1200, 4000000,
               "Serial line speed; 8 data bits, robot protocol v1 (docs/protocol.md)"),
       choice("link.parity", {"none", "even", "odd"}, 0, "Serial parity"),
-      choice("link.stop_bits", {"1", "2"}, 0, "Serial stop bits"),
+      choice("link.stop_bits", {"one", "two"}, 0, "Serial stop bits"),
       choice("link.flow_control", {"none", "hardware", "software"}, 0,
              "Serial flow control (RTS/CTS or XON/XOFF)"),
       real("link.watchdog_timeout", "s", 0.5, 0.05, 10.0,

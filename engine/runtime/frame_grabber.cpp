@@ -7,7 +7,9 @@ FrameGrabber::FrameGrabber(std::unique_ptr<FrameSource> source, QObject* parent)
   if (source_) description_ = source_->describe();
 }
 
-FrameGrabber::~FrameGrabber() { stop(); }
+FrameGrabber::~FrameGrabber() {
+  stop();
+}
 
 bool FrameGrabber::start(QString* error) {
   const auto fail = [&](const QString& what) {

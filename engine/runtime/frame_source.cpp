@@ -19,8 +19,12 @@ Q_LOGGING_CATEGORY(lcFrames, "visgrasp.frames")
 namespace visgrasp::runtime {
 
 FrameSource::~FrameSource() = default;
-bool FrameSource::seek(long) { return false; }
-QString FrameSource::describe() const { return uri_; }
+bool FrameSource::seek(long) {
+  return false;
+}
+QString FrameSource::describe() const {
+  return uri_;
+}
 
 QStringList FrameSource::takeWarnings() {
   QStringList w;
@@ -49,12 +53,17 @@ namespace {
 // Any 8/16-bit, 1/3/4-channel image as CV_8UC1.
 cv::Mat toGrey(const cv::Mat& in) {
   cv::Mat m = in;
-  if (m.depth() == CV_16U) m.convertTo(m, CV_8U, 1.0 / 256.0);
-  else if (m.depth() != CV_8U) m.convertTo(m, CV_8U);
+  if (m.depth() == CV_16U)
+    m.convertTo(m, CV_8U, 1.0 / 256.0);
+  else if (m.depth() != CV_8U)
+    m.convertTo(m, CV_8U);
   cv::Mat grey;
-  if (m.channels() == 3) cv::cvtColor(m, grey, cv::COLOR_BGR2GRAY);
-  else if (m.channels() == 4) cv::cvtColor(m, grey, cv::COLOR_BGRA2GRAY);
-  else grey = m.clone();
+  if (m.channels() == 3)
+    cv::cvtColor(m, grey, cv::COLOR_BGR2GRAY);
+  else if (m.channels() == 4)
+    cv::cvtColor(m, grey, cv::COLOR_BGRA2GRAY);
+  else
+    grey = m.clone();
   return grey;
 }
 
@@ -82,9 +91,9 @@ bool naturalLess(const QString& a, const QString& b) {
   return a.size() - i < b.size() - j;
 }
 
-const QStringList kImageFilters = {"*.png", "*.jpg",  "*.jpeg", "*.bmp", "*.tif", "*.tiff",
-                                   "*.pgm", "*.ppm",  "*.pbm",  "*.pnm", "*.webp", "*.jp2",
-                                   "*.exr", "*.hdr", "*.pfm"};
+const QStringList kImageFilters = {"*.png",  "*.jpg", "*.jpeg", "*.bmp", "*.tif",
+                                   "*.tiff", "*.pgm", "*.ppm",  "*.pbm", "*.pnm",
+                                   "*.webp", "*.jp2", "*.exr",  "*.hdr", "*.pfm"};
 
 // file:VIDEO through OpenCV's FFmpeg backend.
 class VideoFileSource : public FrameSource {
@@ -98,8 +107,9 @@ class VideoFileSource : public FrameSource {
     if (!fi.isReadable()) return fail(error, "not readable (permissions)");
     if (fi.size() == 0) return fail(error, "cannot open: the file is empty");
     if (!cap_.open(path_.toStdString(), cv::CAP_FFMPEG))
-      return fail(error, "cannot open: not a video OpenCV's FFmpeg backend can read (unknown "
-                         "format or damaged header)");
+      return fail(error,
+                  "cannot open: not a video OpenCV's FFmpeg backend can read (unknown "
+                  "format or damaged header)");
     rate_ = cap_.get(cv::CAP_PROP_FPS);
     if (!(rate_ > 0.0 && rate_ < 1e4)) rate_ = 0.0;
     const double n = cap_.get(cv::CAP_PROP_FRAME_COUNT);
@@ -174,8 +184,10 @@ class ImageDirSource : public FrameSource {
     files_.clear();
     for (const QString& n : names) {
       const QString path = d.filePath(n);
-      if (cv::haveImageReader(path.toStdString())) files_.push_back(path);
-      else warn(QString("images:%1: skipped %2: not a readable image").arg(dir_, n));
+      if (cv::haveImageReader(path.toStdString()))
+        files_.push_back(path);
+      else
+        warn(QString("images:%1: skipped %2: not a readable image").arg(dir_, n));
     }
     if (files_.empty()) {
       return fail(error, names.isEmpty()
@@ -233,18 +245,21 @@ class LiveCaptureSource : public FrameSource {
       const QString dev = QString("/dev/video%1").arg(camera_);
       if (!QFileInfo::exists(dev)) return fail(error, "no V4L2 device " + dev);
       if (!cap_.open(camera_, cv::CAP_V4L2))
-        return fail(error, "cannot open " + dev +
-                               " (busy, no permission, or not a video capture device)");
+        return fail(error,
+                    "cannot open " + dev + " (busy, no permission, or not a video capture device)");
     } else {
       if (!openCvHasGStreamer())
-        return fail(error, "this OpenCV was built without GStreamer (cv::getBuildInformation() "
-                           "lists GStreamer: NO)");
+        return fail(error,
+                    "this OpenCV was built without GStreamer (cv::getBuildInformation() "
+                    "lists GStreamer: NO)");
       if (!pipeline_.contains("appsink"))
-        return fail(error, "the pipeline must end in appsink (e.g. \"videotestsrc ! videoconvert "
-                           "! appsink\")");
+        return fail(error,
+                    "the pipeline must end in appsink (e.g. \"videotestsrc ! videoconvert "
+                    "! appsink\")");
       if (!cap_.open(pipeline_.toStdString(), cv::CAP_GSTREAMER))
-        return fail(error, "GStreamer could not start the pipeline (unknown element, missing "
-                           "plugin, or caps that do not link)");
+        return fail(error,
+                    "GStreamer could not start the pipeline (unknown element, missing "
+                    "plugin, or caps that do not link)");
     }
     rate_ = cap_.get(cv::CAP_PROP_FPS);
     if (!(rate_ > 0.0 && rate_ < 1e4)) rate_ = 0.0;
@@ -291,7 +306,8 @@ class LiveCaptureSource : public FrameSource {
   long next_ = 0;
 };
 
-const char* const kSchemes = "file:VIDEO, images:DIR, camera:N, gst:PIPELINE, run:DIR, sim:SCENARIO";
+const char* const kSchemes =
+    "file:VIDEO, images:DIR, camera:N, gst:PIPELINE, run:DIR, sim:SCENARIO";
 
 }  // namespace
 
@@ -313,14 +329,17 @@ bool RunSource::open(QString* error) {
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));
   }
-  if (truncated_rows_ > 0) warn(QString("run:%1: telemetry.csv: last row cut short, skipped").arg(dir_));
+  if (truncated_rows_ > 0)
+    warn(QString("run:%1: telemetry.csv: last row cut short, skipped").arg(dir_));
 
   rate_ = 0.0;
   QFile json(d.filePath("run.json"));
   if (json.open(QIODevice::ReadOnly)) {
     const QJsonDocument doc = QJsonDocument::fromJson(json.readAll());
-    if (doc.isObject()) rate_ = doc.object().value("frame_rate").toDouble(0.0);
-    else warn(QString("run:%1: run.json is not valid JSON, ignored").arg(dir_));
+    if (doc.isObject())
+      rate_ = doc.object().value("frame_rate").toDouble(0.0);
+    else
+      warn(QString("run:%1: run.json is not valid JSON, ignored").arg(dir_));
   } else {
     warn(QString("run:%1: no run.json").arg(dir_));
   }
@@ -432,7 +451,8 @@ std::unique_ptr<FrameSource> makeFrameSource(const QString& uri, QString* error)
     }
     return std::make_unique<ImageDirSource>(uri, dir, fps);
   }
-  return fail(QString("frame source '%1': unknown scheme '%2:'; valid: %3").arg(uri, scheme, kSchemes));
+  return fail(
+      QString("frame source '%1': unknown scheme '%2:'; valid: %3").arg(uri, scheme, kSchemes));
 }
 
 }  // namespace visgrasp::runtime

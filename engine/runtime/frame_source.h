@@ -18,8 +18,8 @@ namespace visgrasp::runtime {
 
 // One frame as the engine sees it.
 struct Frame {
-  cv::Mat grey;       // CV_8UC1; colour input is converted
-  long index = 0;     // 0-based position in the source (runs, files, folders: seekable position)
+  cv::Mat grey;        // CV_8UC1; colour input is converted
+  long index = 0;      // 0-based position in the source (runs, files, folders: seekable position)
   double stamp = 0.0;  // s, source clock (file: media time; run: recorded tick time; live: since
                        // open())
 };
@@ -33,10 +33,10 @@ class FrameSource {
   // The next frame; nullopt at the end (error left empty) or on an error (error set). A live
   // source never ends normally: a failed read there is an error (device gone, pipeline stopped).
   virtual std::optional<Frame> read(QString* error) = 0;
-  virtual bool live() const { return false; }  // true: frames come at the device's pace
+  virtual bool live() const { return false; }       // true: frames come at the device's pace
   virtual double frameRate() const { return 0.0; }  // frames/s, 0 if unknown
-  virtual long frameCount() const { return -1; }  // -1 if unknown or unbounded
-  virtual bool seek(long index);  // next read() returns frame `index`; false if not seekable
+  virtual long frameCount() const { return -1; }    // -1 if unknown or unbounded
+  virtual bool seek(long index);     // next read() returns frame `index`; false if not seekable
   virtual QString describe() const;  // the URI it was made from, for logs and run.json
   // Problems that did not stop the source (e.g. an unreadable image skipped), oldest first;
   // taking them clears the list.
@@ -80,7 +80,7 @@ class RunSource : public FrameSource {
   double stampOf(long index) const;
 
   QString dir_;
-  std::vector<QString> frame_files_;  // frames/NNNNNN.png, in order
+  std::vector<QString> frame_files_;    // frames/NNNNNN.png, in order
   std::unique_ptr<FrameSource> video_;  // when frames/ is absent
   std::vector<TickRecord> ticks_;
   int truncated_rows_ = 0;

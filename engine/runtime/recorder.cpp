@@ -18,7 +18,9 @@ namespace {
 constexpr int kPngCompression = 1;  // fastest zlib level, with the RLE strategy (docs/runs.md)
 constexpr double kDefaultVideoRate = 30.0;
 
-QString nowIsoUtc() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs); }
+QString nowIsoUtc() {
+  return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
+}
 
 QString csvField(const QString& s) {
   if (!s.contains(',') && !s.contains('"') && !s.contains('\n') && !s.contains('\r') &&
@@ -29,7 +31,9 @@ QString csvField(const QString& s) {
   return '"' + q + '"';
 }
 
-[[noreturn]] void throwConfig(const QString& what) { throw ConfigError(what.toStdString()); }
+[[noreturn]] void throwConfig(const QString& what) {
+  throw ConfigError(what.toStdString());
+}
 
 }  // namespace
 
@@ -197,7 +201,8 @@ void Recorder::event(double time, const QString& kind, const QString& text) {
   std::lock_guard lock(events_mutex_);
   if (!events_.isOpen()) return;
   if (events_.write(row.toUtf8()) < 0)
-    qCWarning(lcRecorder).noquote() << events_.fileName() << "cannot write:" << events_.errorString();
+    qCWarning(lcRecorder).noquote()
+        << events_.fileName() << "cannot write:" << events_.errorString();
 }
 
 bool Recorder::stop(QString* error) {

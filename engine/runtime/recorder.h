@@ -14,9 +14,9 @@
 #include <deque>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
+#include <thread>
 #include <vector>
 
 #include "behavior/telemetry_csv.h"
@@ -28,10 +28,10 @@ namespace visgrasp::runtime {
 
 // What run.json says about a run besides times and counts.
 struct RunInfo {
-  QString source;        // frame source URI
-  QString robot;         // robot profile name
-  QString scenario;      // scenario name (simulation), empty otherwise
-  cv::Size frame_size;   // px; 0x0: taken from the first frame
+  QString source;           // frame source URI
+  QString robot;            // robot profile name
+  QString scenario;         // scenario name (simulation), empty otherwise
+  cv::Size frame_size;      // px; 0x0: taken from the first frame
   double frame_rate = 0.0;  // frames/s; 0: unknown (video.avi is then stamped 30 fps)
 };
 

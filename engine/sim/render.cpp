@@ -22,9 +22,9 @@ enum : uint8_t { kSky, kFloor, kWall, kBox, kSide, kCap, kInside };
 // One ray's result. Planes keep texture coordinates (in checker squares) for box filtering.
 struct Sample {
   uint8_t id = kSky;
-  float albedo = 0;    // planes: before the texture; side: the printed albedo
-  float shade = 1;     // lighting factor
-  float radiance = 0;  // albedo * shade (planes: without the texture)
+  float albedo = 0;       // planes: before the texture; side: the printed albedo
+  float shade = 1;        // lighting factor
+  float radiance = 0;     // albedo * shade (planes: without the texture)
   double s = 0, t = 0;    // planes: texture coordinates; side: s = h
   double Ts = 0, Tt = 0;  // side: the hit's plan position (x, z) in {T}
 };
@@ -37,7 +37,9 @@ inline double mod2(double x) {
   return x - 2 * f;
 }
 // Square wave of period 2 (+1 on [0,1)) and its integral (a triangle wave).
-inline double squareWave(double x) { return mod2(x) < 1 ? 1.0 : -1.0; }
+inline double squareWave(double x) {
+  return mod2(x) < 1 ? 1.0 : -1.0;
+}
 inline double triangleWave(double x) {
   const double m = mod2(x);
   return m < 1 ? m : 2 - m;
@@ -51,17 +53,14 @@ inline double squareAverage(double x0, double x1) {
 
 // Inverse of the standard normal CDF (Acklam's rational approximation, one Halley step).
 double normalQuantile(double p) {
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
-                             -2.759285104469687e+02, 1.383577518672690e+02,
-                             -3.066479806614716e+01, 2.506628277459239e+00};
-  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02,
-                             -1.556989798598866e+02, 6.680131188771972e+01,
-                             -1.328068155288572e+01};
-  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01,
-                             -2.400758277161838e+00, -2.549732539343734e+00,
-                             4.374664141464968e+00,  2.938163982698783e+00};
-  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01,
-                             2.445134137142996e+00, 3.754408661907416e+00};
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
+                             1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                             6.680131188771972e+01, -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                             -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                             3.754408661907416e+00};
   double x;
   if (p < 0.02425) {
     const double q = std::sqrt(-2 * std::log(p));
@@ -300,8 +299,8 @@ class Tracer {
     for (const Sample* q : {&b, &c, &d}) {
       h0 = std::min(h0, q->s);
       h1 = std::max(h1, q->s);
-      const double phi = phi_a + std::remainder(std::atan2(q->Ts, -q->Tt) - phi_a,
-                                                2 * std::numbers::pi);
+      const double phi =
+          phi_a + std::remainder(std::atan2(q->Ts, -q->Tt) - phi_a, 2 * std::numbers::pi);
       p0 = std::min(p0, phi);
       p1 = std::max(p1, phi);
     }
@@ -469,10 +468,10 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
       const bool same = a.id == b.id && a.id == c.id && a.id == d.id;
       if (same && (a.id == kFloor || a.id == kWall)) {
         v = tr.filtered(a, b, c, d);
-      } else if (same && std::max(std::max(a.albedo, b.albedo), std::max(c.albedo, d.albedo)) -
-                                 std::min(std::min(a.albedo, b.albedo),
-                                          std::min(c.albedo, d.albedo)) <
-                             0.02f) {
+      } else if (same &&
+                 std::max(std::max(a.albedo, b.albedo), std::max(c.albedo, d.albedo)) -
+                         std::min(std::min(a.albedo, b.albedo), std::min(c.albedo, d.albedo)) <
+                     0.02f) {
         v = 0.25 * (a.radiance + b.radiance + c.radiance + d.radiance);
       } else if (same && a.id == kSide) {
         v = tr.sideFiltered(a, b, c, d);
@@ -500,8 +499,8 @@ bool validPose(const Pose& p) {
 }
 
 bool validCamera(const CameraModel& c) {
-  return std::isfinite(c.lx) && std::isfinite(c.ly) && std::isfinite(c.cx) &&
-         std::isfinite(c.cy) && c.lx > 0 && c.ly > 0;
+  return std::isfinite(c.lx) && std::isfinite(c.ly) && std::isfinite(c.cx) && std::isfinite(c.cy) &&
+         c.lx > 0 && c.ly > 0;
 }
 
 bool validSize(const CameraModel& c) {
@@ -555,9 +554,9 @@ RenderScene makeRenderScene(const ParamSet& p, const TargetSpec& spec, double x,
   sc.floor = {p.get("render.floor_albedo"), p.get("render.floor_contrast"),
               p.get("render.floor_tile")};
   if (p.getBool("render.wall"))
-    sc.wall = wallBehind(sc.placement, viewer_w, p.get("render.wall_distance"),
-                         {p.get("render.wall_albedo"), p.get("render.wall_contrast"),
-                          p.get("render.wall_tile")});
+    sc.wall = wallBehind(
+        sc.placement, viewer_w, p.get("render.wall_distance"),
+        {p.get("render.wall_albedo"), p.get("render.wall_contrast"), p.get("render.wall_tile")});
   if (support_y < sc.floor_y - 1e-6)
     sc.boxes = tableBoxes(x, z, support_y, sc.floor_y, p.get("render.table_half_size"),
                           p.get("render.table_thickness"), p.get("render.table_albedo"));

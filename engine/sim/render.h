@@ -58,9 +58,9 @@ struct LightSpec {
 // Everything the camera can see.
 struct RenderScene {
   TargetSpec target;
-  TargetPlacement placement;   // where the pattern is; the can spans its full can_height
-  double support_y = 0.45;     // top of what the can stands on ({W}, y down)
-  double floor_y = 0.45;       // floor plane ({W}: +robot.shoulder_height)
+  TargetPlacement placement;  // where the pattern is; the can spans its full can_height
+  double support_y = 0.45;    // top of what the can stands on ({W}, y down)
+  double floor_y = 0.45;      // floor plane ({W}: +robot.shoulder_height)
   SurfaceLook floor = {0.35, 0.3, 0.3};
   WallSpec wall;
   std::vector<BoxSpec> boxes;  // table (empty when the can stands on the floor)

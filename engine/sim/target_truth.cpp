@@ -6,7 +6,9 @@ namespace visgrasp {
 
 namespace {
 
-bool finite(const Pose& p) { return p.R.allFinite() && p.t.allFinite(); }
+bool finite(const Pose& p) {
+  return p.R.allFinite() && p.t.allFinite();
+}
 
 bool validCamera(const CameraModel& c) {
   return std::isfinite(c.lx) && std::isfinite(c.ly) && std::isfinite(c.cx) && std::isfinite(c.cy) &&

@@ -38,11 +38,11 @@ Eigen::Vector3d targetSurfacePoint(const TargetSpec& spec, const TargetPlacement
 
 // One ground-truth image point.
 struct TruthPoint {
-  Eigen::Vector2d px = Eigen::Vector2d::Zero();  // pixel, origin at the top-left pixel's centre
+  Eigen::Vector2d px = Eigen::Vector2d::Zero();   // pixel, origin at the top-left pixel's centre
   Eigen::Vector3d p_w = Eigen::Vector3d::Zero();  // the 3-D point in {W}
   double phi = 0.0;                               // its angle on the cylinder (rad)
   double depth = 0.0;                             // z in {C}, m
-  bool in_front = false;    // depth > kMinDepth
+  bool in_front = false;                          // depth > kMinDepth
   bool in_image = false;    // px inside [-0.5, width - 0.5] x [-0.5, height - 0.5]
   bool unoccluded = false;  // not hidden by the target itself (false: no silhouette exists)
   bool visible() const { return in_front && in_image && unoccluded; }
@@ -51,9 +51,7 @@ struct TruthPoint {
 // The four corners of a box on the cylinder (the whole pattern, or the bar V3).
 struct CornerSet {
   TruthPoint tl, tr, bl, br;
-  bool allVisible() const {
-    return tl.visible() && tr.visible() && bl.visible() && br.visible();
-  }
+  bool allVisible() const { return tl.visible() && tr.visible() && bl.visible() && br.visible(); }
   // The thesis's two-point feature [u_tl v_tl u_br v_br] (pixels, origin top-left) and depths.
   Eigen::Vector4d tlbr() const { return {tl.px.x(), tl.px.y(), br.px.x(), br.px.y()}; }
   Eigen::Vector2d depths() const { return {tl.depth, br.depth}; }
@@ -61,9 +59,9 @@ struct CornerSet {
 
 // Ground truth for one camera pose.
 struct TargetTruth {
-  bool valid = false;  // inputs finite and the camera outside the cylinder (in plan view)
-  CornerSet far;       // pattern box: top of V1 and bottom of V5
-  CornerSet near;      // bar V3: its top and bottom
+  bool valid = false;          // inputs finite and the camera outside the cylinder (in plan view)
+  CornerSet far;               // pattern box: top of V1 and bottom of V5
+  CornerSet near;              // bar V3: its top and bottom
   double distance = 0.0;       // camera centre to the reference point, m
   double axis_distance = 0.0;  // camera centre to the axis in plan view (D), m
   double center_depth = 0.0;   // z of the reference point in {C}, m

@@ -28,7 +28,7 @@ struct DetectorConfig {
   double black_ratio = 0.5;      // a neighbourhood's min must be <= this x its max (real black)
   int scan_step = 2;             // column scan step, px
   CodeTolerance code;            // far ratio test (3.3.1)
-  int ssd_max = 7;               // SSD (3.1) on 0/1 pixels: max mismatches of 25 for a corner
+  int ssd_max = 8;               // SSD (3.1) on 0/1 pixels: max mismatches of 25 for a corner
   int ssd_search = 2;            // corner search radius around a scanned edge, px
   double aspect_tolerance = 0.3;        // far: |aspect / expected - 1| allowed (3.3.1 step 2)
   double near_aspect_tolerance = 0.3;   // near: the same for the V3 box (3.3.2 step 2)

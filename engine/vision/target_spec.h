@@ -31,7 +31,7 @@ struct TargetSpec {
   double diameter = 0.070;     // cylinder (can) diameter, m
   double can_height = 0.120;   // can height, m (for rendering the whole can)
   double pattern_top = 0.010;  // from the can's top rim down to the top of V1, m
-  double quiet = 0.005;        // white margin printed above V1 and below V5, m
+  double quiet = 0.008;        // white margin printed above V1 and below V5, m
   std::array<double, 5> bands = {0.014, 0.014, 0.044, 0.014, 0.014};  // V1..V5, m, top to bottom
   int stripe_count = 12;               // white stripes around the circumference in V3
   double stripe_white_fraction = 0.35; // stripe width / stripe period (angular)

@@ -22,7 +22,7 @@ std::vector<ParamDef> visionParams() {
            "Far code (3.3.1): allowed relative error of the ratio (V1+V2)/(V3+V4)"),
       real("vision.v15_tolerance", "", 0.4, 0.01, 2.0,
            "Far code: allowed relative difference between V1 and V5"),
-      integer("vision.ssd_max", "px", 7, 0, 25,
+      integer("vision.ssd_max", "px", 8, 0, 25,
               "Corner SSD (3.1) on the 0/1 image: most mismatching pixels of 25 for a corner"),
       integer("vision.ssd_search", "px", 2, 0, 8, "Corner SSD search radius around a scanned edge"),
       real("vision.aspect_tolerance", "", 0.3, 0.01, 2.0,

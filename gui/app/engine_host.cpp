@@ -6,10 +6,14 @@ namespace visgrasp::app {
 
 EngineHost::EngineHost(QObject* parent) : QObject(parent) {
   thread_.setObjectName("engine");
-  engine_ = new Engine;
-  engine_->moveToThread(&thread_);
-  connect(&thread_, &QThread::finished, engine_, &QObject::deleteLater);
   thread_.start();
+  // The engine is constructed in its thread, so that its members (timers included, parented or
+  // not) belong to that thread; moveToThread() would move only the engine and its children.
+  auto* ctx = new QObject;
+  ctx->moveToThread(&thread_);
+  QMetaObject::invokeMethod(ctx, [this] { engine_ = new Engine; }, Qt::BlockingQueuedConnection);
+  delete ctx;  // has no events pending: the blocking call returned
+  connect(&thread_, &QThread::finished, engine_, &QObject::deleteLater);
 }
 
 EngineHost::~EngineHost() {

@@ -1,6 +1,7 @@
 #pragma once
-// The window's handle on the engine: owns the Engine and the QThread it ticks in, and posts every
-// engine-thread call as a queued invocation. Lives in the GUI thread.
+// The window's handle on the engine: owns the Engine and the QThread it ticks in (the engine is
+// created there), and posts every engine-thread call as a queued invocation. Lives in the GUI
+// thread.
 #include <QObject>
 #include <QPointer>
 #include <QThread>

@@ -90,7 +90,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
 
   Engine* e = host_.engine();
   connect(e, &Engine::snapshotReady, this, &MainWindow::onSnapshotReady, Qt::QueuedConnection);
-  connect(e, qOverload<double, const QString&, const QString&>(&Engine::event), this,
+  connect(e, &Engine::engineEvent, this,
           [this](double t, const QString& kind, const QString& text) {
             log(kind, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
           }, Qt::QueuedConnection);
@@ -435,7 +435,10 @@ void MainWindow::buildToolBar() {
 
 // ---- engine ----
 
-void MainWindow::openSource(const QString& source, const QString& robot, bool start) {
+void MainWindow::openSource(const QString& source, const QString& requested_robot, bool start) {
+  // The simulated robot belongs to the simulator; a replay uses the recorded joints instead.
+  const QString robot =
+      !source.startsWith("sim:") && requested_robot == "sim" ? QStringLiteral("none") : requested_robot;
   if (robot.startsWith("serial:") && serial_->state() != robot::LinkState::Closed &&
       QFileInfo(serial_->port()).canonicalFilePath() ==
           QFileInfo(robot.mid(7)).canonicalFilePath()) {
@@ -469,7 +472,8 @@ void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) 
   tuning_->setBaseline(p);
   serial_->setParams(p);
   plots_->setImageSize(QSize(p.getInt("camera.width"), p.getInt("camera.height")));
-  if (!robot.startsWith("serial:")) status_->setLinkState(tr("simulated"));
+  if (robot == "sim") status_->setLinkState(tr("simulated"));
+  else if (robot == "none") status_->setLinkState(tr("no robot"));
   if (options_.persist) {
     QSettings st;
     st.setValue("source/uri", source);
@@ -605,7 +609,7 @@ void MainWindow::chooseRun() {
   const QString dir =
       QFileDialog::getExistingDirectory(this, tr("Open recorded run"), defaultRunParent());
   if (dir.isEmpty()) return;
-  openSource(QStringLiteral("run:") + dir, host_.robot(), false);
+  openSource(QStringLiteral("run:") + dir, QStringLiteral("none"), false);
 }
 
 void MainWindow::log(const QString& kind, const QString& text) {
@@ -625,8 +629,9 @@ QString MainWindow::describeSource() const {
   QString what = src;
   if (src.startsWith("sim:")) what = tr("simulator: %1").arg(QFileInfo(src.mid(4)).baseName());
   else if (isRun(src)) what = tr("replay: %1").arg(QFileInfo(src.mid(4)).fileName());
-  const QString robot =
-      host_.robot() == "sim" ? tr("simulated robot") : tr("robot on %1").arg(host_.robot().mid(7));
+  const QString robot = host_.robot() == "sim"    ? tr("simulated robot")
+                        : host_.robot() == "none" ? tr("no robot")
+                                                  : tr("robot on %1").arg(host_.robot().mid(7));
   return QStringLiteral("<span style=\"color:#555\">%1 · %2</span>").arg(what, robot);
 }
 

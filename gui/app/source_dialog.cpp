@@ -75,7 +75,8 @@ SourceDialog::SourceDialog(QWidget* parent) : QDialog(parent) {
   form->addRow(QString(), pages_);
 
   robot_ = new QComboBox(this);
-  robot_->addItems({tr("Simulated robot"), tr("Serial port")});
+  robot_->addItems({tr("Simulated robot"), tr("No robot (watch only; replays use the recorded "
+                                              "joints)"), tr("Serial port")});
   form->addRow(tr("Robot"), robot_);
   port_ = new QComboBox(this);
   port_->setEditable(true);
@@ -118,7 +119,7 @@ QWidget* SourceDialog::pathRow(QLineEdit** edit, bool folder, const QString& fil
 void SourceDialog::kindChanged() {
   pages_->setCurrentIndex(kind_->currentIndex());
   // The simulated robot drives the simulator's world; other sources need a real robot or none.
-  port_->setEnabled(robot_->currentIndex() == 1);
+  port_->setEnabled(robot_->currentIndex() == 2);
   problem_->clear();
 }
 
@@ -151,8 +152,14 @@ QString SourceDialog::sourceUri() const {
 }
 
 QString SourceDialog::robotUri() const {
-  return robot_->currentIndex() == 0 ? QStringLiteral("sim")
-                                     : QStringLiteral("serial:") + port_->currentText().trimmed();
+  switch (robot_->currentIndex()) {
+    case 0:
+      return QStringLiteral("sim");
+    case 1:
+      return QStringLiteral("none");
+    default:
+      return QStringLiteral("serial:") + port_->currentText().trimmed();
+  }
 }
 
 void SourceDialog::setSourceUri(const QString& uri) {
@@ -190,10 +197,10 @@ void SourceDialog::setSourceUri(const QString& uri) {
 
 void SourceDialog::setRobotUri(const QString& uri) {
   if (uri.startsWith("serial:")) {
-    robot_->setCurrentIndex(1);
+    robot_->setCurrentIndex(2);
     port_->setCurrentText(uri.mid(7));
   } else {
-    robot_->setCurrentIndex(0);
+    robot_->setCurrentIndex(uri == QStringLiteral("none") ? 1 : 0);
   }
 }
 
@@ -220,7 +227,9 @@ QString SourceDialog::problem() const {
     default:
       break;
   }
-  if (robot_->currentIndex() == 1 && port_->currentText().trimmed().isEmpty())
+  if (kind_->currentIndex() != Sim && robot_->currentIndex() == 0)
+    return tr("The simulated robot drives the simulator only: choose no robot or a serial port");
+  if (robot_->currentIndex() == 2 && port_->currentText().trimmed().isEmpty())
     return tr("Choose the robot's serial port");
   return {};
 }

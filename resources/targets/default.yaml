@@ -9,7 +9,7 @@ target:
   diameter_mm: 70
   can_height_mm: 120
   pattern_top_mm: 10      # can rim to the top of V1
-  quiet_mm: 5             # white margin printed above V1 and below V5
+  quiet_mm: 8             # white margin printed above V1 and below V5
   bands_mm: [14, 14, 44, 14, 14]   # V1 black, V2 white, V3 black, V4 white, V5 black
   stripe_count: 12        # white vertical stripes in V3, equally spaced around the can
   stripe_white_fraction: 0.35

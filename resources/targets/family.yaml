@@ -9,7 +9,7 @@ targets:
     diameter_mm: 70
     can_height_mm: 120
     pattern_top_mm: 10
-    quiet_mm: 5
+    quiet_mm: 8
     bands_mm: [14, 14, 44, 14, 14]
     stripe_count: 12
     stripe_white_fraction: 0.35
@@ -20,7 +20,7 @@ targets:
     diameter_mm: 70
     can_height_mm: 120
     pattern_top_mm: 10
-    quiet_mm: 5
+    quiet_mm: 8
     bands_mm: [14, 26, 32, 14, 14]
     stripe_count: 8
     stripe_white_fraction: 0.35
@@ -31,7 +31,7 @@ targets:
     diameter_mm: 70
     can_height_mm: 120
     pattern_top_mm: 10
-    quiet_mm: 5
+    quiet_mm: 8
     bands_mm: [14, 14, 32, 26, 14]
     stripe_count: 16
     stripe_white_fraction: 0.35
@@ -42,7 +42,7 @@ targets:
     diameter_mm: 70
     can_height_mm: 120
     pattern_top_mm: 10
-    quiet_mm: 5
+    quiet_mm: 8
     bands_mm: [14, 26, 20, 26, 14]
     stripe_count: 10
     stripe_white_fraction: 0.35

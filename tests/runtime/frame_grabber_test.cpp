@@ -14,7 +14,9 @@
 namespace visgrasp::runtime {
 namespace {
 
-Frame frameNo(long i) { return Frame{test::patternFrame(i), i, i * 0.01}; }
+Frame frameNo(long i) {
+  return Frame{test::patternFrame(i), i, i * 0.01};
+}
 
 std::unique_ptr<FrameSource> openedSource(const QString& uri) {
   QString error;
@@ -118,8 +120,10 @@ TEST(FrameGrabber, EventLoopConsumerAccountsForEveryFrame) {
   std::vector<long> taken;
   int empty_notifications = 0;
   QObject::connect(&g, &FrameGrabber::frameReady, [&] {  // queued: emitted on the grab thread
-    if (auto f = g.takeNewest()) taken.push_back(f->index);
-    else ++empty_notifications;
+    if (auto f = g.takeNewest())
+      taken.push_back(f->index);
+    else
+      ++empty_notifications;
   });
   FinishWatch watch(g);
   QString error;

@@ -160,7 +160,8 @@ TEST(ImagesSource, RefusesMissingOrEmptyFolder) {
   EXPECT_TRUE(error.contains("no such folder")) << error.toStdString();
   test::writeBytes(tmp.filePath("readme.txt"), "x");
   EXPECT_FALSE(openSource("images:" + tmp.path(), &error));
-  EXPECT_TRUE(error.contains(tmp.path()) && error.contains("no image files")) << error.toStdString();
+  EXPECT_TRUE(error.contains(tmp.path()) && error.contains("no image files"))
+      << error.toStdString();
   EXPECT_FALSE(makeFrameSource("images:" + tmp.path() + "?fps=-3", &error));
   EXPECT_TRUE(error.contains("fps")) << error.toStdString();
 }

@@ -241,7 +241,8 @@ TEST(Recorder, RefusesNonEmptyFolderAndMismatchedFrames) {
 
   Recorder rec(tmp.filePath("run"), infoFor("x"), ParamSet{});
   QString error;
-  EXPECT_FALSE(rec.record(Frame{cv::Mat(50, 50, CV_8UC1, cv::Scalar(1)), 0, 0.0}, tickNo(0), &error));
+  EXPECT_FALSE(
+      rec.record(Frame{cv::Mat(50, 50, CV_8UC1, cv::Scalar(1)), 0, 0.0}, tickNo(0), &error));
   EXPECT_TRUE(error.contains("50x50") && error.contains("160x120")) << error.toStdString();
   EXPECT_FALSE(rec.record(Frame{cv::Mat(120, 160, CV_8UC3), 0, 0.0}, tickNo(0), &error));
   EXPECT_TRUE(error.contains("grey")) << error.toStdString();
@@ -249,6 +250,36 @@ TEST(Recorder, RefusesNonEmptyFolderAndMismatchedFrames) {
   ASSERT_TRUE(rec.stop(&error));
   EXPECT_FALSE(rec.record(Frame{patternFrame(0), 0, 0.0}, tickNo(0), &error));
   EXPECT_TRUE(error.contains("stopped")) << error.toStdString();
+}
+
+TEST(Recorder, FrameSizeComesFromTheFirstFrameWhenUnknown) {
+  QTemporaryDir tmp;
+  RunInfo info = infoFor("x");
+  info.frame_size = cv::Size();
+  Recorder rec(tmp.filePath("run"), info, ParamSet{});
+  EXPECT_EQ(readJson(tmp.filePath("run/run.json"))["frame_width"].toInt(), 0);
+  QString error;
+  ASSERT_TRUE(rec.record(Frame{patternFrame(0), 0, 0.0}, tickNo(0), &error)) << error.toStdString();
+  const QJsonObject run = readJson(tmp.filePath("run/run.json"));  // rewritten, run not stopped
+  EXPECT_EQ(run["frame_width"].toInt(), 160);
+  EXPECT_EQ(run["frame_height"].toInt(), 120);
+  EXPECT_FALSE(run["finished"].toBool());
+  EXPECT_FALSE(rec.record(Frame{cv::Mat(10, 10, CV_8UC1), 1, 0.0}, tickNo(1), &error));
+}
+
+TEST(Recorder, FrameWriteFailureIsReportedNotHidden) {
+  QTemporaryDir tmp;
+  const QString dir = tmp.filePath("run");
+  Recorder rec(dir, infoFor("x"), ParamSet{});
+  // frames/ replaced by a plain file: every frame write fails (ENOTDIR, even for root).
+  ASSERT_TRUE(QDir(dir + "/frames").removeRecursively());
+  test::writeBytes(dir + "/frames", "in the way");
+  QString error;
+  EXPECT_TRUE(rec.record(Frame{patternFrame(0), 0, 0.0}, tickNo(0), &error));  // queued
+  EXPECT_FALSE(rec.stop(&error));
+  EXPECT_TRUE(error.contains("frames/000000.png")) << error.toStdString();
+  // The row was written all the same.
+  EXPECT_EQ(readTelemetry((dir + "/telemetry.csv").toStdString()).size(), 1u);
 }
 
 TEST(Recorder, EventsReaderSkipsCutRowAndRejectsMalformedOnes) {
@@ -281,7 +312,8 @@ TEST(RecorderCrashHelper, RecordsUntilKilled) {
   Recorder rec(qEnvironmentVariable(kChildEnv), infoFor("sim:crash"), ParamSet{});
   QString error;
   for (long i = 0; i < 100000; ++i) {
-    ASSERT_TRUE(rec.record(Frame{patternFrame(i), i, 0.0}, tickNo(i), &error)) << error.toStdString();
+    ASSERT_TRUE(rec.record(Frame{patternFrame(i), i, 0.0}, tickNo(i), &error))
+        << error.toStdString();
     if (i % 5 == 0) rec.event(tickNo(i).time, "info", QString("tick %1, \"quoted\"").arg(i));
     std::printf("tick %ld\n", i);
     std::fflush(stdout);

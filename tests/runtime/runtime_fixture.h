@@ -17,7 +17,9 @@ namespace visgrasp::runtime::test {
 inline const cv::Size kSize(160, 120);
 
 // Disk centre x for frame i: 20 + 4 (i mod 25) px, so frames stay distinguishable for 25 frames.
-inline double diskX(long i) { return 20.0 + 4.0 * static_cast<double>(i % 25); }
+inline double diskX(long i) {
+  return 20.0 + 4.0 * static_cast<double>(i % 25);
+}
 
 // Frame i: grey 50 background, a horizontal ramp band at the top, a disk of grey 220 at
 // (diskX(i), 70), radius 10.

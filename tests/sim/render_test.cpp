@@ -126,7 +126,8 @@ std::vector<Eigen::Vector2d> silhouettePoints(const cv::Mat& img, const TargetSp
                                               const CameraModel& cam, double phi) {
   std::vector<Eigen::Vector2d> pts;
   for (int band : {0, 1, 3, 4}) {
-    const Eigen::Vector2d top = project(cam, wMc, targetSurfacePoint(spec, place, spec.bandTop(band), phi));
+    const Eigen::Vector2d top =
+        project(cam, wMc, targetSurfacePoint(spec, place, spec.bandTop(band), phi));
     const Eigen::Vector2d bot =
         project(cam, wMc, targetSurfacePoint(spec, place, spec.bandBottom(band), phi));
     for (int r = int(std::ceil(top.y() + 2)); r <= int(std::floor(bot.y() - 2)); ++r) {
@@ -240,14 +241,14 @@ TEST(RenderedCorners, EdgesFromAssortedViewsLieOnTheTruthSilhouetteAndArcs) {
     // Default sampling (aa 4: 16 samples per edge pixel), then aa 8: the error shrinks with it.
     const int aa = k < 6 ? 4 : 8;
     const double tol = k < 6 ? 0.2 : 0.1;
-    const TargetPlacement place = placeOnSupport(spec, 0.1 * (U(rng) - 0.5), 1.0, kFloorY,
-                                                 2 * kPi * U(rng));
+    const TargetPlacement place =
+        placeOnSupport(spec, 0.1 * (U(rng) - 0.5), 1.0, kFloorY, 2 * kPi * U(rng));
     const double az = 0.8 * (U(rng) - 0.5), dist = 0.3 + 0.3 * U(rng);
-    const Eigen::Vector3d eye = place.center_w + Eigen::Vector3d(dist * std::sin(az),
-                                                                 0.25 * (U(rng) - 0.5),
-                                                                 -dist * std::cos(az));
-    const Pose wMc = lookAt(eye, place.center_w + Eigen::Vector3d(0.01, 0, 0),
-                            0.2 * (U(rng) - 0.5));
+    const Eigen::Vector3d eye =
+        place.center_w +
+        Eigen::Vector3d(dist * std::sin(az), 0.25 * (U(rng) - 0.5), -dist * std::cos(az));
+    const Pose wMc =
+        lookAt(eye, place.center_w + Eigen::Vector3d(0.01, 0, 0), 0.2 * (U(rng) - 0.5));
     const RenderScene sc = flatScene(place);
     cv::Mat img;
     RenderOptions opt = noiseless();
@@ -318,25 +319,28 @@ TEST(RenderedScene, FloorWallCanAndLightHaveTheExpectedRadiance) {
   ASSERT_EQ(renderer.renderRadiance(sc, cam, wMc, opt, img), RenderStatus::Ok);
   const Eigen::Vector3d l = sc.light.towards_light_w.normalized();
   auto lit = [&](double albedo, const Eigen::Vector3d& n) {
-    return opt.offset + opt.gain * albedo * (sc.light.ambient + sc.light.diffuse *
-                                                                    std::max(0.0, n.dot(l)));
+    return opt.offset +
+           opt.gain * albedo * (sc.light.ambient + sc.light.diffuse * std::max(0.0, n.dot(l)));
   };
   const Eigen::Vector3d wall_n = sc.wall.normal_w;
   const double wall_w = wall_n.dot(sc.wall.point_w);
   // What the ray through (u, v) meets first: 0 floor, 1 wall, 2 the can's side (front band V2).
   auto hit = [&](double u, double v, double& value) {
-    const Eigen::Vector3d d = wMc.R * Eigen::Vector3d((u - cam.cx) / cam.lx, (v - cam.cy) / cam.ly, 1);
+    const Eigen::Vector3d d =
+        wMc.R * Eigen::Vector3d((u - cam.cx) / cam.lx, (v - cam.cy) / cam.ly, 1);
     const Eigen::Vector3d o = wMc.t;
     // Cylinder in plan view.
     const Eigen::Vector3d c = sc.placement.center_w;
     const double a = d.x() * d.x() + d.z() * d.z();
     const double b = (o.x() - c.x()) * d.x() + (o.z() - c.z()) * d.z();
-    const double cc = std::pow(o.x() - c.x(), 2) + std::pow(o.z() - c.z(), 2) -
-                      std::pow(spec.radius(), 2);
+    const double cc =
+        std::pow(o.x() - c.x(), 2) + std::pow(o.z() - c.z(), 2) - std::pow(spec.radius(), 2);
     const double disc = b * b - a * cc;
     if (disc > 0) {
       const double t1 = (-b - std::sqrt(disc)) / a, t2 = (-b + std::sqrt(disc)) / a;
-      auto height = [&](double t) { return o.y() + t * d.y() - c.y() + 0.5 * spec.patternHeight(); };
+      auto height = [&](double t) {
+        return o.y() + t * d.y() - c.y() + 0.5 * spec.patternHeight();
+      };
       const double h = height(t1);
       if (t1 > 0 && h > spec.bandTop(1) && h < spec.bandBottom(1)) {  // white band V2
         const Eigen::Vector3d p_w = o + t1 * d;
@@ -395,7 +399,8 @@ TEST(RenderedScene, TableSupportsTheCanAndDefaultScenesLookRight) {
   const Eigen::Vector2d foot = project(cam, wMc, {0, table_y, 0.9 - spec.radius() - 0.01});
   const double expected =
       10 + 230 * p.get("render.table_albedo") *
-               (sc.light.ambient + sc.light.diffuse * std::max(0.0, -sc.light.towards_light_w.normalized().y()));
+               (sc.light.ambient +
+                sc.light.diffuse * std::max(0.0, -sc.light.towards_light_w.normalized().y()));
   EXPECT_NEAR(img.at<float>(int(std::lround(foot.y())) + 2, int(std::lround(foot.x()))), expected,
               1e-3);
   // Frames to look at (VISGRASP_RENDER_PNG_DIR): the default scene from the robot's start,
@@ -404,16 +409,16 @@ TEST(RenderedScene, TableSupportsTheCanAndDefaultScenesLookRight) {
   RenderOptions opt = RenderOptions::fromParams(p);
   cv::Mat frame;
   const RenderScene floor_scene = makeRenderScene(p, spec, 0.1, 1.0, 0.0, kFloorY);
-  ASSERT_EQ(renderer.render(floor_scene, cam, lookAt({0, 0.06, 0}, {0.1, 0.3, 1.0}), opt, rng,
-                            frame),
-            RenderStatus::Ok);
+  ASSERT_EQ(
+      renderer.render(floor_scene, cam, lookAt({0, 0.06, 0}, {0.1, 0.3, 1.0}), opt, rng, frame),
+      RenderStatus::Ok);
   maybeSave(frame, "floor_1m");
   ASSERT_EQ(renderer.render(sc, cam, wMc, opt, rng, frame), RenderStatus::Ok);
   maybeSave(frame, "table");
   const TargetPlacement& tp = sc.placement;
-  ASSERT_EQ(renderer.render(sc, cam, level(tp.center_w + Eigen::Vector3d(0, 0, -0.16)), opt, rng,
-                            frame),
-            RenderStatus::Ok);
+  ASSERT_EQ(
+      renderer.render(sc, cam, level(tp.center_w + Eigen::Vector3d(0, 0, -0.16)), opt, rng, frame),
+      RenderStatus::Ok);
   maybeSave(frame, "near");
   opt.blur_samples = 12;
   const Pose from = lookAt(tp.center_w + Eigen::Vector3d(0.03, -0.1, 0.5), tp.center_w);
@@ -476,11 +481,12 @@ TEST(RenderedFrame, MotionBlurPutsTheEdgeMidwayBetweenTheShutterPoses) {
   ASSERT_EQ(renderer.renderRadiance(sc, cam, open, opt, a), RenderStatus::Ok);  // no open pose
   ASSERT_EQ(renderer.renderRadiance(sc, cam, close, opt, b), RenderStatus::Ok);
   ASSERT_EQ(renderer.renderRadiance(sc, cam, close, opt, blur, &open), RenderStatus::Ok);
-  const TargetTruth ta = targetTruth(spec, place, open, cam), tb = targetTruth(spec, place, close, cam);
+  const TargetTruth ta = targetTruth(spec, place, open, cam),
+                    tb = targetTruth(spec, place, close, cam);
   // Rows in V2 (white against the wall): the blurred edge is a ramp, its centre the mean.
-  const int row = int(std::lround(project(cam, close, targetSurfacePoint(spec, place,
-                                                                         spec.bandTop(1) + 0.007,
-                                                                         ta.far.tl.phi)).y()));
+  const int row = int(std::lround(
+      project(cam, close, targetSurfacePoint(spec, place, spec.bandTop(1) + 0.007, ta.far.tl.phi))
+          .y()));
   const int lo = int(std::min(ta.far.tl.px.x(), tb.far.tl.px.x())) - 4;
   const int hi = int(std::max(ta.far.tl.px.x(), tb.far.tl.px.x())) + 4;
   const double ea = stepAt(a, row, lo, hi, true), eb = stepAt(b, row, lo, hi, true);
@@ -506,9 +512,9 @@ TEST(RenderedFrame, TargetBehindOrOutOfViewLeavesOnlyTheBackground) {
   Renderer renderer;
   cv::Mat img;
   double lo = 0, hi = 0;
-  for (const Pose& wMc : {lookAt({0, 0.1, 0.3}, {0, 0.1, -1}),                   // away
+  for (const Pose& wMc : {lookAt({0, 0.1, 0.3}, {0, 0.1, -1}),  // away
                           lookAt({0, 0.1, 0.3}, Eigen::Vector3d(1, 0.1, 0.5)),
-                          level({0, 0.1, 0.8 + 0.2})}) {                         // past it
+                          level({0, 0.1, 0.8 + 0.2})}) {  // past it
     ASSERT_EQ(renderer.renderRadiance(sc, cam, wMc, noiseless(), img), RenderStatus::Ok);
     cv::minMaxLoc(img, &lo, &hi);
     // Floor 0.3 and wall 0.6 only: nothing of the black bands or the white paper.

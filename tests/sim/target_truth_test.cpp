@@ -62,8 +62,8 @@ std::vector<View> randomViews(int n, unsigned seed) {
     v.place.yaw = 2 * kPi * U(rng);
     const double az = 2 * kPi * U(rng), dist = 0.2 + 2.8 * U(rng);
     const Eigen::Vector3d eye =
-        v.place.center_w + Eigen::Vector3d(dist * std::sin(az), 0.4 * (U(rng) - 0.5),
-                                           -dist * std::cos(az));
+        v.place.center_w +
+        Eigen::Vector3d(dist * std::sin(az), 0.4 * (U(rng) - 0.5), -dist * std::cos(az));
     v.wMc = lookAt(eye, v.place.center_w, 0.3 * (U(rng) - 0.5), 0.1 * (U(rng) - 0.5));
     views.push_back(v);
   }
@@ -191,8 +191,8 @@ TEST(TargetTruth, PointsDepthsAndDistanceFollowThePinholeModel) {
   const CameraModel cam;
   for (const View& v : randomViews(20, 4)) {
     const TargetTruth t = targetTruth(spec, v.place, v.wMc, cam);
-    for (const TruthPoint* p : {&t.far.tl, &t.far.tr, &t.far.bl, &t.far.br, &t.near.tl,
-                                &t.near.br}) {
+    for (const TruthPoint* p :
+         {&t.far.tl, &t.far.tr, &t.far.bl, &t.far.br, &t.near.tl, &t.near.br}) {
       EXPECT_NEAR(p->depth, toCamera(v.wMc, p->p_w).z(), 1e-12);
       EXPECT_LT((p->px - pixel(cam, v.wMc, p->p_w)).norm(), 1e-9);
       // On the cylinder, at a pattern height.
@@ -341,8 +341,7 @@ TEST(IdealFeatures, NoiseDropoutsAndDeterminism) {
     EXPECT_EQ(fa.near, fb.near);
   }
   // Not visible: never reported, whatever the noise.
-  const TargetTruth behind =
-      targetTruth(spec, {{0, 0, 1}, 0}, lookAt({0, 0, 0}, {0, 0, -1}), cam);
+  const TargetTruth behind = targetTruth(spec, {{0, 0, 1}, 0}, lookAt({0, 0, 0}, {0, 0, -1}), cam);
   EXPECT_FALSE(idealFeatures(behind, {}, rng).far_ok);
   EXPECT_FALSE(idealFeatures(behind, {}, rng).near_ok);
 }
