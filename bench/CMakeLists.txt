@@ -11,3 +11,13 @@ endforeach()
 if(TARGET link_bench)
   target_link_libraries(link_bench PRIVATE visgrasp::runtime)
 endif()
+
+# vision_bench compares the detector with AprilTag 3 (Debian libapriltag-dev) and OpenCV ArUco
+# (opencv_aruco from libopencv-contrib-dev), linked to this benchmark only.
+if(TARGET vision_bench)
+  find_library(APRILTAG_LIBRARY apriltag REQUIRED)
+  find_path(APRILTAG_INCLUDE_DIR apriltag/apriltag.h REQUIRED)
+  find_package(OpenCV 4 REQUIRED COMPONENTS aruco)
+  target_include_directories(vision_bench SYSTEM PRIVATE ${APRILTAG_INCLUDE_DIR})
+  target_link_libraries(vision_bench PRIVATE ${APRILTAG_LIBRARY} opencv_aruco)
+endif()

@@ -1,7 +1,7 @@
 # One test executable per engine/gui area; every GoogleTest case is discovered by ctest.
 include(GoogleTest)
 
-# visgrasp_add_test_dir(NAME DIR LIBS...): all DIR/*_test.cpp into test executable NAME.
+# visgrasp_add_test_dir(NAME DIR LIBS...): all DIR/*.cpp into test executable NAME.
 function(visgrasp_add_test_dir name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT sources)
@@ -14,7 +14,9 @@ function(visgrasp_add_test_dir name dir)
   target_compile_definitions(${name} PRIVATE
     VISGRASP_CLI_PATH="$<TARGET_FILE:visgrasp-cli>"
     VISGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  add_dependencies(${name} visgrasp-cli)
+  if(name STREQUAL "cli_tests")
+    add_dependencies(${name} visgrasp-cli)  # runs the real binary
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()

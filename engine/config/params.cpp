@@ -238,6 +238,8 @@ void ParamSet::loadFile(const std::string& path, const std::vector<std::string>&
     }
     if (node.isString()) {
       next.setFromText(name, node.string(), path);
+    } else if (def->type == ParamType::Choice && (node.isInt() || node.isReal())) {
+      next.setFromText(name, formatNumber(node.real()), path);  // a choice spelt as a number
     } else if (node.isInt() || node.isReal()) {
       next.set(name, node.real(), path);
     } else {

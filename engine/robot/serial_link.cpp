@@ -45,7 +45,8 @@ LinkSettings LinkSettings::fromParams(const ParamSet& p, const QString& port) {
   s.parity = parity == "even"  ? QSerialPort::EvenParity
              : parity == "odd" ? QSerialPort::OddParity
                                : QSerialPort::NoParity;
-  s.stop_bits = p.getChoice("link.stop_bits") == "two" ? QSerialPort::TwoStop : QSerialPort::OneStop;
+  s.stop_bits =
+      p.getChoice("link.stop_bits") == "two" ? QSerialPort::TwoStop : QSerialPort::OneStop;
   const std::string& flow = p.getChoice("link.flow_control");
   s.flow_control = flow == "hardware"   ? QSerialPort::HardwareControl
                    : flow == "software" ? QSerialPort::SoftwareControl

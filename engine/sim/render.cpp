@@ -8,8 +8,6 @@
 #include <limits>
 #include <numbers>
 
-#include "config/param_tables.h"
-
 namespace visgrasp {
 
 namespace {

@@ -96,8 +96,9 @@ class Renderer {
  public:
   // Renders the scene seen from wMc into `out` (CV_8UC1, cam.height x cam.width). With
   // opt.blur_samples > 1 and wMc_open given, averages sub-frames at poses interpolated from
-  // wMc_open (shutter opens) to wMc (shutter closes). Noise draws from rng (deterministic for a
-  // seed). On bad input returns the reason and an all-black frame (empty if the camera is bad).
+  // wMc_open (shutter opens) to wMc (shutter closes). Takes two values from rng per frame to seed
+  // the frame's noise (deterministic for a seed). On bad input returns the reason and an
+  // all-black frame (an empty one if the camera size is unusable).
   RenderStatus render(const RenderScene& scene, const CameraModel& cam, const Pose& wMc,
                       const RenderOptions& opt, std::mt19937& rng, cv::Mat& out,
                       const Pose* wMc_open = nullptr);

@@ -138,10 +138,9 @@ RunResult runScenario(const Scenario& sc) {
 
     TickRecord r = makeTickRecord(world.time(), i, seen, d, fb, &truth);
     r.base = world.truth().base;  // the simulator knows the true pose
-    if (d.behavior == Behavior::ApproachFar || d.behavior == Behavior::ApproachNear) {
+    if (d.behavior == Behavior::ApproachFar || d.behavior == Behavior::ApproachNear)
       ever_approached = true;
-      sum.final_error_px = r.error_norm1;
-    }
+    if (std::isfinite(r.error_norm1)) sum.final_error_px = r.error_norm1;
     if (d.behavior == Behavior::Grasp && std::isnan(sum.time_to_converge)) sum.time_to_converge = r.time;
     result.ticks.push_back(r);
 

@@ -10,29 +10,27 @@ namespace visgrasp::vision {
 
 namespace {
 
-// The thesis's 5x5 corner templates (3.1) on 0/1 pixels: 1 = white, 0 = black.
-int ssdTopLeft(const cv::Mat& bin, int x, int y) {
-  int s = 0;
+// The thesis's 5x5 corner templates (3.1) on 0/1 pixels (1 = white, 0 = black), with the corner
+// pixel at the centre: top-left = black below-right, white elsewhere (a bright background). The
+// same corners before a dark background (black outside the silhouette) are checked too; the
+// smaller SSD counts.
+int ssdCorner(const cv::Mat& bin, int x, int y, bool top_left) {
+  int bright = 0, dark = 0;
   for (int j = -2; j <= 2; ++j) {
     const unsigned char* row = bin.ptr<unsigned char>(y + j);
     for (int i = -2; i <= 2; ++i) {
-      const int p = (i >= 0 && j >= 0) ? 0 : 1;
-      s += (row[x + i] - p) * (row[x + i] - p);  // (3.1)
+      const int a = top_left ? i : -i, b = top_left ? j : -j;  // BR = TL turned by 180 deg
+      const int p_bright = (a >= 0 && b >= 0) ? 0 : 1;
+      const int p_dark = (a >= 0 && b < 0) ? 1 : 0;
+      const int v = row[x + i];
+      bright += (v - p_bright) * (v - p_bright);  // (3.1)
+      dark += (v - p_dark) * (v - p_dark);
     }
   }
-  return s;
+  return std::min(bright, dark);
 }
-int ssdBottomRight(const cv::Mat& bin, int x, int y) {
-  int s = 0;
-  for (int j = -2; j <= 2; ++j) {
-    const unsigned char* row = bin.ptr<unsigned char>(y + j);
-    for (int i = -2; i <= 2; ++i) {
-      const int p = (i <= 0 && j <= 0) ? 0 : 1;
-      s += (row[x + i] - p) * (row[x + i] - p);  // (3.1)
-    }
-  }
-  return s;
-}
+int ssdTopLeft(const cv::Mat& bin, int x, int y) { return ssdCorner(bin, x, y, true); }
+int ssdBottomRight(const cv::Mat& bin, int x, int y) { return ssdCorner(bin, x, y, false); }
 
 // Least-squares line u = a + b v through points; one pass of outlier rejection.
 bool fitLine(const std::vector<cv::Point2d>& pts, double* a, double* b) {
@@ -87,8 +85,11 @@ DetectorConfig DetectorConfig::fromParams(const ParamSet& p) {
   c.code.v15 = p.get("vision.v15_tolerance");
   c.ssd_max = p.getInt("vision.ssd_max");
   c.ssd_search = p.getInt("vision.ssd_search");
+  c.near_ssd_max = p.getInt("vision.near_ssd_max");
   c.aspect_tolerance = p.get("vision.aspect_tolerance");
   c.near_aspect_tolerance = p.get("vision.near_aspect_tolerance");
+  c.near_max_distance = p.get("vision.near_max_distance");
+  c.far_max_distance = p.get("vision.far_max_distance");
   c.near_code_tolerance = p.get("vision.near_code_tolerance");
   c.stripe_count_tolerance = p.get("vision.stripe_count_tolerance");
   c.min_far_height = p.getInt("vision.min_far_height");
@@ -387,8 +388,9 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
       const auto& last = hits[clusters[c].last];
       if (clusters[c].last_k < hit.k - kMaxGap || clusters[c].last_k == hit.k) continue;
       if (last.family_index != hit.family_index) continue;
-      if (std::abs(last.edges[top_i] - hit.edges[top_i]) <= tol &&
-          std::abs(last.edges[bot_i] - hit.edges[bot_i]) <= tol) {
+      bool same = true;  // every band edge continues from the neighbouring column
+      for (int e = top_i; e <= bot_i; ++e) same &= std::abs(last.edges[e] - hit.edges[e]) <= tol;
+      if (same) {
         joined = c;
         break;
       }
@@ -601,8 +603,11 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
       // One cluster of columns is one can: its own TL and BR make the pair.
       if (tls[i].cluster != brs[j].cluster) continue;
       const double w = brs[j].x - tls[i].x + 1, h = brs[j].y - tls[i].y + 1;
-      if (w < 2 || h < 2) continue;
       const TargetSpec& s = cfg_.family.targets[tls[i].fam];
+      // Farther than far_max_distance the bands are too thin to trust: not searched.
+      const double dm = std::max(cfg_.far_max_distance, 1.5 * s.radius());
+      if (w < cam_.lx * s.diameter / std::sqrt(dm * dm - s.radius() * s.radius()) || h < 2)
+        continue;
       const double rho = std::clamp(w / (2 * cam_.lx), 0.0, 0.9);  // ~ R / d for the factor
       const double expected =
           s.aspect() * cam_.lx / cam_.ly * std::sqrt(1 - rho * rho / (1 + rho * rho));
@@ -659,6 +664,13 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   const TargetFamily& fam = cfg_.family;
   double best_err = cfg_.near_aspect_tolerance;
   Box best_box;
+  // Near features serve up close only: narrower bars (farther than near_max_distance) are not
+  // searched (their stripes are too fine to trust).
+  double r_max = 0;
+  for (const TargetSpec& t : fam.targets) r_max = std::max(r_max, t.radius());
+  const double dmax = std::max(cfg_.near_max_distance, 1.5 * r_max);
+  const int min_near_width = std::max(
+      8, static_cast<int>(cam_.lx * 2 * r_max / std::sqrt(dmax * dmax - r_max * r_max)));
   int best_fam = -1;
   for (const auto& cl : clusters) {
     if (cl.count < std::max(3, cfg_.min_columns)) continue;
@@ -675,10 +687,10 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     };
     const auto t = search(L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
     const auto b = search(R.x - r, R.x + step + r - 1, R.edges[1] - 1 - r, R.edges[1] - 1 + r, false);
-    if (t[0] < 0 || b[0] < 0 || t[2] > cfg_.ssd_max || b[2] > cfg_.ssd_max) continue;
+    if (t[0] < 0 || b[0] < 0 || t[2] > cfg_.near_ssd_max || b[2] > cfg_.near_ssd_max) continue;
     const int uL = t[0], uR = b[0], vT = t[1], vB = b[1];
     const int w = uR - uL + 1, h = vB - vT + 1;
-    if (w < 8 || h < cfg_.min_near_height) continue;
+    if (w < min_near_width || h < cfg_.min_near_height) continue;
     out.candidates.push_back({Candidate::NearTopLeft, {double(uL), double(vT)}, -1});
     out.candidates.push_back({Candidate::NearBottomRight, {double(uR), double(vB)}, -1});
     // Three horizontal codes (up, centre, down) between the corners (3.3.2 step 1).
@@ -707,17 +719,21 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     if (fi < 0) continue;
     if (cfg_.target_id >= 0 && fam.targets[fi].id != cfg_.target_id) continue;
     const TargetSpec& s = fam.targets[fi];
-    // The black margins above and below the stripes must be solid between the silhouettes.
+    // The black margins above and below the stripes: black in (nearly) every scanned column,
+    // measured from that column's own bar edges (the edges curve up close).
     const int margin = static_cast<int>(std::floor(h * s.stripe_margin / s.bands[2]));
-    bool solid = true;
-    for (int y : {vT + margin / 2, vB - margin / 2}) {
-      if (margin < 2) break;
-      int white = 0;
-      const unsigned char* row = bin_.ptr<unsigned char>(y);
-      for (int x = uL + trim; x <= uR - trim; ++x) white += row[x];
-      solid &= white <= std::max(1, (w - 2 * trim) / 10);
+    int checked = 0, black = 0;
+    for (int q = cl.first; q <= cl.last; ++q) {
+      const ColumnHit& c = hits[q];
+      if (c.k < L.k || c.k > R.k || c.x < uL + trim || c.x > uR - trim) continue;
+      if (std::abs(c.edges[0] - vT) > h / 3 || std::abs(c.edges[1] - 1 - vB) > h / 3) continue;
+      const int m = static_cast<int>((c.edges[1] - c.edges[0]) * s.stripe_margin / s.bands[2]);
+      if (m < 2) continue;
+      ++checked;
+      black += bin_.at<unsigned char>(c.edges[0] + m / 2, c.x) == 0 &&
+               bin_.at<unsigned char>(c.edges[1] - 1 - m / 2, c.x) == 0;
     }
-    if (!solid) continue;
+    if (checked > 0 && black * 10 < checked * 9) continue;
     // Aspect ratio of the V3 box against the expected one (3.3.2 step 2).
     const double rho = std::clamp(w / (2 * cam_.lx), 0.0, 0.9);
     const double expected =

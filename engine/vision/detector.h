@@ -29,14 +29,17 @@ struct DetectorConfig {
   int scan_step = 2;             // column scan step, px
   CodeTolerance code;            // far ratio test (3.3.1)
   int ssd_max = 8;               // SSD (3.1) on 0/1 pixels: max mismatches of 25 for a corner
+  int near_ssd_max = 12;         // the same for the V3 bar's corners (its edges curve more)
   int ssd_search = 2;            // corner search radius around a scanned edge, px
   double aspect_tolerance = 0.3;        // far: |aspect / expected - 1| allowed (3.3.1 step 2)
   double near_aspect_tolerance = 0.3;   // near: the same for the V3 box (3.3.2 step 2)
+  double far_max_distance = 2.5;        // far features searched up to this distance, m
+  double near_max_distance = 0.6;       // near features searched up to this distance, m
   double near_code_tolerance = 0.05;    // near: stripe edges agree within this x bar width
   double stripe_count_tolerance = 0.12; // near ID: |N_measured / N - 1| allowed
   int min_far_height = 12;       // smallest pattern height searched, px (processing resolution)
   int min_near_height = 8;       // smallest V3 height searched, px
-  int min_columns = 2;           // scanned columns a pattern must span
+  int min_columns = 3;           // scanned columns a pattern must span
   bool subpixel = true;          // sub-pixel refinement of the corners
   DepthModel depth_model = DepthModel::Cylinder;
   int target_id = -1;            // the ID to servo to; -1 accepts any ID of the family

@@ -18,6 +18,7 @@ DesiredPanel::DesiredPanel(plot::VideoView* view, QWidget* parent)
     *text = new QLabel(box);
     (*text)->setTextInteractionFlags(Qt::TextSelectableByMouse);
     (*text)->setTextFormat(Qt::RichText);
+    (*text)->setWordWrap(true);
     g->addWidget(*text, 0, 0, 1, 3);
     *pick = new QPushButton(tr("Pick on image"), box);
     (*pick)->setCheckable(true);
@@ -116,7 +117,7 @@ void DesiredPanel::set(const DesiredFeatures& d) {
 void DesiredPanel::refresh() {
   auto text = [](const Eigen::Vector4d& f, double tilt) {
     if (!f.allFinite()) return tr("<i>not set</i>");
-    return tr("top-left (%1, %2) px<br>bottom-right (%3, %4) px<br>camera tilt %5°")
+    return tr("(%1, %2) – (%3, %4) px, camera tilt %5°")
         .arg(f[0], 0, 'f', 1)
         .arg(f[1], 0, 'f', 1)
         .arg(f[2], 0, 'f', 1)

@@ -14,6 +14,7 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QShortcut>
 #include <QSplitter>
@@ -53,6 +54,9 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   setWindowTitle(tr("visgrasp — visual servoing and grasping"));
   setObjectName("visgrasp_main_window");
   setDockNestingEnabled(true);
+  // The left column (tuning, desired features) runs the full height; the bottom docks sit under
+  // the video and the plots only.
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   redraw_timer_.setSingleShot(true);
   redraw_timer_.setInterval(kRedrawMs);
   connect(&redraw_timer_, &QTimer::timeout, this, &MainWindow::redraw);
@@ -79,7 +83,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   splitter->addWidget(plots_);
   splitter->setStretchFactor(0, 1);
   splitter->setStretchFactor(1, 1);
-  splitter->setSizes({640, 620});
+  splitter->setSizes({560, 720});
   setCentralWidget(splitter);
 
   status_ = new StatusPanel(statusBar());
@@ -175,14 +179,26 @@ void MainWindow::buildDocks() {
   resizeDocks({tuning_dock}, {370}, Qt::Horizontal);
 
   serial_ = new SerialPanel(this);
-  auto* serial_dock = makeDock(tr("Robot link"), "dock_serial", serial_, Qt::BottomDockWidgetArea);
+  auto* serial_scroll = new QScrollArea(this);  // the dock may be shorter than the panel
+  serial_scroll->setWidget(serial_);
+  serial_scroll->setWidgetResizable(true);
+  serial_scroll->setFrameShape(QFrame::NoFrame);
+  serial_scroll->setMinimumHeight(80);
+  auto* serial_dock =
+      makeDock(tr("Robot link"), "dock_serial", serial_scroll, Qt::BottomDockWidgetArea);
   log_ = new QPlainTextEdit(this);
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(5000);
   auto* log_dock = makeDock(tr("Events"), "dock_events", log_, Qt::BottomDockWidgetArea);
   tabifyDockWidget(log_dock, serial_dock);
   log_dock->raise();
-  resizeDocks({log_dock}, {190}, Qt::Vertical);
+  // Dock sizes apply once the window has its size.
+  QTimer::singleShot(0, this, [this, tuning_dock, desired_dock, log_dock] {
+    if (restored_state_) return;
+    resizeDocks({tuning_dock}, {360}, Qt::Horizontal);
+    resizeDocks({log_dock}, {150}, Qt::Vertical);
+    resizeDocks({tuning_dock, desired_dock}, {height() - 380, 290}, Qt::Vertical);
+  });
 
   connect(load, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(
@@ -652,7 +668,8 @@ void MainWindow::updateActions() {
 void MainWindow::restoreSettings() {
   QSettings st;
   if (st.contains("window/geometry")) restoreGeometry(st.value("window/geometry").toByteArray());
-  if (st.contains("window/state")) restoreState(st.value("window/state").toByteArray());
+  if (st.contains("window/state"))
+    restored_state_ = restoreState(st.value("window/state").toByteArray());
   if (auto* sp = findChild<QSplitter*>("central_splitter"); sp && st.contains("window/splitter"))
     sp->restoreState(st.value("window/splitter").toByteArray());
   plots_->setTimeWindow(st.value("plots/window", 20.0).toDouble());

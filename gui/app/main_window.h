@@ -102,6 +102,7 @@ class MainWindow : public QMainWindow {
   long last_tick_ = -1;
   bool desired_synced_ = false;
   bool target_set_ = false;
+  bool restored_state_ = false;
   QTimer redraw_timer_;
 
   plot::VideoView* video_ = nullptr;

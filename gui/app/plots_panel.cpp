@@ -1,6 +1,8 @@
 #include "app/plots_panel.h"
 
+#include <QAbstractAxis>
 #include <QDir>
+#include <QLegend>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QGridLayout>
@@ -70,9 +72,19 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
     auto* chart = new plot::TickChart(kind);
     chart->setMargins(QMargins(2, 2, 2, 2));
     QFont f = chart->titleFont();
-    f.setPointSizeF(f.pointSizeF() * 0.95);
+    f.setPointSizeF(9);
     f.setBold(true);
     chart->setTitleFont(f);
+    // Compact fonts: six charts share the panel.
+    QFont small = chart->legend()->font();
+    small.setPointSizeF(7.5);
+    chart->legend()->setFont(small);
+    for (QAbstractAxis* axis : chart->axes()) {
+      axis->setLabelsFont(small);
+      QFont t = small;
+      t.setPointSizeF(7.5);
+      axis->setTitleFont(t);
+    }
     auto* view = new plot::TickChartView(chart, this);
     view->setMinimumSize(240, 170);
     grid->addWidget(view, i / 2, i % 2);

@@ -49,6 +49,11 @@ QLabel* StatusPanel::make(const QString& tip) {
 }
 
 void StatusPanel::addSample(const EngineSnapshot& s) {
+  if (!wall_.isValid()) wall_.start();
+  const double now = wall_.nsecsElapsed() * 1e-9;
+  if (!seen_.empty() && s.tick < seen_.back().tick) seen_.clear();  // a new run
+  seen_.push_back({now, s.tick, s.frames_dropped});
+  while (seen_.size() > 2 && now - seen_.front().wall > 2.0) seen_.pop_front();
   if (!std::isfinite(s.latency_ms)) return;
   latency_.push_back(s.latency_ms);
   while (int(latency_.size()) > kLatencyWindow) latency_.pop_front();
@@ -61,9 +66,9 @@ void StatusPanel::show(const EngineSnapshot& s) {
                               QString::fromLatin1(statusName(r.status)))
                          .arg(r.time, 0, 'f', 2)
                          .arg(r.frame));
-  fps_->setText(tr("camera %1 fps").arg(s.frame_rate, 0, 'f', 1) +
+  fps_->setText(tr("camera %1 fps").arg(frameRate(), 0, 'f', 1) +
                 (s.frames_dropped > 0 ? tr(" (%1 dropped)").arg(s.frames_dropped) : QString()));
-  tick_->setText(tr("engine %1 Hz").arg(s.tick_rate, 0, 'f', 1));
+  tick_->setText(tr("engine %1 Hz").arg(tickRate(), 0, 'f', 1));
   const LatencyStats l = latencyStats(latency_);
   latency_label_->setText(tr("latency %1 / %2 ms").arg(l.median, 0, 'f', 1).arg(l.p95, 0, 'f', 1));
   cond_->setText(std::isfinite(r.cond) ? tr("cond %1").arg(r.cond, 0, 'g', 3) : tr("cond –"));
@@ -77,6 +82,18 @@ void StatusPanel::setLinkState(const QString& text) {
   const bool good = text.contains(QStringLiteral("stream")) || text == tr("streaming") ||
                     text.contains(QStringLiteral("sim"));
   link_->setText(tr("robot: <b style=\"color:%1\">%2</b>").arg(good ? "#2e9d41" : "#808080", text));
+}
+
+double StatusPanel::tickRate() const {
+  if (seen_.size() < 2 || seen_.back().wall <= seen_.front().wall) return 0.0;
+  return double(seen_.back().tick - seen_.front().tick) / (seen_.back().wall - seen_.front().wall);
+}
+
+double StatusPanel::frameRate() const {
+  if (seen_.size() < 2 || seen_.back().wall <= seen_.front().wall) return 0.0;
+  const double frames = double(seen_.back().tick - seen_.front().tick) +
+                        double(seen_.back().dropped - seen_.front().dropped);
+  return frames / (seen_.back().wall - seen_.front().wall);
 }
 
 QString StatusPanel::linkText() const { return link_->text(); }

@@ -2,6 +2,7 @@
 // The status bar's read-outs, all from the tick snapshots: camera frame rate, engine tick rate,
 // latency (median and 95th percentile over the last ticks), robot link state, recording,
 // condition number, behaviour and e-stop.
+#include <QElapsedTimer>
 #include <QObject>
 #include <deque>
 
@@ -27,7 +28,7 @@ class StatusPanel : public QObject {
 
   explicit StatusPanel(QStatusBar* bar);
 
-  // Every snapshot (for the latency window); cheap.
+  // Every snapshot (for the latency window and the rates); cheap.
   void addSample(const EngineSnapshot& s);
   // Redraws the labels from the newest snapshot.
   void show(const EngineSnapshot& s);
@@ -35,6 +36,10 @@ class StatusPanel : public QObject {
   void setRecording(bool on, const QString& dir);
   const std::deque<double>& latencies() const { return latency_; }
   QString linkText() const;
+  // Ticks per second and source frames per second (ticks + dropped frames) over the last two
+  // seconds of wall time, measured here (0 until two snapshots were seen).
+  double tickRate() const;
+  double frameRate() const;
 
  private:
   QLabel* make(const QString& tip);
@@ -42,6 +47,13 @@ class StatusPanel : public QObject {
   QStatusBar* bar_;
   QLabel *behavior_, *fps_, *tick_, *latency_label_, *cond_, *link_, *rec_, *estop_;
   std::deque<double> latency_;
+  // (wall time s, tick, frames dropped) of the snapshots of the last two seconds: the rates.
+  struct Seen {
+    double wall;
+    long tick, dropped;
+  };
+  std::deque<Seen> seen_;
+  QElapsedTimer wall_;
   bool recording_ = false;
 };
 

@@ -11,6 +11,7 @@
 
 #include "config/params.h"
 
+class QGridLayout;
 class QLabel;
 class QTabWidget;
 class QToolButton;
@@ -61,7 +62,7 @@ class TuningPanel : public QWidget {
     std::function<void(double)> show;  // puts a stored (SI) value in the editor
   };
   QWidget* buildPage(const Page& page);
-  void addRow(class QGridLayout* grid, int row, const ParamDef& def);
+  void addRow(QGridLayout* grid, int row, const ParamDef& def);
   void apply(const std::string& name, double value);
   void refreshRow(Row& row);
   void refreshAll();

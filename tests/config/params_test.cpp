@@ -122,19 +122,19 @@ TEST_F(ParamFiles, MalformedProfilesAreRefusedNamingFileKeyAndRange) {
     return s.replace(at, from.size(), to);
   };
 
-  std::string msg = refusal(write("range.yaml", replaced("L1: 0.3", "L1: 7.5")), {"robot."});
+  std::string msg = refusal(write("range.yaml", replaced("L1: 0.4", "L1: 7.5")), {"robot."});
   EXPECT_NE(msg.find("range.yaml"), std::string::npos) << msg;
   EXPECT_NE(msg.find("robot.L1"), std::string::npos) << msg;
   EXPECT_NE(msg.find("0.05 to 1.5 m"), std::string::npos) << msg;
 
-  msg = refusal(write("missing.yaml", replaced("L1: 0.3", "")), {"robot."});
+  msg = refusal(write("missing.yaml", replaced("L1: 0.4", "")), {"robot."});
   EXPECT_NE(msg.find("missing key 'robot.L1'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("missing.yaml"), std::string::npos) << msg;
 
-  msg = refusal(write("unknown.yaml", replaced("L1: 0.3", "L1: 0.3\n   L7: 1.0")), {"robot."});
+  msg = refusal(write("unknown.yaml", replaced("L1: 0.4", "L1: 0.3\n   L7: 1.0")), {"robot."});
   EXPECT_NE(msg.find("unknown key 'robot.L7'"), std::string::npos) << msg;
 
-  msg = refusal(write("text.yaml", replaced("L1: 0.3", "L1: long")), {"robot."});
+  msg = refusal(write("text.yaml", replaced("L1: 0.4", "L1: long")), {"robot."});
   EXPECT_NE(msg.find("robot.L1"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not a number"), std::string::npos) << msg;
 
@@ -145,7 +145,7 @@ TEST_F(ParamFiles, MalformedProfilesAreRefusedNamingFileKeyAndRange) {
   EXPECT_NE(msg.find("nothere.yaml"), std::string::npos) << msg;
   EXPECT_NE(msg.find("cannot open"), std::string::npos) << msg;
 
-  msg = refusal(write("nan.yaml", replaced("L1: 0.3", "L1: .nan")), {"robot."});
+  msg = refusal(write("nan.yaml", replaced("L1: 0.4", "L1: .nan")), {"robot."});
   EXPECT_NE(msg.find("robot.L1"), std::string::npos) << msg;
   EXPECT_EQ(refusal(write("ok.yaml", good), {"robot."}), "");
 }

@@ -60,8 +60,9 @@ TEST(Window, BuildsWithEveryPanel) {
   EXPECT_NE(w.plotsPanel(), nullptr);
   // The tuning editors come from the parameter table: every far./near. parameter has one.
   for (const auto& d : visgrasp::paramTable()) {
-    if (d.name.rfind("far.", 0) == 0 || d.name.rfind("near.", 0) == 0)
+    if (d.name.rfind("far.", 0) == 0 || d.name.rfind("near.", 0) == 0) {
       EXPECT_NE(w.tuningPanel()->editorOf(d.name), nullptr) << d.name;
+    }
   }
   // Gains are shown in the table's display unit with the table's range.
   auto* kv = qobject_cast<QDoubleSpinBox*>(w.tuningPanel()->editorOf("far.k_v"));

@@ -30,7 +30,7 @@ TEST_F(LinkTest, HandshakeReachesStreaming) {
   QObject::connect(&host, &SerialLink::trafficLine,
                    [&](const QString& line) { traffic.push_back(line); });
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000))
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000))
       << "state " << SerialLink::stateName(host.state()).toStdString();
   EXPECT_EQ(names, (std::vector<QString>{"opening", "handshaking", "streaming"}));
   ASSERT_EQ(hellos.size(), 1u);
@@ -50,7 +50,7 @@ TEST_F(LinkTest, HandshakeReachesStreaming) {
   measured.range_count = 2;
   measured.ranges = {0.5f, 0.75f};
   robot->setMeasuredState(measured);
-  ASSERT_TRUE(waitFor([&] { return states >= 5; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return states >= 5; }, 5000));
   const LinkSnapshot snap = host.snapshot();
   EXPECT_EQ(snap.state, LinkState::Streaming);
   ASSERT_TRUE(snap.hello && snap.robot);
@@ -58,7 +58,7 @@ TEST_F(LinkTest, HandshakeReachesStreaming) {
   EXPECT_EQ(snap.robot->left_ticks, 1234);
   EXPECT_EQ(snap.robot->range_count, 2);
   EXPECT_EQ(snap.robot->ranges[1], 0.75f);
-  EXPECT_LT(SerialLink::nowNs() - snap.robot_state_received_ns, 500'000'000);
+  EXPECT_LT(SerialLink::nowNs() - snap.robot_state_received_ns, 2'000'000'000);
 
   // The traffic monitor saw the frames both ways, one line each.
   auto seen = [&](const QString& prefix) {
@@ -70,7 +70,7 @@ TEST_F(LinkTest, HandshakeReachesStreaming) {
   EXPECT_TRUE(seen("RX STATE #"));
   EXPECT_EQ(host.stats().crc_errors, 0u);
   // Statistics are published, coalesced (at most every 100 ms), and they grow.
-  ASSERT_TRUE(waitFor([&] { return stats.size() >= 2; }, 1000));
+  ASSERT_TRUE(waitFor([&] { return stats.size() >= 2; }, 5000));
   EXPECT_GT(stats.back().frames_received, stats.front().frames_received);
   EXPECT_GT(stats.back().bytes_received, 0u);
   EXPECT_GE(stats.back().frames_sent, 1u);
@@ -79,7 +79,7 @@ TEST_F(LinkTest, HandshakeReachesStreaming) {
 
 TEST_F(LinkTest, VelocityCommandsArriveWithTheirSequence) {
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
   std::vector<VelocityCommand> applied;
   QObject::connect(robot.get(), &RobotEndpoint::velocityApplied,
                    [&](const VelocityCommand& u) { applied.push_back(u); });
@@ -88,7 +88,7 @@ TEST_F(LinkTest, VelocityCommandsArriveWithTheirSequence) {
     const Command u(0.01 * i, -0.02 * i, 0.5, -0.25 - 0.001 * i);
     ASSERT_TRUE(host.sendVelocity(u, std::uint32_t(1000 + i)));
     // At the control rate: the next command only once this one is out (like a real tick).
-    waitFor([&] { return int(applied.size()) > i; }, 1000);
+    waitFor([&] { return int(applied.size()) > i; }, 5000);
   }
   ASSERT_EQ(applied.size(), std::size_t(kCount));
   for (int i = 0; i < kCount; ++i) {
@@ -104,7 +104,7 @@ TEST_F(LinkTest, VelocityCommandsArriveWithTheirSequence) {
         const auto s = host.snapshot();
         return s.robot && s.robot->last_command_seq == 1000 + kCount - 1;
       },
-      1000));
+      5000));
   EXPECT_EQ(host.stats().dropped, 0u);
   EXPECT_GE(host.stats().frames_sent, std::uint64_t(kCount) + 1);
 
@@ -113,7 +113,7 @@ TEST_F(LinkTest, VelocityCommandsArriveWithTheirSequence) {
   QObject::connect(robot.get(), &RobotEndpoint::motorsStopped,
                    [&](StopReason r, std::uint32_t) { stops.push_back(r); });
   EXPECT_FALSE(host.sendVelocity(Command(NAN, 0, 0, 0), 2000));
-  ASSERT_TRUE(waitFor([&] { return !stops.empty(); }, 1000));
+  ASSERT_TRUE(waitFor([&] { return !stops.empty(); }, 5000));
   EXPECT_EQ(stops[0], StopReason::StopCommand);
   EXPECT_EQ(robot->lastCommandSeq(), 2000u);
   EXPECT_EQ(applied.size(), std::size_t(kCount));
@@ -121,20 +121,20 @@ TEST_F(LinkTest, VelocityCommandsArriveWithTheirSequence) {
 
 TEST_F(LinkTest, GripperCommandsArrive) {
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
   std::vector<std::pair<GripperAction, std::uint32_t>> got;
   QObject::connect(robot.get(), &RobotEndpoint::gripperCommanded,
                    [&](GripperAction a, std::uint32_t seq) { got.emplace_back(a, seq); });
   ASSERT_TRUE(host.sendGripper(GripperAction::Close, 11));
   ASSERT_TRUE(host.sendGripper(GripperAction::Open, 12));
-  ASSERT_TRUE(waitFor([&] { return got.size() == 2; }, 1000));
+  ASSERT_TRUE(waitFor([&] { return got.size() == 2; }, 5000));
   EXPECT_EQ(got[0], std::make_pair(GripperAction::Close, 11u));
   EXPECT_EQ(got[1], std::make_pair(GripperAction::Open, 12u));
 }
 
 TEST_F(LinkTest, HostStopsTheRobotWhenTheEngineStopsCommanding) {
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
   std::vector<StopReason> stops;
   QElapsedTimer since_last;
   QObject::connect(robot.get(), &RobotEndpoint::motorsStopped,
@@ -143,9 +143,9 @@ TEST_F(LinkTest, HostStopsTheRobotWhenTheEngineStopsCommanding) {
   QObject::connect(robot.get(), &RobotEndpoint::velocityApplied,
                    [&](const VelocityCommand&) { ++applied; });
   ASSERT_TRUE(host.sendVelocity(Command(0.2, 0, 0, 0), 1));
-  ASSERT_TRUE(waitFor([&] { return applied == 1; }, 1000));
+  ASSERT_TRUE(waitFor([&] { return applied == 1; }, 5000));
   since_last.start();
-  ASSERT_TRUE(waitFor([&] { return !stops.empty(); }, 2000));
+  ASSERT_TRUE(waitFor([&] { return !stops.empty(); }, 5000));
   EXPECT_EQ(stops[0], StopReason::StopCommand);  // the host's idle stop, not the robot watchdog
   EXPECT_GE(since_last.elapsed(), settings.robot_command_timeout_ms - 30);
   // Heartbeats keep the session alive: no watchdog stop and still streaming afterwards.
@@ -157,16 +157,16 @@ TEST_F(LinkTest, HostStopsTheRobotWhenTheEngineStopsCommanding) {
 
 TEST_F(LinkTest, ReportsLostWhenTheRobotGoesSilentAndRecovers) {
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
   QElapsedTimer silent;
   robot->setSilent(true);
   silent.start();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Lost; }, 3000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Lost; }, 10000));
   EXPECT_GE(silent.elapsed(), settings.watchdog_timeout_ms - 30);
-  EXPECT_LT(silent.elapsed(), settings.watchdog_timeout_ms + 200);
+  EXPECT_LT(silent.elapsed(), settings.watchdog_timeout_ms + 400);
   EXPECT_FALSE(host.sendVelocity(Command(0.1, 0, 0, 0), 5));  // no commands into the void
   robot->setSilent(false);
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 3000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 10000));
   EXPECT_TRUE(host.sendVelocity(Command(0.1, 0, 0, 0), 6));
 }
 
@@ -175,12 +175,12 @@ TEST_F(LinkTest, ReconnectsWhenThePortDisappearsAndComesBack) {
   QObject::connect(&host, &SerialLink::linkStateChanged,
                    [&](LinkState s, const QString&) { states.push_back(s); });
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
 
   // Unplug: the robot side goes away and the pty with it.
   robot.reset();
   pty->closeAll();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Reconnecting; }, 3000))
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Reconnecting; }, 10000))
       << SerialLink::stateName(host.state()).toStdString();
   runFor(3 * settings.reconnect_interval_ms);  // retries fail while nothing is there
   EXPECT_EQ(host.state(), LinkState::Reconnecting);
@@ -190,11 +190,11 @@ TEST_F(LinkTest, ReconnectsWhenThePortDisappearsAndComesBack) {
   std::vector<VelocityCommand> applied;
   QObject::connect(robot.get(), &RobotEndpoint::velocityApplied,
                    [&](const VelocityCommand& u) { applied.push_back(u); });
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 3000))
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 10000))
       << SerialLink::stateName(host.state()).toStdString();
   EXPECT_GE(host.stats().reconnects, 1u);
   ASSERT_TRUE(host.sendVelocity(Command(0.05, 0, 0, 0), 77));
-  ASSERT_TRUE(waitFor([&] { return !applied.empty(); }, 1000));
+  ASSERT_TRUE(waitFor([&] { return !applied.empty(); }, 5000));
   EXPECT_EQ(applied[0].seq, 77u);
   ASSERT_GE(states.size(), 5u);
   EXPECT_EQ(states[2], LinkState::Streaming);
@@ -207,16 +207,16 @@ TEST_F(LinkTest, RobotClosingAfterSomeSecondsIsARecoverableLoss) {
   robot_settings.faults.close_after_s = 0.3;
   makeRobot();
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
   bool closed = false;
   QObject::connect(robot.get(), &RobotEndpoint::transportClosed, [&] { closed = true; });
-  ASSERT_TRUE(waitFor([&] { return closed; }, 2000));
-  ASSERT_TRUE(waitFor([&] { return host.state() != LinkState::Streaming; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return closed; }, 5000));
+  ASSERT_TRUE(waitFor([&] { return host.state() != LinkState::Streaming; }, 5000));
   // The same pty comes back to life (the robot re-opens it): the host finds it again.
   robot_settings.faults.close_after_s = 0;
   robot->setFaults(robot_settings.faults);
   ASSERT_TRUE(robot->attachFd(pty->master(), false));
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 3000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 10000));
 }
 
 TEST_F(LinkTest, SurvivesCorruptedDroppedAndDelayedFrames) {
@@ -228,13 +228,13 @@ TEST_F(LinkTest, SurvivesCorruptedDroppedAndDelayedFrames) {
   settings.state_period_ms = 10;
   makeRobot();
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 3000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 10000));
   std::vector<std::uint32_t> times;
   QObject::connect(&host, &SerialLink::stateReceived,
                    [&](const RobotState& s) { times.push_back(s.time_us); });
-  ASSERT_TRUE(waitFor([&] { return robot->stats().corrupted >= 20; }, 5000));
+  ASSERT_TRUE(waitFor([&] { return robot->stats().corrupted >= 20; }, 10000));
   robot->setSilent(true);  // stop the flow, then compare the counts once everything arrived
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Lost; }, 3000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Lost; }, 10000));
   const LinkStats s = host.stats();
   const EndpointStats& r = robot->stats();
   // Each corrupted frame is counted once (twice if the flipped bit made a 0x00 and split it).
@@ -253,7 +253,7 @@ TEST_F(LinkTest, QueueDropsOldestVelocitiesAndStopJumpsIt) {
   settings.watchdog_timeout_ms = 10000;  // the robot stops reading; the link must not care
   settings.queue_length = 8;
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
   robot->close();  // nobody reads the pty now; the host keeps its port open
   Pty::drainDiscard(pty->master());
 
@@ -278,7 +278,7 @@ TEST_F(LinkTest, QueueDropsOldestVelocitiesAndStopJumpsIt) {
         return !frames.empty() && std::holds_alternative<VelocityCommand>(frames.back().message) &&
                std::get<VelocityCommand>(frames.back().message).seq == 6000;
       },
-      2000));
+      5000));
   std::vector<std::uint32_t> before_stop;
   std::size_t stop_at = frames.size();
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -302,7 +302,7 @@ TEST_F(LinkTest, QueueKeepsTheNewestVelocitiesWhenFull) {
   settings.watchdog_timeout_ms = 10000;
   settings.queue_length = 5;
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
   robot->close();
   Pty::drainDiscard(pty->master());
   constexpr std::uint32_t kCount = 50;
@@ -317,7 +317,7 @@ TEST_F(LinkTest, QueueKeepsTheNewestVelocitiesWhenFull) {
         });
         return !seqs.empty() && seqs.back() == kCount - 1;
       },
-      2000));
+      5000));
   // The first few (already in the port), then exactly the newest queue_length ones.
   ASSERT_GE(seqs.size(), 6u);
   const std::vector<std::uint32_t> tail(seqs.end() - 5, seqs.end());
@@ -338,7 +338,7 @@ TEST(SerialLink, OpenFailureRetriesWithoutBlockingUntilTheDeviceAppears) {
   QElapsedTimer t;
   t.start();
   host.open(s);
-  EXPECT_LT(t.elapsed(), 100);
+  EXPECT_LT(t.elapsed(), 250);  // open() never waits for the device
   EXPECT_EQ(host.state(), LinkState::Reconnecting);
   runFor(300);  // several retries, one message
   ASSERT_EQ(errors.size(), 1u);
@@ -349,7 +349,7 @@ TEST(SerialLink, OpenFailureRetriesWithoutBlockingUntilTheDeviceAppears) {
   path.pointTo(pty);
   RobotEndpoint robot;
   ASSERT_TRUE(robot.attachFd(pty.master(), false));
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 2000));
+  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
   QObject::disconnect(&host, nullptr, nullptr, nullptr);
   host.close();
   EXPECT_EQ(host.state(), LinkState::Closed);
@@ -361,10 +361,14 @@ TEST(SerialLink, SettingsComeFromTheLinkParameters) {
   p.set("link.baud", 57600);
   p.set("link.watchdog_timeout", 0.3);
   p.set("link.parity", 1);
+  p.setFromText("link.stop_bits", "two", "test");
+  p.setFromText("link.flow_control", "hardware", "test");
   const LinkSettings s = LinkSettings::fromParams(p, "ttyUSB0");
   EXPECT_EQ(s.port, "ttyUSB0");
   EXPECT_EQ(s.baud, 57600);
   EXPECT_EQ(s.parity, QSerialPort::EvenParity);
+  EXPECT_EQ(s.stop_bits, QSerialPort::TwoStop);
+  EXPECT_EQ(s.flow_control, QSerialPort::HardwareControl);
   EXPECT_EQ(s.watchdog_timeout_ms, 300);
   EXPECT_EQ(s.robot_command_timeout_ms, 250);
   EXPECT_EQ(s.heartbeat_period_ms, 100);

@@ -7,6 +7,7 @@
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -280,6 +281,20 @@ TEST(Recorder, FrameWriteFailureIsReportedNotHidden) {
   EXPECT_TRUE(error.contains("frames/000000.png")) << error.toStdString();
   // The row was written all the same.
   EXPECT_EQ(readTelemetry((dir + "/telemetry.csv").toStdString()).size(), 1u);
+}
+
+TEST(Recorder, NewRunDirNamesByUtcTimeAndNeverReusesAFolder) {
+  QTemporaryDir tmp;
+  const QString first = newRunDir(tmp.path());
+  EXPECT_TRUE(QFileInfo(first).fileName().startsWith("run-")) << first.toStdString();
+  EXPECT_EQ(QFileInfo(first).fileName().size(), 19);  // run-YYYYMMDD-HHMMSS
+  ASSERT_TRUE(QDir().mkpath(first));
+  const QString second = newRunDir(tmp.path());
+  if (QFileInfo(second).fileName().size() == 19) {
+    EXPECT_NE(second, first);  // the clock moved on to the next second
+  } else {
+    EXPECT_EQ(second, first + "-2");
+  }
 }
 
 TEST(Recorder, EventsReaderSkipsCutRowAndRejectsMalformedOnes) {
