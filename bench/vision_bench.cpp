@@ -33,8 +33,8 @@ const cv::Mat& frame(int which) {
     std::mt19937 rng(3);
     for (double d : {0.3, 0.8, 1.6}) {
       const double x = 0.1 * d, z = d;
-      RenderScene scene = makeRenderScene(p, spec, x, z, 0.7,
-                                          spec.can_height - spec.referenceBelowCanTop() + 0.02);
+      RenderScene scene =
+          makeRenderScene(p, spec, x, z, 0.7, spec.can_height - spec.referenceBelowCanTop() + 0.02);
       scene.boxes.clear();
       cv::Mat img;
       r.render(scene, cam, Pose{}, RenderOptions::fromParams(p), rng, img);

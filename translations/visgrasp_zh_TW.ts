@@ -1,1225 +1,1231 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_TW">
-<context>
+  <context>
     <name>QObject</name>
     <message>
-        <source>%1: %2.%3 must be a list of 4 pixel coordinates [u1, v1, u2, v2]</source>
-        <translation type="unfinished"></translation>
+      <source>%1: %2.%3 must be a list of 4 pixel coordinates [u1, v1, u2, v2]</source>
+      <translation>%1：%2.%3 必須是 4 個像素座標的清單 [u1, v1, u2, v2]</translation>
     </message>
     <message>
-        <source>%1: %2.%3 holds a value that is not a number</source>
-        <translation type="unfinished"></translation>
+      <source>%1: %2.%3 holds a value that is not a number</source>
+      <translation>%1：%2.%3 含有非數字的值</translation>
     </message>
     <message>
-        <source>%1: cannot append the desired features (%2)</source>
-        <translation type="unfinished"></translation>
+      <source>%1: cannot append the desired features (%2)</source>
+      <translation>%1：無法附加期望特徵（%2）</translation>
     </message>
     <message>
-        <source>%1: write failed (%2)</source>
-        <translation type="unfinished"></translation>
+      <source>%1: write failed (%2)</source>
+      <translation>%1：寫入失敗（%2）</translation>
     </message>
     <message>
-        <source>%1: not a valid YAML file (%2)</source>
-        <translation type="unfinished"></translation>
+      <source>%1: not a valid YAML file (%2)</source>
+      <translation>%1：不是有效的 YAML 檔（%2）</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::app::CalibrationDialog</name>
     <message>
-        <source>Camera calibration and depth reference</source>
-        <translation type="unfinished"></translation>
+      <source>Camera calibration and depth reference</source>
+      <translation>攝影機校正與深度參考</translation>
     </message>
     <message>
-        <source>&lt;ol&gt;&lt;li&gt;Stand the target upright in front of the camera, facing it, the camera level.&lt;/li&gt;&lt;li&gt;Measure the distance from the camera&apos;s lens to the target&apos;s axis (the can&apos;s centre line) and enter it below.&lt;/li&gt;&lt;li&gt;Check on the video that the far features (both corners) are detected.&lt;/li&gt;&lt;li&gt;Press &lt;b&gt;Capture&lt;/b&gt;: lx and ly follow from the corners&apos; image size (3.4, 3.5); the detected depth is compared with the distance.&lt;/li&gt;&lt;li&gt;Apply to the engine, or save a camera file.&lt;/li&gt;&lt;/ol&gt;</source>
-        <translation type="unfinished"></translation>
+      <source>&lt;ol&gt;&lt;li&gt;Stand the target upright in front of the camera, facing it, the camera level.&lt;/li&gt;&lt;li&gt;Measure the distance from the camera's lens to the target's axis (the can's centre line) and enter it below.&lt;/li&gt;&lt;li&gt;Check on the video that the far features (both corners) are detected.&lt;/li&gt;&lt;li&gt;Press &lt;b&gt;Capture&lt;/b&gt;: lx and ly follow from the corners' image size (3.4, 3.5); the detected depth is compared with the distance.&lt;/li&gt;&lt;li&gt;Apply to the engine, or save a camera file.&lt;/li&gt;&lt;/ol&gt;</source>
+      <translation>&lt;ol&gt;&lt;li&gt;將目標物直立放在攝影機正前方，面向攝影機，攝影機保持水平。&lt;/li&gt;&lt;li&gt;量測攝影機鏡頭到目標物軸心（罐子中心線）的距離，並輸入於下方。&lt;/li&gt;&lt;li&gt;在影像上確認遠距特徵（兩個角點）已被偵測到。&lt;/li&gt;&lt;li&gt;按下&lt;b&gt;擷取&lt;/b&gt;：由角點的影像尺寸求得 lx 與 ly（3.4、3.5），並將偵測到的深度與距離比較。&lt;/li&gt;&lt;li&gt;套用至引擎，或儲存攝影機檔。&lt;/li&gt;&lt;/ol&gt;</translation>
     </message>
     <message>
-        <source> cm</source>
-        <translation type="unfinished"></translation>
+      <source> cm</source>
+      <translation> 公分</translation>
     </message>
     <message>
-        <source>Camera to target axis</source>
-        <translation type="unfinished"></translation>
+      <source>Camera to target axis</source>
+      <translation>攝影機至目標物軸心</translation>
     </message>
     <message>
-        <source>Capture</source>
-        <translation type="unfinished"></translation>
+      <source>Capture</source>
+      <translation>擷取</translation>
     </message>
     <message>
-        <source>Apply to engine</source>
-        <translation type="unfinished"></translation>
+      <source>Apply to engine</source>
+      <translation>套用至引擎</translation>
     </message>
     <message>
-        <source>Save camera file…</source>
-        <translation type="unfinished"></translation>
+      <source>Save camera file…</source>
+      <translation>儲存攝影機檔…</translation>
     </message>
     <message>
-        <source>Save camera file</source>
-        <translation type="unfinished"></translation>
+      <source>Save camera file</source>
+      <translation>儲存攝影機檔</translation>
     </message>
     <message>
-        <source>YAML (*.yaml *.yml)</source>
-        <translation type="unfinished"></translation>
+      <source>YAML (*.yaml *.yml)</source>
+      <translation>YAML（*.yaml *.yml）</translation>
     </message>
     <message>
-        <source>No frame yet: start the source first.</source>
-        <translation type="unfinished"></translation>
+      <source>No frame yet: start the source first.</source>
+      <translation>尚無影像：請先啟動來源。</translation>
     </message>
     <message>
-        <source>The far features are not detected in the current frame.</source>
-        <translation type="unfinished"></translation>
+      <source>The far features are not detected in the current frame.</source>
+      <translation>目前影像中未偵測到遠距特徵。</translation>
     </message>
     <message>
-        <source>No target specification is configured.</source>
-        <translation type="unfinished"></translation>
+      <source>No target specification is configured.</source>
+      <translation>未設定目標物規格。</translation>
     </message>
     <message>
-        <source>This view cannot be used (corners too close, or the target too near).</source>
-        <translation type="unfinished"></translation>
+      <source>This view cannot be used (corners too close, or the target too near).</source>
+      <translation>此視角無法使用（角點太接近，或目標物太近）。</translation>
     </message>
     <message>
-        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;lx&lt;/td&gt;&lt;td align=right&gt;&lt;b&gt;%1&lt;/b&gt; px&lt;/td&gt;&lt;td&gt;(now %2)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;ly&lt;/td&gt;&lt;td align=right&gt;&lt;b&gt;%3&lt;/b&gt; px&lt;/td&gt;&lt;td&gt;(now %4)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;detected depth&lt;/td&gt;&lt;td align=right&gt;%5 cm&lt;/td&gt;&lt;td&gt;(axis at %6 cm, target %7)&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
-        <translation type="unfinished"></translation>
+      <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;lx&lt;/td&gt;&lt;td align=right&gt;&lt;b&gt;%1&lt;/b&gt; px&lt;/td&gt;&lt;td&gt;(now %2)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;ly&lt;/td&gt;&lt;td align=right&gt;&lt;b&gt;%3&lt;/b&gt; px&lt;/td&gt;&lt;td&gt;(now %4)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;detected depth&lt;/td&gt;&lt;td align=right&gt;%5 cm&lt;/td&gt;&lt;td&gt;(axis at %6 cm, target %7)&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+      <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;lx&lt;/td&gt;&lt;td align=right&gt;&lt;b&gt;%1&lt;/b&gt; px&lt;/td&gt;&lt;td&gt;（目前 %2）&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;ly&lt;/td&gt;&lt;td align=right&gt;&lt;b&gt;%3&lt;/b&gt; px&lt;/td&gt;&lt;td&gt;（目前 %4）&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;偵測深度&lt;/td&gt;&lt;td align=right&gt;%5 公分&lt;/td&gt;&lt;td&gt;（軸心在 %6 公分，目標物 %7）&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::app::DesiredPanel</name>
     <message>
-        <source>Pick on image</source>
-        <translation type="unfinished"></translation>
+      <source>Pick on image</source>
+      <translation>在影像上點選</translation>
     </message>
     <message>
-        <source>Click the top-left then the bottom-right corner on the video, or drag a rectangle</source>
-        <translation type="unfinished"></translation>
+      <source>Click the top-left then the bottom-right corner on the video, or drag a rectangle</source>
+      <translation>在影像上先點左上角再點右下角，或拖曳出矩形</translation>
     </message>
     <message>
-        <source>Capture detection</source>
-        <translation type="unfinished"></translation>
+      <source>Capture detection</source>
+      <translation>擷取偵測結果</translation>
     </message>
     <message>
-        <source>Use the features detected in the current frame, with the current camera tilt</source>
-        <translation type="unfinished"></translation>
+      <source>Use the features detected in the current frame, with the current camera tilt</source>
+      <translation>使用目前影像偵測到的特徵及目前的攝影機俯仰角</translation>
     </message>
     <message>
-        <source>Clear</source>
-        <translation type="unfinished"></translation>
+      <source>Clear</source>
+      <translation>清除</translation>
     </message>
     <message>
-        <source>Far (approach far)</source>
-        <translation type="unfinished"></translation>
+      <source>Far (approach far)</source>
+      <translation>遠距（遠距接近）</translation>
     </message>
     <message>
-        <source>Near (approach near, grasp)</source>
-        <translation type="unfinished"></translation>
+      <source>Near (approach near, grasp)</source>
+      <translation>近距（近距接近、夾取）</translation>
     </message>
     <message>
-        <source>Desired features are the image positions of the target&apos;s top-left and bottom-right corners when the robot is where it should stop. They are saved with the tuning profile.</source>
-        <translation type="unfinished"></translation>
+      <source>Desired features are the image positions of the target's top-left and bottom-right corners when the robot is where it should stop. They are saved with the tuning profile.</source>
+      <translation>期望特徵是機器人停在目標位置時，目標物左上角與右下角在影像中的位置。它們會與調校設定檔一起儲存。</translation>
     </message>
     <message>
-        <source>Capture: no far features detected in the current frame</source>
-        <translation type="unfinished"></translation>
+      <source>Capture: no far features detected in the current frame</source>
+      <translation>擷取：目前影像中未偵測到遠距特徵</translation>
     </message>
     <message>
-        <source>Capture: no near features detected in the current frame</source>
-        <translation type="unfinished"></translation>
+      <source>Capture: no near features detected in the current frame</source>
+      <translation>擷取：目前影像中未偵測到近距特徵</translation>
     </message>
     <message>
-        <source>&lt;i&gt;not set&lt;/i&gt;</source>
-        <translation type="unfinished"></translation>
+      <source>&lt;i&gt;not set&lt;/i&gt;</source>
+      <translation>&lt;i&gt;未設定&lt;/i&gt;</translation>
     </message>
     <message>
-        <source>(%1, %2) – (%3, %4) px, camera tilt %5°</source>
-        <translation type="unfinished"></translation>
+      <source>(%1, %2) – (%3, %4) px&lt;br&gt;camera tilt %5°</source>
+      <translation>(%1, %2) – (%3, %4) px&lt;br&gt;攝影機俯仰角 %5°</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::app::MainWindow</name>
     <message>
-        <source>visgrasp — visual servoing and grasping</source>
-        <translation type="unfinished"></translation>
+      <source>visgrasp — visual servoing and grasping</source>
+      <translation>visgrasp — 視覺伺服與夾取</translation>
     </message>
     <message>
-        <source>error</source>
-        <translation type="unfinished"></translation>
+      <source>error</source>
+      <translation>錯誤</translation>
     </message>
     <message>
-        <source>run</source>
-        <translation type="unfinished"></translation>
+      <source>run</source>
+      <translation>執行</translation>
     </message>
     <message>
-        <source>finished: %1</source>
-        <translation type="unfinished"></translation>
+      <source>finished: %1</source>
+      <translation>結束：%1</translation>
     </message>
     <message>
-        <source>Run finished: %1</source>
-        <translation type="unfinished"></translation>
+      <source>Run finished: %1</source>
+      <translation>執行結束：%1</translation>
     </message>
     <message>
-        <source>record</source>
-        <translation type="unfinished"></translation>
+      <source>record</source>
+      <translation>記錄</translation>
     </message>
     <message>
-        <source>recording into %1</source>
-        <translation type="unfinished"></translation>
+      <source>recording into %1</source>
+      <translation>記錄至 %1</translation>
     </message>
     <message>
-        <source>desired</source>
-        <translation type="unfinished"></translation>
+      <source>desired</source>
+      <translation>期望特徵</translation>
     </message>
     <message>
-        <source>desired features sent to the engine</source>
-        <translation type="unfinished"></translation>
+      <source>desired features sent to the engine</source>
+      <translation>期望特徵已送至引擎</translation>
     </message>
     <message>
-        <source>Load profile…</source>
-        <translation type="unfinished"></translation>
+      <source>Load profile…</source>
+      <translation>載入設定檔…</translation>
     </message>
     <message>
-        <source>Save profile…</source>
-        <translation type="unfinished"></translation>
+      <source>Save profile…</source>
+      <translation>儲存設定檔…</translation>
     </message>
     <message>
-        <source>Tuning</source>
-        <translation type="unfinished"></translation>
+      <source>Tuning</source>
+      <translation>調校</translation>
     </message>
     <message>
-        <source>Desired features</source>
-        <translation type="unfinished"></translation>
+      <source>Desired features</source>
+      <translation>期望特徵</translation>
     </message>
     <message>
-        <source>Robot link</source>
-        <translation type="unfinished"></translation>
+      <source>Robot link</source>
+      <translation>機器人連線</translation>
     </message>
     <message>
-        <source>Events</source>
-        <translation type="unfinished"></translation>
+      <source>Events</source>
+      <translation>事件</translation>
     </message>
     <message>
-        <source>Load tuning profile</source>
-        <translation type="unfinished"></translation>
+      <source>Load tuning profile</source>
+      <translation>載入調校設定檔</translation>
     </message>
     <message>
-        <source>Profiles (*.yaml *.yml)</source>
-        <translation type="unfinished"></translation>
+      <source>Profiles (*.yaml *.yml)</source>
+      <translation>設定檔（*.yaml *.yml）</translation>
     </message>
     <message>
-        <source>Save tuning profile</source>
-        <translation type="unfinished"></translation>
+      <source>Save tuning profile</source>
+      <translation>儲存調校設定檔</translation>
     </message>
     <message>
-        <source>&amp;Source and robot…</source>
-        <translation type="unfinished"></translation>
+      <source>&amp;Source and robot…</source>
+      <translation>來源與機器人(&amp;S)…</translation>
     </message>
     <message>
-        <source>Open recorded &amp;run…</source>
-        <translation type="unfinished"></translation>
+      <source>Open recorded &amp;run…</source>
+      <translation>開啟記錄的執行(&amp;R)…</translation>
     </message>
     <message>
-        <source>Start</source>
-        <translation type="unfinished"></translation>
+      <source>Start</source>
+      <translation>開始</translation>
     </message>
     <message>
-        <source>Start the run (opens the source and the robot)</source>
-        <translation type="unfinished"></translation>
+      <source>Start the run (opens the source and the robot)</source>
+      <translation>開始執行（開啟來源與機器人）</translation>
     </message>
     <message>
-        <source>Pause</source>
-        <translation type="unfinished"></translation>
+      <source>Pause</source>
+      <translation>暫停</translation>
     </message>
     <message>
-        <source>Pause / resume (Space); the robot stops while paused</source>
-        <translation type="unfinished"></translation>
+      <source>Pause / resume (Space); the robot stops while paused</source>
+      <translation>暫停／繼續（空白鍵）；暫停時機器人停止</translation>
     </message>
     <message>
-        <source>Stop</source>
-        <translation type="unfinished"></translation>
+      <source>Stop</source>
+      <translation>停止</translation>
     </message>
     <message>
-        <source>Stop the run and close the recording</source>
-        <translation type="unfinished"></translation>
+      <source>Stop the run and close the recording</source>
+      <translation>停止執行並關閉記錄</translation>
     </message>
     <message>
-        <source>● Record</source>
-        <translation type="unfinished"></translation>
+      <source>● Record</source>
+      <translation>● 記錄</translation>
     </message>
     <message>
-        <source>Record the run into a folder (frames, telemetry, events)</source>
-        <translation type="unfinished"></translation>
+      <source>Record the run into a folder (frames, telemetry, events)</source>
+      <translation>將執行記錄到資料夾（影像、遙測、事件）</translation>
     </message>
     <message>
-        <source>Record into folder</source>
-        <translation type="unfinished"></translation>
+      <source>Record into folder</source>
+      <translation>記錄至資料夾</translation>
     </message>
     <message>
-        <source>Next frame</source>
-        <translation type="unfinished"></translation>
+      <source>Next frame</source>
+      <translation>下一張影像</translation>
     </message>
     <message>
-        <source>Previous frame</source>
-        <translation type="unfinished"></translation>
+      <source>Previous frame</source>
+      <translation>上一張影像</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP</source>
-        <translation type="unfinished"></translation>
+      <source>EMERGENCY STOP</source>
+      <translation>緊急停止</translation>
     </message>
     <message>
-        <source>Emergency stop (Esc): zero velocity at once, latched</source>
-        <translation type="unfinished"></translation>
+      <source>Emergency stop (Esc): zero velocity at once, latched</source>
+      <translation>緊急停止（Esc）：立即零速度並鎖定</translation>
     </message>
     <message>
-        <source>Release emergency stop</source>
-        <translation type="unfinished"></translation>
+      <source>Release emergency stop</source>
+      <translation>解除緊急停止</translation>
     </message>
     <message>
-        <source>Load tuning profile…</source>
-        <translation type="unfinished"></translation>
+      <source>Load tuning profile…</source>
+      <translation>載入調校設定檔…</translation>
     </message>
     <message>
-        <source>Save tuning profile…</source>
-        <translation type="unfinished"></translation>
+      <source>Save tuning profile…</source>
+      <translation>儲存調校設定檔…</translation>
     </message>
     <message>
-        <source>Export all plots…</source>
-        <translation type="unfinished"></translation>
+      <source>Export all plots…</source>
+      <translation>匯出所有圖表…</translation>
     </message>
     <message>
-        <source>Export plots</source>
-        <translation type="unfinished"></translation>
+      <source>Export plots</source>
+      <translation>匯出圖表</translation>
     </message>
     <message>
-        <source>Camera calibration…</source>
-        <translation type="unfinished"></translation>
+      <source>Camera calibration…</source>
+      <translation>攝影機校正…</translation>
     </message>
     <message>
-        <source>calibration</source>
-        <translation type="unfinished"></translation>
+      <source>calibration</source>
+      <translation>校正</translation>
     </message>
     <message>
-        <source>camera lx = %1 px, ly = %2 px applied</source>
-        <translation type="unfinished"></translation>
+      <source>camera lx = %1 px, ly = %2 px applied</source>
+      <translation>已套用攝影機 lx = %1 px、ly = %2 px</translation>
     </message>
     <message>
-        <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+      <source>&amp;Quit</source>
+      <translation>結束(&amp;Q)</translation>
     </message>
     <message>
-        <source>Corner candidates</source>
-        <translation type="unfinished"></translation>
+      <source>Corner candidates</source>
+      <translation>角點候選</translation>
     </message>
     <message>
-        <source>Far features</source>
-        <translation type="unfinished"></translation>
+      <source>Far features</source>
+      <translation>遠距特徵</translation>
     </message>
     <message>
-        <source>Near features</source>
-        <translation type="unfinished"></translation>
+      <source>Near features</source>
+      <translation>近距特徵</translation>
     </message>
     <message>
-        <source>Error vectors</source>
-        <translation type="unfinished"></translation>
+      <source>Error vectors</source>
+      <translation>誤差向量</translation>
     </message>
     <message>
-        <source>Info text (ID, depth, behaviour)</source>
-        <translation type="unfinished"></translation>
+      <source>Info text (ID, depth, behaviour)</source>
+      <translation>資訊文字（編號、深度、行為）</translation>
     </message>
     <message>
-        <source>Cursor pixel readout</source>
-        <translation type="unfinished"></translation>
+      <source>Cursor pixel readout</source>
+      <translation>游標像素讀值</translation>
     </message>
     <message>
-        <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+      <source>&amp;File</source>
+      <translation>檔案(&amp;F)</translation>
     </message>
     <message>
-        <source>&amp;Run</source>
-        <translation type="unfinished"></translation>
+      <source>&amp;Run</source>
+      <translation>執行(&amp;R)</translation>
     </message>
     <message>
-        <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+      <source>&amp;View</source>
+      <translation>檢視(&amp;V)</translation>
     </message>
     <message>
-        <source>Overlays</source>
-        <translation type="unfinished"></translation>
+      <source>Overlays</source>
+      <translation>疊加圖層</translation>
     </message>
     <message>
-        <source>Language</source>
-        <translation type="unfinished"></translation>
+      <source>Language</source>
+      <translation>語言</translation>
     </message>
     <message>
-        <source>System default</source>
-        <translation type="unfinished"></translation>
+      <source>System default</source>
+      <translation>系統預設</translation>
     </message>
     <message>
-        <source>The language changes at the next start.</source>
-        <translation type="unfinished"></translation>
+      <source>The language changes at the next start.</source>
+      <translation>語言將於下次啟動時變更。</translation>
     </message>
     <message>
-        <source>&amp;Tools</source>
-        <translation type="unfinished"></translation>
+      <source>&amp;Tools</source>
+      <translation>工具(&amp;T)</translation>
     </message>
     <message>
-        <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+      <source>&amp;Help</source>
+      <translation>說明(&amp;H)</translation>
     </message>
     <message>
-        <source>Keyboard shortcuts</source>
-        <translation type="unfinished"></translation>
+      <source>Keyboard shortcuts</source>
+      <translation>鍵盤快速鍵</translation>
     </message>
     <message>
-        <source>Esc	emergency stop (anywhere in the application)
+      <source>Esc	emergency stop (anywhere in the application)
 Ctrl+Shift+E	release the emergency stop
 Space	pause / resume (replay: play / pause)
 Ctrl+R	start
 Left / Right	previous / next frame of a replay
 Ctrl+O	source and robot
 Ctrl+S	save the tuning profile</source>
-        <translation type="unfinished"></translation>
+      <translation>Esc	緊急停止（在應用程式任何地方）
+Ctrl+Shift+E	解除緊急停止
+空白鍵	暫停／繼續（重播：播放／暫停）
+Ctrl+R	開始
+左／右	重播的上一張／下一張影像
+Ctrl+O	來源與機器人
+Ctrl+S	儲存調校設定檔</translation>
     </message>
     <message>
-        <source>About visgrasp</source>
-        <translation type="unfinished"></translation>
+      <source>About visgrasp</source>
+      <translation>關於 visgrasp</translation>
     </message>
     <message>
-        <source>&lt;b&gt;visgrasp %1&lt;/b&gt;&lt;br&gt;Vision-guided grasping for a mobile manipulator (image-based visual servoing).</source>
-        <translation type="unfinished"></translation>
+      <source>&lt;b&gt;visgrasp %1&lt;/b&gt;&lt;br&gt;Vision-guided grasping for a mobile manipulator (image-based visual servoing).</source>
+      <translation>&lt;b&gt;visgrasp %1&lt;/b&gt;&lt;br&gt;行動機械手臂的視覺導引夾取（影像式視覺伺服）。</translation>
     </message>
     <message>
-        <source>Run</source>
-        <translation type="unfinished"></translation>
+      <source>Run</source>
+      <translation>執行</translation>
     </message>
     <message>
-        <source>EMERGENCY STOP  (Esc)</source>
-        <translation type="unfinished"></translation>
+      <source>EMERGENCY STOP  (Esc)</source>
+      <translation>緊急停止（Esc）</translation>
     </message>
     <message>
-        <source>link</source>
-        <translation type="unfinished"></translation>
+      <source>link</source>
+      <translation>連線</translation>
     </message>
     <message>
-        <source>serial panel disconnected: the engine takes the port</source>
-        <translation type="unfinished"></translation>
+      <source>serial panel disconnected: the engine takes the port</source>
+      <translation>序列埠面板已中斷連線：由引擎接管該埠</translation>
     </message>
     <message>
-        <source>open</source>
-        <translation type="unfinished"></translation>
+      <source>open</source>
+      <translation>開啟</translation>
     </message>
     <message>
-        <source>%1 with robot %2</source>
-        <translation type="unfinished"></translation>
+      <source>%1 with robot %2</source>
+      <translation>%1，機器人 %2</translation>
     </message>
     <message>
-        <source>simulated</source>
-        <translation type="unfinished"></translation>
+      <source>simulated</source>
+      <translation>模擬</translation>
     </message>
     <message>
-        <source>no robot</source>
-        <translation type="unfinished"></translation>
+      <source>no robot</source>
+      <translation>無機器人</translation>
     </message>
     <message>
-        <source>E-STOPPED — Ctrl+Shift+E to release</source>
-        <translation type="unfinished"></translation>
+      <source>E-STOPPED — Ctrl+Shift+E to release</source>
+      <translation>已緊急停止 — Ctrl+Shift+E 解除</translation>
     </message>
     <message>
-        <source>safety</source>
-        <translation type="unfinished"></translation>
+      <source>safety</source>
+      <translation>安全</translation>
     </message>
     <message>
-        <source>Emergency stop: the robot is stopped. Release with Run ▸ Release emergency stop (Ctrl+Shift+E).</source>
-        <translation type="unfinished"></translation>
+      <source>Emergency stop: the robot is stopped. Release with Run ▸ Release emergency stop (Ctrl+Shift+E).</source>
+      <translation>緊急停止：機器人已停止。請用 執行 ▸ 解除緊急停止（Ctrl+Shift+E）解除。</translation>
     </message>
     <message>
-        <source>emergency stop released</source>
-        <translation type="unfinished"></translation>
+      <source>emergency stop released</source>
+      <translation>緊急停止已解除</translation>
     </message>
     <message>
-        <source>profile</source>
-        <translation type="unfinished"></translation>
+      <source>profile</source>
+      <translation>設定檔</translation>
     </message>
     <message>
-        <source>saved %1</source>
-        <translation type="unfinished"></translation>
+      <source>saved %1</source>
+      <translation>已儲存 %1</translation>
     </message>
     <message>
-        <source>loaded %1</source>
-        <translation type="unfinished"></translation>
+      <source>loaded %1</source>
+      <translation>已載入 %1</translation>
     </message>
     <message>
-        <source>Open recorded run</source>
-        <translation type="unfinished"></translation>
+      <source>Open recorded run</source>
+      <translation>開啟記錄的執行</translation>
     </message>
     <message>
-        <source>simulator: %1</source>
-        <translation type="unfinished"></translation>
+      <source>simulator: %1</source>
+      <translation>模擬器：%1</translation>
     </message>
     <message>
-        <source>replay: %1</source>
-        <translation type="unfinished"></translation>
+      <source>replay: %1</source>
+      <translation>重播：%1</translation>
     </message>
     <message>
-        <source>simulated robot</source>
-        <translation type="unfinished"></translation>
+      <source>simulated robot</source>
+      <translation>模擬機器人</translation>
     </message>
     <message>
-        <source>robot on %1</source>
-        <translation type="unfinished"></translation>
+      <source>robot on %1</source>
+      <translation>機器人於 %1</translation>
     </message>
     <message>
-        <source>Play</source>
-        <translation type="unfinished"></translation>
+      <source>Play</source>
+      <translation>播放</translation>
     </message>
     <message>
-        <source>Resume</source>
-        <translation type="unfinished"></translation>
+      <source>Resume</source>
+      <translation>繼續</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::app::PlotsPanel</name>
     <message>
-        <source>Pause plots</source>
-        <translation type="unfinished"></translation>
+      <source>Pause plots</source>
+      <translation>暫停圖表</translation>
     </message>
     <message>
-        <source>Freeze the plots; data keep being collected</source>
-        <translation type="unfinished"></translation>
+      <source>Freeze the plots; data keep being collected</source>
+      <translation>凍結圖表；資料仍持續收集</translation>
     </message>
     <message>
-        <source>Reset zoom</source>
-        <translation type="unfinished"></translation>
+      <source>Reset zoom</source>
+      <translation>重設縮放</translation>
     </message>
     <message>
-        <source>Axes follow the data again (drag a rectangle on a plot to zoom, right click to follow)</source>
-        <translation type="unfinished"></translation>
+      <source>Axes follow the data again (drag a rectangle on a plot to zoom, right click to follow)</source>
+      <translation>座標軸重新跟隨資料（在圖上拖曳矩形可縮放，按右鍵恢復跟隨）</translation>
     </message>
     <message>
-        <source>Clear</source>
-        <translation type="unfinished"></translation>
+      <source>Clear</source>
+      <translation>清除</translation>
     </message>
     <message>
-        <source>Export PNG</source>
-        <translation type="unfinished"></translation>
+      <source>Export PNG</source>
+      <translation>匯出 PNG</translation>
     </message>
     <message>
-        <source> s</source>
-        <translation type="unfinished"></translation>
+      <source> s</source>
+      <translation> 秒</translation>
     </message>
     <message>
-        <source>whole run</source>
-        <translation type="unfinished"></translation>
+      <source>whole run</source>
+      <translation>整個執行</translation>
     </message>
     <message>
-        <source>Rolling window of run time shown (0: the whole run)</source>
-        <translation type="unfinished"></translation>
+      <source>Rolling window of run time shown (0: the whole run)</source>
+      <translation>顯示的執行時間滾動視窗（0：整個執行）</translation>
     </message>
     <message>
-        <source>Window</source>
-        <translation type="unfinished"></translation>
+      <source>Window</source>
+      <translation>時間窗</translation>
     </message>
     <message>
-        <source>All plots into a folder…</source>
-        <translation type="unfinished"></translation>
+      <source>All plots into a folder…</source>
+      <translation>所有圖表至資料夾…</translation>
     </message>
     <message>
-        <source>Export plots</source>
-        <translation type="unfinished"></translation>
+      <source>Export plots</source>
+      <translation>匯出圖表</translation>
     </message>
     <message>
-        <source>Export plot</source>
-        <translation type="unfinished"></translation>
+      <source>Export plot</source>
+      <translation>匯出圖表</translation>
     </message>
     <message>
-        <source>PNG images (*.png)</source>
-        <translation type="unfinished"></translation>
+      <source>PNG images (*.png)</source>
+      <translation>PNG 影像（*.png）</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::app::ReplayBar</name>
     <message>
-        <source>Previous frame (Left)</source>
-        <translation type="unfinished"></translation>
+      <source>Previous frame (Left)</source>
+      <translation>上一張影像（左鍵）</translation>
     </message>
     <message>
-        <source>Play / pause the replay</source>
-        <translation type="unfinished"></translation>
+      <source>Play / pause the replay</source>
+      <translation>播放／暫停重播</translation>
     </message>
     <message>
-        <source>Next frame (Right)</source>
-        <translation type="unfinished"></translation>
+      <source>Next frame (Right)</source>
+      <translation>下一張影像（右鍵）</translation>
     </message>
     <message>
-        <source>Seek: the engine replays the run up to the chosen frame</source>
-        <translation type="unfinished"></translation>
+      <source>Seek: the engine replays the run up to the chosen frame</source>
+      <translation>跳轉：引擎將執行重播至所選影像</translation>
     </message>
     <message>
-        <source>Replay speed</source>
-        <translation type="unfinished"></translation>
+      <source>Replay speed</source>
+      <translation>重播速度</translation>
     </message>
     <message>
-        <source>seeking frame %1…</source>
-        <translation type="unfinished"></translation>
+      <source>seeking frame %1…</source>
+      <translation>正在跳轉至第 %1 張…</translation>
     </message>
     <message>
-        <source>no run loaded</source>
-        <translation type="unfinished"></translation>
+      <source>no run loaded</source>
+      <translation>未載入執行</translation>
     </message>
     <message>
-        <source>frame %1 / %2   %3 s / %4 s</source>
-        <translation type="unfinished"></translation>
+      <source>frame %1 / %2   %3 s / %4 s</source>
+      <translation>第 %1 / %2 張   %3 秒 / %4 秒</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::app::SerialPanel</name>
     <message>
-        <source>Serial device: pick one or type a path (e.g. /dev/ttyUSB0, a pty)</source>
-        <translation type="unfinished"></translation>
+      <source>Serial device: pick one or type a path (e.g. /dev/ttyUSB0, a pty)</source>
+      <translation>序列裝置：選擇或輸入路徑（例如 /dev/ttyUSB0、pty）</translation>
     </message>
     <message>
-        <source>Refresh</source>
-        <translation type="unfinished"></translation>
+      <source>Refresh</source>
+      <translation>重新整理</translation>
     </message>
     <message>
-        <source>List the serial ports again</source>
-        <translation type="unfinished"></translation>
+      <source>List the serial ports again</source>
+      <translation>重新列出序列埠</translation>
     </message>
     <message>
-        <source>Port</source>
-        <translation type="unfinished"></translation>
+      <source>Port</source>
+      <translation>序列埠</translation>
     </message>
     <message>
-        <source>Baud</source>
-        <translation type="unfinished"></translation>
+      <source>Baud</source>
+      <translation>鮑率</translation>
     </message>
     <message>
-        <source>none</source>
-        <translation type="unfinished"></translation>
+      <source>none</source>
+      <translation>無</translation>
     </message>
     <message>
-        <source>even</source>
-        <translation type="unfinished"></translation>
+      <source>even</source>
+      <translation>偶同位</translation>
     </message>
     <message>
-        <source>odd</source>
-        <translation type="unfinished"></translation>
+      <source>odd</source>
+      <translation>奇同位</translation>
     </message>
     <message>
-        <source>Parity</source>
-        <translation type="unfinished"></translation>
+      <source>Parity</source>
+      <translation>同位檢查</translation>
     </message>
     <message>
-        <source>Stop bits</source>
-        <translation type="unfinished"></translation>
+      <source>Stop bits</source>
+      <translation>停止位元</translation>
     </message>
     <message>
-        <source>hardware (RTS/CTS)</source>
-        <translation type="unfinished"></translation>
+      <source>hardware (RTS/CTS)</source>
+      <translation>硬體（RTS/CTS）</translation>
     </message>
     <message>
-        <source>software (XON/XOFF)</source>
-        <translation type="unfinished"></translation>
+      <source>software (XON/XOFF)</source>
+      <translation>軟體（XON/XOFF）</translation>
     </message>
     <message>
-        <source>Flow control</source>
-        <translation type="unfinished"></translation>
+      <source>Flow control</source>
+      <translation>流量控制</translation>
     </message>
     <message>
-        <source>Connect</source>
-        <translation type="unfinished"></translation>
+      <source>Connect</source>
+      <translation>連線</translation>
     </message>
     <message>
-        <source>Traffic (decoded frames)</source>
-        <translation type="unfinished"></translation>
+      <source>Traffic (decoded frames)</source>
+      <translation>通訊內容（已解碼訊框）</translation>
     </message>
     <message>
-        <source>Monitor</source>
-        <translation type="unfinished"></translation>
+      <source>Monitor</source>
+      <translation>監看</translation>
     </message>
     <message>
-        <source>Clear</source>
-        <translation type="unfinished"></translation>
+      <source>Clear</source>
+      <translation>清除</translation>
     </message>
     <message>
-        <source>Robot: %1, protocol v%2, %3 range sensors, state every %4 ms</source>
-        <translation type="unfinished"></translation>
+      <source>Robot: %1, protocol v%2, %3 range sensors, state every %4 ms</source>
+      <translation>機器人：%1，協定 v%2，%3 個測距感測器，每 %4 毫秒回報狀態</translation>
     </message>
     <message>
-        <source>port error: %1</source>
-        <translation type="unfinished"></translation>
+      <source>port error: %1</source>
+      <translation>序列埠錯誤：%1</translation>
     </message>
     <message>
-        <source>robot error %1: %2</source>
-        <translation type="unfinished"></translation>
+      <source>robot error %1: %2</source>
+      <translation>機器人錯誤 %1：%2</translation>
     </message>
     <message>
-        <source>Connect: choose a port and a baud rate first</source>
-        <translation type="unfinished"></translation>
+      <source>Connect: choose a port and a baud rate first</source>
+      <translation>連線：請先選擇序列埠與鮑率</translation>
     </message>
     <message>
-        <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+      <source>Disconnect</source>
+      <translation>中斷連線</translation>
     </message>
     <message>
-        <source>Link: &lt;b style=&quot;color:%1&quot;&gt;%2&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+      <source>Link: &lt;b style="color:%1"&gt;%2&lt;/b&gt;</source>
+      <translation>連線：&lt;b style="color:%1"&gt;%2&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;sent&lt;/td&gt;&lt;td align=right&gt;%1 frames&lt;/td&gt;&lt;td align=right&gt;%2 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;received&lt;/td&gt;&lt;td align=right&gt;%3 frames&lt;/td&gt;&lt;td align=right&gt;%4 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;CRC errors&lt;/td&gt;&lt;td align=right&gt;%5&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;resyncs&lt;/td&gt;&lt;td align=right&gt;%6&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;dropped&lt;/td&gt;&lt;td align=right&gt;%7&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;sequence gaps&lt;/td&gt;&lt;td align=right&gt;%8&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;reconnects&lt;/td&gt;&lt;td align=right&gt;%9&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
-        <translation type="unfinished"></translation>
+      <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;sent&lt;/td&gt;&lt;td align=right&gt;%1 frames&lt;/td&gt;&lt;td align=right&gt;%2 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;received&lt;/td&gt;&lt;td align=right&gt;%3 frames&lt;/td&gt;&lt;td align=right&gt;%4 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;CRC errors&lt;/td&gt;&lt;td align=right&gt;%5&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;resyncs&lt;/td&gt;&lt;td align=right&gt;%6&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;dropped&lt;/td&gt;&lt;td align=right&gt;%7&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;sequence gaps&lt;/td&gt;&lt;td align=right&gt;%8&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;reconnects&lt;/td&gt;&lt;td align=right&gt;%9&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
+      <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;已傳送&lt;/td&gt;&lt;td align=right&gt;%1 訊框&lt;/td&gt;&lt;td align=right&gt;%2 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;已接收&lt;/td&gt;&lt;td align=right&gt;%3 訊框&lt;/td&gt;&lt;td align=right&gt;%4 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;CRC 錯誤&lt;/td&gt;&lt;td align=right&gt;%5&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;重新同步&lt;/td&gt;&lt;td align=right&gt;%6&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;丟棄&lt;/td&gt;&lt;td align=right&gt;%7&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;序號缺漏&lt;/td&gt;&lt;td align=right&gt;%8&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;重新連線&lt;/td&gt;&lt;td align=right&gt;%9&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::app::SourceDialog</name>
     <message>
-        <source>Source and robot</source>
-        <translation type="unfinished"></translation>
+      <source>Source and robot</source>
+      <translation>來源與機器人</translation>
     </message>
     <message>
-        <source>Simulator scenario</source>
-        <translation type="unfinished"></translation>
+      <source>Simulator scenario</source>
+      <translation>模擬器情境</translation>
     </message>
     <message>
-        <source>Camera</source>
-        <translation type="unfinished"></translation>
+      <source>Camera</source>
+      <translation>攝影機</translation>
     </message>
     <message>
-        <source>Video file</source>
-        <translation type="unfinished"></translation>
+      <source>Video file</source>
+      <translation>影片檔</translation>
     </message>
     <message>
-        <source>Image folder</source>
-        <translation type="unfinished"></translation>
+      <source>Image folder</source>
+      <translation>影像資料夾</translation>
     </message>
     <message>
-        <source>GStreamer pipeline</source>
-        <translation type="unfinished"></translation>
+      <source>GStreamer pipeline</source>
+      <translation>GStreamer 管線</translation>
     </message>
     <message>
-        <source>Recorded run (replay)</source>
-        <translation type="unfinished"></translation>
+      <source>Recorded run (replay)</source>
+      <translation>記錄的執行（重播）</translation>
     </message>
     <message>
-        <source>Frames from</source>
-        <translation type="unfinished"></translation>
+      <source>Frames from</source>
+      <translation>影像來源</translation>
     </message>
     <message>
-        <source>Browse…</source>
-        <translation type="unfinished"></translation>
+      <source>Browse…</source>
+      <translation>瀏覽…</translation>
     </message>
     <message>
-        <source>Scenario</source>
-        <translation type="unfinished"></translation>
+      <source>Scenario</source>
+      <translation>情境</translation>
     </message>
     <message>
-        <source>Scenarios (*.yaml *.yml)</source>
-        <translation type="unfinished"></translation>
+      <source>Scenarios (*.yaml *.yml)</source>
+      <translation>情境（*.yaml *.yml）</translation>
     </message>
     <message>
-        <source>Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)</source>
-        <translation type="unfinished"></translation>
+      <source>Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)</source>
+      <translation>影片（*.avi *.mp4 *.mkv *.mov *.webm）;;所有檔案（*）</translation>
     </message>
     <message>
-        <source>Simulated robot</source>
-        <translation type="unfinished"></translation>
+      <source>Simulated robot</source>
+      <translation>模擬機器人</translation>
     </message>
     <message>
-        <source>No robot (watch only; replays use the recorded joints)</source>
-        <translation type="unfinished"></translation>
+      <source>No robot (watch only; replays use the recorded joints)</source>
+      <translation>無機器人（僅觀看；重播使用記錄的關節角）</translation>
     </message>
     <message>
-        <source>Serial port</source>
-        <translation type="unfinished"></translation>
+      <source>Serial port</source>
+      <translation>序列埠</translation>
     </message>
     <message>
-        <source>Robot</source>
-        <translation type="unfinished"></translation>
+      <source>Robot</source>
+      <translation>機器人</translation>
     </message>
     <message>
-        <source>Folder</source>
-        <translation type="unfinished"></translation>
+      <source>Folder</source>
+      <translation>資料夾</translation>
     </message>
     <message>
-        <source>File</source>
-        <translation type="unfinished"></translation>
+      <source>File</source>
+      <translation>檔案</translation>
     </message>
     <message>
-        <source>Scenario file not found: %1</source>
-        <translation type="unfinished"></translation>
+      <source>Scenario file not found: %1</source>
+      <translation>找不到情境檔：%1</translation>
     </message>
     <message>
-        <source>Video file not found: %1</source>
-        <translation type="unfinished"></translation>
+      <source>Video file not found: %1</source>
+      <translation>找不到影片檔：%1</translation>
     </message>
     <message>
-        <source>Image folder not found: %1</source>
-        <translation type="unfinished"></translation>
+      <source>Image folder not found: %1</source>
+      <translation>找不到影像資料夾：%1</translation>
     </message>
     <message>
-        <source>Not a run folder (no telemetry.csv): %1</source>
-        <translation type="unfinished"></translation>
+      <source>Not a run folder (no telemetry.csv): %1</source>
+      <translation>不是執行資料夾（沒有 telemetry.csv）：%1</translation>
     </message>
     <message>
-        <source>Enter a GStreamer pipeline ending in appsink</source>
-        <translation type="unfinished"></translation>
+      <source>Enter a GStreamer pipeline ending in appsink</source>
+      <translation>請輸入以 appsink 結尾的 GStreamer 管線</translation>
     </message>
     <message>
-        <source>The simulated robot drives the simulator only: choose no robot or a serial port</source>
-        <translation type="unfinished"></translation>
+      <source>The simulated robot drives the simulator only: choose no robot or a serial port</source>
+      <translation>模擬機器人只能驅動模擬器：請選擇無機器人或序列埠</translation>
     </message>
     <message>
-        <source>Choose the robot&apos;s serial port</source>
-        <translation type="unfinished"></translation>
+      <source>Choose the robot's serial port</source>
+      <translation>請選擇機器人的序列埠</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::app::StatusPanel</name>
     <message>
-        <source>Active behaviour and control status</source>
-        <translation type="unfinished"></translation>
+      <source>Active behaviour and control status</source>
+      <translation>目前行為與控制狀態</translation>
     </message>
     <message>
-        <source>Camera frame rate (frames dropped so far)</source>
-        <translation type="unfinished"></translation>
+      <source>Camera frame rate (frames dropped so far)</source>
+      <translation>攝影機影格率（至今丟棄的影像）</translation>
     </message>
     <message>
-        <source>Engine tick rate</source>
-        <translation type="unfinished"></translation>
+      <source>Engine tick rate</source>
+      <translation>引擎週期速率</translation>
     </message>
     <message>
-        <source>Frame capture to command sent: median and 95th percentile over the last %1 ticks</source>
-        <translation type="unfinished"></translation>
+      <source>Frame capture to command sent: median and 95th percentile over the last %1 ticks</source>
+      <translation>從擷取影像到送出命令：最近 %1 個週期的中位數與第 95 百分位數</translation>
     </message>
     <message>
-        <source>Condition number of the matrix the control law inverts</source>
-        <translation type="unfinished"></translation>
+      <source>Condition number of the matrix the control law inverts</source>
+      <translation>控制律所反算矩陣的條件數</translation>
     </message>
     <message>
-        <source>Robot link state</source>
-        <translation type="unfinished"></translation>
+      <source>Robot link state</source>
+      <translation>機器人連線狀態</translation>
     </message>
     <message>
-        <source>Recording</source>
-        <translation type="unfinished"></translation>
+      <source>Recording</source>
+      <translation>記錄中</translation>
     </message>
     <message>
-        <source>Emergency stop</source>
-        <translation type="unfinished"></translation>
+      <source>Emergency stop</source>
+      <translation>緊急停止</translation>
     </message>
     <message>
-        <source>no robot</source>
-        <translation type="unfinished"></translation>
+      <source>no robot</source>
+      <translation>無機器人</translation>
     </message>
     <message>
-        <source>%1 · %2 · t = %3 s · frame %4</source>
-        <translation type="unfinished"></translation>
+      <source>%1 · %2 · t = %3 s · frame %4</source>
+      <translation>%1 · %2 · t = %3 秒 · 第 %4 張</translation>
     </message>
     <message>
-        <source>camera %1 fps</source>
-        <translation type="unfinished"></translation>
+      <source>camera %1 fps</source>
+      <translation>攝影機 %1 fps</translation>
     </message>
     <message>
-        <source> (%1 dropped)</source>
-        <translation type="unfinished"></translation>
+      <source> (%1 dropped)</source>
+      <translation>（丟棄 %1）</translation>
     </message>
     <message>
-        <source>engine %1 Hz</source>
-        <translation type="unfinished"></translation>
+      <source>engine %1 Hz</source>
+      <translation>引擎 %1 Hz</translation>
     </message>
     <message>
-        <source>latency %1 / %2 ms</source>
-        <translation type="unfinished"></translation>
+      <source>latency %1 / %2 ms</source>
+      <translation>延遲 %1 / %2 毫秒</translation>
     </message>
     <message>
-        <source>cond %1</source>
-        <translation type="unfinished"></translation>
+      <source>cond %1</source>
+      <translation>條件數 %1</translation>
     </message>
     <message>
-        <source>cond –</source>
-        <translation type="unfinished"></translation>
+      <source>cond –</source>
+      <translation>條件數 –</translation>
     </message>
     <message>
-        <source>&lt;b style=&quot;color:#ffffff;background:#d0342c&quot;&gt;&amp;nbsp;E-STOP&amp;nbsp;&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+      <source>&lt;b style="color:#ffffff;background:#d0342c"&gt;&amp;nbsp;E-STOP&amp;nbsp;&lt;/b&gt;</source>
+      <translation>&lt;b style="color:#ffffff;background:#d0342c"&gt;&amp;nbsp;緊急停止&amp;nbsp;&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>streaming</source>
-        <translation type="unfinished"></translation>
+      <source>streaming</source>
+      <translation>串流中</translation>
     </message>
     <message>
-        <source>robot: &lt;b style=&quot;color:%1&quot;&gt;%2&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+      <source>robot: &lt;b style="color:%1"&gt;%2&lt;/b&gt;</source>
+      <translation>機器人：&lt;b style="color:%1"&gt;%2&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>&lt;b style=&quot;color:#d0342c&quot;&gt;● REC&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+      <source>&lt;b style="color:#d0342c"&gt;● REC&lt;/b&gt;</source>
+      <translation>&lt;b style="color:#d0342c"&gt;● 記錄中&lt;/b&gt;</translation>
     </message>
     <message>
-        <source>&lt;span style=&quot;color:#909090&quot;&gt;○ rec&lt;/span&gt;</source>
-        <translation type="unfinished"></translation>
+      <source>&lt;span style="color:#909090"&gt;○ rec&lt;/span&gt;</source>
+      <translation>&lt;span style="color:#909090"&gt;○ 未記錄&lt;/span&gt;</translation>
     </message>
     <message>
-        <source>Recording into %1</source>
-        <translation type="unfinished"></translation>
+      <source>Recording into %1</source>
+      <translation>正在記錄至 %1</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::app::TuningPanel</name>
     <message>
-        <source>Far</source>
-        <translation type="unfinished"></translation>
+      <source>Far</source>
+      <translation>遠距</translation>
     </message>
     <message>
-        <source>Near</source>
-        <translation type="unfinished"></translation>
+      <source>Near</source>
+      <translation>近距</translation>
     </message>
     <message>
-        <source>Behaviour</source>
-        <translation type="unfinished"></translation>
+      <source>Behaviour</source>
+      <translation>行為</translation>
     </message>
     <message>
-        <source>Vision</source>
-        <translation type="unfinished"></translation>
+      <source>Vision</source>
+      <translation>視覺</translation>
     </message>
     <message>
-        <source>Defaults</source>
-        <translation type="unfinished"></translation>
+      <source>Defaults</source>
+      <translation>預設值</translation>
     </message>
     <message>
-        <source>Reset every parameter to its default value</source>
-        <translation type="unfinished"></translation>
+      <source>Reset every parameter to its default value</source>
+      <translation>將所有參數重設為預設值</translation>
     </message>
     <message>
-        <source>Undo to start</source>
-        <translation type="unfinished"></translation>
+      <source>Undo to start</source>
+      <translation>還原至開始</translation>
     </message>
     <message>
-        <source>Return to the values the run started with</source>
-        <translation type="unfinished"></translation>
+      <source>Return to the values the run started with</source>
+      <translation>回到執行開始時的數值</translation>
     </message>
     <message>
-        <source>Reset to the default (%1)</source>
-        <translation type="unfinished"></translation>
+      <source>Reset to the default (%1)</source>
+      <translation>重設為預設值（%1）</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::plot</name>
     <message>
-        <source>no chart to save to %1</source>
-        <translation type="unfinished"></translation>
+      <source>no chart to save to %1</source>
+      <translation>沒有可儲存至 %1 的圖表</translation>
     </message>
     <message>
-        <source>bad figure size %1x%2 for %3</source>
-        <translation type="unfinished"></translation>
+      <source>bad figure size %1x%2 for %3</source>
+      <translation>%3 的圖尺寸 %1x%2 不正確</translation>
     </message>
     <message>
-        <source>saving %1 needs a QApplication (use QT_QPA_PLATFORM=offscreen when headless)</source>
-        <translation type="unfinished"></translation>
+      <source>saving %1 needs a QApplication (use QT_QPA_PLATFORM=offscreen when headless)</source>
+      <translation>儲存 %1 需要 QApplication（無顯示器時請使用 QT_QPA_PLATFORM=offscreen）</translation>
     </message>
     <message>
-        <source>cannot write %1</source>
-        <translation type="unfinished"></translation>
+      <source>cannot write %1</source>
+      <translation>無法寫入 %1</translation>
     </message>
     <message>
-        <source>no ticks in the run: no figures written</source>
-        <translation type="unfinished"></translation>
+      <source>no ticks in the run: no figures written</source>
+      <translation>執行中沒有任何週期：未寫出圖</translation>
     </message>
     <message>
-        <source>cannot create the figure folder %1</source>
-        <translation type="unfinished"></translation>
+      <source>cannot create the figure folder %1</source>
+      <translation>無法建立圖資料夾 %1</translation>
     </message>
     <message>
-        <source>idle</source>
-        <translation type="unfinished"></translation>
+      <source>idle</source>
+      <translation>閒置</translation>
     </message>
     <message>
-        <source>search</source>
-        <translation type="unfinished"></translation>
+      <source>search</source>
+      <translation>搜尋</translation>
     </message>
     <message>
-        <source>approach far</source>
-        <translation type="unfinished"></translation>
+      <source>approach far</source>
+      <translation>遠距接近</translation>
     </message>
     <message>
-        <source>approach near</source>
-        <translation type="unfinished"></translation>
+      <source>approach near</source>
+      <translation>近距接近</translation>
     </message>
     <message>
-        <source>grasp</source>
-        <translation type="unfinished"></translation>
+      <source>grasp</source>
+      <translation>夾取</translation>
     </message>
     <message>
-        <source>avoid</source>
-        <translation type="unfinished"></translation>
+      <source>avoid</source>
+      <translation>避障</translation>
     </message>
     <message>
-        <source>safety</source>
-        <translation type="unfinished"></translation>
+      <source>safety</source>
+      <translation>安全</translation>
     </message>
     <message>
-        <source>done</source>
-        <translation type="unfinished"></translation>
+      <source>done</source>
+      <translation>完成</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::plot::TickChart</name>
     <message>
-        <source>Feature trajectories (image plane)</source>
-        <translation type="unfinished"></translation>
+      <source>Feature trajectories (image plane)</source>
+      <translation>特徵軌跡（影像平面）</translation>
     </message>
     <message>
-        <source>Velocity commands</source>
-        <translation type="unfinished"></translation>
+      <source>Velocity commands</source>
+      <translation>速度命令</translation>
     </message>
     <message>
-        <source>Robot path (top view)</source>
-        <translation type="unfinished"></translation>
+      <source>Robot path (top view)</source>
+      <translation>機器人路徑（俯視）</translation>
     </message>
     <message>
-        <source>Arm joints and camera tilt</source>
-        <translation type="unfinished"></translation>
+      <source>Arm joints and camera tilt</source>
+      <translation>手臂關節與攝影機俯仰角</translation>
     </message>
     <message>
-        <source>Target depth: estimated and true</source>
-        <translation type="unfinished"></translation>
+      <source>Target depth: estimated and true</source>
+      <translation>目標深度：估測與真實</translation>
     </message>
     <message>
-        <source>Feature error</source>
-        <translation type="unfinished"></translation>
+      <source>Feature error</source>
+      <translation>特徵誤差</translation>
     </message>
     <message>
-        <source>u (px, right)</source>
-        <translation type="unfinished"></translation>
+      <source>u (px, right)</source>
+      <translation>u（px，向右）</translation>
     </message>
     <message>
-        <source>v (px, down)</source>
-        <translation type="unfinished"></translation>
+      <source>v (px, down)</source>
+      <translation>v（px，向下）</translation>
     </message>
     <message>
-        <source>far top-left</source>
-        <translation type="unfinished"></translation>
+      <source>far top-left</source>
+      <translation>遠距左上</translation>
     </message>
     <message>
-        <source>far bottom-right</source>
-        <translation type="unfinished"></translation>
+      <source>far bottom-right</source>
+      <translation>遠距右下</translation>
     </message>
     <message>
-        <source>near top-left</source>
-        <translation type="unfinished"></translation>
+      <source>near top-left</source>
+      <translation>近距左上</translation>
     </message>
     <message>
-        <source>near bottom-right</source>
-        <translation type="unfinished"></translation>
+      <source>near bottom-right</source>
+      <translation>近距右下</translation>
     </message>
     <message>
-        <source>desired far</source>
-        <translation type="unfinished"></translation>
+      <source>desired far</source>
+      <translation>期望遠距</translation>
     </message>
     <message>
-        <source>desired near</source>
-        <translation type="unfinished"></translation>
+      <source>desired near</source>
+      <translation>期望近距</translation>
     </message>
     <message>
-        <source>start</source>
-        <translation type="unfinished"></translation>
+      <source>start</source>
+      <translation>起點</translation>
     </message>
     <message>
-        <source>time (s)</source>
-        <translation type="unfinished"></translation>
+      <source>time (s)</source>
+      <translation>時間（秒）</translation>
     </message>
     <message>
-        <source>linear velocity (m/s)</source>
-        <translation type="unfinished"></translation>
+      <source>linear velocity (m/s)</source>
+      <translation>線速度（m/s）</translation>
     </message>
     <message>
-        <source>angular velocity (rad/s)</source>
-        <translation type="unfinished"></translation>
+      <source>angular velocity (rad/s)</source>
+      <translation>角速度（rad/s）</translation>
     </message>
     <message>
-        <source>v_B (m/s, left axis)</source>
-        <translation type="unfinished"></translation>
+      <source>v_B (m/s, left axis)</source>
+      <translation>v_B（m/s，左軸）</translation>
     </message>
     <message>
-        <source>w_B (rad/s)</source>
-        <translation type="unfinished"></translation>
+      <source>w_B (rad/s)</source>
+      <translation>w_B（rad/s）</translation>
     </message>
     <message>
-        <source>dθ1 (rad/s)</source>
-        <translation type="unfinished"></translation>
+      <source>dθ1 (rad/s)</source>
+      <translation>dθ1（rad/s）</translation>
     </message>
     <message>
-        <source>dθ2 (rad/s)</source>
-        <translation type="unfinished"></translation>
+      <source>dθ2 (rad/s)</source>
+      <translation>dθ2（rad/s）</translation>
     </message>
     <message>
-        <source>x, lateral (m)</source>
-        <translation type="unfinished"></translation>
+      <source>x, lateral (m)</source>
+      <translation>x，橫向（m）</translation>
     </message>
     <message>
-        <source>z, forward (m)</source>
-        <translation type="unfinished"></translation>
+      <source>z, forward (m)</source>
+      <translation>z，前向（m）</translation>
     </message>
     <message>
-        <source>path</source>
-        <translation type="unfinished"></translation>
+      <source>path</source>
+      <translation>路徑</translation>
     </message>
     <message>
-        <source>target</source>
-        <translation type="unfinished"></translation>
+      <source>target</source>
+      <translation>目標</translation>
     </message>
     <message>
-        <source>angle (°)</source>
-        <translation type="unfinished"></translation>
+      <source>angle (°)</source>
+      <translation>角度（°）</translation>
     </message>
     <message>
-        <source>θ1 shoulder</source>
-        <translation type="unfinished"></translation>
+      <source>θ1 shoulder</source>
+      <translation>θ1 肩關節</translation>
     </message>
     <message>
-        <source>θ2 elbow</source>
-        <translation type="unfinished"></translation>
+      <source>θ2 elbow</source>
+      <translation>θ2 肘關節</translation>
     </message>
     <message>
-        <source>camera tilt θ1+θ2</source>
-        <translation type="unfinished"></translation>
+      <source>camera tilt θ1+θ2</source>
+      <translation>攝影機俯仰角 θ1+θ2</translation>
     </message>
     <message>
-        <source>desired tilt</source>
-        <translation type="unfinished"></translation>
+      <source>desired tilt</source>
+      <translation>期望俯仰角</translation>
     </message>
     <message>
-        <source>base heading</source>
-        <translation type="unfinished"></translation>
+      <source>base heading</source>
+      <translation>底盤航向</translation>
     </message>
     <message>
-        <source>depth z (m)</source>
-        <translation type="unfinished"></translation>
+      <source>depth z (m)</source>
+      <translation>深度 z（m）</translation>
     </message>
     <message>
-        <source>estimated z1 (top-left)</source>
-        <translation type="unfinished"></translation>
+      <source>estimated z1 (top-left)</source>
+      <translation>估測 z1（左上）</translation>
     </message>
     <message>
-        <source>estimated z2 (bottom-right)</source>
-        <translation type="unfinished"></translation>
+      <source>estimated z2 (bottom-right)</source>
+      <translation>估測 z2（右下）</translation>
     </message>
     <message>
-        <source>true z1</source>
-        <translation type="unfinished"></translation>
+      <source>true z1</source>
+      <translation>真實 z1</translation>
     </message>
     <message>
-        <source>true z2</source>
-        <translation type="unfinished"></translation>
+      <source>true z2</source>
+      <translation>真實 z2</translation>
     </message>
     <message>
-        <source>‖f_d − f‖₁ (px)</source>
-        <translation type="unfinished"></translation>
+      <source>‖f_d − f‖₁ (px)</source>
+      <translation>‖f_d − f‖₁（px）</translation>
     </message>
     <message>
-        <source>error (px, log scale)</source>
-        <translation type="unfinished"></translation>
+      <source>error (px, log scale)</source>
+      <translation>誤差（px，對數刻度）</translation>
     </message>
     <message>
-        <source>error (px)</source>
-        <translation type="unfinished"></translation>
+      <source>error (px)</source>
+      <translation>誤差（px）</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::plot::TickChartView</name>
     <message>
-        <source>Drag to zoom; right click or double click to follow the data again</source>
-        <translation type="unfinished"></translation>
+      <source>Drag to zoom; right click or double click to follow the data again</source>
+      <translation>拖曳以縮放；按右鍵或雙擊恢復跟隨資料</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::plot::VideoView</name>
     <message>
-        <source>No video</source>
-        <translation type="unfinished"></translation>
+      <source>No video</source>
+      <translation>無影像</translation>
     </message>
     <message>
-        <source>target ID %1</source>
-        <translation type="unfinished"></translation>
+      <source>target ID %1</source>
+      <translation>目標編號 %1</translation>
     </message>
     <message>
-        <source>depth %1 m (estimated)</source>
-        <translation type="unfinished"></translation>
+      <source>depth %1 m (estimated)</source>
+      <translation>深度 %1 m（估測）</translation>
     </message>
     <message>
-        <source>behaviour: %1</source>
-        <translation type="unfinished"></translation>
+      <source>behaviour: %1</source>
+      <translation>行為：%1</translation>
     </message>
     <message>
-        <source>status: %1</source>
-        <translation type="unfinished"></translation>
+      <source>status: %1</source>
+      <translation>狀態：%1</translation>
     </message>
     <message>
-        <source>u %1  v %2  grey %3</source>
-        <translation type="unfinished"></translation>
+      <source>u %1  v %2  grey %3</source>
+      <translation>u %1  v %2  灰階 %3</translation>
     </message>
     <message>
-        <source>  RGB %1 %2 %3</source>
-        <translation type="unfinished"></translation>
+      <source>  RGB %1 %2 %3</source>
+      <translation>  RGB %1 %2 %3</translation>
     </message>
     <message>
-        <source>far</source>
-        <translation type="unfinished"></translation>
+      <source>far</source>
+      <translation>遠距</translation>
     </message>
     <message>
-        <source>near</source>
-        <translation type="unfinished"></translation>
+      <source>near</source>
+      <translation>近距</translation>
     </message>
     <message>
-        <source>Click the bottom-right corner of the %1 target</source>
-        <translation type="unfinished"></translation>
+      <source>Click the bottom-right corner of the %1 target</source>
+      <translation>請點選%1目標的右下角</translation>
     </message>
     <message>
-        <source>Click the top-left corner of the %1 target, or drag a rectangle (Esc cancels)</source>
-        <translation type="unfinished"></translation>
+      <source>Click the top-left corner of the %1 target, or drag a rectangle (Esc cancels)</source>
+      <translation>請點選%1目標的左上角，或拖曳出矩形（Esc 取消）</translation>
     </message>
-</context>
-<context>
+  </context>
+  <context>
     <name>visgrasp::robot::SerialLink</name>
     <message>
-        <source>closed</source>
-        <translation type="unfinished"></translation>
+      <source>closed</source>
+      <translation>已關閉</translation>
     </message>
     <message>
-        <source>opening</source>
-        <translation type="unfinished"></translation>
+      <source>opening</source>
+      <translation>開啟中</translation>
     </message>
     <message>
-        <source>handshaking</source>
-        <translation type="unfinished"></translation>
+      <source>handshaking</source>
+      <translation>交握中</translation>
     </message>
     <message>
-        <source>streaming</source>
-        <translation type="unfinished"></translation>
+      <source>streaming</source>
+      <translation>串流中</translation>
     </message>
     <message>
-        <source>lost</source>
-        <translation type="unfinished"></translation>
+      <source>lost</source>
+      <translation>已中斷</translation>
     </message>
     <message>
-        <source>reconnecting</source>
-        <translation type="unfinished"></translation>
+      <source>reconnecting</source>
+      <translation>重新連線中</translation>
     </message>
     <message>
-        <source>unknown</source>
-        <translation type="unfinished"></translation>
+      <source>unknown</source>
+      <translation>未知</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+      <source>%1: %2</source>
+      <translation>%1：%2</translation>
     </message>
     <message numerus="yes">
-        <source>RX %n bad frame(s) skipped</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-        </translation>
+      <source>RX %n bad frame(s) skipped</source>
+      <translation>
+        <numerusform>RX 略過 %n 個錯誤訊框</numerusform>
+      </translation>
     </message>
     <message>
-        <source>robot speaks protocol v%1, this host v%2</source>
-        <translation type="unfinished"></translation>
+      <source>robot speaks protocol v%1, this host v%2</source>
+      <translation>機器人使用協定 v%1，本主機為 v%2</translation>
     </message>
-</context>
+  </context>
 </TS>

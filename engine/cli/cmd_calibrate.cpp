@@ -22,7 +22,8 @@ int runCalibrate(const QStringList& args) {
   parser.addOption({"image", "Image of the target (far features visible).", "FILE"});
   parser.addOption({"distance", "Camera centre to the can's axis, m.", "M"});
   parser.addOption({"out", "Camera file to write.", "camera.yaml"});
-  parser.addOption({"target", "Target spec file (default: resources/targets/family.yaml).", "FILE"});
+  parser.addOption(
+      {"target", "Target spec file (default: resources/targets/family.yaml).", "FILE"});
   addModelOptions(parser);
   int code = 0;
   if (!parseArgs(parser, name, args, code)) return code;
@@ -81,9 +82,12 @@ int runCalibrate(const QStringList& args) {
     err << "visgrasp-cli calibrate: " << e.what() << "\n";
     return 1;
   }
-  QJsonObject o{{"lx", lx}, {"ly", ly}, {"id", d.far.id},
+  QJsonObject o{{"lx", lx},
+                {"ly", ly},
+                {"id", d.far.id},
                 {"tl", QJsonArray{d.far.tl.x, d.far.tl.y}},
-                {"br", QJsonArray{d.far.br.x, d.far.br.y}}, {"out", parser.value("out")}};
+                {"br", QJsonArray{d.far.br.x, d.far.br.y}},
+                {"out", parser.value("out")}};
   QTextStream(stdout) << QJsonDocument(o).toJson(QJsonDocument::Compact) << "\n";
   return 0;
 }

@@ -18,7 +18,9 @@
 namespace visgrasp::cli {
 namespace {
 
-QJsonValue point(const cv::Point2d& p) { return QJsonArray{p.x, p.y}; }
+QJsonValue point(const cv::Point2d& p) {
+  return QJsonArray{p.x, p.y};
+}
 
 QJsonValue features(const vision::Features& f) {
   if (!f.found) return QJsonValue::Null;
@@ -43,14 +45,16 @@ int runDetect(const QStringList& args) {
       "Detects the target in each frame of the inputs (images, folders of images, video files) "
       "and prints one JSON object per frame: frame, source, far, near, id, depth_m, time_us.");
   parser.addPositionalArgument("INPUT", "Image, folder of images or video file.", "INPUT...");
-  parser.addOption({"target", "Target spec file (default: resources/targets/family.yaml).", "FILE"});
-  parser.addOption({"mode", "full (default: the image as given) or thesis (160x120).",
-                    "full|thesis"});
+  parser.addOption(
+      {"target", "Target spec file (default: resources/targets/family.yaml).", "FILE"});
+  parser.addOption(
+      {"mode", "full (default: the image as given) or thesis (160x120).", "full|thesis"});
   addModelOptions(parser);
   int code = 0;
   if (!parseArgs(parser, name, args, code)) return code;
   const QStringList inputs = parser.positionalArguments();
-  if (inputs.isEmpty()) return usageError(name, "needs at least one INPUT (image, folder or video)");
+  if (inputs.isEmpty())
+    return usageError(name, "needs at least one INPUT (image, folder or video)");
 
   vision::DetectorConfig cfg;
   try {
@@ -76,9 +80,12 @@ int runDetect(const QStringList& args) {
   bool failed = false;
   cv::Mat grey;
   auto process = [&](const cv::Mat& image, const QString& source) {
-    if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-    else if (image.channels() == 4) cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
-    else grey = image;
+    if (image.channels() == 3)
+      cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+    else if (image.channels() == 4)
+      cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+    else
+      grey = image;
     if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U, grey.depth() == CV_16U ? 1.0 / 257 : 1);
     if (!camera_given && (cfg.camera.width != grey.cols || cfg.camera.height != grey.rows)) {
       // Without a camera file, the default camera is assumed centred on this image's size.

@@ -11,7 +11,9 @@
 namespace visgrasp::cli {
 namespace {
 
-QString mm(double metres) { return QString::number(metres * 1e3, 'f', 3); }
+QString mm(double metres) {
+  return QString::number(metres * 1e3, 'f', 3);
+}
 
 // The sheet: the wrap area (circumference x quiet+pattern+quiet) at (x0, y0) mm, cut marks at its
 // corners, a glue flap, a 50 mm scale bar and a caption. x along the sheet = R * phi.
@@ -26,8 +28,8 @@ QString targetSvg(const TargetSpec& s) {
     << mm(height) << "mm\" viewBox=\"0 0 " << mm(width) << " " << mm(height) << "\">\n";
   o << "<!-- visgrasp target id " << s.id << " (" << QString::fromStdString(s.name)
     << "): diameter " << mm(s.diameter) << " mm, bands " << mm(s.bands[0]) << " " << mm(s.bands[1])
-    << " " << mm(s.bands[2]) << " " << mm(s.bands[3]) << " " << mm(s.bands[4])
-    << " mm, stripes " << s.stripe_count << ". Units: mm. Print at 100 % (no scaling). -->\n";
+    << " " << mm(s.bands[2]) << " " << mm(s.bands[3]) << " " << mm(s.bands[4]) << " mm, stripes "
+    << s.stripe_count << ". Units: mm. Print at 100 % (no scaling). -->\n";
   o << "<rect x=\"0\" y=\"0\" width=\"" << mm(width) << "\" height=\"" << mm(height)
     << "\" fill=\"white\"/>\n";
   const double top = y0 + q;  // top of V1

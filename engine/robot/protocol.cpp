@@ -171,7 +171,7 @@ bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
       m.theta2 = r.f32();
       m.faults = r.u16();
       const std::uint8_t g = r.u8();
-      if (g > 3) return false;
+      if (g > 4) return false;
       m.gripper = static_cast<GripperState>(g);
       m.range_count = r.u8();
       if (m.range_count > kMaxRangeSensors || len != kStateFixed + 4u * m.range_count) return false;
@@ -229,6 +229,8 @@ const char* gripperName(GripperState g) {
       return "closed";
     case GripperState::Moving:
       return "moving";
+    case GripperState::Holding:
+      return "holding";
     case GripperState::Unknown:
       break;
   }

@@ -52,7 +52,8 @@ enum Fault : std::uint16_t {
   kFaultInvalidCommand = 1u << 7,  // the last command was rejected (non-finite or out of range)
 };
 
-enum class GripperState : std::uint8_t { Open = 0, Closed = 1, Moving = 2, Unknown = 3 };
+// Holding: closed on an object (the jaws stopped before closing fully).
+enum class GripperState : std::uint8_t { Open = 0, Closed = 1, Moving = 2, Unknown = 3, Holding = 4 };
 enum class GripperAction : std::uint8_t { Open = 0, Close = 1 };
 
 enum class ErrorCode : std::uint8_t {

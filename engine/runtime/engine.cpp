@@ -1,6 +1,7 @@
 #include "runtime/engine.h"
 
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QLoggingCategory>
 #include <chrono>
 #include <random>
@@ -10,6 +11,7 @@
 #include "runtime/frame_source.h"
 #include "runtime/recorder.h"
 #include "runtime/robot.h"
+#include "runtime/serial_robot.h"
 #include "sim/render.h"
 #include "sim/scenario.h"
 
@@ -26,6 +28,7 @@ struct SimCamera {
   Renderer renderer;
   Pose previous;
   bool has_previous = false;
+  std::unique_ptr<World> mirror;  // the scenario's target motion, for a robot behind a serial port
 };
 
 namespace {
@@ -105,6 +108,8 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
       if (sc.near.enabled) desired.near = sc.near.features, desired.near_tilt = sc.near.tilt;
       if (robot_uri_ == "sim") {
         robot_ = std::make_unique<SimRobot>(sc.world);
+      } else {
+        sim_->mirror = std::make_unique<World>(sc.world);
       }
     } else {
       source_ = runtime::makeFrameSource(source_uri, &error);
@@ -136,8 +141,12 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
     close();
     return false;
   }
+  if (robot_uri_.startsWith("serial:")) {
+    robot_ = std::make_unique<SerialRobot>(robot_uri_.mid(7), params_);
+    pace_ = Pace::RealTime;  // a real robot keeps its own time
+  }
   if (!robot_ && robot_uri_ != "none" && robot_uri_ != "sim") {
-    emit failed(tr("Unknown robot '%1' (use sim or none)").arg(robot_uri_));
+    emit failed(tr("Unknown robot '%1' (use sim, serial:DEVICE or none)").arg(robot_uri_));
     close();
     return false;
   }
@@ -229,6 +238,20 @@ void Engine::stopRecording() {
 
 long Engine::runFor(double seconds) {
   if (!arbiter_) return 0;
+  if (pace_ == Pace::RealTime) {
+    // A real robot: tick on the timer, with the event loop running for the link.
+    QEventLoop loop;
+    const long first = ticks_;
+    QTimer deadline;
+    deadline.setSingleShot(true);
+    connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
+    connect(this, &Engine::finished, &loop, &QEventLoop::quit);
+    deadline.start(int(seconds * 1000));
+    start();
+    loop.exec();
+    pause();
+    return ticks_ - first;
+  }
   running_ = true;
   long n = 0;
   while (running_ && time_ < seconds - 1e-9 && last_outcome_ == Outcome::Running) {
@@ -244,17 +267,28 @@ bool Engine::tickOnce() { return arbiter_ && tick(); }
 bool Engine::nextFrame(cv::Mat& frame, std::optional<TargetTruth>& truth, double& age_s) {
   age_s = 0;
   if (sim_) {
-    auto* sim_robot = dynamic_cast<SimRobot*>(robot_.get());
-    if (!sim_robot) return false;
-    const World& world = sim_robot->world();
-    const Pose wMc = world.cameraPose();
-    sim_->scene.placement = world.target();
+    Pose wMc;
+    TargetPlacement target;
+    if (auto* sim_robot = dynamic_cast<SimRobot*>(robot_.get())) {
+      wMc = sim_robot->world().cameraPose();
+      target = sim_robot->world().target();
+    } else if (auto* serial = dynamic_cast<SerialRobot*>(robot_.get()); serial && sim_->mirror) {
+      // The robot-sim runs the world; the camera is rendered here from the pose the robot reports
+      // (odometry and joints) and the scenario's target at the robot's time.
+      const RobotFeedback fb = serial->feedback();
+      wMc = cameraInWorld(sim_->scenario.world.robot, fb.odometry, fb.arm);
+      target = sim_->mirror->targetAt(serial->robotTime());
+      if (fb.gripper == GripperState::Holding) target.center_w = wMc.t + baseInWorld(fb.odometry).R.col(2) * sim_->scenario.params.get("sim.gripper_reach");
+    } else {
+      return false;
+    }
+    sim_->scene.placement = target;
     const bool blur = sim_->options.blur_samples > 1 && sim_->has_previous;
     sim_->renderer.render(sim_->scene, camera_, wMc, sim_->options, sim_->rng, frame,
                           blur ? &sim_->previous : nullptr);
     sim_->previous = wMc;
     sim_->has_previous = true;
-    truth = targetTruth(sim_->scenario.world.target, world.target(), wMc, camera_);
+    truth = targetTruth(sim_->scenario.world.target, target, wMc, camera_);
     return true;
   }
   QString error;

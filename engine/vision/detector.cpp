@@ -29,8 +29,12 @@ int ssdCorner(const cv::Mat& bin, int x, int y, bool top_left) {
   }
   return std::min(bright, dark);
 }
-int ssdTopLeft(const cv::Mat& bin, int x, int y) { return ssdCorner(bin, x, y, true); }
-int ssdBottomRight(const cv::Mat& bin, int x, int y) { return ssdCorner(bin, x, y, false); }
+int ssdTopLeft(const cv::Mat& bin, int x, int y) {
+  return ssdCorner(bin, x, y, true);
+}
+int ssdBottomRight(const cv::Mat& bin, int x, int y) {
+  return ssdCorner(bin, x, y, false);
+}
 
 // Least-squares line u = a + b v through points; one pass of outlier rejection.
 bool fitLine(const std::vector<cv::Point2d>& pts, double* a, double* b) {
@@ -75,8 +79,8 @@ DetectorConfig DetectorConfig::fromParams(const ParamSet& p) {
   DetectorConfig c;
   c.mode = p.getChoice("vision.mode") == "thesis" ? Mode::Thesis : Mode::Full;
   c.thesis_width = p.getInt("vision.thesis_width");
-  c.threshold = p.getChoice("vision.threshold") == "global" ? Threshold::Global
-                                                             : Threshold::Adaptive;
+  c.threshold =
+      p.getChoice("vision.threshold") == "global" ? Threshold::Global : Threshold::Adaptive;
   c.tile_size = p.getInt("vision.tile_size");
   c.min_contrast = p.getInt("vision.min_contrast");
   c.black_ratio = p.get("vision.black_ratio");
@@ -96,8 +100,8 @@ DetectorConfig DetectorConfig::fromParams(const ParamSet& p) {
   c.min_near_height = p.getInt("vision.min_near_height");
   c.min_columns = p.getInt("vision.min_columns");
   c.subpixel = p.getBool("vision.subpixel");
-  c.depth_model = p.getChoice("vision.depth_model") == "thesis" ? DepthModel::Thesis
-                                                                : DepthModel::Cylinder;
+  c.depth_model =
+      p.getChoice("vision.depth_model") == "thesis" ? DepthModel::Thesis : DepthModel::Cylinder;
   c.target_id = p.getInt("vision.target_id");
   c.camera = CameraModel::fromParams(p);
   return c;
@@ -138,7 +142,7 @@ bool calibrateFromView(const Features& far, const TargetSpec& spec, double axis_
   const double d = axis_distance;
   const double z = (d * d - R * R) / d;
   const double W = 2 * R * std::sqrt(d * d - R * R) / d;
-  *lx = z * du / W;                    // (3.4)
+  *lx = z * du / W;                     // (3.4)
   *ly = z * dv / spec.patternHeight();  // (3.5)
   return true;
 }
@@ -199,7 +203,8 @@ void Detector::binarise(const cv::Mat& g) {
   // Threshold per tile = (min + max) / 2 over the smallest neighbourhood (3x3, 7x7, 15x15
   // tiles) that holds both a real black and a real white (min <= ratio * max): shading that
   // varies across a wide white band then does not split it.
-  cv::Mat mn[3], mx[3];
+  cv::Mat* mn = lvl_min_;
+  cv::Mat* mx = lvl_max_;
   cv::erode(tmin_, mn[0], cv::Mat());
   cv::dilate(tmax_, mx[0], cv::Mat());
   cv::erode(mn[0], mn[1], cv::Mat(), cv::Point(-1, -1), 2);
@@ -208,17 +213,22 @@ void Detector::binarise(const cv::Mat& g) {
   cv::dilate(mx[1], mx[2], cv::Mat(), cv::Point(-1, -1), 4);
   thr_.create(th, tw, CV_16S);
   int valid = 0;
-  for (int ty = 0; ty < th; ++ty)
+  const int ratio256 = static_cast<int>(std::lround(cfg_.black_ratio * 256));
+  for (int ty = 0; ty < th; ++ty) {
+    short* row = thr_.ptr<short>(ty);
+    const unsigned char* lo[3] = {mn[0].ptr(ty), mn[1].ptr(ty), mn[2].ptr(ty)};
+    const unsigned char* hi[3] = {mx[0].ptr(ty), mx[1].ptr(ty), mx[2].ptr(ty)};
     for (int tx = 0; tx < tw; ++tx) {
       short t = -1;
       for (int lv = 0; lv < 3 && t < 0; ++lv) {
-        const int a = mn[lv].at<unsigned char>(ty, tx), b = mx[lv].at<unsigned char>(ty, tx);
-        if (b - a >= cfg_.min_contrast && a <= cfg_.black_ratio * b)
+        const int a = lo[lv][tx], b = hi[lv][tx];
+        if (b - a >= cfg_.min_contrast && a * 256 <= ratio256 * b)
           t = static_cast<short>((a + b) / 2);
       }
-      thr_.at<short>(ty, tx) = t;
+      row[tx] = t;
       valid += t >= 0;
     }
+  }
   // Flat tiles take their neighbours' threshold (so a wide white band stays white).
   if (valid == 0) {
     double lo, hi;
@@ -227,19 +237,21 @@ void Detector::binarise(const cv::Mat& g) {
   } else {
     // Multi-source breadth-first fill: each flat tile takes the nearest set tile's threshold.
     queue_.clear();
-    for (int t = 0; t < tw * th; ++t)
-      if (thr_.at<short>(t / tw, t % tw) >= 0) queue_.push_back(t);
+    short* t0 = thr_.ptr<short>(0);  // continuous (created above)
+    for (int ty = 0; ty < th; ++ty)
+      for (int tx = 0; tx < tw; ++tx)
+        if (t0[ty * tw + tx] >= 0) queue_.push_back(ty << 16 | tx);
     for (size_t q = 0; q < queue_.size(); ++q) {
-      const int t = queue_[q], ty = t / tw, tx = t % tw;
-      const short v = thr_.at<short>(ty, tx);
+      const int ty = queue_[q] >> 16, tx = queue_[q] & 0xffff;
+      const short v = t0[ty * tw + tx];
       const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
       for (const auto& o : nb) {
         const int yy = ty + o[0], xx = tx + o[1];
         if (yy < 0 || xx < 0 || yy >= th || xx >= tw) continue;
-        short& n = thr_.at<short>(yy, xx);
+        short& n = t0[yy * tw + xx];
         if (n < 0) {
           n = v;
-          queue_.push_back(yy * tw + xx);
+          queue_.push_back(yy << 16 | xx);
         }
       }
     }
@@ -248,7 +260,10 @@ void Detector::binarise(const cv::Mat& g) {
   std::vector<unsigned char>& trow = trow_;
   for (int ty = 0; ty < th; ++ty) {
     const short* t = thr_.ptr<short>(ty);
-    for (int x = 0; x < W; ++x) trow[x] = static_cast<unsigned char>(std::clamp<int>(t[x / T], 0, 255));
+    for (int tx = 0; tx < tw; ++tx) {
+      const unsigned char v = static_cast<unsigned char>(std::clamp<int>(t[tx], 0, 255));
+      std::fill(trow.begin() + tx * T, trow.begin() + std::min(W, tx * T + T), v);
+    }
     for (int y = ty * T; y < std::min(H, ty * T + T); ++y) {
       const unsigned char* p = g.ptr<unsigned char>(y);
       unsigned char* b = bin_.ptr<unsigned char>(y);
@@ -302,6 +317,13 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
     columns_[k].push_back(Run{start[k], H - start[k], last});
   }
   const TargetFamily& fam = cfg_.family;
+  code_expect_.resize(fam.targets.size());
+  for (size_t f = 0; f < fam.targets.size(); ++f) {
+    const auto& b = fam.targets[f].bands;
+    const double t4 = b[0] + b[1] + b[2] + b[3];
+    code_expect_[f] = {farRatio(b, true),  farRatio(b, false), (b[0] + b[1]) / t4,
+                       (b[1] + b[2]) / t4, (b[2] + b[3]) / t4, (b[3] + b[4]) / t4};
+  }
   for (int k = 0; k < ncol; ++k) {
     const auto& r = columns_[k];
     const int n = static_cast<int>(r.size());
@@ -345,11 +367,19 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         // Both ratios (read down and read up) must fit the same ID: each alone may fit two.
         int a = -1;
         double err = cfg_.code.ratio;
+        if (std::abs(v[0] / v[4] - 1.0) > cfg_.code.v15) continue;
+        const double t4 = v[0] + v[1] + v[2] + v[3];
+        const double m[6] = {(v[0] + v[1]) / (v[2] + v[3]),
+                             (v[4] + v[3]) / (v[2] + v[1]),
+                             (v[0] + v[1]) / t4,
+                             (v[1] + v[2]) / t4,
+                             (v[2] + v[3]) / t4,
+                             (v[3] + v[4]) / t4};
         for (int f = 0; f < static_cast<int>(fam.targets.size()); ++f) {
-          double e_top = 0, e_bottom = 0;
-          if (matchFarCode(v, true, fam, cfg_.code, &e_top, f) < 0) continue;
-          if (matchFarCode(v, false, fam, cfg_.code, &e_bottom, f) < 0) continue;
-          if (std::max(e_top, e_bottom) <= err) err = std::max(e_top, e_bottom), a = f;
+          double worst = 0;
+          for (int q = 0; q < 6 && worst <= err; ++q)
+            worst = std::max(worst, std::abs(m[q] / code_expect_[f][q] - 1.0));
+          if (worst <= err) err = worst, a = f;
         }
         if (a < 0) continue;
         ColumnHit h;
@@ -575,8 +605,8 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
           std::array<double, 5> v;
           double mid = 0;
           for (int j = 2; j < span - 2; ++j) mid += runs[j].length;
-          v = {double(runs[0].length), double(runs[1].length), mid,
-               double(runs[span - 2].length), double(runs[span - 1].length)};
+          v = {double(runs[0].length), double(runs[1].length), mid, double(runs[span - 2].length),
+               double(runs[span - 1].length)};
           if (!down) std::reverse(v.begin(), v.end());
           const int m = matchFarCode(v, down, cfg_.family, cfg_.code, nullptr, fam);
           if (m == fam) return m;
@@ -586,13 +616,13 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     };
     if (t[0] >= 0 && t[2] <= cfg_.ssd_max && codeFrom(t[0], t[1], true) == fam) {
       tls.push_back({t[0], t[1], c, fam});
-      out.candidates.push_back({Candidate::FarTopLeft, {double(t[0]), double(t[1])},
-                                cfg_.family.targets[fam].id});
+      out.candidates.push_back(
+          {Candidate::FarTopLeft, {double(t[0]), double(t[1])}, cfg_.family.targets[fam].id});
     }
     if (b[0] >= 0 && b[2] <= cfg_.ssd_max && codeFrom(b[0], b[1], false) == fam) {
       brs.push_back({b[0], b[1], c, fam});
-      out.candidates.push_back({Candidate::FarBottomRight, {double(b[0]), double(b[1])},
-                                cfg_.family.targets[fam].id});
+      out.candidates.push_back(
+          {Candidate::FarBottomRight, {double(b[0]), double(b[1])}, cfg_.family.targets[fam].id});
     }
   }
   // Of all TL/BR pairs, the aspect ratio closest to the expected one, within tolerance (3.3.1).
@@ -669,8 +699,8 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   double r_max = 0;
   for (const TargetSpec& t : fam.targets) r_max = std::max(r_max, t.radius());
   const double dmax = std::max(cfg_.near_max_distance, 1.5 * r_max);
-  const int min_near_width = std::max(
-      8, static_cast<int>(cam_.lx * 2 * r_max / std::sqrt(dmax * dmax - r_max * r_max)));
+  const int min_near_width =
+      std::max(8, static_cast<int>(cam_.lx * 2 * r_max / std::sqrt(dmax * dmax - r_max * r_max)));
   int best_fam = -1;
   for (const auto& cl : clusters) {
     if (cl.count < std::max(3, cfg_.min_columns)) continue;
@@ -686,7 +716,8 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
       return std::array<int, 3>{bx, by, bs};
     };
     const auto t = search(L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
-    const auto b = search(R.x - r, R.x + step + r - 1, R.edges[1] - 1 - r, R.edges[1] - 1 + r, false);
+    const auto b =
+        search(R.x - r, R.x + step + r - 1, R.edges[1] - 1 - r, R.edges[1] - 1 + r, false);
     if (t[0] < 0 || b[0] < 0 || t[2] > cfg_.near_ssd_max || b[2] > cfg_.near_ssd_max) continue;
     const int uL = t[0], uR = b[0], vT = t[1], vB = b[1];
     const int w = uR - uL + 1, h = vB - vT + 1;
@@ -820,8 +851,8 @@ Detection Detector::detect(const cv::Mat& grey8) {
   }
   if (grey8.type() != CV_8UC1) {
     out.status = DetectStatus::BadInput;
-    out.message = "image type must be 8-bit single channel (CV_8UC1), got " +
-                  cv::typeToString(grey8.type());
+    out.message =
+        "image type must be 8-bit single channel (CV_8UC1), got " + cv::typeToString(grey8.type());
     return out;
   }
   if (grey8.cols < 16 || grey8.rows < 16) {

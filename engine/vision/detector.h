@@ -3,6 +3,7 @@
 // full resolution with adaptive binarisation and sub-pixel corners. Plain C++ and OpenCV, no
 // clocks: the caller measures the time. Reuses its buffers (no allocation per frame after the
 // first at a given image size).
+#include <array>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -14,37 +15,37 @@
 
 namespace visgrasp::vision {
 
-enum class Mode { Full, Thesis };              // 640x480 as given, or the thesis's 160x120
-enum class Threshold { Adaptive, Global };     // tile min/max threshold, or one Otsu threshold
-enum class DepthModel { Cylinder, Thesis };    // exact silhouette geometry, or x' = x d / d' (3.2)
+enum class Mode { Full, Thesis };            // 640x480 as given, or the thesis's 160x120
+enum class Threshold { Adaptive, Global };   // tile min/max threshold, or one Otsu threshold
+enum class DepthModel { Cylinder, Thesis };  // exact silhouette geometry, or x' = x d / d' (3.2)
 
 // Every threshold of the detector (declared in vision_params.cpp as "vision.*").
 struct DetectorConfig {
   Mode mode = Mode::Full;
-  int thesis_width = 160;        // processing width in thesis mode, px
+  int thesis_width = 160;  // processing width in thesis mode, px
   Threshold threshold = Threshold::Adaptive;
-  int tile_size = 8;             // adaptive threshold tile, px (at the input resolution)
-  int min_contrast = 24;         // grey levels; tiles with less take their neighbours' threshold
-  double black_ratio = 0.5;      // a neighbourhood's min must be <= this x its max (real black)
-  int scan_step = 2;             // column scan step, px
-  CodeTolerance code;            // far ratio test (3.3.1)
-  int ssd_max = 8;               // SSD (3.1) on 0/1 pixels: max mismatches of 25 for a corner
-  int near_ssd_max = 12;         // the same for the V3 bar's corners (its edges curve more)
-  int ssd_search = 2;            // corner search radius around a scanned edge, px
-  double aspect_tolerance = 0.3;        // far: |aspect / expected - 1| allowed (3.3.1 step 2)
-  double near_aspect_tolerance = 0.3;   // near: the same for the V3 box (3.3.2 step 2)
-  double far_max_distance = 2.5;        // far features searched up to this distance, m
-  double near_max_distance = 0.6;       // near features searched up to this distance, m
-  double near_code_tolerance = 0.05;    // near: stripe edges agree within this x bar width
-  double stripe_count_tolerance = 0.12; // near ID: |N_measured / N - 1| allowed
-  int min_far_height = 12;       // smallest pattern height searched, px (processing resolution)
-  int min_near_height = 8;       // smallest V3 height searched, px
-  int min_columns = 3;           // scanned columns a pattern must span
-  bool subpixel = true;          // sub-pixel refinement of the corners
+  int tile_size = 8;              // adaptive threshold tile, px (at the input resolution)
+  int min_contrast = 24;          // grey levels; tiles with less take their neighbours' threshold
+  double black_ratio = 0.5;       // a neighbourhood's min must be <= this x its max (real black)
+  int scan_step = 2;              // column scan step, px
+  CodeTolerance code;             // far ratio test (3.3.1)
+  int ssd_max = 8;                // SSD (3.1) on 0/1 pixels: max mismatches of 25 for a corner
+  int near_ssd_max = 12;          // the same for the V3 bar's corners (its edges curve more)
+  int ssd_search = 2;             // corner search radius around a scanned edge, px
+  double aspect_tolerance = 0.3;  // far: |aspect / expected - 1| allowed (3.3.1 step 2)
+  double near_aspect_tolerance = 0.3;    // near: the same for the V3 box (3.3.2 step 2)
+  double far_max_distance = 2.5;         // far features searched up to this distance, m
+  double near_max_distance = 0.6;        // near features searched up to this distance, m
+  double near_code_tolerance = 0.05;     // near: stripe edges agree within this x bar width
+  double stripe_count_tolerance = 0.12;  // near ID: |N_measured / N - 1| allowed
+  int min_far_height = 12;  // smallest pattern height searched, px (processing resolution)
+  int min_near_height = 8;  // smallest V3 height searched, px
+  int min_columns = 3;      // scanned columns a pattern must span
+  bool subpixel = true;     // sub-pixel refinement of the corners
   DepthModel depth_model = DepthModel::Cylinder;
-  int target_id = -1;            // the ID to servo to; -1 accepts any ID of the family
+  int target_id = -1;  // the ID to servo to; -1 accepts any ID of the family
   TargetFamily family = defaultTargetFamily();
-  CameraModel camera;            // lx, cx for depth and the near ID; at the input resolution
+  CameraModel camera;  // lx, cx for depth and the near ID; at the input resolution
 
   // Reads the "vision.*" parameters and the camera model from a ParamSet.
   static DetectorConfig fromParams(const ParamSet& p);
@@ -56,11 +57,11 @@ struct Features {
   bool found = false;
   cv::Point2d tl, br, tr, bl;
   bool has_tr = false, has_bl = false;
-  int id = -1;                 // target ID
+  int id = -1;                        // target ID
   double depth_tl = 0, depth_br = 0;  // per-point depth, m (top row, bottom row)
-  double depth = 0;            // one depth for both points (thesis 3.4), m
-  double aspect_error = 0;     // relative aspect-ratio error of the chosen pair
-  double confidence = 0;       // 0..1
+  double depth = 0;                   // one depth for both points (thesis 3.4), m
+  double aspect_error = 0;            // relative aspect-ratio error of the chosen pair
+  double confidence = 0;              // 0..1
 };
 
 // What the detector considered (for display).
@@ -76,11 +77,11 @@ enum class DetectStatus { Ok, BadInput };
 // One frame's result.
 struct Detection {
   DetectStatus status = DetectStatus::Ok;
-  std::string message;         // why BadInput
-  bool found = false;          // far or near features found
+  std::string message;  // why BadInput
+  bool found = false;   // far or near features found
   Features far, near;
-  int id = -1;                 // ID of the features found (far first)
-  double depth_m = 0;          // depth of the features (far if found, else near), m
+  int id = -1;         // ID of the features found (far first)
+  double depth_m = 0;  // depth of the features (far if found, else near), m
   double confidence = 0;
   std::vector<Candidate> candidates;
 };
@@ -102,9 +103,9 @@ class Detector {
  private:
   // A column scan that read a band code: far (V1..V5 edges) or near (the V3 bar's two edges).
   struct ColumnHit {
-    int x = 0;            // column, px
-    int k = 0;            // column index (x / scan_step)
-    int edges[6] = {};    // far: tops of V1..V5 and bottom of V5; near: top, bottom of V3
+    int x = 0;          // column, px
+    int k = 0;          // column index (x / scan_step)
+    int edges[6] = {};  // far: tops of V1..V5 and bottom of V5; near: top, bottom of V3
     int family_index = -1;
     double error = 0;
     int top() const { return edges[0]; }
@@ -112,9 +113,9 @@ class Detector {
 
   // A box found on the cylinder: approximate corners, then refined.
   struct Box {
-    double uL = 0, uR = 0;                  // approximate silhouettes
+    double uL = 0, uR = 0;                          // approximate silhouettes
     double topL = 0, topR = 0, botL = 0, botR = 0;  // approximate top/bottom edge rows
-    std::vector<int> rowsL, rowsR;          // rows where the silhouettes can be measured
+    std::vector<int> rowsL, rowsR;                  // rows where the silhouettes can be measured
     cv::Point2d tl, tr, bl, br;
     bool has_tr = false, has_bl = false;
   };
@@ -131,10 +132,11 @@ class Detector {
   double scale_ = 1.0;  // input pixels per processing pixel
   int tile_ = 8;        // threshold tile at the processing resolution
   CameraModel cam_;     // at the processing resolution
-  cv::Mat small_, grey_, bin_, tmin_, tmax_, thr_;
+  cv::Mat small_, grey_, bin_, tmin_, tmax_, thr_, lvl_min_[3], lvl_max_[3];
   std::vector<std::vector<Run>> columns_;
   std::vector<Run> runs_;
   std::vector<int> queue_;
+  std::vector<std::array<double, 6>> code_expect_;  // per family member: far code ratios
   std::vector<unsigned char> cmin_, cmax_, trow_;
   std::vector<ColumnHit> far_hits_, near_hits_;
 };

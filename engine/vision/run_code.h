@@ -34,8 +34,7 @@ int matchFarCode(const std::array<double, 5>& runs, bool from_top, const TargetF
 double farRatio(const std::array<double, 5>& bands, bool from_top);
 
 // Run-length encodes row or column samples (0 = black, nonzero = white) of length n, stride step.
-void runLengths(const unsigned char* data, int n, int stride, int origin,
-                std::vector<Run>& out);
+void runLengths(const unsigned char* data, int n, int stride, int origin, std::vector<Run>& out);
 
 // Near check (3.3.2): two horizontal codes (the white stripe runs between the bar's left and
 // right silhouettes) are equal when they have the same number of stripes and every stripe edge

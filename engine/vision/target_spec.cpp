@@ -79,8 +79,8 @@ double readNumber(const cv::FileNode& node, const std::string& key, const std::s
 TargetSpec readSpec(const cv::FileNode& node, const std::string& where) {
   if (!node.isMap()) throw ConfigError(where + ": a target must be a map of keys");
   static const std::set<std::string> known = {
-      "id",       "name",          "diameter_mm",   "can_height_mm",         "pattern_top_mm",
-      "quiet_mm", "bands_mm",      "stripe_count",  "stripe_white_fraction", "stripe_margin_mm",
+      "id",        "name",     "diameter_mm",  "can_height_mm",         "pattern_top_mm",
+      "quiet_mm",  "bands_mm", "stripe_count", "stripe_white_fraction", "stripe_margin_mm",
       "can_albedo"};
   for (const auto& key : node.keys())
     if (!known.count(key)) throw ConfigError(where + ": unknown key '" + key + "'");
@@ -111,8 +111,7 @@ TargetSpec readSpec(const cv::FileNode& node, const std::string& where) {
     s.bands[i] = b.real() * 1e-3;
   }
   const double count = readNumber(node, "stripe_count", w, true, 0);
-  if (count != std::floor(count))
-    throw ConfigError(w + ": key 'stripe_count' must be an integer");
+  if (count != std::floor(count)) throw ConfigError(w + ": key 'stripe_count' must be an integer");
   s.stripe_count = static_cast<int>(count);
   s.stripe_white_fraction = readNumber(node, "stripe_white_fraction", w, true, 0);
   s.stripe_margin = readMm(node, "stripe_margin_mm", w, true, 0);
@@ -134,7 +133,9 @@ cv::FileStorage openTargetFile(const std::string& path) {
 
 }  // namespace
 
-double TargetSpec::circumference() const { return kPi * diameter; }
+double TargetSpec::circumference() const {
+  return kPi * diameter;
+}
 
 double TargetSpec::patternHeight() const {
   return bands[0] + bands[1] + bands[2] + bands[3] + bands[4];
@@ -160,7 +161,9 @@ const TargetSpec* TargetFamily::find(int id) const {
   return nullptr;
 }
 
-TargetSpec defaultTargetSpec() { return makeSpec(0, "default", {14, 14, 44, 14, 14}, 12); }
+TargetSpec defaultTargetSpec() {
+  return makeSpec(0, "default", {14, 14, 44, 14, 14}, 12);
+}
 
 TargetFamily defaultTargetFamily() {
   return TargetFamily{{defaultTargetSpec(), makeSpec(1, "id1", {14, 26, 32, 14, 14}, 8),
@@ -233,10 +236,12 @@ TargetFamily loadTargetFamily(const std::string& path) {
 void saveTargetSpec(const TargetSpec& s, const std::string& path) {
   cv::FileStorage fs(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
   if (!fs.isOpened()) throw ConfigError(path + ": cannot write target file");
-  fs << "target" << "{";
+  fs << "target"
+     << "{";
   fs << "id" << s.id << "name" << s.name << "diameter_mm" << s.diameter * 1e3;
   fs << "can_height_mm" << s.can_height * 1e3 << "pattern_top_mm" << s.pattern_top * 1e3;
-  fs << "quiet_mm" << s.quiet * 1e3 << "bands_mm" << "[";
+  fs << "quiet_mm" << s.quiet * 1e3 << "bands_mm"
+     << "[";
   for (double b : s.bands) fs << b * 1e3;
   fs << "]";
   fs << "stripe_count" << s.stripe_count << "stripe_white_fraction" << s.stripe_white_fraction;
@@ -271,9 +276,14 @@ double targetAlbedoBox(const TargetSpec& s, double h0, double h1, double phi0, d
   const double frac = stripeFraction(s, phi0, phi1);
   if (h1 - h0 <= 0) return rowAlbedo(s, h0, frac);
   // Breakpoints in h where the row albedo changes.
-  std::vector<double> cuts = {h0, h1, -s.pattern_top, s.can_height - s.pattern_top, -s.quiet,
+  std::vector<double> cuts = {h0,
+                              h1,
+                              -s.pattern_top,
+                              s.can_height - s.pattern_top,
+                              -s.quiet,
                               s.patternHeight() + s.quiet,
-                              s.bandTop(2) + s.stripe_margin, s.bandBottom(2) - s.stripe_margin};
+                              s.bandTop(2) + s.stripe_margin,
+                              s.bandBottom(2) - s.stripe_margin};
   for (int i = 0; i <= 5; ++i) cuts.push_back(s.bandTop(i));
   std::sort(cuts.begin(), cuts.end());
   double sum = 0;

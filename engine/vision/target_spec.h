@@ -33,15 +33,15 @@ struct TargetSpec {
   double pattern_top = 0.010;  // from the can's top rim down to the top of V1, m
   double quiet = 0.008;        // white margin printed above V1 and below V5, m
   std::array<double, 5> bands = {0.014, 0.014, 0.044, 0.014, 0.014};  // V1..V5, m, top to bottom
-  int stripe_count = 12;               // white stripes around the circumference in V3
-  double stripe_white_fraction = 0.35; // stripe width / stripe period (angular)
-  double stripe_margin = 0.006;        // black margin above and below the stripes inside V3, m
-  double can_albedo = 0.55;            // reflectance of the can outside the printed sheet, 0..1
+  int stripe_count = 12;                // white stripes around the circumference in V3
+  double stripe_white_fraction = 0.35;  // stripe width / stripe period (angular)
+  double stripe_margin = 0.006;         // black margin above and below the stripes inside V3, m
+  double can_albedo = 0.55;             // reflectance of the can outside the printed sheet, 0..1
 
   double radius() const { return 0.5 * diameter; }
   double circumference() const;
-  double patternHeight() const;        // V1 + ... + V5, m
-  double bandTop(int band) const;      // h of the top of band (0 = V1 .. 4 = V5), m
+  double patternHeight() const;    // V1 + ... + V5, m
+  double bandTop(int band) const;  // h of the top of band (0 = V1 .. 4 = V5), m
   double bandBottom(int band) const { return bandTop(band) + bands[band]; }
   // h of the pattern's vertical centre (the reference point) measured down from the can's top.
   double referenceBelowCanTop() const { return pattern_top + 0.5 * patternHeight(); }
@@ -50,7 +50,7 @@ struct TargetSpec {
   double codeTop() const;
   double codeBottom() const;
   double aspect() const { return diameter / patternHeight(); }  // width / height of far box
-  double nearAspect() const { return diameter / bands[2]; }      // width / height of V3 box
+  double nearAspect() const { return diameter / bands[2]; }     // width / height of V3 box
 };
 
 // Several targets that can be told apart (distinct far codes and distinct stripe counts).

@@ -68,7 +68,9 @@ CalibrationDialog::CalibrationDialog(std::function<SnapshotPtr()> latest,
   });
 }
 
-void CalibrationDialog::setDistance(double metres) { distance_->setValue(metres * 100.0); }
+void CalibrationDialog::setDistance(double metres) {
+  distance_->setValue(metres * 100.0);
+}
 
 bool CalibrationDialog::capture() {
   const SnapshotPtr s = latest_();

@@ -9,8 +9,7 @@
 
 namespace visgrasp::app {
 
-DesiredPanel::DesiredPanel(plot::VideoView* view, QWidget* parent)
-    : QWidget(parent), view_(view) {
+DesiredPanel::DesiredPanel(plot::VideoView* view, QWidget* parent) : QWidget(parent), view_(view) {
   auto* layout = new QVBoxLayout(this);
   auto makeGroup = [&](const QString& title, FeatureSet which, QLabel** text, QPushButton** pick) {
     auto* box = new QGroupBox(title, this);
@@ -22,19 +21,23 @@ DesiredPanel::DesiredPanel(plot::VideoView* view, QWidget* parent)
     g->addWidget(*text, 0, 0, 1, 3);
     *pick = new QPushButton(tr("Pick on image"), box);
     (*pick)->setCheckable(true);
-    (*pick)->setToolTip(tr("Click the top-left then the bottom-right corner on the video, or "
-                           "drag a rectangle"));
+    (*pick)->setToolTip(
+        tr("Click the top-left then the bottom-right corner on the video, or "
+           "drag a rectangle"));
     auto* capture = new QPushButton(tr("Capture detection"), box);
-    capture->setToolTip(tr("Use the features detected in the current frame, with the current "
-                           "camera tilt"));
+    capture->setToolTip(
+        tr("Use the features detected in the current frame, with the current "
+           "camera tilt"));
     auto* clear = new QPushButton(tr("Clear"), box);
     g->addWidget(*pick, 1, 0);
     g->addWidget(capture, 1, 1);
     g->addWidget(clear, 1, 2);
     QPushButton* p = *pick;
     connect(p, &QPushButton::toggled, this, [this, which](bool on) {
-      if (on) view_->beginPick(which);
-      else if (view_->picking() == which) view_->cancelPick();
+      if (on)
+        view_->beginPick(which);
+      else if (view_->picking() == which)
+        view_->cancelPick();
     });
     connect(capture, &QPushButton::clicked, this, [this, which] { this->capture(which); });
     connect(clear, &QPushButton::clicked, this, [this, which] {
@@ -117,7 +120,7 @@ void DesiredPanel::set(const DesiredFeatures& d) {
 void DesiredPanel::refresh() {
   auto text = [](const Eigen::Vector4d& f, double tilt) {
     if (!f.allFinite()) return tr("<i>not set</i>");
-    return tr("(%1, %2) – (%3, %4) px, camera tilt %5°")
+    return tr("(%1, %2) – (%3, %4) px<br>camera tilt %5°")
         .arg(f[0], 0, 'f', 1)
         .arg(f[1], 0, 'f', 1)
         .arg(f[2], 0, 'f', 1)

@@ -11,7 +11,8 @@ EngineHost::EngineHost(QObject* parent) : QObject(parent) {
   // not) belong to that thread; moveToThread() would move only the engine and its children.
   auto* ctx = new QObject;
   ctx->moveToThread(&thread_);
-  QMetaObject::invokeMethod(ctx, [this] { engine_ = new Engine; }, Qt::BlockingQueuedConnection);
+  QMetaObject::invokeMethod(
+      ctx, [this] { engine_ = new Engine; }, Qt::BlockingQueuedConnection);
   delete ctx;  // has no events pending: the blocking call returned
   connect(&thread_, &QThread::finished, engine_, &QObject::deleteLater);
 }
@@ -19,7 +20,8 @@ EngineHost::EngineHost(QObject* parent) : QObject(parent) {
 EngineHost::~EngineHost() {
   // Close in the engine thread (robot stopped, recording finished), then join.
   Engine* e = engine_;
-  QMetaObject::invokeMethod(e, [e] { e->close(); }, Qt::BlockingQueuedConnection);
+  QMetaObject::invokeMethod(
+      e, [e] { e->close(); }, Qt::BlockingQueuedConnection);
   thread_.quit();
   thread_.wait();
 }
@@ -40,11 +42,14 @@ void EngineHost::open(const QString& source, const QString& robot, Pace pace, bo
     const bool ok = e->open(source, robot, pace);
     if (ok && start) e->start();
     if (self)
-      QMetaObject::invokeMethod(self.data(), [self, ok, source, robot] {
-        if (!self) return;
-        self->open_ = ok;
-        emit self->opened(ok, source, robot);
-      }, Qt::QueuedConnection);
+      QMetaObject::invokeMethod(
+          self.data(),
+          [self, ok, source, robot] {
+            if (!self) return;
+            self->open_ = ok;
+            emit self->opened(ok, source, robot);
+          },
+          Qt::QueuedConnection);
   });
 }
 
@@ -75,9 +80,12 @@ void EngineHost::startRecording(const QString& dir) {
   QPointer<EngineHost> self(this);
   post([e, self, dir] {
     const bool ok = e->startRecording(dir);
-    QMetaObject::invokeMethod(self.data(), [self, ok, dir] {
-      if (self) emit self->recordingChanged(ok, ok ? dir : QString());
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        self.data(),
+        [self, ok, dir] {
+          if (self) emit self->recordingChanged(ok, ok ? dir : QString());
+        },
+        Qt::QueuedConnection);
   });
 }
 
@@ -101,14 +109,18 @@ void EngineHost::seekReplay(long frame) {
     e->close();
     bool ok = e->open(source, robot, pace);
     for (long i = 0; ok && i <= frame; ++i) ok = e->tickOnce();
-    QMetaObject::invokeMethod(self.data(), [self, frame, ok] {
-      if (self) emit self->seekDone(frame, ok);
-    }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        self.data(),
+        [self, frame, ok] {
+          if (self) emit self->seekDone(frame, ok);
+        },
+        Qt::QueuedConnection);
   });
 }
 
 void EngineHost::sync() {
-  QMetaObject::invokeMethod(engine_, [] {}, Qt::BlockingQueuedConnection);
+  QMetaObject::invokeMethod(
+      engine_, [] {}, Qt::BlockingQueuedConnection);
 }
 
 }  // namespace visgrasp::app

@@ -22,6 +22,7 @@ namespace {
 struct RateMeter {
   long first_tick = -1, last_tick = -1;
   QElapsedTimer clock;
+  double last_seen = 0;  // s since the first tick, when the last one was seen
   void see(const visgrasp::SnapshotPtr& s) {
     if (!s) return;
     if (first_tick < 0) {
@@ -29,11 +30,13 @@ struct RateMeter {
       clock.start();
     }
     last_tick = s->tick;
+    last_seen = clock.nsecsElapsed() * 1e-9;
   }
   void print(const char* mode) const {
-    const double secs = clock.isValid() ? clock.nsecsElapsed() * 1e-9 : 0.0;
+    const double secs = last_seen;
     const long n = last_tick - first_tick;
-    std::printf("%s: %ld ticks in %.3f s = %.2f ticks/s\n", mode, n, secs, secs > 0 ? n / secs : 0.0);
+    std::printf("%s: %ld ticks in %.3f s = %.2f ticks/s\n", mode, n, secs,
+                secs > 0 ? n / secs : 0.0);
     std::fflush(stdout);
   }
 };
@@ -59,12 +62,15 @@ int main(int argc, char** argv) {
   const QCommandLineOption source("source", "Frame source URI (sim:FILE, camera:N, run:DIR...).",
                                   "URI");
   const QCommandLineOption robot("robot", "Robot URI: sim or serial:DEVICE.", "URI");
-  const QCommandLineOption lang("lang", "Language: en or zh_TW (default: settings, then the "
-                                        "system locale).", "LANG");
-  const QCommandLineOption pace("pace", "realtime (default) or fast (as fast as possible).",
-                                "PACE", "realtime");
-  const QCommandLineOption headless("headless", "No window: run the engine alone (with "
-                                                "--quit-after and --print-rate, for comparison).");
+  const QCommandLineOption lang("lang",
+                                "Language: en or zh_TW (default: settings, then the "
+                                "system locale).",
+                                "LANG");
+  const QCommandLineOption pace("pace", "realtime (default) or fast (as fast as possible).", "PACE",
+                                "realtime");
+  const QCommandLineOption headless("headless",
+                                    "No window: run the engine alone (with "
+                                    "--quit-after and --print-rate, for comparison).");
   const QCommandLineOption print_rate("print-rate", "Print the engine's tick rate at exit.");
   parser.addOptions(
       {screenshot, quit_after, scenario, source, robot, lang, pace, headless, print_rate});
@@ -83,13 +89,16 @@ int main(int argc, char** argv) {
     QApplication::installTranslator(&translator);
 
   visgrasp::app::WindowOptions options;
-  if (parser.isSet(source)) options.source = parser.value(source);
+  if (parser.isSet(source))
+    options.source = parser.value(source);
   else if (parser.isSet(scenario))
     options.source = "sim:" + QFileInfo(parser.value(scenario)).absoluteFilePath();
   else if (scripted)
     options.source = "sim:" + visgrasp::app::demoScenario();  // reproducible pictures
-  if (parser.isSet(robot)) options.robot = parser.value(robot);
-  else if (scripted) options.robot = "sim";
+  if (parser.isSet(robot))
+    options.robot = parser.value(robot);
+  else if (scripted)
+    options.robot = "sim";
   const QString p = parser.value(pace).toLower();
   if (p != "realtime" && p != "fast") {
     std::fprintf(stderr, "visgrasp: --pace must be realtime or fast, not '%s'\n", qPrintable(p));
@@ -113,11 +122,13 @@ int main(int argc, char** argv) {
   if (parser.isSet(headless)) {
     // The same engine thread and snapshot traffic, without a window (the tick-rate baseline).
     visgrasp::app::EngineHost host;
-    QObject::connect(host.engine(), &visgrasp::Engine::snapshotReady, &app,
-                     [&] { meter.see(host.engine()->latest()); }, Qt::QueuedConnection);
-    QObject::connect(host.engine(), &visgrasp::Engine::failed, &app, [](const QString& m) {
-      std::fprintf(stderr, "visgrasp: %s\n", qPrintable(m));
-    }, Qt::QueuedConnection);
+    QObject::connect(
+        host.engine(), &visgrasp::Engine::snapshotReady, &app,
+        [&] { meter.see(host.engine()->latest()); }, Qt::QueuedConnection);
+    QObject::connect(
+        host.engine(), &visgrasp::Engine::failed, &app,
+        [](const QString& m) { std::fprintf(stderr, "visgrasp: %s\n", qPrintable(m)); },
+        Qt::QueuedConnection);
     host.open(options.source.isEmpty() ? "sim:" + visgrasp::app::demoScenario() : options.source,
               options.robot.isEmpty() ? "sim" : options.robot, options.pace, true);
     QTimer::singleShot(int((seconds > 0 ? seconds : 10) * 1000), &app, &QApplication::quit);
@@ -127,8 +138,9 @@ int main(int argc, char** argv) {
   }
 
   visgrasp::app::MainWindow window(options);
-  QObject::connect(window.engine(), &visgrasp::Engine::snapshotReady, &app,
-                   [&] { meter.see(window.shownSnapshot()); }, Qt::QueuedConnection);
+  QObject::connect(
+      window.engine(), &visgrasp::Engine::snapshotReady, &app,
+      [&] { meter.see(window.shownSnapshot()); }, Qt::QueuedConnection);
   window.show();
   if (seconds > 0) {
     const QString file = parser.value(screenshot);

@@ -43,9 +43,13 @@ namespace {
 
 constexpr int kRedrawMs = 30;  // batches redraws: at most ~33 a second, whatever the tick rate
 
-QString defaultRunParent() { return QDir::home().filePath("visgrasp-runs"); }
+QString defaultRunParent() {
+  return QDir::home().filePath("visgrasp-runs");
+}
 
-bool isRun(const QString& uri) { return uri.startsWith(QStringLiteral("run:")); }
+bool isRun(const QString& uri) {
+  return uri.startsWith(QStringLiteral("run:"));
+}
 
 }  // namespace
 
@@ -94,19 +98,27 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
 
   Engine* e = host_.engine();
   connect(e, &Engine::snapshotReady, this, &MainWindow::onSnapshotReady, Qt::QueuedConnection);
-  connect(e, &Engine::engineEvent, this,
-          [this](double t, const QString& kind, const QString& text) {
-            log(kind, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
-          }, Qt::QueuedConnection);
-  connect(e, &Engine::failed, this, [this](const QString& m) {
-    log(tr("error"), m);
-    showMessage(m, true);
-  }, Qt::QueuedConnection);
-  connect(e, &Engine::finished, this, [this](const QString& outcome) {
-    log(tr("run"), tr("finished: %1").arg(outcome));
-    showMessage(tr("Run finished: %1").arg(outcome), false);
-    updateActions();
-  }, Qt::QueuedConnection);
+  connect(
+      e, &Engine::engineEvent, this,
+      [this](double t, const QString& kind, const QString& text) {
+        log(kind, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
+      },
+      Qt::QueuedConnection);
+  connect(
+      e, &Engine::failed, this,
+      [this](const QString& m) {
+        log(tr("error"), m);
+        showMessage(m, true);
+      },
+      Qt::QueuedConnection);
+  connect(
+      e, &Engine::finished, this,
+      [this](const QString& outcome) {
+        log(tr("run"), tr("finished: %1").arg(outcome));
+        showMessage(tr("Run finished: %1").arg(outcome), false);
+        updateActions();
+      },
+      Qt::QueuedConnection);
   connect(&host_, &EngineHost::opened, this, &MainWindow::onOpened);
   connect(&host_, &EngineHost::recordingChanged, this, [this](bool on, const QString& dir) {
     status_->setRecording(on, dir);
@@ -197,20 +209,22 @@ void MainWindow::buildDocks() {
     if (restored_state_) return;
     resizeDocks({tuning_dock}, {360}, Qt::Horizontal);
     resizeDocks({log_dock}, {150}, Qt::Vertical);
-    resizeDocks({tuning_dock, desired_dock}, {height() - 380, 290}, Qt::Vertical);
+    resizeDocks({tuning_dock, desired_dock}, {height() - 420, 330}, Qt::Vertical);
   });
 
   connect(load, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Load tuning profile"), QSettings().value("profile/last").toString(),
-        tr("Profiles (*.yaml *.yml)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load tuning profile"),
+                                                      QSettings().value("profile/last").toString(),
+                                                      tr("Profiles (*.yaml *.yml)"));
     QString error;
     if (!path.isEmpty() && !loadProfile(path, &error)) showMessage(error, true);
   });
   connect(save, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Save tuning profile"),
-        QSettings().value("profile/last", QDir::home().filePath("visgrasp-profile.yaml")).toString(),
+        QSettings()
+            .value("profile/last", QDir::home().filePath("visgrasp-profile.yaml"))
+            .toString(),
         tr("Profiles (*.yaml *.yml)"));
     QString error;
     if (!path.isEmpty() && !saveProfile(path, &error)) showMessage(error, true);
@@ -219,7 +233,8 @@ void MainWindow::buildDocks() {
 
 void MainWindow::buildActions() {
   QStyle* st = style();
-  source_action_ = new QAction(st->standardIcon(QStyle::SP_DirOpenIcon), tr("&Source and robot…"), this);
+  source_action_ =
+      new QAction(st->standardIcon(QStyle::SP_DirOpenIcon), tr("&Source and robot…"), this);
   source_action_->setShortcut(QKeySequence::Open);
   connect(source_action_, &QAction::triggered, this, &MainWindow::chooseSource);
   open_run_action_ = new QAction(tr("Open recorded &run…"), this);
@@ -319,9 +334,8 @@ void MainWindow::buildActions() {
     a->setCheckable(true);
     a->setChecked(video_->layers().testFlag(layer));
     a->setData(int(layer));
-    connect(a, &QAction::toggled, this, [this, layer = layer](bool on) {
-      video_->setLayerVisible(layer, on);
-    });
+    connect(a, &QAction::toggled, this,
+            [this, layer = layer](bool on) { video_->setLayerVisible(layer, on); });
     layer_actions_ << a;
   }
   // Profiles from the menu use the same dialogs as the buttons.
@@ -390,15 +404,14 @@ void MainWindow::buildMenus() {
   tools->addAction(calibrate_action_);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("Keyboard shortcuts"), this, [this] {
-    QMessageBox::information(
-        this, tr("Keyboard shortcuts"),
-        tr("Esc\temergency stop (anywhere in the application)\n"
-           "Ctrl+Shift+E\trelease the emergency stop\n"
-           "Space\tpause / resume (replay: play / pause)\n"
-           "Ctrl+R\tstart\n"
-           "Left / Right\tprevious / next frame of a replay\n"
-           "Ctrl+O\tsource and robot\n"
-           "Ctrl+S\tsave the tuning profile"));
+    QMessageBox::information(this, tr("Keyboard shortcuts"),
+                             tr("Esc\temergency stop (anywhere in the application)\n"
+                                "Ctrl+Shift+E\trelease the emergency stop\n"
+                                "Space\tpause / resume (replay: play / pause)\n"
+                                "Ctrl+R\tstart\n"
+                                "Left / Right\tprevious / next frame of a replay\n"
+                                "Ctrl+O\tsource and robot\n"
+                                "Ctrl+S\tsave the tuning profile"));
   });
   help->addAction(tr("About visgrasp"), this, [this] {
     QMessageBox::about(this, tr("About visgrasp"),
@@ -453,8 +466,9 @@ void MainWindow::buildToolBar() {
 
 void MainWindow::openSource(const QString& source, const QString& requested_robot, bool start) {
   // The simulated robot belongs to the simulator; a replay uses the recorded joints instead.
-  const QString robot =
-      !source.startsWith("sim:") && requested_robot == "sim" ? QStringLiteral("none") : requested_robot;
+  const QString robot = !source.startsWith("sim:") && requested_robot == "sim"
+                            ? QStringLiteral("none")
+                            : requested_robot;
   if (robot.startsWith("serial:") && serial_->state() != robot::LinkState::Closed &&
       QFileInfo(serial_->port()).canonicalFilePath() ==
           QFileInfo(robot.mid(7)).canonicalFilePath()) {
@@ -488,8 +502,10 @@ void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) 
   tuning_->setBaseline(p);
   serial_->setParams(p);
   plots_->setImageSize(QSize(p.getInt("camera.width"), p.getInt("camera.height")));
-  if (robot == "sim") status_->setLinkState(tr("simulated"));
-  else if (robot == "none") status_->setLinkState(tr("no robot"));
+  if (robot == "sim")
+    status_->setLinkState(tr("simulated"));
+  else if (robot == "none")
+    status_->setLinkState(tr("no robot"));
   if (options_.persist) {
     QSettings st;
     st.setValue("source/uri", source);
@@ -575,8 +591,10 @@ void MainWindow::togglePause() {
     replay_->togglePlay();
     return;
   }
-  if (latest_ && latest_->running) host_.pause();
-  else startRun();
+  if (latest_ && latest_->running)
+    host_.pause();
+  else
+    startRun();
 }
 
 void MainWindow::stopRun() {
@@ -591,7 +609,9 @@ void MainWindow::startRecording(const QString& dir) {
   host_.startRecording(d);
 }
 
-void MainWindow::stopRecording() { host_.stopRecording(); }
+void MainWindow::stopRecording() {
+  host_.stopRecording();
+}
 
 bool MainWindow::saveProfile(const QString& path, QString* error) {
   if (!app::saveProfile(path, tuning_->params(), desired_->desired(), error)) return false;
@@ -635,16 +655,19 @@ void MainWindow::log(const QString& kind, const QString& text) {
 
 void MainWindow::showMessage(const QString& text, bool error) {
   message_->setText(text);
-  message_->setStyleSheet(error ? "background: #fbe3e1; color: #8a1510; border-bottom: 1px solid #e6a8a3;"
-                                : "background: #e4f1e6; color: #1d5a27; border-bottom: 1px solid #a9d3b0;");
+  message_->setStyleSheet(
+      error ? "background: #fbe3e1; color: #8a1510; border-bottom: 1px solid #e6a8a3;"
+            : "background: #e4f1e6; color: #1d5a27; border-bottom: 1px solid #a9d3b0;");
   message_->setVisible(true);
 }
 
 QString MainWindow::describeSource() const {
   const QString src = host_.source();
   QString what = src;
-  if (src.startsWith("sim:")) what = tr("simulator: %1").arg(QFileInfo(src.mid(4)).baseName());
-  else if (isRun(src)) what = tr("replay: %1").arg(QFileInfo(src.mid(4)).fileName());
+  if (src.startsWith("sim:"))
+    what = tr("simulator: %1").arg(QFileInfo(src.mid(4)).baseName());
+  else if (isRun(src))
+    what = tr("replay: %1").arg(QFileInfo(src.mid(4)).fileName());
   const QString robot = host_.robot() == "sim"    ? tr("simulated robot")
                         : host_.robot() == "none" ? tr("no robot")
                                                   : tr("robot on %1").arg(host_.robot().mid(7));
@@ -672,9 +695,10 @@ void MainWindow::restoreSettings() {
     restored_state_ = restoreState(st.value("window/state").toByteArray());
   if (auto* sp = findChild<QSplitter*>("central_splitter"); sp && st.contains("window/splitter"))
     sp->restoreState(st.value("window/splitter").toByteArray());
-  plots_->setTimeWindow(st.value("plots/window", 20.0).toDouble());
+  plots_->setTimeWindow(st.value("plots/window", plots_->timeWindow()).toDouble());
   for (QAction* a : layer_actions_)
-    a->setChecked(st.value(QStringLiteral("overlays/%1").arg(a->data().toInt()), a->isChecked()).toBool());
+    a->setChecked(
+        st.value(QStringLiteral("overlays/%1").arg(a->data().toInt()), a->isChecked()).toBool());
   serial_->loadSettings();
 }
 
@@ -682,7 +706,8 @@ void MainWindow::saveSettings() const {
   QSettings st;
   st.setValue("window/geometry", saveGeometry());
   st.setValue("window/state", saveState());
-  if (auto* sp = findChild<QSplitter*>("central_splitter")) st.setValue("window/splitter", sp->saveState());
+  if (auto* sp = findChild<QSplitter*>("central_splitter"))
+    st.setValue("window/splitter", sp->saveState());
   st.setValue("plots/window", plots_->timeWindow());
   for (QAction* a : layer_actions_)
     st.setValue(QStringLiteral("overlays/%1").arg(a->data().toInt()), a->isChecked());

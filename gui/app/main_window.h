@@ -28,10 +28,10 @@ class StatusPanel;
 class TuningPanel;
 
 struct WindowOptions {
-  QString source;  // engine source URI; empty: the last one used (settings), else the demo
-  QString robot;   // robot URI; empty: the last one used, else "sim"
-  bool autostart = true;   // open and start at once (a run: source opens paused)
-  bool persist = true;     // read and write QSettings (layout, source, robot, serial)
+  QString source;         // engine source URI; empty: the last one used (settings), else the demo
+  QString robot;          // robot URI; empty: the last one used, else "sim"
+  bool autostart = true;  // open and start at once (a run: source opens paused)
+  bool persist = true;    // read and write QSettings (layout, source, robot, serial)
   Pace pace = Pace::RealTime;
 };
 

@@ -2,12 +2,12 @@
 
 #include <QAbstractAxis>
 #include <QDir>
-#include <QLegend>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLegend>
 #include <QMenu>
 #include <QMessageBox>
 #include <QToolButton>
@@ -33,8 +33,9 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   pause_->setToolTip(tr("Freeze the plots; data keep being collected"));
   auto* follow = new QToolButton(this);
   follow->setText(tr("Reset zoom"));
-  follow->setToolTip(tr("Axes follow the data again (drag a rectangle on a plot to zoom, right "
-                        "click to follow)"));
+  follow->setToolTip(
+      tr("Axes follow the data again (drag a rectangle on a plot to zoom, right "
+         "click to follow)"));
   auto* clear = new QToolButton(this);
   clear->setText(tr("Clear"));
   auto* exp = new QToolButton(this);
@@ -108,13 +109,28 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(clear, &QToolButton::clicked, this, &PlotsPanel::clear);
   connect(window_, &QDoubleSpinBox::valueChanged, this, &PlotsPanel::setTimeWindow);
+  setTimeWindow(20.0);
+  feed_.setSingleShot(true);
+  feed_.setInterval(kFeedMs);
+  connect(&feed_, &QTimer::timeout, this,
+          &PlotsPanel::flush);  // s: a rolling window keeps each replot's cost bounded
 }
 
 void PlotsPanel::append(const TickRecord& r) {
-  for (auto* c : charts_) c->append(r);
+  pending_.push_back(r);
+  if (!feed_.isActive()) feed_.start();
+}
+
+void PlotsPanel::flush() {
+  feed_.stop();
+  for (const TickRecord& r : pending_)
+    for (auto* c : charts_) c->append(r);
+  pending_.clear();
 }
 
 void PlotsPanel::clear() {
+  feed_.stop();
+  pending_.clear();
   for (auto* c : charts_) c->clear();
 }
 
@@ -124,7 +140,9 @@ void PlotsPanel::setPaused(bool paused) {
   pause_->setChecked(paused);
 }
 
-bool PlotsPanel::paused() const { return pause_->isChecked(); }
+bool PlotsPanel::paused() const {
+  return pause_->isChecked();
+}
 
 void PlotsPanel::setTimeWindow(double seconds) {
   for (auto* c : charts_) {
@@ -136,7 +154,9 @@ void PlotsPanel::setTimeWindow(double seconds) {
   window_->setValue(seconds);
 }
 
-double PlotsPanel::timeWindow() const { return window_->value(); }
+double PlotsPanel::timeWindow() const {
+  return window_->value();
+}
 
 void PlotsPanel::setImageSize(QSize size) {
   chart(plot::ChartKind::Features)->setImageSize(size);
@@ -153,16 +173,18 @@ plot::TickChart* PlotsPanel::chart(plot::ChartKind kind) const {
 }
 
 void PlotsPanel::exportOne(plot::TickChart* chart) {
+  flush();
   const QString name = QString::fromLatin1(plot::chartKindName(chart->kind())) + ".png";
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), name,
-                                                    tr("PNG images (*.png)"));
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Export plot"), name, tr("PNG images (*.png)"));
   if (path.isEmpty()) return;
   QString error;
   if (!plot::saveChartPng(chart, path, kExportSize, &error))
     QMessageBox::warning(this, tr("Export plot"), error);
 }
 
-bool PlotsPanel::exportAll(const QString& dir, QString* error) const {
+bool PlotsPanel::exportAll(const QString& dir, QString* error) {
+  flush();
   QDir().mkpath(dir);
   for (auto* c : charts_) {
     const QString path =

@@ -1,6 +1,7 @@
 #pragma once
 // The live plots: the six TickCharts of a run in a grid, with pause, rolling window (seconds of
 // run time), zoom reset and PNG export of each chart.
+#include <QTimer>
 #include <QWidget>
 #include <vector>
 
@@ -17,7 +18,12 @@ class PlotsPanel : public QWidget {
  public:
   explicit PlotsPanel(QWidget* parent = nullptr);
 
+  // Buffers a record; the charts get the buffered ones together every kFeedMs (one replot per
+  // batch instead of one per 40 ms), so plotting costs the GUI thread little at any tick rate.
   void append(const TickRecord& r);
+  static constexpr int kFeedMs = 100;
+  // Hands the buffered records to the charts now (tests, exports).
+  void flush();
   void clear();
   void setPaused(bool paused);
   bool paused() const;
@@ -29,12 +35,14 @@ class PlotsPanel : public QWidget {
   plot::TickChart* chart(plot::ChartKind kind) const;
   const std::vector<plot::TickChart*>& charts() const { return charts_; }
   // Writes every chart as NAME.png into dir; false with a message.
-  bool exportAll(const QString& dir, QString* error) const;
+  bool exportAll(const QString& dir, QString* error);
 
  private:
   void exportOne(plot::TickChart* chart);
 
   std::vector<plot::TickChart*> charts_;
+  std::vector<TickRecord> pending_;
+  QTimer feed_;
   QToolButton* pause_ = nullptr;
   QDoubleSpinBox* window_ = nullptr;
 };

@@ -19,8 +19,8 @@ void writeSet(QTextStream& out, const char* name, const Eigen::Vector4d& f, doub
   out << "   " << name << "_tilt: " << QString::number(tilt, 'g', 10) << "\n";
 }
 
-bool readSet(const cv::FileNode& section, const std::string& name, Eigen::Vector4d* f,
-             double* tilt, const QString& path, QString* error) {
+bool readSet(const cv::FileNode& section, const std::string& name, Eigen::Vector4d* f, double* tilt,
+             const QString& path, QString* error) {
   const cv::FileNode n = section[name];
   f->setConstant(NAN);
   if (n.empty()) return true;

@@ -90,12 +90,15 @@ void ReplayBar::unload() {
   updateLabel();
 }
 
-double ReplayBar::speed() const { return speed_->currentData().toDouble(); }
+double ReplayBar::speed() const {
+  return speed_->currentData().toDouble();
+}
 
 void ReplayBar::setSpeed(double s) {
   int best = 0;
   for (int i = 0; i < speed_->count(); ++i)
-    if (std::abs(speed_->itemData(i).toDouble() - s) < std::abs(speed_->itemData(best).toDouble() - s))
+    if (std::abs(speed_->itemData(i).toDouble() - s) <
+        std::abs(speed_->itemData(best).toDouble() - s))
       best = i;
   speed_->setCurrentIndex(best);
 }
@@ -116,8 +119,10 @@ void ReplayBar::pause() {
 }
 
 void ReplayBar::togglePlay() {
-  if (timer_.isActive()) pause();
-  else play();
+  if (timer_.isActive())
+    pause();
+  else
+    play();
 }
 
 void ReplayBar::onTimer() {

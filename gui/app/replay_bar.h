@@ -58,7 +58,7 @@ class ReplayBar : public QWidget {
   long frames_ = 0, current_ = -1;
   double rate_ = 30.0, time_ = 0.0, duration_ = 0.0;
   QElapsedTimer wait_clock_;
-  bool waiting_ = false;   // a tick was asked for, its snapshot not yet seen
+  bool waiting_ = false;  // a tick was asked for, its snapshot not yet seen
   bool seeking_ = false;
   bool resume_after_seek_ = false;
 };

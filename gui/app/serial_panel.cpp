@@ -110,8 +110,10 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
   connect(refresh, &QToolButton::clicked, this, &SerialPanel::refreshPorts);
   connect(clear, &QToolButton::clicked, traffic_, &QPlainTextEdit::clear);
   connect(connect_, &QPushButton::clicked, this, [this](bool on) {
-    if (on) connectLink();
-    else disconnectLink();
+    if (on)
+      connectLink();
+    else
+      disconnectLink();
   });
   connect(&link_, &robot::SerialLink::linkStateChanged, this,
           [this](robot::LinkState s, const QString& name) {
@@ -120,16 +122,15 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
           });
   connect(&link_, &robot::SerialLink::statsChanged, this, &SerialPanel::showStats);
   connect(&link_, &robot::SerialLink::helloReceived, this, [this](const robot::HelloAck& h) {
-    robot_->setText(tr("Robot: %1, protocol v%2, %3 range sensors, state every %4 ms")
-                        .arg(QString::fromLatin1(h.firmwareName().data(),
-                                                 qsizetype(h.firmwareName().size())))
-                        .arg(h.protocol_version)
-                        .arg(h.range_sensors)
-                        .arg(h.state_period_ms));
+    robot_->setText(
+        tr("Robot: %1, protocol v%2, %3 range sensors, state every %4 ms")
+            .arg(QString::fromLatin1(h.firmwareName().data(), qsizetype(h.firmwareName().size())))
+            .arg(h.protocol_version)
+            .arg(h.range_sensors)
+            .arg(h.state_period_ms));
   });
-  connect(&link_, &robot::SerialLink::portError, this, [this](const QString& m) {
-    traffic_->appendPlainText(tr("port error: %1").arg(m));
-  });
+  connect(&link_, &robot::SerialLink::portError, this,
+          [this](const QString& m) { traffic_->appendPlainText(tr("port error: %1").arg(m)); });
   connect(&link_, &robot::SerialLink::errorReceived, this, [this](int code, const QString& t) {
     traffic_->appendPlainText(tr("robot error %1: %2").arg(code).arg(t));
   });
@@ -141,7 +142,9 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
   showStats({});
 }
 
-SerialPanel::~SerialPanel() { link_.close(); }
+SerialPanel::~SerialPanel() {
+  link_.close();
+}
 
 QString SerialPanel::port() const {
   const int i = port_->currentIndex();
@@ -150,9 +153,13 @@ QString SerialPanel::port() const {
   return port_->currentText().trimmed();
 }
 
-void SerialPanel::setPort(const QString& port) { port_->setCurrentText(port); }
+void SerialPanel::setPort(const QString& port) {
+  port_->setCurrentText(port);
+}
 
-qint32 SerialPanel::baud() const { return baud_->currentText().toInt(); }
+qint32 SerialPanel::baud() const {
+  return baud_->currentText().toInt();
+}
 
 void SerialPanel::refreshPorts() {
   const QString keep = port_->currentText();
@@ -199,30 +206,33 @@ void SerialPanel::disconnectLink() {
   connect_->setText(tr("Connect"));
 }
 
-int SerialPanel::trafficLines() const { return traffic_->document()->blockCount(); }
+int SerialPanel::trafficLines() const {
+  return traffic_->document()->blockCount();
+}
 
 void SerialPanel::showState(robot::LinkState s, const QString& name) {
   state_->setText(tr("Link: <b style=\"color:%1\">%2</b>").arg(stateColour(s), name));
 }
 
 void SerialPanel::showStats(const robot::LinkStats& s) {
-  stats_->setText(tr("<table>"
-                     "<tr><td>sent</td><td align=right>%1 frames</td><td align=right>%2 B</td></tr>"
-                     "<tr><td>received</td><td align=right>%3 frames</td><td align=right>%4 B</td></tr>"
-                     "<tr><td>CRC errors</td><td align=right>%5</td></tr>"
-                     "<tr><td>resyncs</td><td align=right>%6</td></tr>"
-                     "<tr><td>dropped</td><td align=right>%7</td></tr>"
-                     "<tr><td>sequence gaps</td><td align=right>%8</td></tr>"
-                     "<tr><td>reconnects</td><td align=right>%9</td></tr></table>")
-                      .arg(s.frames_sent)
-                      .arg(s.bytes_sent)
-                      .arg(s.frames_received)
-                      .arg(s.bytes_received)
-                      .arg(s.crc_errors)
-                      .arg(s.resyncs)
-                      .arg(s.dropped)
-                      .arg(s.rx_seq_gaps)
-                      .arg(s.reconnects));
+  stats_->setText(
+      tr("<table>"
+         "<tr><td>sent</td><td align=right>%1 frames</td><td align=right>%2 B</td></tr>"
+         "<tr><td>received</td><td align=right>%3 frames</td><td align=right>%4 B</td></tr>"
+         "<tr><td>CRC errors</td><td align=right>%5</td></tr>"
+         "<tr><td>resyncs</td><td align=right>%6</td></tr>"
+         "<tr><td>dropped</td><td align=right>%7</td></tr>"
+         "<tr><td>sequence gaps</td><td align=right>%8</td></tr>"
+         "<tr><td>reconnects</td><td align=right>%9</td></tr></table>")
+          .arg(s.frames_sent)
+          .arg(s.bytes_sent)
+          .arg(s.frames_received)
+          .arg(s.bytes_received)
+          .arg(s.crc_errors)
+          .arg(s.resyncs)
+          .arg(s.dropped)
+          .arg(s.rx_seq_gaps)
+          .arg(s.reconnects));
 }
 
 void SerialPanel::saveSettings() const {

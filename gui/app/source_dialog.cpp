@@ -35,7 +35,9 @@ QStringList shippedScenarios() {
   return out;
 }
 
-QString demoScenario() { return resourceDir() + "/scenarios/demo.yaml"; }
+QString demoScenario() {
+  return resourceDir() + "/scenarios/demo.yaml";
+}
 
 SourceDialog::SourceDialog(QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("Source and robot"));
@@ -57,8 +59,8 @@ SourceDialog::SourceDialog(QWidget* parent) : QDialog(parent) {
   auto* browse = new QPushButton(tr("Browse…"));
   sim_row->addWidget(browse);
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Scenario"), resourceDir() + "/scenarios",
-                                                   tr("Scenarios (*.yaml *.yml)"));
+    const QString f = QFileDialog::getOpenFileName(
+        this, tr("Scenario"), resourceDir() + "/scenarios", tr("Scenarios (*.yaml *.yml)"));
     if (!f.isEmpty()) scenario_->setCurrentText(f);
   });
   pages_->addWidget(sim_page);
@@ -66,7 +68,8 @@ SourceDialog::SourceDialog(QWidget* parent) : QDialog(parent) {
   camera_->setRange(0, 63);
   camera_->setPrefix("/dev/video");
   pages_->addWidget(camera_);
-  pages_->addWidget(pathRow(&video_, false, tr("Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)")));
+  pages_->addWidget(
+      pathRow(&video_, false, tr("Videos (*.avi *.mp4 *.mkv *.mov *.webm);;All files (*)")));
   pages_->addWidget(pathRow(&images_, true, {}));
   gst_ = new QLineEdit(this);
   gst_->setPlaceholderText("v4l2src ! videoconvert ! appsink");
@@ -75,12 +78,15 @@ SourceDialog::SourceDialog(QWidget* parent) : QDialog(parent) {
   form->addRow(QString(), pages_);
 
   robot_ = new QComboBox(this);
-  robot_->addItems({tr("Simulated robot"), tr("No robot (watch only; replays use the recorded "
-                                              "joints)"), tr("Serial port")});
+  robot_->addItems({tr("Simulated robot"),
+                    tr("No robot (watch only; replays use the recorded "
+                       "joints)"),
+                    tr("Serial port")});
   form->addRow(tr("Robot"), robot_);
   port_ = new QComboBox(this);
   port_->setEditable(true);
-  for (const auto& info : robot::SerialLink::availablePorts()) port_->addItem(info.systemLocation());
+  for (const auto& info : robot::SerialLink::availablePorts())
+    port_->addItem(info.systemLocation());
   form->addRow(tr("Serial port"), port_);
   layout->addLayout(form);
 
@@ -171,8 +177,10 @@ void SourceDialog::setSourceUri(const QString& uri) {
     switch (k) {
       case Sim: {
         const int i = scenario_->findData(arg);
-        if (i >= 0) scenario_->setCurrentIndex(i);
-        else scenario_->setCurrentText(arg);
+        if (i >= 0)
+          scenario_->setCurrentIndex(i);
+        else
+          scenario_->setCurrentText(arg);
         break;
       }
       case Camera:

@@ -28,7 +28,8 @@ StatusPanel::StatusPanel(QStatusBar* bar) : QObject(bar), bar_(bar) {
   fps_ = make(tr("Camera frame rate (frames dropped so far)"));
   tick_ = make(tr("Engine tick rate"));
   latency_label_ = make(tr("Frame capture to command sent: median and 95th percentile over the "
-                           "last %1 ticks").arg(kLatencyWindow));
+                           "last %1 ticks")
+                            .arg(kLatencyWindow));
   cond_ = make(tr("Condition number of the matrix the control law inverts"));
   link_ = make(tr("Robot link state"));
   rec_ = make(tr("Recording"));
@@ -74,8 +75,9 @@ void StatusPanel::show(const EngineSnapshot& s) {
   cond_->setText(std::isfinite(r.cond) ? tr("cond %1").arg(r.cond, 0, 'g', 3) : tr("cond –"));
   if (!s.link_state.isEmpty()) setLinkState(s.link_state);
   if (s.recording != recording_) setRecording(s.recording, {});
-  estop_->setText(s.estop ? tr("<b style=\"color:#ffffff;background:#d0342c\">&nbsp;E-STOP&nbsp;</b>")
-                          : QString());
+  estop_->setText(s.estop
+                      ? tr("<b style=\"color:#ffffff;background:#d0342c\">&nbsp;E-STOP&nbsp;</b>")
+                      : QString());
 }
 
 void StatusPanel::setLinkState(const QString& text) {
@@ -96,11 +98,14 @@ double StatusPanel::frameRate() const {
   return frames / (seen_.back().wall - seen_.front().wall);
 }
 
-QString StatusPanel::linkText() const { return link_->text(); }
+QString StatusPanel::linkText() const {
+  return link_->text();
+}
 
 void StatusPanel::setRecording(bool on, const QString& dir) {
   recording_ = on;
-  rec_->setText(on ? tr("<b style=\"color:#d0342c\">● REC</b>") : tr("<span style=\"color:#909090\">○ rec</span>"));
+  rec_->setText(on ? tr("<b style=\"color:#d0342c\">● REC</b>")
+                   : tr("<span style=\"color:#909090\">○ rec</span>"));
   rec_->setToolTip(on && !dir.isEmpty() ? tr("Recording into %1").arg(dir) : tr("Recording"));
 }
 

@@ -91,8 +91,9 @@ QWidget* TuningPanel::buildPage(const Page& page) {
   int row = 0;
   for (const std::string& prefix : page.prefixes) {
     if (page.prefixes.size() > 1) {
-      auto* header = new QLabel(QStringLiteral("<b>%1</b>").arg(
-          QString::fromStdString(prefix.substr(0, prefix.size() - 1))));
+      auto* header =
+          new QLabel(QStringLiteral("<b>%1</b>")
+                         .arg(QString::fromStdString(prefix.substr(0, prefix.size() - 1))));
       grid->addWidget(header, row++, 0, 1, 4);
     }
     for (const ParamDef& d : paramTable())
@@ -154,9 +155,12 @@ void TuningPanel::addRow(QGridLayout* grid, int r, const ParamDef& d) {
         connect(slider, &QSlider::actionTriggered, this, [this, name, slider, lo, hi](int a) {
           // Page/step clicks on the groove (not drags) apply at once.
           if (a != QAbstractSlider::SliderMove && !slider->isSliderDown())
-            QMetaObject::invokeMethod(this, [this, name, slider, lo, hi] {
-              apply(name, lo + (hi - lo) * slider->value() / kSliderSteps);
-            }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                this,
+                [this, name, slider, lo, hi] {
+                  apply(name, lo + (hi - lo) * slider->value() / kSliderSteps);
+                },
+                Qt::QueuedConnection);
         });
         editor = w;
       }
@@ -211,8 +215,9 @@ void TuningPanel::addRow(QGridLayout* grid, int r, const ParamDef& d) {
   row.reset = new QToolButton;
   row.reset->setText(QStringLiteral("↺"));
   row.reset->setAutoRaise(true);
-  row.reset->setToolTip(tr("Reset to the default (%1)")
-                            .arg(QString::number(d.def * (d.type == ParamType::Real ? scale : 1.0))));
+  row.reset->setToolTip(
+      tr("Reset to the default (%1)")
+          .arg(QString::number(d.def * (d.type == ParamType::Real ? scale : 1.0))));
   connect(row.reset, &QToolButton::clicked, this, [this, name, def = d.def] { apply(name, def); });
   grid->addWidget(row.reset, r, 3);
   rows_.insert(key, row);
@@ -270,7 +275,9 @@ void TuningPanel::resetAllToDefaults() {
   setAll(next);
 }
 
-void TuningPanel::undoToBaseline() { setAll(baseline_); }
+void TuningPanel::undoToBaseline() {
+  setAll(baseline_);
+}
 
 QWidget* TuningPanel::editorOf(const std::string& name) const {
   auto it = rows_.find(QString::fromStdString(name));

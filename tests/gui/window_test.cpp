@@ -146,7 +146,8 @@ TEST(Window, ClickAndDragOnTheLetterboxedViewSetDesiredFeaturesInImagePixels) {
   const double x0 = (800 - 640 * scale) / 2, y0 = (400 - 480 * scale) / 2;
   // Image pixel (u, v) covers [u - 0.5, u + 0.5): its centre is at x0 + (u + 0.5) * scale.
   auto at = [&](double u, double v) {
-    return QPoint(int(std::lround(x0 + (u + 0.5) * scale)), int(std::lround(y0 + (v + 0.5) * scale)));
+    return QPoint(int(std::lround(x0 + (u + 0.5) * scale)),
+                  int(std::lround(y0 + (v + 0.5) * scale)));
   };
   const double tol = 0.5 / scale + 0.01;  // a widget pixel's worth of image pixels
 
@@ -169,11 +170,13 @@ TEST(Window, ClickAndDragOnTheLetterboxedViewSetDesiredFeaturesInImagePixels) {
   // Near: a dragged rectangle.
   view->beginPick(visgrasp::plot::VideoView::FeatureSet::Near);
   QTest::mousePress(view, Qt::LeftButton, {}, at(250, 200));
-  QMouseEvent move(QEvent::MouseMove, QPointF(at(280, 230)), view->mapToGlobal(QPointF(at(280, 230))),
-                   Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QMouseEvent move(QEvent::MouseMove, QPointF(at(280, 230)),
+                   view->mapToGlobal(QPointF(at(280, 230))), Qt::NoButton, Qt::LeftButton,
+                   Qt::NoModifier);
   QApplication::sendEvent(view, &move);
-  QMouseEvent move2(QEvent::MouseMove, QPointF(at(300, 260)), view->mapToGlobal(QPointF(at(300, 260))),
-                    Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QMouseEvent move2(QEvent::MouseMove, QPointF(at(300, 260)),
+                    view->mapToGlobal(QPointF(at(300, 260))), Qt::NoButton, Qt::LeftButton,
+                    Qt::NoModifier);
   QApplication::sendEvent(view, &move2);
   QTest::mouseRelease(view, Qt::LeftButton, {}, at(300, 260));
   const auto near = w.desiredPanel()->desired().near;
@@ -202,8 +205,8 @@ TEST(Window, SerialPanelConnectsToARobotOnAPtyAndStreams) {
   panel.setPort(QString::fromStdString(pty.slavePath()));
   EXPECT_EQ(panel.port(), QString::fromStdString(pty.slavePath()));
   panel.connectLink();
-  EXPECT_TRUE(QTest::qWaitFor(
-      [&] { return panel.state() == visgrasp::robot::LinkState::Streaming; }, 5000))
+  EXPECT_TRUE(
+      QTest::qWaitFor([&] { return panel.state() == visgrasp::robot::LinkState::Streaming; }, 5000))
       << visgrasp::robot::SerialLink::stateName(panel.state()).toStdString();
   EXPECT_TRUE(robot.sessionOpen());
   // The traffic monitor shows the decoded frames (Hello, HelloAck, States...).

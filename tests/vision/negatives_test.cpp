@@ -38,7 +38,8 @@ TEST(RealNegatives, NoDetectionOnViSPImages) {
     for (size_t i = 0; i < files.size(); i += step) {
       cv::Mat g = cv::imread(files[i].string(), cv::IMREAD_GRAYSCALE);
       if (g.empty() || g.cols < 16 || g.rows < 16) continue;
-      if (g.cols > 640) cv::resize(g, g, cv::Size(640, 640 * g.rows / g.cols), 0, 0, cv::INTER_AREA);
+      if (g.cols > 640)
+        cv::resize(g, g, cv::Size(640, 640 * g.rows / g.cols), 0, 0, cv::INTER_AREA);
       ++frames;
       const vision::Detection d = det.detect(g);
       if (d.found) false_hits.push_back(files[i].string());
@@ -52,7 +53,8 @@ TEST(RealNegatives, NoDetectionOnViSPImages) {
     for (int n = 0; n < 300 && cap.read(img); ++n) {
       cv::cvtColor(img, g, cv::COLOR_BGR2GRAY);
       ++frames;
-      if (det.detect(g).found) false_hits.push_back(e.path().string() + " frame " + std::to_string(n));
+      if (det.detect(g).found)
+        false_hits.push_back(e.path().string() + " frame " + std::to_string(n));
     }
   }
   std::printf("real negatives: %d frames, %zu false detections\n", frames, false_hits.size());

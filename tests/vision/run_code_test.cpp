@@ -43,7 +43,9 @@ TEST(RunCode, ThresholdBiasThatWidensEveryBlackBandPasses) {
 
 TEST(RunCode, WrongCodesAreRejected) {
   const TargetFamily fam = defaultTargetFamily();
-  EXPECT_EQ(matchFarCode({5, 5, 5, 5, 5}, true, fam, {}), -1);    // a plain stripe grating
+  // A plain grating {5,5,5,5,5} passes the thesis's ratio alone for ID 3 (V2 = V4 = V3 + V1 - 8
+  // mm); the bottom ratio and the pair sums reject it for ID 0.
+  EXPECT_EQ(matchFarCode({5, 5, 5, 5, 5}, true, fam, {}, nullptr, 0), -1);
   EXPECT_EQ(matchFarCode({10, 5, 30, 5, 3}, true, fam, {}), -1);  // V1 != V5
   EXPECT_EQ(matchFarCode({0, 5, 30, 5, 5}, true, fam, {}), -1);   // empty run
   EXPECT_EQ(matchFarCode({10, 10, 31, 10, 10}, true, fam, {}, nullptr, 0), 0);

@@ -43,7 +43,8 @@ TEST(TargetSpec, FilesMatchTheBuiltInFamily) {
   for (size_t i = 0; i < fam.targets.size(); ++i) {
     EXPECT_EQ(fam.targets[i].id, built.targets[i].id);
     EXPECT_EQ(fam.targets[i].stripe_count, built.targets[i].stripe_count);
-    for (int b = 0; b < 5; ++b) EXPECT_NEAR(fam.targets[i].bands[b], built.targets[i].bands[b], 1e-12);
+    for (int b = 0; b < 5; ++b)
+      EXPECT_NEAR(fam.targets[i].bands[b], built.targets[i].bands[b], 1e-12);
     for (double b : fam.targets[i].bands) EXPECT_GE(b, 0.012 - 1e-12);
     EXPECT_LE(fam.targets[i].patternHeight(), 0.100 + 1e-12);
   }
@@ -77,14 +78,16 @@ void expectError(const std::string& text, const std::string& key, const std::str
 
 TEST(TargetSpec, BadFilesGiveClearErrors) {
   const std::string head = "%YAML:1.0\n---\ntarget:\n  id: 0\n  diameter_mm: 70\n";
-  const std::string tail = "  stripe_count: 12\n  stripe_white_fraction: 0.35\n  stripe_margin_mm: 6\n";
+  const std::string tail =
+      "  stripe_count: 12\n  stripe_white_fraction: 0.35\n  stripe_margin_mm: 6\n";
   expectError(head + "  bands_mm: [14, 14, 44, 14, 12]\n" + tail, "bands_mm", "V1 == V5");
   expectError(head + "  bands_mm: [14, 14, 44]\n" + tail, "bands_mm", "list of 5");
   expectError(head + tail, "bands_mm", "missing");
   expectError(head + "  bands_mm: [14, 14, 44, 14, 14]\n  colour: red\n" + tail, "colour",
               "unknown key");
-  expectError(head + "  bands_mm: [14, 14, 44, 14, 14]\n  stripe_count: 2\n"
-                     "  stripe_white_fraction: 0.35\n  stripe_margin_mm: 6\n",
+  expectError(head +
+                  "  bands_mm: [14, 14, 44, 14, 14]\n  stripe_count: 2\n"
+                  "  stripe_white_fraction: 0.35\n  stripe_margin_mm: 6\n",
               "stripe_count", "3 to 64");
   expectError("%YAML:1.0\n---\nsomething: 1\n", "target", "missing");
   try {

@@ -26,8 +26,7 @@ struct Shot {
 // `table`: the can stands on a table (whose front edge hides the can's bottom when the camera is
 // below the table top); otherwise the can stands on nothing (so it can be anywhere in view).
 inline Shot renderShot(const ParamSet& params, const TargetSpec& spec, double d, double az,
-                       double dy, double yaw, double pitch, std::mt19937& rng,
-                       bool table = false) {
+                       double dy, double yaw, double pitch, std::mt19937& rng, bool table = false) {
   static thread_local Renderer renderer;
   const CameraModel cam = CameraModel::fromParams(params);
   Pose wMc;
