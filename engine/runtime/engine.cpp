@@ -37,7 +37,7 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-Engine::Engine(QObject* parent) : QObject(parent) {
+Engine::Engine(QObject* parent) : QObject(parent), timer_(this) {
   timer_.setTimerType(Qt::PreciseTimer);
   connect(&timer_, &QTimer::timeout, this, [this] { tick(); });
 }
@@ -397,9 +397,9 @@ bool Engine::tick() {
     const double now = wall.nsecsElapsed() * 1e-9;
     const double interval = now - rate_t0_;
     rate_t0_ = now;
-    const double prev = latest_ ? latest_->tick_rate : 0;
-    const double rate = interval > 0 ? 1.0 / interval : 0;
-    snap->tick_rate = prev > 0 ? 0.9 * prev + 0.1 * rate : rate;
+    // Rate from a smoothed interval (smoothing the interval, not its inverse, is unbiased).
+    interval_ema_ = interval_ema_ > 0 ? 0.9 * interval_ema_ + 0.1 * interval : interval;
+    snap->tick_rate = interval_ema_ > 0 ? 1.0 / interval_ema_ : 0;
     snap->frame_rate = snap->tick_rate;
   }
   snap->recording = recorder_ != nullptr;

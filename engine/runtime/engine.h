@@ -133,7 +133,7 @@ class Engine : public QObject {
   quint32 seq_ = 0;
   bool running_ = false;
   Outcome last_outcome_ = Outcome::Running;
-  double rate_t0_ = 0;  // for the tick-rate estimate
+  double rate_t0_ = 0, interval_ema_ = 0;  // for the tick-rate estimate
 };
 
 }  // namespace visgrasp

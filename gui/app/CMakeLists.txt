@@ -25,18 +25,3 @@ qt_add_translations(visgrasp_app
 
 add_executable(visgrasp main.cpp)
 target_link_libraries(visgrasp PRIVATE visgrasp::app visgrasp::warnings)
-
-# Temporary, until gui_tests links visgrasp::app: the window tests on their own.
-file(GLOB VISGRASP_APP_TEST_SOURCES CONFIGURE_DEPENDS
-     ${PROJECT_SOURCE_DIR}/tests/gui/window*_test.cpp)
-if(VISGRASP_APP_TEST_SOURCES)
-  include(GoogleTest)
-  add_executable(visgrasp_app_tests ${VISGRASP_APP_TEST_SOURCES}
-                 ${PROJECT_SOURCE_DIR}/tests/gui/qt_environment.cpp)
-  set_target_properties(visgrasp_app_tests PROPERTIES AUTOMOC ON)
-  target_include_directories(visgrasp_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_link_libraries(visgrasp_app_tests PRIVATE visgrasp::app Qt6::Test GTest::gtest_main
-                        visgrasp::warnings)
-  gtest_discover_tests(visgrasp_app_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
-endif()
