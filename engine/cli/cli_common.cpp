@@ -51,6 +51,12 @@ bool parseArgs(QCommandLineParser& parser, const QString& command, const QString
   return true;
 }
 
+TargetFamily loadTargetOption(const QCommandLineParser& parser) {
+  return loadTargetFamily(parser.isSet("target")
+                              ? parser.value("target").toStdString()
+                              : std::string(VISGRASP_RESOURCE_DIR) + "/targets/family.yaml");
+}
+
 QJsonArray toJson(const Eigen::MatrixXd& m) {
   auto row = [&](Eigen::Index r) {
     QJsonArray a;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "config/params.h"
+#include "vision/target_spec.h"
 
 namespace visgrasp::cli {
 
@@ -24,6 +25,10 @@ ParamSet loadModelOptions(const QCommandLineParser& parser);
 // parser's error and returns false. Handles --help (prints and returns false, exit 0 via code).
 bool parseArgs(QCommandLineParser& parser, const QString& command, const QStringList& args,
                int& exit_code);
+
+// The target family of --target FILE, else resources/targets/family.yaml (all shipped IDs).
+// Throws ConfigError naming the file.
+TargetFamily loadTargetOption(const QCommandLineParser& parser);
 
 QJsonArray toJson(const Eigen::MatrixXd& m);  // rows of columns (a vector is one row)
 

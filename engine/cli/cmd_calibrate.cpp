@@ -40,10 +40,7 @@ int runCalibrate(const QStringList& args) {
   try {
     params = loadModelOptions(parser);
     cfg = vision::DetectorConfig::fromParams(params);
-    const std::string target = parser.isSet("target")
-                                   ? parser.value("target").toStdString()
-                                   : std::string(VISGRASP_RESOURCE_DIR) + "/targets/family.yaml";
-    cfg.family = loadTargetFamily(target);
+    cfg.family = loadTargetOption(parser);
   } catch (const ConfigError& e) {
     return usageError(name, QString::fromStdString(e.what()));
   }

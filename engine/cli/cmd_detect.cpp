@@ -66,10 +66,7 @@ int runDetect(const QStringList& args) {
       params.setFromText("vision.mode", m.toStdString(), "--mode");
     }
     cfg = vision::DetectorConfig::fromParams(params);
-    const std::string target = parser.isSet("target")
-                                   ? parser.value("target").toStdString()
-                                   : std::string(VISGRASP_RESOURCE_DIR) + "/targets/family.yaml";
-    cfg.family = loadTargetFamily(target);
+    cfg.family = loadTargetOption(parser);
   } catch (const ConfigError& e) {
     return usageError(name, QString::fromStdString(e.what()));
   }

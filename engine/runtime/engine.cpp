@@ -166,6 +166,7 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
     pending_desired_.reset();
   }
   camera_ = CameraModel::fromParams(params_);
+  depth_mode_ = params_.getChoice("sim.depth");
   const RobotModel model = RobotModel::fromParams(params_);
   arbiter_ = std::make_unique<Arbiter>(model, camera_, BehaviorConfig::fromParams(params_));
   arbiter_->setDesired(desired);
@@ -315,6 +316,7 @@ bool Engine::tick() {
     if (pending_params_) {
       params_ = *pending_params_;
       pending_params_.reset();
+      depth_mode_ = params_.getChoice("sim.depth");
       arbiter_->setConfig(BehaviorConfig::fromParams(params_));
       vision::DetectorConfig dc = vision::DetectorConfig::fromParams(params_);
       dc.family = detector_->config().family;
@@ -341,7 +343,7 @@ bool Engine::tick() {
   snap->detect_ms = msSince(t_detect);
 
   const TargetTruth* truth = snap->truth ? &*snap->truth : nullptr;
-  Perception seen = perceptionFromDetection(snap->detection, params_.getChoice("sim.depth"), truth);
+  Perception seen = perceptionFromDetection(snap->detection, depth_mode_, truth);
   seen.frame_age = age;
   RobotFeedback fb;
   if (robot_) fb = robot_->feedback();

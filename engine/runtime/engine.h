@@ -109,6 +109,7 @@ class Engine : public QObject {
   std::optional<ParamSet> pending_params_;
   std::optional<DesiredFeatures> pending_desired_;
   ParamSet params_;                 // engine thread
+  std::string depth_mode_ = "width";  // params_'s sim.depth, read once per change (engine thread)
   std::atomic<bool> estop_{false};
   mutable std::atomic<bool> snapshot_taken_{true};
   mutable std::mutex latest_mutex_;
