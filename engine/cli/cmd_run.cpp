@@ -20,7 +20,7 @@ int runRun(const QStringList& args) {
       "per frame; prints each behaviour event and, at the end, a JSON summary line.");
   parser.addOption({"source", "Frame source: sim:SCENARIO, file:VIDEO, images:DIR, camera:N, "
                               "gst:PIPELINE or run:DIR.", "URI"});
-  parser.addOption({"robot", "Robot: sim (the simulator of a sim: source) or none.", "ROBOT",
+  parser.addOption({"robot", "Robot: sim (the simulator of a sim: source), serial:DEVICE (a robot, or visgrasp-cli robot-sim, behind a serial port) or none.", "ROBOT",
                     "sim"});
   parser.addOption({"record", "Record the run into this folder.", "DIR"});
   parser.addOption({"duration", "Stop after this many seconds of engine time.", "S", "60"});
@@ -80,6 +80,16 @@ int runRun(const QStringList& args) {
   summary["frames_dropped"] = last ? double(last->frames_dropped) : 0.0;
   if (last && std::isfinite(last->record.target_distance))
     summary["final_distance_m"] = last->record.target_distance;
+  if (last && parser.value("robot").startsWith("serial:")) {
+    const robot::LinkStats& l = last->link_stats;
+    summary["link"] = QJsonObject{{"state", last->link_state},
+                                  {"frames_sent", double(l.frames_sent)},
+                                  {"frames_received", double(l.frames_received)},
+                                  {"bad_frames", double(l.resyncs)},
+                                  {"crc_errors", double(l.crc_errors)},
+                                  {"dropped", double(l.dropped)},
+                                  {"reconnects", double(l.reconnects)}};
+  }
   out << QJsonDocument(summary).toJson(QJsonDocument::Compact) << "\n";
   engine.close();
   return failure.isEmpty() ? 0 : 1;

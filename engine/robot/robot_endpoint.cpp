@@ -2,11 +2,14 @@
 #include "robot/robot_endpoint.h"
 
 #include <fcntl.h>
+#include <stdlib.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <QLoggingCategory>
 #include <cerrno>
 #include <cmath>
+#include <cstring>
 
 namespace visgrasp::robot {
 
@@ -89,6 +92,27 @@ bool RobotEndpoint::attachFd(int fd, bool take_ownership) {
   return true;
 }
 
+bool RobotEndpoint::openPty(QString* slave_path, QString* error) {
+  const int fd = ::posix_openpt(O_RDWR | O_NOCTTY);
+  char name[128] = {};
+  if (fd < 0 || ::grantpt(fd) != 0 || ::unlockpt(fd) != 0 || ::ptsname_r(fd, name, sizeof name)) {
+    if (error) *error = tr("cannot open a pseudo-terminal: %1").arg(QString::fromLocal8Bit(std::strerror(errno)));
+    if (fd >= 0) ::close(fd);
+    return false;
+  }
+  // Raw mode for whoever opens the slave next (no echo, no line discipline).
+  if (const int slave = ::open(name, O_RDWR | O_NOCTTY); slave >= 0) {
+    termios t{};
+    if (::tcgetattr(slave, &t) == 0) {
+      ::cfmakeraw(&t);
+      ::tcsetattr(slave, TCSANOW, &t);
+    }
+    ::close(slave);
+  }
+  *slave_path = QString::fromLocal8Bit(name);
+  return attachFd(fd, true);
+}
+
 bool RobotEndpoint::isOpen() const {
   return fd_ >= 0 || port_.isOpen();
 }
@@ -104,6 +128,7 @@ void RobotEndpoint::close() {
   read_notifier_.reset();
   write_notifier_.reset();
   fd_pending_.clear();
+  rx_frame_.clear();
   if (fd_ >= 0 && own_fd_) ::close(fd_);
   fd_ = -1;
   if (port_.isOpen()) port_.close();
@@ -195,13 +220,29 @@ void RobotEndpoint::send(const Message& m) {
 }
 
 void RobotEndpoint::onBytes(std::span<const std::uint8_t> data) {
-  decoder_.feed(data, [this](const Frame& f) {
+  auto deliver = [this](const Frame& f) {
     if (draw(settings_.faults.rx_drop)) {
       ++stats_.rx_dropped;
       return;
     }
     handleFrame(f);
-  });
+  };
+  if (settings_.faults.rx_corrupt <= 0) {
+    decoder_.feed(data, deliver);
+    return;
+  }
+  // A line that damages frames on the way in: whole frames, one bit each, then decoded.
+  for (const std::uint8_t b : data) {
+    rx_frame_.push_back(b);
+    if (b != 0 && rx_frame_.size() < kMaxEncodedFrame + 1) continue;
+    if (rx_frame_.size() > 1 && b == 0 && draw(settings_.faults.rx_corrupt)) {
+      ++stats_.rx_corrupted;
+      rx_frame_[rng_() % (rx_frame_.size() - 1)] ^= std::uint8_t(1u << (rng_() % 8));
+    }
+    decoder_.feed(rx_frame_, deliver);
+    rx_frame_.clear();
+    if (fd_ < 0 && !port_.isOpen()) return;  // closed while handling
+  }
 }
 
 void RobotEndpoint::handleFrame(const Frame& f) {

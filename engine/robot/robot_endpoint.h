@@ -21,7 +21,8 @@ struct FaultInjection {
   double tx_corrupt = 0;  // share of outgoing frames with one bit flipped
   double tx_delay = 0;    // share of outgoing frames sent delay_ms late (so out of order)
   int delay_ms = 50;
-  double rx_drop = 0;  // share of incoming valid frames ignored
+  double rx_drop = 0;     // share of incoming valid frames ignored
+  double rx_corrupt = 0;  // share of incoming frames with one bit flipped before decoding
   std::uint64_t seed = 1;
   bool silent = false;       // send nothing at all (commands are still applied)
   double close_after_s = 0;  // > 0: close the transport this long after it was opened
@@ -41,6 +42,7 @@ enum class StopReason { StopCommand, Watchdog, InvalidCommand, NewSession, Close
 struct EndpointStats {
   DecoderStats rx;
   std::uint64_t frames_sent = 0, dropped = 0, corrupted = 0, delayed = 0, rx_dropped = 0;
+  std::uint64_t rx_corrupted = 0;  // incoming frames damaged by rx_corrupt
   std::uint64_t watchdog_stops = 0;
 };
 
@@ -55,6 +57,9 @@ class RobotEndpoint : public QObject {
   bool openSerial(const QString& port, qint32 baud, QString* error = nullptr);
   // Uses an open fd (made non-blocking); with take_ownership the endpoint closes it on close().
   bool attachFd(int fd, bool take_ownership);
+  // Opens a new pseudo-terminal and serves its master side; *slave_path is the device a host
+  // opens (set raw). False with *error set if the system has no pty to give.
+  bool openPty(QString* slave_path, QString* error = nullptr);
   void close();
   bool isOpen() const;
 
@@ -69,6 +74,8 @@ class RobotEndpoint : public QObject {
   std::uint16_t statePeriodMs() const { return state_period_ms_; }
   const EndpointStats& stats() const;
   std::uint32_t lastCommandSeq() const { return last_command_seq_; }
+  // The robot clock (s since the endpoint was made), the time_us of every State.
+  double uptime() const { return double(clock_.nsecsElapsed()) * 1e-9; }
 
  signals:
   void sessionOpened(const visgrasp::robot::Hello& requested);
@@ -96,6 +103,7 @@ class RobotEndpoint : public QObject {
   bool own_fd_ = false;
   std::unique_ptr<QSocketNotifier> read_notifier_, write_notifier_;
   QByteArray fd_pending_;  // bytes the fd did not take yet
+  std::vector<std::uint8_t> rx_frame_;  // with rx_corrupt: the incoming frame so far
   QTimer state_timer_{this};
   QTimer watchdog_{this};
   QTimer close_timer_{this};

@@ -142,7 +142,9 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
     return false;
   }
   if (robot_uri_.startsWith("serial:")) {
-    robot_ = std::make_unique<SerialRobot>(robot_uri_.mid(7), params_);
+    auto serial = std::make_unique<SerialRobot>(robot_uri_.mid(7), params_);
+    if (sim_) serial->setStartPose(sim_->scenario.world.start_base);  // odometry in the scenario's {W}
+    robot_ = std::move(serial);
     pace_ = Pace::RealTime;  // a real robot keeps its own time
   }
   if (!robot_ && robot_uri_ != "none" && robot_uri_ != "sim") {
@@ -153,6 +155,12 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
   if (robot_) {
     connect(robot_.get(), &Robot::problem, this, [this](const QString& m) {
       emit engineEvent(time_, "robot", m);
+    });
+    const bool has_line = robot_uri_.startsWith("serial:");
+    connect(robot_.get(), &Robot::linkStateChanged, this, [this, has_line](const QString& state) {
+      if (has_line && state != link_state_)
+        emit engineEvent(time_, "link", tr("robot link %1").arg(state));
+      link_state_ = state;
     });
     if (!robot_->start(&error)) {
       emit failed(tr("Cannot start the robot %1: %2").arg(robot_uri_, error));
@@ -205,10 +213,12 @@ void Engine::stopRun() {
 
 void Engine::close() {
   stopRun();
+  if (robot_) robot_->disconnect(this);  // no events from a robot being closed
   if (grabber_) grabber_->stop();
   grabber_.reset();
   source_.reset();
   robot_.reset();
+  link_state_.clear();
   sim_.reset();
   arbiter_.reset();
   detector_.reset();
@@ -409,6 +419,8 @@ bool Engine::tick() {
   snap->estop = estop_.load();
   snap->source = source_uri_;
   snap->robot = robot_ ? robot_->describe() : tr("no robot");
+  snap->link_state = link_state_;
+  if (robot_) snap->link_stats = robot_->linkStats();
   {
     std::lock_guard lock(latest_mutex_);
     latest_ = std::move(snap);

@@ -15,6 +15,7 @@
 #include "behavior/arbiter.h"
 #include "behavior/tick_record.h"
 #include "config/params.h"
+#include "robot/serial_link.h"
 #include "sim/target_truth.h"
 #include "vision/detector.h"
 
@@ -47,6 +48,7 @@ struct EngineSnapshot {
   bool running = false;
   bool estop = false;
   QString source, robot, link_state;
+  visgrasp::robot::LinkStats link_stats;  // the robot's line (zero without one)
 };
 using SnapshotPtr = std::shared_ptr<const EngineSnapshot>;
 
@@ -91,6 +93,8 @@ class Engine : public QObject {
   long runFor(double seconds);
   // One tick now (tests, stepping a paused replay).
   bool tickOnce();
+  // The robot being driven (nullptr: none), e.g. for its line statistics.
+  const Robot* robot() const { return robot_.get(); }
 
  signals:
   // Emitted at most once per tick, only when the previous snapshot was taken (latest()),
@@ -133,6 +137,7 @@ class Engine : public QObject {
   long ticks_ = 0;
   quint32 seq_ = 0;
   bool running_ = false;
+  QString link_state_;  // the robot's link state, as its last linkStateChanged said
   Outcome last_outcome_ = Outcome::Running;
   double rate_t0_ = 0, interval_ema_ = 0;  // for the tick-rate estimate
 };

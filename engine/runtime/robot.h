@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "behavior/arbiter.h"
+#include "robot/serial_link.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
 
@@ -28,6 +29,8 @@ class Robot : public QObject {
   // Advances simulated time by dt (the simulated robot); no-op for a real robot.
   virtual void advance(double /*dt*/) {}
   virtual QString describe() const = 0;
+  // Statistics of the line to the robot (all zero for a robot without one).
+  virtual robot::LinkStats linkStats() const { return {}; }
 
  signals:
   void linkStateChanged(const QString& state);

@@ -29,7 +29,13 @@ bool SerialRobot::start(QString* /*error*/) {
 
 void SerialRobot::send(const Command& u, bool close_gripper, quint32 seq) {
   seq_ = seq;
-  if (close_gripper != gripper_closed_) {
+  // Gripper commands are idempotent: repeated every tick until the robot reports the gripper
+  // moving or there, so a frame lost on the line only delays the action by one tick.
+  const GripperState g = feedback_.gripper;
+  const bool done = close_gripper ? g == GripperState::Closing || g == GripperState::Closed ||
+                                        g == GripperState::Holding
+                                  : g == GripperState::Opening || g == GripperState::Open;
+  if (close_gripper != gripper_closed_ || !done) {
     gripper_closed_ = close_gripper;
     link_.sendGripper(close_gripper ? robot::GripperAction::Close : robot::GripperAction::Open, seq);
   }
@@ -57,6 +63,8 @@ void SerialRobot::onState(const robot::RobotState& s) {
     feedback_.odometry = integrateUnicycle(feedback_.odometry, 0.5 * (dl + dr),
                                            (dl - dr) / model_.wheel_base, 1.0);
     robot_time_ += double(std::uint32_t(s.time_us - last_time_us_)) * 1e-6;  // wraps
+  } else {
+    robot_time_ = double(s.time_us) * 1e-6;
   }
   last_ticks_[0] = s.left_ticks;
   last_ticks_[1] = s.right_ticks;

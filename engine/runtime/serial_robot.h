@@ -22,7 +22,12 @@ class SerialRobot : public Robot {
   void stop() override;
   RobotFeedback feedback() const override;
   QString describe() const override;
-  // Robot time of the last state (s), for replaying a scenario in step with the robot.
+  robot::LinkStats linkStats() const override { return link_.stats(); }
+  // Where the robot stands when the run starts, in {W} (default: the origin). The odometry in
+  // feedback() starts there, as the simulated robot's does. Call before start().
+  void setStartPose(const BasePose& start) { feedback_.odometry = start; }
+  // Robot clock of the last state (s, unwrapped), for a scenario's target motion in step with
+  // the simulated robot (robot-sim's world time is its clock).
   double robotTime() const;
   robot::SerialLink& link() { return link_; }
 

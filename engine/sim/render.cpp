@@ -94,37 +94,54 @@ struct Range {
   bool contains(int i, int j) const { return i >= i0 && i <= i1 && j >= j0 && j <= j1; }
 };
 
+// The pixel corners near the image of a box: the projection of its part in front of the camera
+// plane (the corners in front and the points where its edges cross z = kNear), 2 px margin.
 Range projectBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Pose& cMw,
                  const CameraModel& cam) {
-  Range r;
+  constexpr double kNear = 1e-6;  // m
+  std::array<Eigen::Vector3d, 8> pc;
+  for (int k = 0; k < 8; ++k)
+    pc[k] = cMw * Eigen::Vector3d(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(),
+                                  k & 4 ? hi.z() : lo.z());
   double u0 = kInf, u1 = -kInf, v0 = kInf, v1 = -kInf;
-  int behind = 0;
+  auto add = [&](const Eigen::Vector3d& p) {
+    const double u = cam.cx + cam.lx * p.x() / p.z(), v = cam.cy + cam.ly * p.y() / p.z();
+    u0 = std::min(u0, u);
+    u1 = std::max(u1, u);
+    v0 = std::min(v0, v);
+    v1 = std::max(v1, v);
+  };
   for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3d p(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(),
-                            k & 4 ? hi.z() : lo.z());
-    const Eigen::Vector3d pc = cMw * p;
-    if (pc.z() <= 1e-6) {
-      ++behind;
-      continue;
+    if (pc[k].z() > kNear) add(pc[k]);
+    for (int bit = 1; bit < 8; bit <<= 1) {  // the edges from corner k to a corner with that bit
+      if (k & bit) continue;
+      const Eigen::Vector3d &a = pc[k], &b = pc[k | bit];
+      if ((a.z() > kNear) != (b.z() > kNear)) add(a + (kNear - a.z()) / (b.z() - a.z()) * (b - a));
     }
-    u0 = std::min(u0, cam.cx + cam.lx * pc.x() / pc.z());
-    u1 = std::max(u1, cam.cx + cam.lx * pc.x() / pc.z());
-    v0 = std::min(v0, cam.cy + cam.ly * pc.y() / pc.z());
-    v1 = std::max(v1, cam.cy + cam.ly * pc.y() / pc.z());
   }
-  if (behind == 8) return r;
-  if (behind > 0) return {0, cam.width, 0, cam.height};  // straddles the camera plane
+  if (!(u0 <= u1) || !(v0 <= v1)) return Range{};  // wholly behind the camera
+  if (u1 < -2 || u0 > cam.width + 1 || v1 < -2 || v0 > cam.height + 1) return Range{};
   // Corner (i, j) sits at pixel coordinates (i - 0.5, j - 0.5); keep a margin of 2 px.
   auto clampi = [](double x, int lo_i, int hi_i) {
     return int(std::clamp(x, double(lo_i), double(hi_i)));
   };
+  Range r;
   r.i0 = clampi(std::floor(u0 - 1.5), 0, cam.width);
   r.i1 = clampi(std::ceil(u1 + 2.5), 0, cam.width);
   r.j0 = clampi(std::floor(v0 - 1.5), 0, cam.height);
   r.j1 = clampi(std::ceil(v1 + 2.5), 0, cam.height);
-  if (u1 < -2 || u0 > cam.width + 1 || v1 < -2 || v0 > cam.height + 1) return Range{};
   return r;
 }
+
+// One row of pixel corners: the full sample where a ray was traced, and every corner's key and
+// plain value (Tracer::cornerKey).
+struct CornerRow {
+  std::vector<uint8_t> traced;
+  std::vector<Sample> full;  // where traced
+  std::vector<uint64_t> key;
+  std::vector<float> value;
+  explicit CornerRow(int n) : traced(n), full(n), key(n), value(n) {}
+};
 
 // Per-frame constants and the ray cast itself. Rays: d_w(x, y) = base + x * dx + y * dy.
 class Tracer {
@@ -140,6 +157,7 @@ class Tracer {
     };
     light_ = l;
     floor_shade_ = lambert({0, -1, 0});
+    floor_rad_ = float(sc.floor.albedo) * floor_shade_;
     inv_floor_tile_ = 1.0 / sc.floor.tile;
     inv_wall_tile_ = 1.0 / sc.wall.look.tile;
     cap_shade_ = floor_shade_;
@@ -162,6 +180,7 @@ class Tracer {
       wall_tangent_ = {wall_n_.z(), 0, -wall_n_.x()};
       wall_shade_ = lambert(wall_n_);
     }
+    wall_rad_ = float(sc.wall.look.albedo) * wall_shade_;
     for (size_t k = 0; k < sc.boxes.size(); ++k) {
       std::array<float, 6> shades;  // faces -x, +x, -y, +y, -z, +z
       for (int a = 0; a < 3; ++a)
@@ -252,40 +271,107 @@ class Tracer {
     return s;
   }
 
-  // Corner samples of one row (pixel y) where only the floor, wall and background can appear:
-  // the same result as trace(ray(i - 0.5, y), false, 0) for i in [i0, i1), lean.
-  void backgroundRow(double y, int i0, int i1, Sample* row) const {
-    const Eigen::Vector3d r0 = base_ + y * dy_;
+  // What the ray through pixel coordinates (x, y) meets where only the floor, wall and background
+  // can appear: the same result as trace(ray(x, y), false, 0), lean.
+  Sample background(double x, double y) const {
+    // Summed as ray(x, y) would be for the row first (base + y dy) + x dx, as the rows were.
+    const double dX = (base_.x() + y * dy_.x()) + x * dx_.x();
+    const double dY = (base_.y() + y * dy_.y()) + x * dx_.y();
+    const double dZ = (base_.z() + y * dy_.z()) + x * dx_.z();
     const double floor_num = sc_.floor_y - o_.y();
-    const bool floor_ok = floor_num > 0, wall_ok = sc_.wall.enabled && wall_side_ > 0;
-    const float floor_albedo = float(sc_.floor.albedo), wall_albedo = float(sc_.wall.look.albedo);
-    const float floor_rad = floor_albedo * floor_shade_, wall_rad = wall_albedo * wall_shade_;
-    for (int i = i0; i < i1; ++i) {
-      const double x = i - 0.5;
-      const double dX = r0.x() + x * dx_.x(), dY = r0.y() + x * dx_.y(), dZ = r0.z() + x * dx_.z();
-      const double tf = floor_ok && dY > 0 ? floor_num / dY : kInf;
-      const double nd = wall_n_.x() * dX + wall_n_.z() * dZ;
-      const double tw = wall_ok && nd < 0 ? -wall_side_ / nd : kInf;
-      Sample& s = row[i];
-      if (tf <= tw && tf < kInf) {
-        s.id = kFloor;
-        s.albedo = floor_albedo;
-        s.radiance = floor_rad;
-        s.s = std::clamp((o_.x() + tf * dX) * inv_floor_tile_, -kMaxTexture, kMaxTexture);
-        s.t = std::clamp((o_.z() + tf * dZ) * inv_floor_tile_, -kMaxTexture, kMaxTexture);
-      } else if (tw < kInf) {
-        s.id = kWall;
-        s.albedo = wall_albedo;
-        s.radiance = wall_rad;
-        const double px = o_.x() + tw * dX, pz = o_.z() + tw * dZ;
-        s.s = std::clamp((wall_tangent_.x() * px + wall_tangent_.z() * pz) * inv_wall_tile_,
-                         -kMaxTexture, kMaxTexture);
-        s.t = std::clamp((o_.y() + tw * dY) * inv_wall_tile_, -kMaxTexture, kMaxTexture);
-      } else {
-        s.id = kSky;
-        s.albedo = s.radiance = float(sc_.background_albedo);
-        s.s = s.t = 0;
+    const double tf = floor_num > 0 && dY > 0 ? floor_num / dY : kInf;
+    const double nd = wall_n_.x() * dX + wall_n_.z() * dZ;
+    const double tw = sc_.wall.enabled && wall_side_ > 0 && nd < 0 ? -wall_side_ / nd : kInf;
+    Sample s;
+    if (tf <= tw && tf < kInf) {
+      s.id = kFloor;
+      s.albedo = float(sc_.floor.albedo);
+      s.radiance = floor_rad_;
+      s.s = std::clamp((o_.x() + tf * dX) * inv_floor_tile_, -kMaxTexture, kMaxTexture);
+      s.t = std::clamp((o_.z() + tf * dZ) * inv_floor_tile_, -kMaxTexture, kMaxTexture);
+    } else if (tw < kInf) {
+      s.id = kWall;
+      s.albedo = float(sc_.wall.look.albedo);
+      s.radiance = wall_rad_;
+      const double px = o_.x() + tw * dX, pz = o_.z() + tw * dZ;
+      s.s = std::clamp((wall_tangent_.x() * px + wall_tangent_.z() * pz) * inv_wall_tile_,
+                       -kMaxTexture, kMaxTexture);
+      s.t = std::clamp((o_.y() + tw * dY) * inv_wall_tile_, -kMaxTexture, kMaxTexture);
+    } else {
+      s.id = kSky;
+      s.albedo = s.radiance = float(sc_.background_albedo);
+    }
+    return s;
+  }
+
+  // The key and plain value of sample q at corner (i, j): corners on the same floor or wall
+  // checker square share a key (a pixel with four such corners is that square's plain value), so
+  // do sky corners; any other corner gets a key no other corner of its pixels has (bit 63, its
+  // column and row parity).
+  void cornerKey(const Sample& q, int i, int j, uint64_t& key, float& value) const {
+    constexpr double kCellLimit = double(1 << 28);  // |cell index| < 2^28: 29 bits hold it
+    constexpr uint64_t m29 = (uint64_t(1) << 29) - 1;
+    key = (uint64_t(1) << 63) | (uint64_t(i) << 1) | uint64_t(j & 1);
+    value = 0;
+    if (q.id == kSky) {
+      key = kSky;
+      value = q.radiance;
+      return;
+    }
+    if ((q.id != kFloor && q.id != kWall) || !(std::abs(q.s) < kCellLimit) ||
+        !(std::abs(q.t) < kCellLimit))
+      return;
+    int64_t cs = int64_t(q.s), ct = int64_t(q.t);  // floor(s), floor(t)
+    cs -= double(cs) > q.s;
+    ct -= double(ct) > q.t;
+    key = uint64_t(q.id) | (uint64_t(cs) & m29) << 3 | (uint64_t(ct) & m29) << 32;
+    // squareWave(s) * squareWave(t): +1 when floor(s) and floor(t) have the same parity.
+    const float c = float(q.id == kFloor ? sc_.floor.contrast : sc_.wall.look.contrast);
+    value = q.radiance * (1 + (((cs ^ ct) & 1) ? -c : c));
+  }
+
+  // Keys and values of the corners [a, b) of corner row j that see only the floor, wall or
+  // background. Along a row the floor (and the wall) is seen on one interval, where its texture
+  // coordinates are monotonic (ratios of linear functions of the column): two corners on the
+  // same checker square have every corner between them on it. So the row is walked in strides,
+  // filling runs between equal plane keys and bisecting where the key changes.
+  void backgroundKeys(int j, int a, int b, uint64_t* key, float* value) const {
+    constexpr int kStride = 16;
+    const double y = j - 0.5;
+    auto at = [&](int i) { cornerKey(background(i - 0.5, y), i, j, key[i], value[i]); };
+    auto plane = [](uint64_t k) { return (k & 7) == kFloor || (k & 7) == kWall; };
+    if (a >= b) return;
+    at(a);
+    int i = a;
+    while (i + 1 < b) {
+      const int e = std::min(i + kStride, b - 1);
+      at(e);
+      if (key[e] == key[i] && plane(key[i]) && !(key[i] >> 63)) {
+        std::fill(key + i + 1, key + e, key[i]);
+        std::fill(value + i + 1, value + e, value[i]);
+        i = e;
+        continue;
       }
+      if (!plane(key[i]) || key[i] >> 63) {  // not a plane: corner by corner
+        at(i + 1);
+        ++i;
+        continue;
+      }
+      // key[i] holds on [i, m), not at m: find m in (i, e] by bisection, fill [i, m).
+      int lo = i, hi = e;  // key(lo) == key[i], key(hi) != key[i]
+      const uint64_t k = key[i];
+      const float v = value[i];
+      while (hi - lo > 1) {
+        const int mid = (lo + hi) / 2;
+        at(mid);
+        if (key[mid] == k)
+          lo = mid;
+        else
+          hi = mid;
+      }
+      std::fill(key + i + 1, key + hi, k);
+      std::fill(value + i + 1, value + hi, v);
+      i = hi;  // key[hi] is known (from the stride's end or the bisection)
     }
   }
 
@@ -408,7 +494,7 @@ class Tracer {
   bool inside_can_ = false;
   Eigen::Vector3d wall_n_ = Eigen::Vector3d::Zero(), wall_tangent_ = Eigen::Vector3d::Zero();
   double wall_side_ = 0;
-  float floor_shade_ = 1, cap_shade_ = 1, wall_shade_ = 1;
+  float floor_shade_ = 1, cap_shade_ = 1, wall_shade_ = 1, floor_rad_ = 0, wall_rad_ = 0;
   double inv_floor_tile_ = 1, inv_wall_tile_ = 1;
   std::vector<std::array<float, 6>> box_shades_;
   Range can_range_;
@@ -431,13 +517,13 @@ std::vector<Eigen::Vector2d> pixelPattern(int aa) {
 void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& pattern, double weight,
                      cv::Mat& acc) {
   const int W = acc.cols, H = acc.rows;
-  std::vector<Sample> top(W + 1), bottom(W + 1);
+  CornerRow top(W + 1), bottom(W + 1);
   const Range& can = tr.canRange();
   const std::vector<Range>& boxes = tr.boxRanges();
   std::vector<int> active;  // boxes whose range covers the current corner row
-  auto cornerRow = [&](int j, std::vector<Sample>& row) {
+  auto cornerRow = [&](int j, CornerRow& row) {
     const double y = j - 0.5;
-    tr.backgroundRow(y, 0, W + 1, row.data());
+    std::fill(row.traced.begin(), row.traced.end(), 0);
     // Where the can or a box may be, cast the full ray (testing only what may be there).
     int i0 = W + 1, i1 = -1;
     if (j >= can.j0 && j <= can.j1) i0 = can.i0, i1 = can.i1;
@@ -448,20 +534,39 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
         i0 = std::min(i0, boxes[k].i0);
         i1 = std::max(i1, boxes[k].i1);
       }
-    for (int i = i0; i <= i1; ++i) {
+    int from = 0;  // start of the current stretch of background corners
+    for (int i = std::max(i0, 0); i <= std::min(i1, W); ++i) {
       uint32_t mask = 0;
       for (int k : active) mask |= uint32_t(i >= boxes[k].i0 && i <= boxes[k].i1) << k;
       const bool with_can = i >= can.i0 && i <= can.i1 && j >= can.j0 && j <= can.j1;
-      if (mask || with_can) row[i] = tr.trace(tr.ray(i - 0.5, y), with_can, mask);
+      if (!mask && !with_can) continue;
+      tr.backgroundKeys(j, from, i, row.key.data(), row.value.data());
+      from = i + 1;
+      row.full[i] = tr.trace(tr.ray(i - 0.5, y), with_can, mask);
+      row.traced[i] = 1;
+      tr.cornerKey(row.full[i], i, j, row.key[i], row.value[i]);
     }
+    tr.backgroundKeys(j, from, W + 1, row.key.data(), row.value.data());
   };
   cornerRow(0, top);
   const double inv_n = 1.0 / double(pattern.size());
+  const float fweight = float(weight);
   for (int j = 0; j < H; ++j) {
     cornerRow(j + 1, bottom);
     float* out = acc.ptr<float>(j);
+    const uint64_t *kt = top.key.data(), *kb = bottom.key.data();
     for (int i = 0; i < W; ++i) {
-      const Sample &a = top[i], &b = top[i + 1], &c = bottom[i], &d = bottom[i + 1];
+      // Four corners on one checker square of the floor or wall: that square's value.
+      const uint64_t k = kt[i];
+      if (k == kt[i + 1] && k == kb[i] && k == kb[i + 1]) {
+        out[i] += fweight * top.value[i];
+        continue;
+      }
+      auto corner = [&](const CornerRow& row, int ci, int cj) {
+        return row.traced[ci] ? row.full[ci] : tr.background(ci - 0.5, cj - 0.5);
+      };
+      const Sample a = corner(top, i, j), b = corner(top, i + 1, j), c = corner(bottom, i, j + 1),
+                   d = corner(bottom, i + 1, j + 1);
       double v;
       const bool same = a.id == b.id && a.id == c.id && a.id == d.id;
       if (same && (a.id == kFloor || a.id == kWall)) {
@@ -612,6 +717,7 @@ RenderOptions RenderOptions::fromParams(const ParamSet& p) {
   o.offset = p.get("render.offset");
   o.noise_sigma = p.get("render.noise_sigma");
   o.blur_samples = p.getInt("render.motion_blur_samples");
+  o.exposure_fraction = p.get("render.exposure_fraction");
   o.aa = p.getInt("render.aa");
   return o;
 }
@@ -632,7 +738,7 @@ const char* renderStatusText(RenderStatus s) {
 
 RenderStatus Renderer::renderRadiance(const RenderScene& scene, const CameraModel& cam,
                                       const Pose& wMc, const RenderOptions& opt, cv::Mat& out,
-                                      const Pose* wMc_open) {
+                                      const Pose* wMc_prev) {
   if (!validSize(cam)) {
     out.release();
     return RenderStatus::BadCamera;
@@ -641,15 +747,18 @@ RenderStatus Renderer::renderRadiance(const RenderScene& scene, const CameraMode
   const float black = std::isfinite(opt.offset) ? float(std::clamp(opt.offset, 0.0, 255.0)) : 0.f;
   out.setTo(0);
   if (!validCamera(cam)) return RenderStatus::BadCamera;
-  if (!validPose(wMc) || (wMc_open && !validPose(*wMc_open))) return RenderStatus::BadPose;
+  if (!validPose(wMc) || (wMc_prev && !validPose(*wMc_prev))) return RenderStatus::BadPose;
   if (!checkScene(scene).empty() || !std::isfinite(opt.gain) || !std::isfinite(opt.offset))
     return RenderStatus::BadScene;
   const int aa = std::clamp(opt.aa, 1, 16);
   const auto pattern = pixelPattern(aa);
-  const int frames = wMc_open ? std::clamp(opt.blur_samples, 1, 64) : 1;
+  const int frames = wMc_prev ? std::clamp(opt.blur_samples, 1, 64) : 1;
+  const double exposure =
+      std::isfinite(opt.exposure_fraction) ? std::clamp(opt.exposure_fraction, 0.0, 1.0) : 0.0;
   for (int k = 0; k < frames; ++k) {
-    // Sub-frame k at the middle of its 1/frames slice of the exposure.
-    const Pose pose = frames == 1 ? wMc : interpolate(*wMc_open, wMc, (k + 0.5) / frames);
+    // Sub-frame k at the middle of its 1/frames slice of the exposure, which ends at wMc.
+    const double s = 1 - exposure + exposure * (k + 0.5) / frames;
+    const Pose pose = frames == 1 ? wMc : interpolate(*wMc_prev, wMc, s);
     accumulateFrame(Tracer(scene, cam, pose), pattern, opt.gain / frames, out);
   }
   out += black;
@@ -658,8 +767,8 @@ RenderStatus Renderer::renderRadiance(const RenderScene& scene, const CameraMode
 
 RenderStatus Renderer::render(const RenderScene& scene, const CameraModel& cam, const Pose& wMc,
                               const RenderOptions& opt, std::mt19937& rng, cv::Mat& out,
-                              const Pose* wMc_open) {
-  const RenderStatus st = renderRadiance(scene, cam, wMc, opt, accum_, wMc_open);
+                              const Pose* wMc_prev) {
+  const RenderStatus st = renderRadiance(scene, cam, wMc, opt, accum_, wMc_prev);
   if (accum_.empty()) {
     out.release();
     return st;

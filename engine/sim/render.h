@@ -83,7 +83,8 @@ struct RenderOptions {
   double gain = 230.0;       // grey levels per unit radiance
   double offset = 10.0;      // grey level of radiance 0 (black level)
   double noise_sigma = 2.0;  // Gaussian sensor noise, grey levels
-  int blur_samples = 1;      // sub-frames averaged between the shutter-open and -close poses
+  int blur_samples = 1;      // sub-frames averaged over the exposure (1: no motion blur)
+  double exposure_fraction = 1.0 / 3;  // shutter open time / frame interval, 0..1
   int aa = 4;                // edge pixels get aa x aa samples (n-rooks pattern: aa^2 positions)
   static RenderOptions fromParams(const ParamSet& p);
 };
@@ -95,17 +96,19 @@ const char* renderStatusText(RenderStatus s);
 class Renderer {
  public:
   // Renders the scene seen from wMc into `out` (CV_8UC1, cam.height x cam.width). With
-  // opt.blur_samples > 1 and wMc_open given, averages sub-frames at poses interpolated from
-  // wMc_open (shutter opens) to wMc (shutter closes). Takes two values from rng per frame to seed
-  // the frame's noise (deterministic for a seed). On bad input returns the reason and an
-  // all-black frame (an empty one if the camera size is unusable).
+  // opt.blur_samples > 1 and wMc_prev (the camera pose at the previous frame) given, the shutter
+  // is open over the last opt.exposure_fraction of the frame interval: averages sub-frames at
+  // poses interpolated (slerp, lerp) from wMc_prev to wMc over that stretch, ending at wMc.
+  // Takes two values from rng per frame to seed the frame's noise (deterministic for a seed).
+  // On bad input returns the reason and an all-black frame (an empty one if the camera size is
+  // unusable).
   RenderStatus render(const RenderScene& scene, const CameraModel& cam, const Pose& wMc,
                       const RenderOptions& opt, std::mt19937& rng, cv::Mat& out,
-                      const Pose* wMc_open = nullptr);
+                      const Pose* wMc_prev = nullptr);
   // The noise-free radiance image (CV_32FC1, grey levels before noise and rounding).
   RenderStatus renderRadiance(const RenderScene& scene, const CameraModel& cam, const Pose& wMc,
                               const RenderOptions& opt, cv::Mat& out,
-                              const Pose* wMc_open = nullptr);
+                              const Pose* wMc_prev = nullptr);
 
  private:
   cv::Mat accum_;

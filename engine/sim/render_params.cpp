@@ -11,8 +11,9 @@ std::vector<ParamDef> renderParams() {
       real("render.noise_sigma", "grey", 2.0, 0, 50, "Gaussian sensor noise, standard deviation"),
       integer("render.motion_blur_samples", "", 1, 1, 64,
               "Sub-frames averaged over the exposure (1: no motion blur)"),
-      real("render.exposure", "s", 0.01, 0, 0.2,
-           "Shutter open time: motion blur spans the camera motion over it", "ms", 1000),
+      real("render.exposure_fraction", "", 1.0 / 3, 0, 1,
+           "Shutter open time / frame interval: motion blur spans the camera motion over the "
+           "last this much of the interval (1/3: 11 ms at 30 fps)"),
       integer("render.aa", "", 4, 1, 16,
               "Edge pixels get aa x aa samples (n-rooks: edges located to 1/aa^2 px)"),
       real("render.floor_albedo", "", 0.35, 0, 1, "Floor reflectance (mean)"),

@@ -6,6 +6,10 @@
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cstdio>
+#include <cstdlib>
+static const bool kDbg = std::getenv("VISDEBUG") != nullptr;
+#define DBG(...) do { if (kDbg) std::fprintf(stderr, __VA_ARGS__); } while (0)
 namespace visgrasp::vision {
 
 namespace {
@@ -260,8 +264,13 @@ void Detector::binarise(const cv::Mat& g) {
   std::vector<unsigned char>& trow = trow_;
   for (int ty = 0; ty < th; ++ty) {
     const short* t = thr_.ptr<short>(ty);
+    const unsigned char* mn0 = tmin_.ptr<unsigned char>(ty);
+    const unsigned char* mx0 = tmax_.ptr<unsigned char>(ty);
     for (int tx = 0; tx < tw; ++tx) {
-      const unsigned char v = static_cast<unsigned char>(std::clamp<int>(t[tx], 0, 255));
+      unsigned char v = static_cast<unsigned char>(std::clamp<int>(t[tx], 0, 255));
+      // A tile without an edge of its own is one colour (no noise speckle where a flat
+      // background lies at the neighbourhood's threshold).
+      if (mx0[tx] - mn0[tx] < cfg_.min_contrast) v = (mn0[tx] + mx0[tx]) / 2 > t[tx] ? 0 : 255;
       std::fill(trow.begin() + tx * T, trow.begin() + std::min(W, tx * T + T), v);
     }
     for (int y = ty * T; y < std::min(H, ty * T + T); ++y) {
@@ -327,14 +336,17 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
   for (int k = 0; k < ncol; ++k) {
     const auto& r = columns_[k];
     const int n = static_cast<int>(r.size());
-    for (int i = 1; i + 1 < n; ++i) {
+    for (int i = 0; i < n; ++i) {
       if (r[i].white) continue;
-      // Near: a black bar (maybe B W B: a stripe) between white runs.
+      // Near: a black bar (maybe B W B: a stripe) between white runs, or running off the
+      // image (up close its curved edge leaves the image in the middle columns).
       for (int span : {1, 3}) {
-        if (i + span >= n) break;
+        if (i + span > n) break;
+        const bool top_cut = i == 0, bottom_cut = i + span == n;
+        if (top_cut && bottom_cut) break;
         const int top = r[i].start, bottom = r[i + span - 1].end();
         if (bottom - top < cfg_.min_near_height) continue;
-        if (r[i - 1].length < 2 || r[i + span].length < 2) continue;
+        if ((!top_cut && r[i - 1].length < 2) || (!bottom_cut && r[i + span].length < 2)) continue;
         if (span == 3) {
           const double frac = double(r[i + 1].length) / (bottom - top);
           if (frac < 0.2 || frac > 0.9) continue;
@@ -347,8 +359,12 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         near_hits.push_back(h);
       }
       // Far: V1..V5, V3 maybe split by stripes (or their ragged edges) into 3 or 5 runs.
+      // Up close the pattern's curved top (bottom) edge may leave the image in the middle
+      // columns: V1 (V5) then touches the image border and is read as V5 (V1), since V1 = V5.
       for (int span : {5, 7, 9}) {
-        if (i + span >= n) break;
+        if (i + span > n) break;
+        const bool top_cut = i == 0, bottom_cut = i + span == n;
+        if (top_cut && bottom_cut) break;
         std::array<double, 5> v;
         int e[6];
         e[0] = r[i].start;
@@ -361,6 +377,13 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
           int white = 0;
           for (int j = i + 3; j < i + span - 3; j += 2) white += r[j].length;
           if (white > 0.9 * (e[3] - e[2])) continue;
+        }
+        if (top_cut) {
+          if (e[1] - e[0] > (1 + cfg_.code.v15) * (e[5] - e[4])) continue;
+          e[0] = e[1] - (e[5] - e[4]);
+        } else if (bottom_cut) {
+          if (e[5] - e[4] > (1 + cfg_.code.v15) * (e[1] - e[0])) continue;
+          e[5] = e[4] + (e[1] - e[0]);
         }
         if (e[5] - e[0] < cfg_.min_far_height) continue;
         for (int j = 0; j < 5; ++j) v[j] = e[j + 1] - e[j];
@@ -441,56 +464,111 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
 
 }  // namespace
 
-// Sub-pixel silhouettes (grey-level crossings in rows) and top/bottom edges (crossings in
-// columns, extrapolated to the silhouette along the ellipse the circle projects to).
+namespace {
+
+// Sub-pixel step-edge position along samples g[0..3] (stride apart) that run from a pixel fully
+// at level `from` to one fully at level `to`: the box-filtered step puts the edge where the
+// summed coverage says (exact for an area-sampled edge, and the noise of four pixels averages).
+// Returns the offset of the edge from sample 0's centre, in samples.
+double edgeOffset(const unsigned char* g, int stride, double from, double to) {
+  double cover = 0;
+  for (int i = 0; i < 4; ++i) cover += (g[i * stride] - to) / (from - to);
+  return std::clamp(cover, 0.0, 4.0) - 0.5;
+}
+
+// Least squares v = c0 + c1 f1 + c2 f2 (c2 = 0 when `three` is false); false if degenerate.
+bool fitCurve(const std::vector<std::array<double, 3>>& pts, bool three, double c[3]) {
+  double A[3][3] = {}, r[3] = {};
+  const int m = three ? 3 : 2;
+  for (const auto& p : pts) {
+    const double f[3] = {1, p[0], p[1]};
+    for (int i = 0; i < m; ++i) {
+      r[i] += f[i] * p[2];
+      for (int j = 0; j < m; ++j) A[i][j] += f[i] * f[j];
+    }
+  }
+  // Gaussian elimination with partial pivoting (m <= 3).
+  int idx[3] = {0, 1, 2};
+  for (int col = 0; col < m; ++col) {
+    int piv = col;
+    for (int i = col + 1; i < m; ++i)
+      if (std::abs(A[i][col]) > std::abs(A[piv][col])) piv = i;
+    if (std::abs(A[piv][col]) < 1e-9) return false;
+    std::swap(A[piv], A[col]);
+    std::swap(r[piv], r[col]);
+    for (int i = col + 1; i < m; ++i) {
+      const double q = A[i][col] / A[col][col];
+      for (int j = col; j < m; ++j) A[i][j] -= q * A[col][j];
+      r[i] -= q * r[col];
+    }
+  }
+  (void)idx;
+  for (int i = m - 1; i >= 0; --i) {
+    double v = r[i];
+    for (int j = i + 1; j < m; ++j) v -= A[i][j] * c[j];
+    c[i] = v / A[i][i];
+  }
+  if (!three) c[2] = 0;
+  return true;
+}
+
+}  // namespace
+
+// Sub-pixel corners: silhouette lines fitted to the grey-level step edges of the band rows, and
+// the band's top (bottom) edge measured in columns (its step between the local black and white
+// levels of the same column) and extrapolated to the silhouette along the ellipse the circle
+// projects to; each corner is the intersection of the two.
 bool Detector::refineBox(Box& box) const {
   const cv::Mat& g = grey_;
   const int W = g.cols, H = g.rows;
   const int reach = cfg_.scan_step + 4;
-  auto crossing = [&](double g0, double g1, double t) {
-    const double d = g1 - g0;
-    return std::abs(d) < 1e-9 ? 0.5 : std::clamp((t - g0) / d, 0.0, 1.0);
-  };
-  // Silhouette points: from inside (u0) step outwards until the binarised colour changes.
+  const int stride = static_cast<int>(g.step[0]);
+  // Silhouette points: the strongest step going outwards from inside (u0) in each row, placed
+  // by edgeOffset between the band's level inside and the background's level outside. Rows of
+  // black bands are preferred (a white band's shading falls off toward the limb).
   auto silhouette = [&](const std::vector<int>& rows, double u0, int dir, double* a, double* b) {
-    std::vector<cv::Point2d> pts;
+    std::vector<cv::Point2d> dark, light;
     for (int y : rows) {
       if (y < 0 || y >= H) continue;
-      const unsigned char* bin = bin_.ptr<unsigned char>(y);
       const unsigned char* p = g.ptr<unsigned char>(y);
-      int x = static_cast<int>(std::lround(u0)) - 2 * dir;
-      if (x < 1 || x >= W - 1) continue;
-      const unsigned char c = bin[x];
-      for (int s = 0; s < reach + 2; ++s, x += dir) {
-        const int nx = x + dir;
-        if (nx < 0 || nx >= W) break;
-        if (bin[nx] != c) {
-          const double t = threshAt(x, y);
-          pts.emplace_back(x + dir * crossing(p[x], p[nx], t), y);
-          break;
-        }
+      const int x0 = static_cast<int>(std::lround(u0)) - 2 * dir;
+      int best = -1, bestd = 0;
+      for (int s = 0; s < reach + 2; ++s) {
+        const int x = x0 + dir * s, nx = x + dir;
+        if (x - 3 * dir < 0 || x - 3 * dir >= W || x + 4 * dir < 0 || x + 4 * dir >= W) break;
+        const int d = std::abs(p[nx] - p[x]);
+        if (d > bestd) bestd = d, best = x;
       }
+      if (best < 0) continue;
+      const double in = 0.5 * (p[best - 2 * dir] + p[best - 3 * dir]);
+      const double outl = 0.5 * (p[best + 3 * dir] + p[best + 4 * dir]);
+      if (std::abs(in - outl) < cfg_.min_contrast) continue;
+      const double off = edgeOffset(p + best - dir, dir, in, outl);
+      const cv::Point2d q(best - dir + dir * off, y);
+      (in < outl ? dark : light).push_back(q);
     }
-    return fitLine(pts, a, b);
+    if (dark.size() >= 4) return fitLine(dark, a, b);
+    dark.insert(dark.end(), light.begin(), light.end());
+    return fitLine(dark, a, b);
   };
   double aL = box.uL, bL = 0, aR = box.uR, bR = 0;
   if (!silhouette(box.rowsL, box.uL, -1, &aL, &bL)) aL = box.uL, bL = 0;
   if (!silhouette(box.rowsR, box.uR, +1, &aR, &bR)) aR = box.uR, bR = 0;
-  // Horizontal edge near a side: track from the silhouette inwards, fit v = v_t + s g(delta).
-  auto edge = [&](double v0, bool top, int side, double* vt) {
-    const double vL = v0;
-    const double uS = side < 0 ? aL + bL * vL : aR + bR * vL;
-    const double half = 0.5 * ((aR + bR * vL) - (aL + bL * vL));
+  // Horizontal edge near a side: tracked from the silhouette inwards; in each column the edge
+  // lies between the black level (black_off rows from it) and the white level (white_off rows);
+  // fitted with the ellipse v = v_t + s sqrt(delta (2 half - delta)) (+ k delta for its tilt).
+  auto edge = [&](double v0, bool top, int side, int black_off, int white_off, double* vt) {
+    const double uS = side < 0 ? aL + bL * v0 : aR + bR * v0;
+    const double half = 0.5 * ((aR + bR * v0) - (aL + bL * v0));
     if (!(half > 2)) return false;
-    double n = 0, sg = 0, sv = 0, sgg = 0, sgv = 0;
+    std::vector<std::array<double, 3>> pts;
     double v = v0;
     const int first = static_cast<int>(std::ceil(uS - side * 1.5));
     for (int i = 0;; ++i) {
       const int x = first - side * i;
       const double delta = (x - uS) * -side;
-      if (delta > 0.8 * half) break;
-      if (x < 0 || x >= W) break;
-      // find the transition nearest v within +-3 px
+      if (delta > 0.6 * half || x < 0 || x >= W) break;
+      // the transition nearest v within +-3 px
       int best = -1;
       double bestd = 1e9;
       for (int y = static_cast<int>(v) - 3; y <= static_cast<int>(v) + 4; ++y) {
@@ -505,28 +583,27 @@ bool Detector::refineBox(Box& box) const {
         if (i > 3) break;
         continue;
       }
-      const double t = threshAt(x, best);
-      const double ve =
-          best - 1 + crossing(g.at<unsigned char>(best - 1, x), g.at<unsigned char>(best, x), t);
+      const int yb = best + black_off, yw = best + white_off;
+      if (best - 2 < 0 || best + 2 >= H || yb < 0 || yb >= H || yw < 0 || yw >= H) continue;
+      const double black = g.at<unsigned char>(yb, x), white = g.at<unsigned char>(yw, x);
+      if (white - black < cfg_.min_contrast) continue;
+      const unsigned char* col = g.ptr<unsigned char>(best - 2) + x;
+      const double ve = best - 2 + (top ? edgeOffset(col, stride, white, black)
+                                        : edgeOffset(col, stride, black, white));
       v = ve;
-      const double gg = std::sqrt(std::max(0.0, delta * (2 * half - delta)));
-      n += 1, sg += gg, sv += ve, sgg += gg * gg, sgv += gg * ve;
+      pts.push_back({std::sqrt(std::max(0.0, delta * (2 * half - delta))), delta, ve});
     }
-    if (n < 3) return false;
-    const double den = n * sgg - sg * sg;
-    if (den < 1e-9) {
-      *vt = sv / n;
-      return true;
-    }
-    const double s = (n * sgv - sg * sv) / den;
-    *vt = (sv - s * sg) / n;
+    if (pts.size() < 3) return false;
+    double c[3];
+    if (!fitCurve(pts, pts.size() >= 8, c)) return false;
+    *vt = c[0];
     return true;
   };
   double vtl = box.topL, vtr = box.topR, vbl = box.botL, vbr = box.botR;
-  const bool ok_tl = edge(box.topL, true, -1, &vtl);
-  const bool ok_tr = edge(box.topR, true, +1, &vtr);
-  const bool ok_bl = edge(box.botL, false, -1, &vbl);
-  const bool ok_br = edge(box.botR, false, +1, &vbr);
+  const bool ok_tl = edge(box.topL, true, -1, box.top_black, box.top_white, &vtl);
+  const bool ok_tr = edge(box.topR, true, +1, box.top_black, box.top_white, &vtr);
+  const bool ok_bl = edge(box.botL, false, -1, box.bot_black, box.bot_white, &vbl);
+  const bool ok_br = edge(box.botR, false, +1, box.bot_black, box.bot_white, &vbr);
   box.tl = {aL + bL * vtl, vtl};
   box.tr = {aR + bR * vtr, vtr};
   box.bl = {aL + bL * vbl, vbl};
@@ -538,18 +615,27 @@ bool Detector::refineBox(Box& box) const {
 
 bool Detector::straightSide(const int* edges, int nbands, int x0, int dir) const {
   // Each band ends at the silhouette (all at one column, the can's side is a vertical line) or
-  // goes on past it (when the background has the band's colour); at least two must end.
-  const int W = bin_.cols, reach = std::max(1, cfg_.scan_step) + 4;
+  // goes on past it (when the background has the band's grey level); at least two must end.
+  // Read on the grey image: a background that binarises like the band still differs in grey.
+  const cv::Mat& g = grey_;
+  const int W = g.cols, reach = std::max(1, cfg_.scan_step) + 4;
+  if (x0 - dir < 0 || x0 - dir >= W) return false;
+  double level[8] = {}, black = 0, white = 0;
+  for (int b = 0; b < nbands; ++b) {
+    const unsigned char* row = g.ptr<unsigned char>((edges[b] + edges[b + 1]) / 2);
+    level[b] = 0.5 * (row[x0] + row[x0 - dir]);
+    (b % 2 ? white : black) += level[b];
+  }
+  const double contrast = white / (nbands / 2) - black / (nbands - nbands / 2);
+  if (!(contrast >= cfg_.min_contrast)) return false;
   double lo = 1e9, hi = -1e9;
   int ended = 0;
   for (int b = 0; b < nbands; ++b) {
-    const int y = (edges[b] + edges[b + 1]) / 2;
-    const unsigned char* row = bin_.ptr<unsigned char>(y);
-    const unsigned char c = row[x0];
+    const unsigned char* row = g.ptr<unsigned char>((edges[b] + edges[b + 1]) / 2);
     for (int s = 1; s <= reach; ++s) {
       const int x = x0 + dir * s;
       if (x < 0 || x >= W) break;
-      if (row[x] != c) {
+      if (std::abs(row[x] - level[b]) > 0.3 * contrast) {
         lo = std::min(lo, double(x)), hi = std::max(hi, double(x));
         ++ended;
         break;
@@ -568,15 +654,19 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     int x, y, cluster, fam;
   };
   std::vector<Corner> tls, brs;
+  auto reach = [&](Stage s) { out.far_stage = std::max(out.far_stage, s); };
+  if (!hits.empty()) reach(Stage::Hits);
   for (int c = 0; c < static_cast<int>(clusters.size()); ++c) {
     const auto& cl = clusters[c];
     if (cl.count < cfg_.min_columns) continue;
+    reach(Stage::Cluster);
     const ColumnHit& L = hits[cl.first];
     const ColumnHit& R = hits[cl.last];
     const int fam = L.family_index;
     if (cl.count * 2 < (R.k - L.k + 1)) continue;  // most columns across the can read the code
-    if (!straightSide(L.edges, 5, L.x, -1) || !straightSide(R.edges, 5, R.x, +1)) continue;
     if (cfg_.target_id >= 0 && cfg_.family.targets[fam].id != cfg_.target_id) continue;
+    if (!straightSide(L.edges, 5, L.x, -1) || !straightSide(R.edges, 5, R.x, +1)) continue;
+    reach(Stage::Sides);
     // SSD (3.1) around the scanned corner, then the thesis's code check from the corner.
     auto best = [&](int x0, int x1, int y0, int y1, bool tl) {
       int bs = 1 << 20, bx = -1, by = -1;
@@ -599,6 +689,8 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
         const int y0 = down ? y : 0, n = down ? H - y : y + 1;
         runLengths(bin_.ptr<unsigned char>(y0) + xx, n, static_cast<int>(bin_.step[0]), y0, runs);
         if (!down) std::reverse(runs.begin(), runs.end());
+        // The band edge may sit a pixel or two off the corner's row in the next columns.
+        if (!runs.empty() && runs[0].white && runs[0].length <= 3) runs.erase(runs.begin());
         // runs[0] should be V1 (down) or V5 (up); V3 may carry a stripe.
         for (int span : {5, 7, 9}) {
           if (static_cast<int>(runs.size()) < span || runs[0].white) continue;
@@ -609,11 +701,13 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
                double(runs[span - 1].length)};
           if (!down) std::reverse(v.begin(), v.end());
           const int m = matchFarCode(v, down, cfg_.family, cfg_.code, nullptr, fam);
+          DBG("   codeFrom x %d y %d down %d span %d: %.0f %.0f %.0f %.0f %.0f -> %d\n", xx, y, down, span, v[0], v[1], v[2], v[3], v[4], m);
           if (m == fam) return m;
         }
       }
       return -1;
     };
+    DBG("far cl x %d..%d y %d..%d: tl (%d,%d) ssd %d code %d | br (%d,%d) ssd %d code %d\n", L.x, R.x, L.edges[0], R.edges[5], t[0], t[1], t[2], codeFrom(t[0], t[1], true), b[0], b[1], b[2], codeFrom(b[0], b[1], false));
     if (t[0] >= 0 && t[2] <= cfg_.ssd_max && codeFrom(t[0], t[1], true) == fam) {
       tls.push_back({t[0], t[1], c, fam});
       out.candidates.push_back(
@@ -636,7 +730,8 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
       const TargetSpec& s = cfg_.family.targets[tls[i].fam];
       // Farther than far_max_distance the bands are too thin to trust: not searched.
       const double dm = std::max(cfg_.far_max_distance, 1.5 * s.radius());
-      if (w < cam_.lx * s.diameter / std::sqrt(dm * dm - s.radius() * s.radius()) || h < 2)
+      if (w < cam_.lx * s.diameter / std::sqrt(dm * dm - s.radius() * s.radius()) ||
+          h < cam_.ly * s.patternHeight() / dm)
         continue;
       const double rho = std::clamp(w / (2 * cam_.lx), 0.0, 0.9);  // ~ R / d for the factor
       const double expected =
@@ -644,7 +739,9 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
       const double err = std::abs((w / h) / expected - 1);
       if (err <= best_err) best_err = err, bi = i, bj = j;
     }
+  if (!tls.empty() && !brs.empty()) reach(Stage::Corners);
   if (bi < 0) return;
+  reach(Stage::Aspect);
   const auto& L = hits[clusters[tls[bi].cluster].first];
   const auto& Rh = hits[clusters[brs[bj].cluster].last];
   Box box;
@@ -652,10 +749,15 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
   box.uR = brs[bj].x + 0.5;
   box.topL = tls[bi].y - 0.5;
   box.botR = brs[bj].y + 0.5;
-  const auto& Lr = hits[clusters[brs[bj].cluster].first];
-  const auto& Rt = hits[clusters[tls[bi].cluster].last];
+  const auto& Lr = L;   // the left side's bottom
+  const auto& Rt = Rh;  // the right side's top
   box.topR = Rt.edges[0] - 0.5;
   box.botL = Lr.edges[5] - 0.5;
+  // The top edge: V1 (black) below it, V2 (white) below V1; the bottom: V5 above, V4 above V5.
+  box.top_black = std::max(1, (L.edges[1] - L.edges[0]) / 2);
+  box.top_white = (L.edges[1] - L.edges[0]) + std::max(1, (L.edges[2] - L.edges[1]) / 2);
+  box.bot_black = -std::max(1, (Rh.edges[5] - Rh.edges[4]) / 2) - 1;
+  box.bot_white = -(Rh.edges[5] - Rh.edges[4]) - std::max(1, (Rh.edges[4] - Rh.edges[3]) / 2) - 1;
   for (const ColumnHit* h : {&L, &Rh}) {
     std::vector<int>& rows = (h == &L) ? box.rowsL : box.rowsR;
     for (int band : {0, 1, 3, 4}) {
@@ -689,6 +791,9 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
 
 void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   const auto clusters = clusterHits(hits, 0, 1);
+  if (kDbg)
+    for (const auto& h : hits)
+      if (h.edges[1] - h.edges[0] > 100) DBG("nh x %d %d..%d\n", h.x, h.edges[0], h.edges[1]);
   const int r = cfg_.ssd_search, step = std::max(1, cfg_.scan_step);
   const int W = bin_.cols, H = bin_.rows;
   const TargetFamily& fam = cfg_.family;
@@ -702,8 +807,12 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   const int min_near_width =
       std::max(8, static_cast<int>(cam_.lx * 2 * r_max / std::sqrt(dmax * dmax - r_max * r_max)));
   int best_fam = -1;
+  auto reach = [&](Stage s) { out.near_stage = std::max(out.near_stage, s); };
+  if (!hits.empty()) reach(Stage::Hits);
   for (const auto& cl : clusters) {
     if (cl.count < std::max(3, cfg_.min_columns)) continue;
+    reach(Stage::Cluster);
+    reach(Stage::Sides);  // (no straight-side check for the bar)
     const ColumnHit& L = hits[cl.first];
     const ColumnHit& R = hits[cl.last];
     auto search = [&](int x0, int x1, int y0, int y1, bool tl) {
@@ -722,6 +831,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     const int uL = t[0], uR = b[0], vT = t[1], vB = b[1];
     const int w = uR - uL + 1, h = vB - vT + 1;
     if (w < min_near_width || h < cfg_.min_near_height) continue;
+    reach(Stage::Corners);
     out.candidates.push_back({Candidate::NearTopLeft, {double(uL), double(vT)}, -1});
     out.candidates.push_back({Candidate::NearBottomRight, {double(uR), double(vB)}, -1});
     // Three horizontal codes (up, centre, down) between the corners (3.3.2 step 1).
@@ -734,9 +844,18 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
       codes[c] = stripeRuns(runs_, uL + trim, uR - trim);
     }
     const double tol = std::max(2.0, cfg_.near_code_tolerance * w);
+    if (kDbg) {
+      DBG("near cand (%d,%d)-(%d,%d) trim %d tol %.1f\n", uL, vT, uR, vB, trim, tol);
+      for (int c = 0; c < 3; ++c) {
+        DBG("  row %d:", c);
+        for (const Run& q : codes[c]) DBG(" [%d,%d)", q.start, q.end());
+        DBG("\n");
+      }
+    }
     if (codes[1].size() < 2) continue;
     if (!nearCodesEqual(codes[0], codes[1], tol) && !nearCodesEqual(codes[2], codes[1], tol))
       continue;
+    reach(Stage::Codes);
     // Stripe count -> ID; the stripes must be regular.
     std::vector<double> centres;
     for (const Run& s : codes[1]) centres.push_back(s.start + 0.5 * (s.length - 1));
@@ -771,6 +890,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
         s.nearAspect() * cam_.lx / cam_.ly * std::sqrt(1 - rho * rho / (1 + rho * rho));
     const double err = std::abs((double(w) / h) / expected - 1);
     if (err > best_err) continue;
+    reach(Stage::Aspect);
     best_err = err;
     best_fam = fi;
     Box box;
@@ -787,6 +907,11 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     const int gap = std::max(1, margin - 1);
     const int v2 = static_cast<int>(h * s.bands[1] / s.bands[2]);
     const int v4 = static_cast<int>(h * s.bands[3] / s.bands[2]);
+    // V3's top: its black margin below, V2 (white) above; its bottom: margin above, V4 below.
+    box.top_black = std::max(1, margin / 2);
+    box.top_white = -std::max(1, v2 / 2);
+    box.bot_black = -std::max(1, margin / 2) - 1;
+    box.bot_white = std::max(1, v4 / 2);
     for (std::vector<int>* rows : {&box.rowsL, &box.rowsR}) {
       for (int y = vT + 1; y < vT + gap; ++y) rows->push_back(y);
       for (int y = vB - gap + 1; y < vB; ++y) rows->push_back(y);

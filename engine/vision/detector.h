@@ -74,6 +74,18 @@ struct Candidate {
 
 enum class DetectStatus { Ok, BadInput };
 
+// How far the best candidate got through the checks (for display and diagnosis): the stage that
+// rejected it is the next one.
+enum class Stage {
+  NoHit,     // no column read the code
+  Hits,      // columns read the code, but none formed a wide enough candidate
+  Cluster,   // a candidate formed, but its sides are not straight / the code is too sparse
+  Sides,     // straight sides, but no corner passed the SSD template (3.1) and code check
+  Corners,   // corners found, but the pair's aspect ratio (far) / the row codes (near) failed
+  Codes,     // near only: row codes agree, but the stripe count / margins failed
+  Aspect,    // aspect ratio within tolerance (found)
+};
+
 // One frame's result.
 struct Detection {
   DetectStatus status = DetectStatus::Ok;
@@ -84,6 +96,7 @@ struct Detection {
   double depth_m = 0;  // depth of the features (far if found, else near), m
   double confidence = 0;
   std::vector<Candidate> candidates;
+  Stage far_stage = Stage::NoHit, near_stage = Stage::NoHit;  // how far the checks got
 };
 
 // The detector with its reusable buffers.
@@ -116,6 +129,8 @@ class Detector {
     double uL = 0, uR = 0;                          // approximate silhouettes
     double topL = 0, topR = 0, botL = 0, botR = 0;  // approximate top/bottom edge rows
     std::vector<int> rowsL, rowsR;                  // rows where the silhouettes can be measured
+    // Rows from the top (bottom) edge where the same column shows the black and the white level.
+    int top_black = 1, top_white = -2, bot_black = -2, bot_white = 1;
     cv::Point2d tl, tr, bl, br;
     bool has_tr = false, has_bl = false;
   };

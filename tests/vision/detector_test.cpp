@@ -64,6 +64,7 @@ SweepResult sweep(const ParamSet& params, const TargetSpec& spec, double d, bool
   SweepResult r;
   for (int i = 0; i < frames; ++i) {
     const test::Shot s = test::randomShot(params, spec, d, near, rng);
+    EXPECT_EQ(s.status, RenderStatus::Ok) << renderStatusText(s.status);
     const CornerSet& truth = near ? s.truth.near : s.truth.far;
     if (!truth.allVisible()) continue;
     ++r.seen;

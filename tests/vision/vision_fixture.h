@@ -2,6 +2,7 @@
 // Rendered test frames for the detector: the simulator's ray-cast camera (sim/render.h) with
 // exact ground truth (sim/target_truth.h), the target placed anywhere in view.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -18,6 +19,7 @@ struct Shot {
   cv::Mat image;
   TargetTruth truth;
   double distance = 0;  // camera centre to the target axis in plan view, m
+  RenderStatus status = RenderStatus::Ok;
 };
 
 // One view: camera at the world origin pitched by `pitch` (rad, positive looks up); target axis
@@ -35,9 +37,11 @@ inline Shot renderShot(const ParamSet& params, const TargetSpec& spec, double d,
   const double support_y = dy + spec.can_height - spec.referenceBelowCanTop();
   RenderScene scene = makeRenderScene(params, spec, x, z, yaw, support_y);
   if (!table) scene.boxes.clear();
+  // A can seen below the floor (low in a far view) stands on the floor lowered to it.
+  scene.floor_y = std::max(scene.floor_y, scene.support_y);
   Shot s;
   s.distance = d;
-  renderer.render(scene, cam, wMc, RenderOptions::fromParams(params), rng, s.image);
+  s.status = renderer.render(scene, cam, wMc, RenderOptions::fromParams(params), rng, s.image);
   s.truth = targetTruth(spec, scene.placement, wMc, cam);
   return s;
 }
@@ -57,11 +61,20 @@ inline Shot randomShot(const ParamSet& params, const TargetSpec& spec, double d,
   const double fov_x = std::atan((cam.width / 2.0 - margin) / cam.lx);
   const double fov_y = std::atan((cam.height / 2.0 - margin) / cam.ly);
   const double ax = std::max(0.0, fov_x - half_w - 0.02), ay = std::max(0.0, fov_y - half_h - 0.02);
-  const double az = (2 * U(rng) - 1) * ax;
-  const double el = (2 * U(rng) - 1) * ay + pitch;  // elevation of the centre (positive up)
-  const double dy = -std::tan(el) * d;
-  const double yaw = 2 * std::numbers::pi * U(rng);
-  return renderShot(params, spec, d, az, dy, yaw, pitch, rng);
+  // Redrawn until the four corners are `margin` px inside (the angles above are approximate).
+  for (int attempt = 0;; ++attempt) {
+    const double az = (2 * U(rng) - 1) * ax;
+    const double el = (2 * U(rng) - 1) * ay + pitch;  // elevation of the centre (positive up)
+    const double dy = -std::tan(el) * d;
+    const double yaw = 2 * std::numbers::pi * U(rng);
+    Shot s = renderShot(params, spec, d, az, dy, yaw, pitch, rng);
+    const CornerSet& c = near ? s.truth.near : s.truth.far;
+    bool inside = true;
+    for (const TruthPoint* p : {&c.tl, &c.tr, &c.bl, &c.br})
+      inside &= p->px.x() >= margin - 0.5 && p->px.x() <= cam.width - 0.5 - margin &&
+                p->px.y() >= margin - 0.5 && p->px.y() <= cam.height - 0.5 - margin;
+    if (inside || attempt >= 20) return s;
+  }
 }
 
 }  // namespace visgrasp::test

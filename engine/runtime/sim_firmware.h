@@ -1,0 +1,40 @@
+#pragma once
+// The simulator's robot as firmware: the scenario's World, stepped with the robot clock, driven
+// by the commands a RobotEndpoint receives and reporting its encoders, joints and gripper back in
+// every State (docs/protocol.md). Behind `visgrasp-cli robot-sim` and the engine's tests over ptys.
+#include <QObject>
+#include <QTimer>
+
+#include "robot/robot_endpoint.h"
+#include "sim/world.h"
+
+namespace visgrasp {
+
+class SimFirmware : public QObject {
+  Q_OBJECT
+ public:
+  SimFirmware(const WorldConfig& world, const robot::EndpointSettings& settings,
+              QObject* parent = nullptr);
+
+  // Starts the physics (5 ms steps, in step with the endpoint's clock, which is the time_us of
+  // every State: the world's time is the robot's time).
+  void start();
+  // Stops sending after this much robot time (0: never), the "goes silent" fault.
+  void setSilentAfter(double seconds) { silent_after_ = seconds; }
+
+  robot::RobotEndpoint& endpoint() { return endpoint_; }
+  const World& world() const { return world_; }
+  // The last velocity the robot applied (zero after a stop or the watchdog).
+  const Command& applied() const { return applied_; }
+
+ private:
+  void step();
+
+  robot::RobotEndpoint endpoint_;
+  World world_;
+  QTimer physics_;
+  Command applied_ = Command::Zero();
+  double silent_after_ = 0;
+};
+
+}  // namespace visgrasp
