@@ -1,54 +1,78 @@
 // Speed of the simulated camera's rendered mode: one 640x480 frame, single thread, medians.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Geometry>
+
 #include "sim/render.h"
 
 namespace visgrasp {
 namespace {
 
-// The default scene (parameters render.*): can on the floor `distance` ahead, seen from the
-// robot's camera at the start pose with the arm level, looking slightly down.
+// The default scene (parameters render.*): can on a support at (0.05, z) in {W}, seen from the
+// robot's camera at the start pose with the arm level, looking slightly down (the camera is at
+// z = 0.62, 0.2 m above the floor), or from `eye` looking at the can.
 struct Setup {
   ParamSet params;
   CameraModel cam;
   RenderScene scene;
   Pose wMc;
-  explicit Setup(double distance, double support_y) : cam(CameraModel::fromParams(params)) {
+  Setup(double z, double support_y, const Eigen::Vector3d* eye = nullptr)
+      : cam(CameraModel::fromParams(params)) {
     const RobotModel robot = RobotModel::fromParams(params);
-    scene = makeRenderScene(params, defaultTargetSpec(), 0.05, distance, 0.3, support_y);
+    scene = makeRenderScene(params, defaultTargetSpec(), 0.05, z, 0.3, support_y);
     wMc = cameraInWorld(robot, BasePose{0, 0, 0}, ArmState{-0.15, 0.0});
+    if (eye) {  // look at the can's reference point (no roll)
+      const Eigen::Vector3d f = (scene.placement.center_w - *eye).normalized();
+      const Eigen::Vector3d x = Eigen::Vector3d(0, 1, 0).cross(f).normalized();
+      wMc.R << x, f.cross(x), f;
+      wMc.t = *eye;
+    }
   }
 };
 
-void renderFrame(benchmark::State& state, double distance, double support_y, int blur) {
-  Setup s(distance, support_y);
+void renderFrame(benchmark::State& state, const Setup& s, int blur) {
   RenderOptions opt = RenderOptions::fromParams(s.params);
   opt.blur_samples = blur;
-  Pose open = s.wMc;
-  open.t.z() -= 0.005;  // 5 mm of travel during the exposure
+  Pose previous = s.wMc;
+  previous.t.z() -= 0.015;  // 15 mm per frame: 5 mm during an exposure of 1/3 of the frame
+  opt.exposure_fraction = 1.0 / 3;
   Renderer renderer;
   std::mt19937 rng(1);
   cv::Mat img;
   for (auto _ : state) {
-    renderer.render(s.scene, s.cam, s.wMc, opt, rng, img, blur > 1 ? &open : nullptr);
+    renderer.render(s.scene, s.cam, s.wMc, opt, rng, img, blur > 1 ? &previous : nullptr);
     benchmark::DoNotOptimize(img.data);
   }
   state.SetItemsProcessed(state.iterations());
 }
 
+// Can on the floor 0.38 m ahead of the camera (the far features' range).
 void BM_RenderFar(benchmark::State& st) {
-  renderFrame(st, 1.0, 0.45, 1);
+  renderFrame(st, Setup(1.0, 0.45), 1);
 }
+// Table 0.33 m high around and behind the camera (its legs and underside in view), no can.
 void BM_RenderNear(benchmark::State& st) {
-  renderFrame(st, 0.3, 0.45 - 0.33, 1);
+  renderFrame(st, Setup(0.3, 0.45 - 0.33), 1);
 }
 void BM_RenderBlur4(benchmark::State& st) {
-  renderFrame(st, 1.0, 0.45, 4);
+  renderFrame(st, Setup(1.0, 0.45), 4);
+}
+// Can on the floor 0.2 m ahead, filling much of the image (the near features' range).
+void BM_RenderNearCan(benchmark::State& st) {
+  const Eigen::Vector3d eye(0.0, 0.3, 0.62);
+  renderFrame(st, Setup(0.82, 0.45, &eye), 1);
+}
+// Can on a table 0.33 m high seen from above, 0.6 m away: the table top fills the lower image.
+void BM_RenderTable(benchmark::State& st) {
+  const Eigen::Vector3d eye(0.0, -0.05, 0.3);
+  renderFrame(st, Setup(0.9, 0.45 - 0.33, &eye), 1);
 }
 
 BENCHMARK(BM_RenderFar)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderNear)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderBlur4)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK(BM_RenderNearCan)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK(BM_RenderTable)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 
 void BM_GroundTruth(benchmark::State& state) {
   Setup s(1.0, 0.45);

@@ -25,6 +25,83 @@
     </message>
   </context>
   <context>
+    <name>visgrasp::Engine</name>
+    <message>
+      <source>emergency stop</source>
+      <translation>緊急停止</translation>
+    </message>
+    <message>
+      <source>Cannot open the source %1: %2</source>
+      <translation>無法開啟影像來源 %1：%2</translation>
+    </message>
+    <message>
+      <source>Camera: %1</source>
+      <translation>攝影機：%1</translation>
+    </message>
+    <message>
+      <source>Cannot start the camera %1: %2</source>
+      <translation>無法啟動攝影機 %1：%2</translation>
+    </message>
+    <message>
+      <source>Unknown robot '%1' (use sim, serial:DEVICE or none)</source>
+      <translation>未知的機器人「%1」（請用 sim、serial:裝置 或 none）</translation>
+    </message>
+    <message>
+      <source>robot link %1</source>
+      <translation>機器人連線 %1</translation>
+    </message>
+    <message>
+      <source>Cannot start the robot %1: %2</source>
+      <translation>無法啟動機器人 %1：%2</translation>
+    </message>
+    <message>
+      <source>Cannot record into %1: %2</source>
+      <translation>無法錄製到 %1：%2</translation>
+    </message>
+    <message>
+      <source>Recording: %1</source>
+      <translation>錄製：%1</translation>
+    </message>
+    <message>
+      <source>Source: %1</source>
+      <translation>影像來源：%1</translation>
+    </message>
+    <message>
+      <source>source ended</source>
+      <translation>影像來源已結束</translation>
+    </message>
+    <message>
+      <source>Recording stopped: %1</source>
+      <translation>錄製已停止：%1</translation>
+    </message>
+    <message>
+      <source>no robot</source>
+      <translation>無機器人</translation>
+    </message>
+  </context>
+  <context>
+    <name>visgrasp::SerialRobot</name>
+    <message>
+      <source>robot error %1: %2</source>
+      <translation>機器人錯誤 %1：%2</translation>
+    </message>
+    <message>
+      <source>serial robot on %1</source>
+      <translation>%1 上的序列埠機器人</translation>
+    </message>
+  </context>
+  <context>
+    <name>visgrasp::SimRobot</name>
+    <message>
+      <source>simulated</source>
+      <translation>模擬</translation>
+    </message>
+    <message>
+      <source>simulated robot (in process)</source>
+      <translation>模擬機器人（程序內）</translation>
+    </message>
+  </context>
+  <context>
     <name>visgrasp::app::CalibrationDialog</name>
     <message>
       <source>Camera calibration and depth reference</source>

@@ -25,6 +25,7 @@ struct Sample {
   float radiance = 0;     // albedo * shade (planes: without the texture)
   double s = 0, t = 0;    // planes: texture coordinates; side: s = h
   double Ts = 0, Tt = 0;  // side: the hit's plan position (x, z) in {T}
+  int face = -1;          // box: 6 * box index + face
 };
 
 // x mod 2 in [0, 2) for |x| < 1e12 (texture coordinates are clamped to that), without libm.
@@ -137,10 +138,12 @@ Range projectBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Pos
 // plain value (Tracer::cornerKey).
 struct CornerRow {
   std::vector<uint8_t> traced;
-  std::vector<Sample> full;  // where traced
+  std::vector<Sample> full;    // where traced
+  std::vector<uint64_t> what;  // what the corner's ray is tested against: box bits, can bit 32
   std::vector<uint64_t> key;
   std::vector<float> value;
-  explicit CornerRow(int n) : traced(n), full(n), key(n), value(n) {}
+  int lo = 0, hi = -1;         // traced and what are zero outside [lo, hi]
+  explicit CornerRow(int n) : traced(n), full(n), what(n), key(n), value(n) {}
 };
 
 // Per-frame constants and the ray cast itself. Rays: d_w(x, y) = base + x * dx + y * dy.
@@ -261,6 +264,7 @@ class Tracer {
         s.t = std::clamp(p.y() * inv_wall_tile_, -kMaxTexture, kMaxTexture);
         break;
       case kBox:
+        s.face = box_face;
         s.shade = box_shades_[box_face / 6][box_face % 6];
         break;
       default:
@@ -313,8 +317,8 @@ class Tracer {
     constexpr uint64_t m29 = (uint64_t(1) << 29) - 1;
     key = (uint64_t(1) << 63) | (uint64_t(i) << 1) | uint64_t(j & 1);
     value = 0;
-    if (q.id == kSky) {
-      key = kSky;
+    if (q.id == kSky || q.id == kCap || q.id == kBox) {  // flat shaded: sky, lid, a box face
+      key = (uint64_t(std::max(q.face, 0)) << 3) | q.id;
       value = q.radiance;
       return;
     }
@@ -330,48 +334,49 @@ class Tracer {
     value = q.radiance * (1 + (((cs ^ ct) & 1) ? -c : c));
   }
 
-  // Keys and values of the corners [a, b) of corner row j that see only the floor, wall or
-  // background. Along a row the floor (and the wall) is seen on one interval, where its texture
-  // coordinates are monotonic (ratios of linear functions of the column): two corners on the
-  // same checker square have every corner between them on it. So the row is walked in strides,
-  // filling runs between equal plane keys and bisecting where the key changes.
-  void backgroundKeys(int j, int a, int b, uint64_t* key, float* value) const {
+  // Keys and values of the corners [a, b) of corner row j that see only the floor, wall and
+  // background, and at most one box (bit `box` of the box mask, 0: none). Along a row the floor
+  // (or the wall, or a face of the box) is seen first on one interval (the rays meeting a convex
+  // face, nearer than a plane, form a convex set), where its texture coordinates are monotonic
+  // (ratios of linear functions of the column): two corners on the same checker square (the same
+  // box face) have every corner between them on it. So the row is walked in strides, filling runs
+  // between equal keys and bisecting where the key changes.
+  void stretchKeys(int j, int a, int b, uint32_t box, uint64_t* key, float* value) const {
     constexpr int kStride = 16;
     const double y = j - 0.5;
-    auto at = [&](int i) { cornerKey(background(i - 0.5, y), i, j, key[i], value[i]); };
-    auto plane = [](uint64_t k) { return (k & 7) == kFloor || (k & 7) == kWall; };
+    auto at = [&](int i) {
+      cornerKey(box ? trace(ray(i - 0.5, y), false, box) : background(i - 0.5, y), i, j, key[i],
+                value[i]);
+    };
+    // With a box, only its faces' runs (a box in front may hide parts of a plane's run).
+    auto fills = [box](uint64_t k) {
+      return !(k >> 63) && (box ? (k & 7) == kBox : (k & 7) == kFloor || (k & 7) == kWall);
+    };
     if (a >= b) return;
     at(a);
     int i = a;
     while (i + 1 < b) {
       const int e = std::min(i + kStride, b - 1);
-      at(e);
-      if (key[e] == key[i] && plane(key[i]) && !(key[i] >> 63)) {
-        std::fill(key + i + 1, key + e, key[i]);
-        std::fill(value + i + 1, value + e, value[i]);
-        i = e;
-        continue;
-      }
-      if (!plane(key[i]) || key[i] >> 63) {  // not a plane: corner by corner
-        at(i + 1);
-        ++i;
-        continue;
-      }
-      // key[i] holds on [i, m), not at m: find m in (i, e] by bisection, fill [i, m).
-      int lo = i, hi = e;  // key(lo) == key[i], key(hi) != key[i]
       const uint64_t k = key[i];
-      const float v = value[i];
-      while (hi - lo > 1) {
-        const int mid = (lo + hi) / 2;
-        at(mid);
-        if (key[mid] == k)
-          lo = mid;
-        else
-          hi = mid;
+      if (!fills(k)) {  // corner by corner
+        at(++i);
+        continue;
+      }
+      at(e);
+      // key k holds on [i, m), not at m: m = e + 1 or found in (i, e] by bisection; fill [i, m).
+      int hi = e + 1;
+      if (key[e] != k) {
+        int lo = i;  // key(lo) == k, key(hi) != k
+        hi = e;
+        while (hi - lo > 1) {
+          const int mid = (lo + hi) / 2;
+          at(mid);
+          (key[mid] == k ? lo : hi) = mid;
+        }
       }
       std::fill(key + i + 1, key + hi, k);
-      std::fill(value + i + 1, value + hi, v);
-      i = hi;  // key[hi] is known (from the stride's end or the bisection)
+      std::fill(value + i + 1, value + hi, value[i]);
+      i = std::min(hi, e);  // key[e] (and key[hi]) are known
     }
   }
 
@@ -523,7 +528,6 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
   std::vector<int> active;  // boxes whose range covers the current corner row
   auto cornerRow = [&](int j, CornerRow& row) {
     const double y = j - 0.5;
-    std::fill(row.traced.begin(), row.traced.end(), 0);
     // Where the can or a box may be, cast the full ray (testing only what may be there).
     int i0 = W + 1, i1 = -1;
     if (j >= can.j0 && j <= can.j1) i0 = can.i0, i1 = can.i1;
@@ -534,19 +538,36 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
         i0 = std::min(i0, boxes[k].i0);
         i1 = std::max(i1, boxes[k].i1);
       }
-    int from = 0;  // start of the current stretch of background corners
-    for (int i = std::max(i0, 0); i <= std::min(i1, W); ++i) {
-      uint32_t mask = 0;
-      for (int k : active) mask |= uint32_t(i >= boxes[k].i0 && i <= boxes[k].i1) << k;
-      const bool with_can = i >= can.i0 && i <= can.i1 && j >= can.j0 && j <= can.j1;
-      if (!mask && !with_can) continue;
-      tr.backgroundKeys(j, from, i, row.key.data(), row.value.data());
-      from = i + 1;
-      row.full[i] = tr.trace(tr.ray(i - 0.5, y), with_can, mask);
-      row.traced[i] = 1;
-      tr.cornerKey(row.full[i], i, j, row.key[i], row.value[i]);
+    for (int i = row.lo; i <= row.hi; ++i) row.traced[i] = 0, row.what[i] = 0;
+    row.lo = std::max(i0, 0);
+    row.hi = std::min(i1, W);
+    const bool can_row = j >= can.j0 && j <= can.j1;
+    for (int i = row.lo; i <= row.hi; ++i) {
+      uint64_t what = uint64_t(can_row && i >= can.i0 && i <= can.i1) << 32;
+      for (int k : active) what |= uint64_t(i >= boxes[k].i0 && i <= boxes[k].i1) << k;
+      row.what[i] = what;
     }
-    tr.backgroundKeys(j, from, W + 1, row.key.data(), row.value.data());
+    // Stretches of corners with the same tests: none or one box (stretchKeys), else ray by ray.
+    for (int a = 0; a <= W;) {
+      const uint64_t what = row.what[a];
+      int b = a + 1;
+      if (a > row.hi)
+        b = W + 1;
+      else if (a < row.lo)
+        b = row.lo;
+      else
+        while (b <= row.hi && row.what[b] == what) ++b;
+      if (std::popcount(what) <= 1 && !(what >> 32)) {
+        tr.stretchKeys(j, a, b, uint32_t(what), row.key.data(), row.value.data());
+      } else {
+        for (int i = a; i < b; ++i) {
+          row.full[i] = tr.trace(tr.ray(i - 0.5, y), what >> 32, uint32_t(what));
+          row.traced[i] = 1;
+          tr.cornerKey(row.full[i], i, j, row.key[i], row.value[i]);
+        }
+      }
+      a = b;
+    }
   };
   cornerRow(0, top);
   const double inv_n = 1.0 / double(pattern.size());
@@ -556,14 +577,19 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
     float* out = acc.ptr<float>(j);
     const uint64_t *kt = top.key.data(), *kb = bottom.key.data();
     for (int i = 0; i < W; ++i) {
-      // Four corners on one checker square of the floor or wall: that square's value.
+      // Four corners on one checker square of the floor or wall (or on the sky): that square's
+      // value, along the whole run of such pixels.
       const uint64_t k = kt[i];
       if (k == kt[i + 1] && k == kb[i] && k == kb[i + 1]) {
-        out[i] += fweight * top.value[i];
+        const float v = fweight * top.value[i];
+        out[i] += v;
+        while (i + 1 < W && kt[i + 2] == k && kb[i + 2] == k) out[++i] += v;
         continue;
       }
       auto corner = [&](const CornerRow& row, int ci, int cj) {
-        return row.traced[ci] ? row.full[ci] : tr.background(ci - 0.5, cj - 0.5);
+        if (row.traced[ci]) return row.full[ci];
+        if (row.what[ci]) return tr.trace(tr.ray(ci - 0.5, cj - 0.5), false, uint32_t(row.what[ci]));
+        return tr.background(ci - 0.5, cj - 0.5);
       };
       const Sample a = corner(top, i, j), b = corner(top, i + 1, j), c = corner(bottom, i, j + 1),
                    d = corner(bottom, i + 1, j + 1);
@@ -790,17 +816,28 @@ RenderStatus Renderer::render(const RenderScene& scene, const CameraModel& cam, 
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
   };
+  auto quantise = [](float v) { return uint8_t(std::min(std::max(v, 0.f), 255.f) + 0.5f); };
+  const int W = accum_.cols;
   for (int j = 0; j < accum_.rows; ++j) {
     const float* in = accum_.ptr<float>(j);
     uint8_t* o = out.ptr<uint8_t>(j);
-    uint64_t bits = 0;
-    for (int i = 0; i < accum_.cols; ++i) {
-      float v = in[i];
-      if (fsigma > 0) {
-        bits = (i & 3) ? bits >> 16 : next();
-        v += fsigma * gauss[bits & 0xffff];
-      }
-      o[i] = uint8_t(std::clamp(v, 0.f, 255.f) + 0.5f);
+    if (!(fsigma > 0)) {
+      for (int i = 0; i < W; ++i) o[i] = quantise(in[i]);
+      continue;
+    }
+    // Pixels 4k .. 4k + 3 of a row take the four 16-bit fields of one draw, low bits first.
+    int i = 0;
+    for (; i + 4 <= W; i += 4) {
+      const uint64_t bits = next();
+      o[i] = quantise(in[i] + fsigma * gauss[bits & 0xffff]);
+      o[i + 1] = quantise(in[i + 1] + fsigma * gauss[(bits >> 16) & 0xffff]);
+      o[i + 2] = quantise(in[i + 2] + fsigma * gauss[(bits >> 32) & 0xffff]);
+      o[i + 3] = quantise(in[i + 3] + fsigma * gauss[bits >> 48]);
+    }
+    if (i < W) {
+      const uint64_t bits = next();
+      for (int q = 0; i + q < W; ++q)
+        o[i + q] = quantise(in[i + q] + fsigma * gauss[(bits >> (16 * q)) & 0xffff]);
     }
   }
   return RenderStatus::Ok;

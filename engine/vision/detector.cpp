@@ -325,6 +325,13 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
     const bool last = bin_.at<unsigned char>(H - 1, x) != 0;
     columns_[k].push_back(Run{start[k], H - start[k], last});
   }
+  if (kDbg)
+    for (int k : {84, 85, 86, 87, 88, 89, 90}) {
+      if (k >= ncol) break;
+      DBG("col x %d:", k * step);
+      for (const Run& q : columns_[k]) DBG(" %c%d+%d", q.white ? 'W' : 'B', q.start, q.length);
+      DBG("\n");
+    }
   const TargetFamily& fam = cfg_.family;
   code_expect_.resize(fam.targets.size());
   for (size_t f = 0; f < fam.targets.size(); ++f) {
@@ -346,7 +353,10 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         if (top_cut && bottom_cut) break;
         const int top = r[i].start, bottom = r[i + span - 1].end();
         if (bottom - top < cfg_.min_near_height) continue;
-        if ((!top_cut && r[i - 1].length < 2) || (!bottom_cut && r[i + span].length < 2)) continue;
+        // The white runs around it are at least 2 px unless cut by the image border.
+        if ((!top_cut && r[i - 1].length < 2 && r[i - 1].start > 0) ||
+            (!bottom_cut && r[i + span].length < 2 && r[i + span].end() < H))
+          continue;
         if (span == 3) {
           const double frac = double(r[i + 1].length) / (bottom - top);
           if (frac < 0.2 || frac > 0.9) continue;
@@ -356,6 +366,8 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         h.k = k;
         h.edges[0] = top;
         h.edges[1] = bottom;
+        h.cut_top = top_cut;
+        h.cut_bottom = bottom_cut;
         near_hits.push_back(h);
       }
       // Far: V1..V5, V3 maybe split by stripes (or their ragged edges) into 3 or 5 runs.
@@ -411,6 +423,8 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         std::copy(e, e + 6, h.edges);
         h.family_index = a;
         h.error = err;
+        h.cut_top = top_cut;
+        h.cut_bottom = bottom_cut;
         far_hits.push_back(h);
       }
     }
@@ -422,6 +436,9 @@ namespace {
 // Clusters of hits in neighbouring columns with matching edges (one per target candidate).
 struct Cluster {
   int first = -1, last = -1;  // indices of the leftmost and rightmost hits
+  // The leftmost hit with a seen top (its top-left corner is searched) and the rightmost with a
+  // seen bottom (for the bottom-right corner); -1: none.
+  int left = -1, right = -1;
   int count = 0;
   int last_k = 0;
 };
@@ -449,11 +466,13 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
       }
     }
     if (joined < 0) {
-      clusters.push_back(Cluster{h, h, 0, hit.k});
+      clusters.push_back(Cluster{h, h, -1, -1, 0, hit.k});
       joined = static_cast<int>(clusters.size()) - 1;
       active.push_back(joined);
     }
     Cluster& c = clusters[joined];
+    if (!hit.cut_top && c.left < 0) c.left = h;
+    if (!hit.cut_bottom) c.right = h;
     c.last = h;
     c.last_k = hit.k;
     c.count++;
@@ -554,56 +573,73 @@ bool Detector::refineBox(Box& box) const {
   double aL = box.uL, bL = 0, aR = box.uR, bR = 0;
   if (!silhouette(box.rowsL, box.uL, -1, &aL, &bL)) aL = box.uL, bL = 0;
   if (!silhouette(box.rowsR, box.uR, +1, &aR, &bR)) aR = box.uR, bR = 0;
+  DBG("  refine: uL %.1f -> %.2f + %.3f v; uR %.1f -> %.2f + %.3f v (%zu/%zu rows)\n", box.uL, aL, bL, box.uR, aR, bR, box.rowsL.size(), box.rowsR.size());
   // Horizontal edge near a side: tracked from the silhouette inwards; in each column the edge
   // lies between the black level (black_off rows from it) and the white level (white_off rows);
   // fitted with the ellipse v = v_t + s sqrt(delta (2 half - delta)) (+ k delta for its tilt).
-  auto edge = [&](double v0, bool top, int side, int black_off, int white_off, double* vt) {
+  // The edge is tracked in every column from the seed (x0, v0) -- a point on it -- inwards to
+  // 0.6 of the half width and outwards to the silhouette, predicting each column's row from the
+  // last two (the edge steepens toward the silhouette, where the ellipse touches it).
+  auto edge = [&](int x0, double v0, bool top, int side, int black_off, int white_off,
+                  double* vt) {
     const double uS = side < 0 ? aL + bL * v0 : aR + bR * v0;
     const double half = 0.5 * ((aR + bR * v0) - (aL + bL * v0));
     if (!(half > 2)) return false;
     std::vector<std::array<double, 3>> pts;
-    double v = v0;
-    const int first = static_cast<int>(std::ceil(uS - side * 1.5));
-    for (int i = 0;; ++i) {
-      const int x = first - side * i;
-      const double delta = (x - uS) * -side;
-      if (delta > 0.6 * half || x < 0 || x >= W) break;
-      // the transition nearest v within +-3 px
+    // The sub-pixel edge row in column x near the prediction vp (NaN if none).
+    auto measure = [&](int x, double vp, double reach_px) {
       int best = -1;
-      double bestd = 1e9;
-      for (int y = static_cast<int>(v) - 3; y <= static_cast<int>(v) + 4; ++y) {
+      double bestd = reach_px + 0.5;
+      for (int y = static_cast<int>(std::floor(vp - reach_px)); y <= static_cast<int>(vp + reach_px) + 1;
+           ++y) {
         if (y < 1 || y >= H) continue;
         const unsigned char a = bin_.at<unsigned char>(y - 1, x), b = bin_.at<unsigned char>(y, x);
         if (top ? (a == 1 && b == 0) : (a == 0 && b == 1)) {
-          const double d = std::abs(y - 0.5 - v);
+          const double d = std::abs(y - 0.5 - vp);
           if (d < bestd) bestd = d, best = y;
         }
       }
-      if (best < 0) {
-        if (i > 3) break;
-        continue;
-      }
+      if (best < 0) return std::nan("");
       const int yb = best + black_off, yw = best + white_off;
-      if (best - 2 < 0 || best + 2 >= H || yb < 0 || yb >= H || yw < 0 || yw >= H) continue;
+      if (best - 2 < 0 || best + 2 >= H || yb < 0 || yb >= H || yw < 0 || yw >= H)
+        return std::nan("");
       const double black = g.at<unsigned char>(yb, x), white = g.at<unsigned char>(yw, x);
-      if (white - black < cfg_.min_contrast) continue;
+      if (white - black < cfg_.min_contrast) return std::nan("");
       const unsigned char* col = g.ptr<unsigned char>(best - 2) + x;
-      const double ve = best - 2 + (top ? edgeOffset(col, stride, white, black)
-                                        : edgeOffset(col, stride, black, white));
-      v = ve;
-      pts.push_back({std::sqrt(std::max(0.0, delta * (2 * half - delta))), delta, ve});
+      return best - 2 + (top ? edgeOffset(col, stride, white, black)
+                             : edgeOffset(col, stride, black, white));
+    };
+    for (int dir : {-side, side}) {  // inwards, then outwards
+      double v = v0, slope = 0;
+      int misses = 0;
+      for (int x = x0 + (dir == side ? dir : 0);; x += dir) {
+        const double delta = (x - uS) * -side;
+        if (delta > 0.6 * half || (dir == side && delta < 1.0) || x < 0 || x >= W) break;
+        const double ve = measure(x, v + slope, 3 + std::abs(slope));
+        if (std::isnan(ve)) {
+          if (++misses > 3) break;
+          v += slope;
+          continue;
+        }
+        misses = 0;
+        if (x != x0) slope = std::clamp(ve - v, -20.0, 20.0);
+        v = ve;
+        if (delta >= 1.0)
+          pts.push_back({std::sqrt(std::max(0.0, delta * (2 * half - delta))), delta, ve});
+      }
     }
-    if (pts.size() < 3) return false;
+    if (pts.size() < 3) { DBG("  edge x0 %d v0 %.1f side %d top %d: %zu pts\n", x0, v0, side, top, pts.size()); return false; }
     double c[3];
     if (!fitCurve(pts, pts.size() >= 8, c)) return false;
+    DBG("  edge x0 %d v0 %.1f side %d top %d: %zu pts uS %.1f half %.1f -> vt %.2f s %.3f k %.3f (delta %.1f..%.1f)\n", x0, v0, side, top, pts.size(), uS, half, c[0], c[1], c[2], pts.front()[1], pts.back()[1]);
     *vt = c[0];
     return true;
   };
   double vtl = box.topL, vtr = box.topR, vbl = box.botL, vbr = box.botR;
-  const bool ok_tl = edge(box.topL, true, -1, box.top_black, box.top_white, &vtl);
-  const bool ok_tr = edge(box.topR, true, +1, box.top_black, box.top_white, &vtr);
-  const bool ok_bl = edge(box.botL, false, -1, box.bot_black, box.bot_white, &vbl);
-  const bool ok_br = edge(box.botR, false, +1, box.bot_black, box.bot_white, &vbr);
+  const bool ok_tl = edge(box.xTL, box.topL, true, -1, box.top_black, box.top_white, &vtl);
+  const bool ok_tr = edge(box.xTR, box.topR, true, +1, box.top_black, box.top_white, &vtr);
+  const bool ok_bl = edge(box.xBL, box.botL, false, -1, box.bot_black, box.bot_white, &vbl);
+  const bool ok_br = edge(box.xBR, box.botR, false, +1, box.bot_black, box.bot_white, &vbr);
   box.tl = {aL + bL * vtl, vtl};
   box.tr = {aR + bR * vtr, vtr};
   box.bl = {aL + bL * vbl, vbl};
@@ -611,6 +647,24 @@ bool Detector::refineBox(Box& box) const {
   box.has_tr = ok_tr;
   box.has_bl = ok_bl;
   return ok_tl && ok_br;
+}
+
+double Detector::aspectError(double w, double h, double aspect) const {
+  // Width / height of a box on the cylinder against the target's: the silhouettes are tangent
+  // points nearer than the axis, so the image width shrinks by sqrt(1 - rho^2/(1+rho^2)).
+  const double rho = std::clamp(w / (2 * cam_.lx), 0.0, 0.9);  // ~ R / d for the factor
+  const double expected = aspect * cam_.lx / cam_.ly * std::sqrt(1 - rho * rho / (1 + rho * rho));
+  return std::abs((w / h) / expected - 1);
+}
+
+bool Detector::aspectPossible(const int* edges_l, int xl, const int* edges_r, int xr, int bot,
+                              double aspect, double tol) const {
+  // Before the corner search: the corners move at most step + r across and r up or down.
+  const int r = cfg_.ssd_search, step = std::max(1, cfg_.scan_step);
+  const double w = xr - xl + 1, h = edges_r[bot] - edges_l[0];
+  if (!(w > 0) || !(h > 0)) return false;
+  const double slack = 1.5 * (1 + tol) * (2.0 * (step + r) / w + 2.0 * r / h);
+  return aspectError(w, h, aspect) <= tol + slack;
 }
 
 bool Detector::straightSide(const int* edges, int nbands, int x0, int dir) const {
@@ -660,10 +714,15 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     const auto& cl = clusters[c];
     if (cl.count < cfg_.min_columns) continue;
     reach(Stage::Cluster);
-    const ColumnHit& L = hits[cl.first];
-    const ColumnHit& R = hits[cl.last];
+    if (cl.left < 0 || cl.right < 0) continue;
+    const ColumnHit& L = hits[cl.left];
+    const ColumnHit& R = hits[cl.right];
     const int fam = L.family_index;
+    DBG("far cluster %d..%d (full %d..%d) count %d\n", hits[cl.first].x, hits[cl.last].x, L.x, R.x, cl.count);
     if (cl.count * 2 < (R.k - L.k + 1)) continue;  // most columns across the can read the code
+    if (!aspectPossible(L.edges, L.x, R.edges, R.x, 5, cfg_.family.targets[fam].aspect(),
+                        cfg_.aspect_tolerance))
+      continue;
     if (cfg_.target_id >= 0 && cfg_.family.targets[fam].id != cfg_.target_id) continue;
     if (!straightSide(L.edges, 5, L.x, -1) || !straightSide(R.edges, 5, R.x, +1)) continue;
     reach(Stage::Sides);
@@ -733,17 +792,14 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
       if (w < cam_.lx * s.diameter / std::sqrt(dm * dm - s.radius() * s.radius()) ||
           h < cam_.ly * s.patternHeight() / dm)
         continue;
-      const double rho = std::clamp(w / (2 * cam_.lx), 0.0, 0.9);  // ~ R / d for the factor
-      const double expected =
-          s.aspect() * cam_.lx / cam_.ly * std::sqrt(1 - rho * rho / (1 + rho * rho));
-      const double err = std::abs((w / h) / expected - 1);
+      const double err = aspectError(w, h, s.aspect());
       if (err <= best_err) best_err = err, bi = i, bj = j;
     }
   if (!tls.empty() && !brs.empty()) reach(Stage::Corners);
   if (bi < 0) return;
   reach(Stage::Aspect);
-  const auto& L = hits[clusters[tls[bi].cluster].first];
-  const auto& Rh = hits[clusters[brs[bj].cluster].last];
+  const auto& L = hits[clusters[tls[bi].cluster].left];
+  const auto& Rh = hits[clusters[brs[bj].cluster].right];
   Box box;
   box.uL = tls[bi].x - 0.5;
   box.uR = brs[bj].x + 0.5;
@@ -753,6 +809,7 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
   const auto& Rt = Rh;  // the right side's top
   box.topR = Rt.edges[0] - 0.5;
   box.botL = Lr.edges[5] - 0.5;
+  box.xTL = tls[bi].x, box.xBR = brs[bj].x, box.xTR = Rt.x, box.xBL = Lr.x;
   // The top edge: V1 (black) below it, V2 (white) below V1; the bottom: V5 above, V4 above V5.
   box.top_black = std::max(1, (L.edges[1] - L.edges[0]) / 2);
   box.top_white = (L.edges[1] - L.edges[0]) + std::max(1, (L.edges[2] - L.edges[1]) / 2);
@@ -813,8 +870,14 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     if (cl.count < std::max(3, cfg_.min_columns)) continue;
     reach(Stage::Cluster);
     reach(Stage::Sides);  // (no straight-side check for the bar)
-    const ColumnHit& L = hits[cl.first];
-    const ColumnHit& R = hits[cl.last];
+    if (cl.left < 0 || cl.right < 0) continue;
+    const ColumnHit& L = hits[cl.left];
+    const ColumnHit& R = hits[cl.right];
+    bool possible = false;
+    for (const TargetSpec& ts : fam.targets)
+      possible |= aspectPossible(L.edges, L.x, R.edges, R.x, 1, ts.nearAspect(),
+                                 cfg_.near_aspect_tolerance);
+    if (!possible || R.x - L.x + 2 * (step + r) < min_near_width) continue;
     auto search = [&](int x0, int x1, int y0, int y1, bool tl) {
       int bs = 1 << 20, bx = -1, by = -1;
       for (int y = std::max(2, y0); y <= std::min(H - 3, y1); ++y)
@@ -827,6 +890,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     const auto t = search(L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
     const auto b =
         search(R.x - r, R.x + step + r - 1, R.edges[1] - 1 - r, R.edges[1] - 1 + r, false);
+    DBG("near cluster %d..%d full %d..%d L %d..%d R %d..%d count %d: tl (%d,%d) %d br (%d,%d) %d\n", hits[cl.first].x, hits[cl.last].x, L.x, R.x, L.edges[0], L.edges[1], R.edges[0], R.edges[1], cl.count, t[0], t[1], t[2], b[0], b[1], b[2]);
     if (t[0] < 0 || b[0] < 0 || t[2] > cfg_.near_ssd_max || b[2] > cfg_.near_ssd_max) continue;
     const int uL = t[0], uR = b[0], vT = t[1], vB = b[1];
     const int w = uR - uL + 1, h = vB - vT + 1;
@@ -885,10 +949,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     }
     if (checked > 0 && black * 10 < checked * 9) continue;
     // Aspect ratio of the V3 box against the expected one (3.3.2 step 2).
-    const double rho = std::clamp(w / (2 * cam_.lx), 0.0, 0.9);
-    const double expected =
-        s.nearAspect() * cam_.lx / cam_.ly * std::sqrt(1 - rho * rho / (1 + rho * rho));
-    const double err = std::abs((double(w) / h) / expected - 1);
+    const double err = aspectError(w, h, s.nearAspect());
     if (err > best_err) continue;
     reach(Stage::Aspect);
     best_err = err;
@@ -900,6 +961,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     box.botR = vB + 0.5;
     box.topR = R.edges[0] - 0.5;
     box.botL = L.edges[1] - 0.5;
+    box.xTL = uL, box.xBR = uR, box.xTR = R.x, box.xBL = L.x;
     box.tl = {double(uL), double(vT)};
     box.br = {double(uR), double(vB)};
     box.tr = {double(uR), double(R.edges[0])};
@@ -908,10 +970,11 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     const int v2 = static_cast<int>(h * s.bands[1] / s.bands[2]);
     const int v4 = static_cast<int>(h * s.bands[3] / s.bands[2]);
     // V3's top: its black margin below, V2 (white) above; its bottom: margin above, V4 below.
-    box.top_black = std::max(1, margin / 2);
-    box.top_white = -std::max(1, v2 / 2);
-    box.bot_black = -std::max(1, margin / 2) - 1;
-    box.bot_white = std::max(1, v4 / 2);
+    // (Sampled near the edge: up close V2 or V4 may leave the image.)
+    box.top_black = std::clamp(margin / 2, 1, 6);
+    box.top_white = -std::clamp(v2 / 2, 2, 6);
+    box.bot_black = -std::clamp(margin / 2, 1, 6) - 1;
+    box.bot_white = std::clamp(v4 / 2, 1, 6);
     for (std::vector<int>* rows : {&box.rowsL, &box.rowsR}) {
       for (int y = vT + 1; y < vT + gap; ++y) rows->push_back(y);
       for (int y = vB - gap + 1; y < vB; ++y) rows->push_back(y);

@@ -121,6 +121,7 @@ class Detector {
     int edges[6] = {};  // far: tops of V1..V5 and bottom of V5; near: top, bottom of V3
     int family_index = -1;
     double error = 0;
+    bool cut_top = false, cut_bottom = false;  // runs off the image there (edge inferred)
     int top() const { return edges[0]; }
   };
 
@@ -128,6 +129,7 @@ class Detector {
   struct Box {
     double uL = 0, uR = 0;                          // approximate silhouettes
     double topL = 0, topR = 0, botL = 0, botR = 0;  // approximate top/bottom edge rows
+    int xTL = 0, xTR = 0, xBL = 0, xBR = 0;         // columns where those rows were seen
     std::vector<int> rowsL, rowsR;                  // rows where the silhouettes can be measured
     // Rows from the top (bottom) edge where the same column shows the black and the white level.
     int top_black = 1, top_white = -2, bot_black = -2, bot_white = 1;
@@ -140,6 +142,9 @@ class Detector {
   void findNear(const std::vector<ColumnHit>& hits, Detection& out);
   bool refineBox(Box& box) const;
   bool straightSide(const int* edges, int nbands, int x0, int dir) const;
+  double aspectError(double w, double h, double aspect) const;  // relative, vs expected
+  bool aspectPossible(const int* edges_l, int xl, const int* edges_r, int xr, int bot,
+                      double aspect, double tol) const;
   double threshAt(int x, int y) const;
   void toInput(Features& f) const;  // processing -> input pixel coordinates, and depths
 

@@ -477,6 +477,7 @@ TEST(RenderedFrame, MotionBlurPutsTheEdgeMidwayBetweenTheShutterPoses) {
   Renderer renderer;
   RenderOptions opt = noiseless();
   opt.blur_samples = 16;
+  opt.exposure_fraction = 1;  // the shutter is open from the previous frame's pose on
   cv::Mat a, b, blur;
   ASSERT_EQ(renderer.renderRadiance(sc, cam, open, opt, a), RenderStatus::Ok);  // no open pose
   ASSERT_EQ(renderer.renderRadiance(sc, cam, close, opt, b), RenderStatus::Ok);
@@ -500,6 +501,58 @@ TEST(RenderedFrame, MotionBlurPutsTheEdgeMidwayBetweenTheShutterPoses) {
     ramp += v > 149 && v < 239;
   }
   EXPECT_GT(ramp, 10);
+}
+
+TEST(RenderedFrame, MotionBlurLengthIsTheMotionDuringTheExposure) {
+  // The camera slides sideways at constant speed, 20 mm per frame (about 28 px of image motion);
+  // the shutter is open over the last fraction f of the frame. The blurred silhouette is a ramp
+  // from where the truth puts it when the shutter opens to where it is at the frame's pose: its
+  // centre is their mean and its width speed * exposure.
+  const TargetSpec spec = defaultTargetSpec();
+  const CameraModel cam;
+  const TargetPlacement place = placeOnSupport(spec, 0, 0.8, kFloorY);
+  const RenderScene sc = flatScene(place);
+  const Eigen::Vector3d eye = place.center_w + Eigen::Vector3d(0, 0, -0.4);
+  const double travel = 0.02;  // m per frame, along +x
+  const Pose prev = level(eye + Eigen::Vector3d(-0.5 * travel, 0, 0));
+  const Pose now = level(eye + Eigen::Vector3d(0.5 * travel, 0, 0));
+  Renderer renderer;
+  RenderOptions opt = noiseless();
+  opt.blur_samples = 32;
+  cv::Mat sharp, blur;
+  ASSERT_EQ(renderer.renderRadiance(sc, cam, now, opt, sharp), RenderStatus::Ok);
+  const double u_now = targetTruth(spec, place, now, cam).far.tl.px.x();
+  const double u_prev = targetTruth(spec, place, prev, cam).far.tl.px.x();
+  ASSERT_GT(std::abs(u_now - u_prev), 25);
+  // A row in V2 (white against the wall); a level camera's silhouette is the column of tl.
+  const int row = int(std::lround(
+      project(cam, now, targetSurfacePoint(spec, place, spec.bandTop(1) + 0.007, 0)).y()));
+  for (double f : {0.25, 0.5}) {
+    opt.exposure_fraction = f;
+    ASSERT_EQ(renderer.renderRadiance(sc, cam, now, opt, blur, &prev), RenderStatus::Ok);
+    const Pose open = level(eye + Eigen::Vector3d((0.5 - f) * travel, 0, 0));
+    const double u_open = targetTruth(spec, place, open, cam).far.tl.px.x();
+    const double width = std::abs(u_now - u_open);
+    EXPECT_NEAR(width, f * std::abs(u_now - u_prev), 0.1 * f * std::abs(u_now - u_prev));
+    const int lo = int(std::min(u_open, u_now)) - 4, hi = int(std::max(u_open, u_now)) + 5;
+    const double centre = stepAt(blur, row, lo, hi, true, hi - lo);
+    ASSERT_TRUE(std::isfinite(centre)) << "f " << f;
+    EXPECT_NEAR(centre, 0.5 * (u_open + u_now), 0.2) << "f " << f;
+    int ramp = 0;  // pixels strictly between the wall and the white band
+    for (int c = lo; c <= hi; ++c) {
+      const float v = blur.at<float>(row, c);
+      ramp += v > 10 + 230 * 0.6 + 0.5 && v < 10 + 230 * 1.0 - 0.5;
+    }
+    EXPECT_GE(ramp, width - 1) << "f " << f;
+    EXPECT_LE(ramp, width + 2) << "f " << f;
+    // Outside the ramp the frame is the sharp one.
+    EXPECT_LT(cv::norm(blur.row(row).colRange(0, lo), sharp.row(row).colRange(0, lo), cv::NORM_INF),
+              1e-3);
+  }
+  // A shutter open for no time: the sharp frame at the frame's pose.
+  opt.exposure_fraction = 0;
+  ASSERT_EQ(renderer.renderRadiance(sc, cam, now, opt, blur, &prev), RenderStatus::Ok);
+  EXPECT_LT(cv::norm(blur, sharp, cv::NORM_INF), 1e-3);
 }
 
 TEST(RenderedFrame, TargetBehindOrOutOfViewLeavesOnlyTheBackground) {
