@@ -944,6 +944,10 @@ Ctrl+S	儲存調校設定檔</translation>
       <source>Recording into %1</source>
       <translation>正在記錄至 %1</translation>
     </message>
+    <message>
+      <source>Robot line: %1 frames sent, %2 received, %3 bad, %4 dropped, %5 reconnects</source>
+      <translation>機器人線路：已送出 %1 個訊框，收到 %2 個，錯誤 %3 個，丟棄 %4 個，重新連線 %5 次</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::app::TuningPanel</name>

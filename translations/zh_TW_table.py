@@ -306,4 +306,5 @@ T = {
 'Recording stopped: %1': '錄製已停止：%1',
 'serial robot on %1': '%1 上的序列埠機器人',
 'simulated robot (in process)': '模擬機器人（程序內）',
+'Robot line: %1 frames sent, %2 received, %3 bad, %4 dropped, %5 reconnects': '機器人線路：已送出 %1 個訊框，收到 %2 個，錯誤 %3 個，丟棄 %4 個，重新連線 %5 次',
 }

@@ -13,6 +13,7 @@ namespace visgrasp {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // What a ray hit.
 enum : uint8_t { kSky, kFloor, kWall, kBox, kSide, kCap, kInside };
@@ -26,13 +27,14 @@ struct Sample {
   double s = 0, t = 0;    // planes: texture coordinates; side: s = h
   double Ts = 0, Tt = 0;  // side: the hit's plan position (x, z) in {T}
   int face = -1;          // box: 6 * box index + face
+  double phi = kNaN;      // side: the angle on the can (target_spec.h), once computed
 };
 
 // x mod 2 in [0, 2) for |x| < 1e12 (texture coordinates are clamped to that), without libm.
 inline double mod2(double x) {
   const double h = 0.5 * x;
   double f = double(int64_t(h));
-  if (f > h) f -= 1;
+  f -= double(f > h);  // floor(h), branch-free
   return x - 2 * f;
 }
 // Square wave of period 2 (+1 on [0,1)) and its integral (a triangle wave).
@@ -92,8 +94,60 @@ const std::array<float, 65536>& gaussianTable() {
 // Image-space bounding box of pixels (inclusive corner indices) where something may appear.
 struct Range {
   int i0 = 1, i1 = 0, j0 = 1, j1 = 0;  // empty by default
+  std::vector<int> row_i0, row_i1;     // per corner row j0..j1, tighter (empty: i0..i1)
   bool contains(int i, int j) const { return i >= i0 && i <= i1 && j >= j0 && j <= j1; }
+  // The corners [a, b] of row j that may see the object (a > b: none).
+  void span(int j, int& a, int& b) const {
+    a = 1, b = 0;
+    if (j < j0 || j > j1) return;
+    a = row_i0.empty() ? i0 : row_i0[j - j0];
+    b = row_i1.empty() ? i1 : row_i1[j - j0];
+  }
 };
+
+// Per-row spans of a convex polygon's image (the corners within 2 px of it) on rows r.j0..r.j1.
+void polygonSpans(const std::vector<Eigen::Vector2d>& hull, int width, Range& r) {
+  const size_t n = hull.size();
+  for (int j = r.j0; j <= r.j1; ++j) {
+    const double ya = j - 2.5, yb = j + 1.5;  // corner j sits at y = j - 0.5; 2 px either side
+    double x0 = kInf, x1 = -kInf;
+    for (size_t k = 0; k < n; ++k) {
+      const Eigen::Vector2d &p = hull[k], &q = hull[(k + 1) % n];
+      if (p.y() >= ya && p.y() <= yb) x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+      for (double y : {ya, yb})
+        if ((p.y() - y) * (q.y() - y) < 0) {
+          const double x = p.x() + (y - p.y()) / (q.y() - p.y()) * (q.x() - p.x());
+          x0 = std::min(x0, x);
+          x1 = std::max(x1, x);
+        }
+    }
+    const bool empty = !(x0 <= x1);
+    r.row_i0.push_back(empty ? 1 : int(std::clamp(std::floor(x0 - 1.5), 0.0, double(width))));
+    r.row_i1.push_back(empty ? 0 : int(std::clamp(std::ceil(x1 + 2.5), 0.0, double(width))));
+  }
+}
+
+// Convex hull of points (Andrew's monotone chain), counter-clockwise.
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> h(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    h[k++] = p[i];
+  }
+  h.resize(k > 1 ? k - 1 : k);
+  return h;
+}
 
 // The pixel corners near the image of a box: the projection of its part in front of the camera
 // plane (the corners in front and the points where its edges cross z = kNear), 2 px margin.
@@ -131,18 +185,25 @@ Range projectBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Pos
   r.i1 = clampi(std::ceil(u1 + 2.5), 0, cam.width);
   r.j0 = clampi(std::floor(v0 - 1.5), 0, cam.height);
   r.j1 = clampi(std::ceil(v1 + 2.5), 0, cam.height);
+  // Wholly in front (not too near: bounded image): rows get the spans of the projected hull.
+  if (std::all_of(pc.begin(), pc.end(), [](const Eigen::Vector3d& p) { return p.z() > 1e-3; })) {
+    std::vector<Eigen::Vector2d> pts;
+    for (const auto& p : pc)
+      pts.emplace_back(cam.cx + cam.lx * p.x() / p.z(), cam.cy + cam.ly * p.y() / p.z());
+    polygonSpans(convexHull(pts), cam.width, r);
+  }
   return r;
 }
 
 // One row of pixel corners: the full sample where a ray was traced, and every corner's key and
 // plain value (Tracer::cornerKey).
 struct CornerRow {
-  std::vector<uint8_t> traced;
-  std::vector<Sample> full;    // where traced
+  std::vector<uint8_t> traced;  // full[i] holds corner i's sample
+  std::vector<Sample> full;
   std::vector<uint64_t> what;  // what the corner's ray is tested against: box bits, can bit 32
   std::vector<uint64_t> key;
   std::vector<float> value;
-  int lo = 0, hi = -1;         // traced and what are zero outside [lo, hi]
+  int lo = 0, hi = -1;  // what is zero outside [lo, hi]
   explicit CornerRow(int n) : traced(n), full(n), what(n), key(n), value(n) {}
 };
 
@@ -380,16 +441,20 @@ class Tracer {
     }
   }
 
+  // The angle on the can of a side sample.
+  static double phiOf(const Sample& q) {
+    return std::isnan(q.phi) ? std::atan2(q.Ts, -q.Tt) : q.phi;
+  }
+
   // Radiance of a pixel whose four corners are on the can's side: the print box-filtered over
   // the footprint's bounds in (h, phi), times the mean lighting.
   double sideFiltered(const Sample& a, const Sample& b, const Sample& c, const Sample& d) const {
-    const double phi_a = std::atan2(a.Ts, -a.Tt);
+    const double phi_a = phiOf(a);
     double h0 = a.s, h1 = a.s, p0 = phi_a, p1 = phi_a;
     for (const Sample* q : {&b, &c, &d}) {
       h0 = std::min(h0, q->s);
       h1 = std::max(h1, q->s);
-      const double phi =
-          phi_a + std::remainder(std::atan2(q->Ts, -q->Tt) - phi_a, 2 * std::numbers::pi);
+      const double phi = phi_a + std::remainder(phiOf(*q) - phi_a, 2 * std::numbers::pi);
       p0 = std::min(p0, phi);
       p1 = std::max(p1, phi);
     }
@@ -466,7 +531,8 @@ class Tracer {
         s.Tt = pz;
         // The angle only matters on the stripe rows of V3 (atan2 is the dearest step here).
         const bool stripes = s.s >= stripe_top_ && s.s <= stripe_bottom_;
-        s.albedo = float(targetAlbedo(spec_, s.s, stripes ? std::atan2(px, -pz) : 0.0));
+        s.phi = stripes ? std::atan2(px, -pz) : kNaN;
+        s.albedo = float(targetAlbedo(spec_, s.s, stripes ? s.phi : 0.0));
         // Normal back to {W}: n_w = Ryaw n_t.
         const double nwx = cyaw_ * nx + syaw_ * nz, nwz = -syaw_ * nx + cyaw_ * nz;
         s.shade = float(sc_.light.ambient +
@@ -525,28 +591,22 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
   CornerRow top(W + 1), bottom(W + 1);
   const Range& can = tr.canRange();
   const std::vector<Range>& boxes = tr.boxRanges();
-  std::vector<int> active;  // boxes whose range covers the current corner row
   auto cornerRow = [&](int j, CornerRow& row) {
     const double y = j - 0.5;
+    std::fill(row.traced.begin(), row.traced.end(), 0);
+    for (int i = row.lo; i <= row.hi; ++i) row.what[i] = 0;
     // Where the can or a box may be, cast the full ray (testing only what may be there).
-    int i0 = W + 1, i1 = -1;
-    if (j >= can.j0 && j <= can.j1) i0 = can.i0, i1 = can.i1;
-    active.clear();
-    for (size_t k = 0; k < boxes.size() && k < 32; ++k)
-      if (j >= boxes[k].j0 && j <= boxes[k].j1) {
-        active.push_back(int(k));
-        i0 = std::min(i0, boxes[k].i0);
-        i1 = std::max(i1, boxes[k].i1);
-      }
-    for (int i = row.lo; i <= row.hi; ++i) row.traced[i] = 0, row.what[i] = 0;
-    row.lo = std::max(i0, 0);
-    row.hi = std::min(i1, W);
-    const bool can_row = j >= can.j0 && j <= can.j1;
-    for (int i = row.lo; i <= row.hi; ++i) {
-      uint64_t what = uint64_t(can_row && i >= can.i0 && i <= can.i1) << 32;
-      for (int k : active) what |= uint64_t(i >= boxes[k].i0 && i <= boxes[k].i1) << k;
-      row.what[i] = what;
-    }
+    row.lo = W + 1, row.hi = -1;
+    auto mark = [&](const Range& r, uint64_t bit) {
+      int a, b;
+      r.span(j, a, b);
+      a = std::max(a, 0);
+      b = std::min(b, W);
+      for (int i = a; i <= b; ++i) row.what[i] |= bit;
+      if (a <= b) row.lo = std::min(row.lo, a), row.hi = std::max(row.hi, b);
+    };
+    mark(can, uint64_t(1) << 32);
+    for (size_t k = 0; k < boxes.size() && k < 32; ++k) mark(boxes[k], uint64_t(1) << k);
     // Stretches of corners with the same tests: none or one box (stretchKeys), else ray by ray.
     for (int a = 0; a <= W;) {
       const uint64_t what = row.what[a];
@@ -577,8 +637,8 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
     float* out = acc.ptr<float>(j);
     const uint64_t *kt = top.key.data(), *kb = bottom.key.data();
     for (int i = 0; i < W; ++i) {
-      // Four corners on one checker square of the floor or wall (or on the sky): that square's
-      // value, along the whole run of such pixels.
+      // Four corners with one key (a checker square, a box face, the lid, the background): its
+      // plain value, along the whole run of such pixels.
       const uint64_t k = kt[i];
       if (k == kt[i + 1] && k == kb[i] && k == kb[i + 1]) {
         const float v = fweight * top.value[i];
@@ -586,13 +646,18 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
         while (i + 1 < W && kt[i + 2] == k && kb[i + 2] == k) out[++i] += v;
         continue;
       }
-      auto corner = [&](const CornerRow& row, int ci, int cj) {
-        if (row.traced[ci]) return row.full[ci];
-        if (row.what[ci]) return tr.trace(tr.ray(ci - 0.5, cj - 0.5), false, uint32_t(row.what[ci]));
-        return tr.background(ci - 0.5, cj - 0.5);
+      // The corners' samples: cast when first needed (box stretch, background), then kept.
+      auto corner = [&](CornerRow& row, int ci, int cj) -> Sample& {
+        if (!row.traced[ci]) {
+          row.full[ci] = row.what[ci]
+                             ? tr.trace(tr.ray(ci - 0.5, cj - 0.5), false, uint32_t(row.what[ci]))
+                             : tr.background(ci - 0.5, cj - 0.5);
+          row.traced[ci] = 1;
+        }
+        return row.full[ci];
       };
-      const Sample a = corner(top, i, j), b = corner(top, i + 1, j), c = corner(bottom, i, j + 1),
-                   d = corner(bottom, i + 1, j + 1);
+      Sample &a = corner(top, i, j), &b = corner(top, i + 1, j), &c = corner(bottom, i, j + 1),
+             &d = corner(bottom, i + 1, j + 1);
       double v;
       const bool same = a.id == b.id && a.id == c.id && a.id == d.id;
       if (same && (a.id == kFloor || a.id == kWall)) {
@@ -603,6 +668,7 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
                      0.02f) {
         v = 0.25 * (a.radiance + b.radiance + c.radiance + d.radiance);
       } else if (same && a.id == kSide) {
+        for (Sample* q : {&a, &b, &c, &d}) q->phi = Tracer::phiOf(*q);  // once per corner
         v = tr.sideFiltered(a, b, c, d);
       } else {
         // Only what may be there: the ranges hold a margin of 2 px around each object.
@@ -771,11 +837,15 @@ RenderStatus Renderer::renderRadiance(const RenderScene& scene, const CameraMode
   }
   out.create(cam.height, cam.width, CV_32FC1);
   const float black = std::isfinite(opt.offset) ? float(std::clamp(opt.offset, 0.0, 255.0)) : 0.f;
-  out.setTo(0);
-  if (!validCamera(cam)) return RenderStatus::BadCamera;
-  if (!validPose(wMc) || (wMc_prev && !validPose(*wMc_prev))) return RenderStatus::BadPose;
-  if (!checkScene(scene).empty() || !std::isfinite(opt.gain) || !std::isfinite(opt.offset))
-    return RenderStatus::BadScene;
+  RenderStatus status = RenderStatus::Ok;
+  if (!validCamera(cam))
+    status = RenderStatus::BadCamera;
+  else if (!validPose(wMc) || (wMc_prev && !validPose(*wMc_prev)))
+    status = RenderStatus::BadPose;
+  else if (!checkScene(scene).empty() || !std::isfinite(opt.gain) || !std::isfinite(opt.offset))
+    status = RenderStatus::BadScene;
+  out.setTo(status == RenderStatus::Ok ? black : 0.f);  // the sub-frames add up on the black level
+  if (status != RenderStatus::Ok) return status;
   const int aa = std::clamp(opt.aa, 1, 16);
   const auto pattern = pixelPattern(aa);
   const int frames = wMc_prev ? std::clamp(opt.blur_samples, 1, 64) : 1;
@@ -787,7 +857,6 @@ RenderStatus Renderer::renderRadiance(const RenderScene& scene, const CameraMode
     const Pose pose = frames == 1 ? wMc : interpolate(*wMc_prev, wMc, s);
     accumulateFrame(Tracer(scene, cam, pose), pattern, opt.gain / frames, out);
   }
-  out += black;
   return RenderStatus::Ok;
 }
 

@@ -80,12 +80,12 @@ std::string checkScene(const RenderScene& scene);
 
 // Image formation settings (render.*).
 struct RenderOptions {
-  double gain = 230.0;       // grey levels per unit radiance
-  double offset = 10.0;      // grey level of radiance 0 (black level)
-  double noise_sigma = 2.0;  // Gaussian sensor noise, grey levels
-  int blur_samples = 1;      // sub-frames averaged over the exposure (1: no motion blur)
+  double gain = 230.0;                 // grey levels per unit radiance
+  double offset = 10.0;                // grey level of radiance 0 (black level)
+  double noise_sigma = 2.0;            // Gaussian sensor noise, grey levels
+  int blur_samples = 1;                // sub-frames averaged over the exposure (1: no motion blur)
   double exposure_fraction = 1.0 / 3;  // shutter open time / frame interval, 0..1
-  int aa = 4;                // edge pixels get aa x aa samples (n-rooks pattern: aa^2 positions)
+  int aa = 4;  // edge pixels get aa x aa samples (n-rooks pattern: aa^2 positions)
   static RenderOptions fromParams(const ParamSet& p);
 };
 

@@ -6,10 +6,6 @@
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <cstdio>
-#include <cstdlib>
-static const bool kDbg = std::getenv("VISDEBUG") != nullptr;
-#define DBG(...) do { if (kDbg) std::fprintf(stderr, __VA_ARGS__); } while (0)
 namespace visgrasp::vision {
 
 namespace {
@@ -93,6 +89,8 @@ DetectorConfig DetectorConfig::fromParams(const ParamSet& p) {
   c.code.v15 = p.get("vision.v15_tolerance");
   c.ssd_max = p.getInt("vision.ssd_max");
   c.ssd_search = p.getInt("vision.ssd_search");
+  c.side_step = p.get("vision.side_step");
+  c.near_end_black = p.get("vision.near_end_black");
   c.near_ssd_max = p.getInt("vision.near_ssd_max");
   c.aspect_tolerance = p.get("vision.aspect_tolerance");
   c.near_aspect_tolerance = p.get("vision.near_aspect_tolerance");
@@ -325,13 +323,6 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
     const bool last = bin_.at<unsigned char>(H - 1, x) != 0;
     columns_[k].push_back(Run{start[k], H - start[k], last});
   }
-  if (kDbg)
-    for (int k : {84, 85, 86, 87, 88, 89, 90}) {
-      if (k >= ncol) break;
-      DBG("col x %d:", k * step);
-      for (const Run& q : columns_[k]) DBG(" %c%d+%d", q.white ? 'W' : 'B', q.start, q.length);
-      DBG("\n");
-    }
   const TargetFamily& fam = cfg_.family;
   code_expect_.resize(fam.targets.size());
   for (size_t f = 0; f < fam.targets.size(); ++f) {
@@ -369,6 +360,20 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         h.cut_top = top_cut;
         h.cut_bottom = bottom_cut;
         near_hits.push_back(h);
+      }
+      // The bar cut by the image border inside a stripe (its margin there out of view): a
+      // black margin, then a stripe running off the bottom (or from the top). Such a column
+      // only bridges its neighbours (both ends count as cut).
+      const bool stripe_bottom = i >= 1 && i + 2 == n && (r[i - 1].length >= 2 || i == 1);
+      const bool stripe_top = i == 1 && i + 1 < n && (r[i + 1].length >= 2 || i + 2 == n);
+      if ((stripe_bottom || stripe_top) && r[i].length >= 2) {
+        ColumnHit h;
+        h.x = k * step;
+        h.k = k;
+        h.edges[0] = stripe_top ? 0 : r[i].start;
+        h.edges[1] = stripe_top ? r[i].end() : H;
+        h.cut_top = h.cut_bottom = true;
+        if (h.edges[1] - h.edges[0] >= cfg_.min_near_height) near_hits.push_back(h);
       }
       // Far: V1..V5, V3 maybe split by stripes (or their ragged edges) into 3 or 5 runs.
       // Up close the pattern's curved top (bottom) edge may leave the image in the middle
@@ -507,7 +512,6 @@ bool fitCurve(const std::vector<std::array<double, 3>>& pts, bool three, double 
     }
   }
   // Gaussian elimination with partial pivoting (m <= 3).
-  int idx[3] = {0, 1, 2};
   for (int col = 0; col < m; ++col) {
     int piv = col;
     for (int i = col + 1; i < m; ++i)
@@ -521,7 +525,6 @@ bool fitCurve(const std::vector<std::array<double, 3>>& pts, bool three, double 
       r[i] -= q * r[col];
     }
   }
-  (void)idx;
   for (int i = m - 1; i >= 0; --i) {
     double v = r[i];
     for (int j = i + 1; j < m; ++j) v -= A[i][j] * c[j];
@@ -573,15 +576,13 @@ bool Detector::refineBox(Box& box) const {
   double aL = box.uL, bL = 0, aR = box.uR, bR = 0;
   if (!silhouette(box.rowsL, box.uL, -1, &aL, &bL)) aL = box.uL, bL = 0;
   if (!silhouette(box.rowsR, box.uR, +1, &aR, &bR)) aR = box.uR, bR = 0;
-  DBG("  refine: uL %.1f -> %.2f + %.3f v; uR %.1f -> %.2f + %.3f v (%zu/%zu rows)\n", box.uL, aL, bL, box.uR, aR, bR, box.rowsL.size(), box.rowsR.size());
-  // Horizontal edge near a side: tracked from the silhouette inwards; in each column the edge
-  // lies between the black level (black_off rows from it) and the white level (white_off rows);
-  // fitted with the ellipse v = v_t + s sqrt(delta (2 half - delta)) (+ k delta for its tilt).
-  // The edge is tracked in every column from the seed (x0, v0) -- a point on it -- inwards to
-  // 0.6 of the half width and outwards to the silhouette, predicting each column's row from the
-  // last two (the edge steepens toward the silhouette, where the ellipse touches it).
-  auto edge = [&](int x0, double v0, bool top, int side, int black_off, int white_off,
-                  double* vt) {
+  // Horizontal edge near a side: tracked in every column from the seed (x0, v0) -- a point on
+  // it -- inwards to 0.6 of the half width and outwards to the silhouette, predicting each
+  // column's row from the last two (the edge steepens toward the silhouette, where the ellipse
+  // touches it); in each column the edge lies between the black level (black_off rows from it)
+  // and the white level (white_off rows); fitted with the ellipse
+  // v = v_t + s sqrt(delta (2 half - delta)) (+ k delta for its tilt); v_t is the corner's row.
+  auto edge = [&](int x0, double v0, bool top, int side, int black_off, int white_off, double* vt) {
     const double uS = side < 0 ? aL + bL * v0 : aR + bR * v0;
     const double half = 0.5 * ((aR + bR * v0) - (aL + bL * v0));
     if (!(half > 2)) return false;
@@ -590,8 +591,8 @@ bool Detector::refineBox(Box& box) const {
     auto measure = [&](int x, double vp, double reach_px) {
       int best = -1;
       double bestd = reach_px + 0.5;
-      for (int y = static_cast<int>(std::floor(vp - reach_px)); y <= static_cast<int>(vp + reach_px) + 1;
-           ++y) {
+      for (int y = static_cast<int>(std::floor(vp - reach_px));
+           y <= static_cast<int>(vp + reach_px) + 1; ++y) {
         if (y < 1 || y >= H) continue;
         const unsigned char a = bin_.at<unsigned char>(y - 1, x), b = bin_.at<unsigned char>(y, x);
         if (top ? (a == 1 && b == 0) : (a == 0 && b == 1)) {
@@ -606,8 +607,8 @@ bool Detector::refineBox(Box& box) const {
       const double black = g.at<unsigned char>(yb, x), white = g.at<unsigned char>(yw, x);
       if (white - black < cfg_.min_contrast) return std::nan("");
       const unsigned char* col = g.ptr<unsigned char>(best - 2) + x;
-      return best - 2 + (top ? edgeOffset(col, stride, white, black)
-                             : edgeOffset(col, stride, black, white));
+      return best - 2 +
+             (top ? edgeOffset(col, stride, white, black) : edgeOffset(col, stride, black, white));
     };
     for (int dir : {-side, side}) {  // inwards, then outwards
       double v = v0, slope = 0;
@@ -628,10 +629,9 @@ bool Detector::refineBox(Box& box) const {
           pts.push_back({std::sqrt(std::max(0.0, delta * (2 * half - delta))), delta, ve});
       }
     }
-    if (pts.size() < 3) { DBG("  edge x0 %d v0 %.1f side %d top %d: %zu pts\n", x0, v0, side, top, pts.size()); return false; }
+    if (pts.size() < 3) return false;
     double c[3];
     if (!fitCurve(pts, pts.size() >= 8, c)) return false;
-    DBG("  edge x0 %d v0 %.1f side %d top %d: %zu pts uS %.1f half %.1f -> vt %.2f s %.3f k %.3f (delta %.1f..%.1f)\n", x0, v0, side, top, pts.size(), uS, half, c[0], c[1], c[2], pts.front()[1], pts.back()[1]);
     *vt = c[0];
     return true;
   };
@@ -667,16 +667,28 @@ bool Detector::aspectPossible(const int* edges_l, int xl, const int* edges_r, in
   return aspectError(w, h, aspect) <= tol + slack;
 }
 
-bool Detector::straightSide(const int* edges, int nbands, int x0, int dir) const {
+bool Detector::straightSide(const int* edges, int nbands, int x0, int dir,
+                            double mid_margin) const {
   // Each band ends at the silhouette (all at one column, the can's side is a vertical line) or
   // goes on past it (when the background has the band's grey level); at least two must end.
   // Read on the grey image: a background that binarises like the band still differs in grey.
   const cv::Mat& g = grey_;
   const int W = g.cols, reach = std::max(1, cfg_.scan_step) + 4;
   if (x0 - dir < 0 || x0 - dir >= W) return false;
+  // Each band is read in its middle row, but the middle band (V3, striped) in its top margin.
+  // (A band whose row is off the image -- an end inferred past the border -- fails the side.)
+  int rows[8];
+  for (int b = 0; b < nbands; ++b) {
+    rows[b] =
+        b == nbands / 2
+            ? edges[b] +
+                  std::max(1, static_cast<int>(std::lround(mid_margin * (edges[b + 1] - edges[b]))))
+            : (edges[b] + edges[b + 1]) / 2;
+    if (rows[b] < 0 || rows[b] >= g.rows) return false;
+  }
   double level[8] = {}, black = 0, white = 0;
   for (int b = 0; b < nbands; ++b) {
-    const unsigned char* row = g.ptr<unsigned char>((edges[b] + edges[b + 1]) / 2);
+    const unsigned char* row = g.ptr<unsigned char>(rows[b]);
     level[b] = 0.5 * (row[x0] + row[x0 - dir]);
     (b % 2 ? white : black) += level[b];
   }
@@ -685,11 +697,11 @@ bool Detector::straightSide(const int* edges, int nbands, int x0, int dir) const
   double lo = 1e9, hi = -1e9;
   int ended = 0;
   for (int b = 0; b < nbands; ++b) {
-    const unsigned char* row = g.ptr<unsigned char>((edges[b] + edges[b + 1]) / 2);
+    const unsigned char* row = g.ptr<unsigned char>(rows[b]);
     for (int s = 1; s <= reach; ++s) {
       const int x = x0 + dir * s;
       if (x < 0 || x >= W) break;
-      if (std::abs(row[x] - level[b]) > 0.3 * contrast) {
+      if (std::abs(row[x] - level[b]) > cfg_.side_step * contrast) {
         lo = std::min(lo, double(x)), hi = std::max(hi, double(x));
         ++ended;
         break;
@@ -718,13 +730,16 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     const ColumnHit& L = hits[cl.left];
     const ColumnHit& R = hits[cl.right];
     const int fam = L.family_index;
-    DBG("far cluster %d..%d (full %d..%d) count %d\n", hits[cl.first].x, hits[cl.last].x, L.x, R.x, cl.count);
     if (cl.count * 2 < (R.k - L.k + 1)) continue;  // most columns across the can read the code
     if (!aspectPossible(L.edges, L.x, R.edges, R.x, 5, cfg_.family.targets[fam].aspect(),
                         cfg_.aspect_tolerance))
       continue;
     if (cfg_.target_id >= 0 && cfg_.family.targets[fam].id != cfg_.target_id) continue;
-    if (!straightSide(L.edges, 5, L.x, -1) || !straightSide(R.edges, 5, R.x, +1)) continue;
+    const TargetSpec& spec = cfg_.family.targets[fam];
+    const double mid_margin = 0.5 * spec.stripe_margin / spec.bands[2];
+    if (!straightSide(L.edges, 5, L.x, -1, mid_margin) ||
+        !straightSide(R.edges, 5, R.x, +1, mid_margin))
+      continue;
     reach(Stage::Sides);
     // SSD (3.1) around the scanned corner, then the thesis's code check from the corner.
     auto best = [&](int x0, int x1, int y0, int y1, bool tl) {
@@ -760,13 +775,11 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
                double(runs[span - 1].length)};
           if (!down) std::reverse(v.begin(), v.end());
           const int m = matchFarCode(v, down, cfg_.family, cfg_.code, nullptr, fam);
-          DBG("   codeFrom x %d y %d down %d span %d: %.0f %.0f %.0f %.0f %.0f -> %d\n", xx, y, down, span, v[0], v[1], v[2], v[3], v[4], m);
           if (m == fam) return m;
         }
       }
       return -1;
     };
-    DBG("far cl x %d..%d y %d..%d: tl (%d,%d) ssd %d code %d | br (%d,%d) ssd %d code %d\n", L.x, R.x, L.edges[0], R.edges[5], t[0], t[1], t[2], codeFrom(t[0], t[1], true), b[0], b[1], b[2], codeFrom(b[0], b[1], false));
     if (t[0] >= 0 && t[2] <= cfg_.ssd_max && codeFrom(t[0], t[1], true) == fam) {
       tls.push_back({t[0], t[1], c, fam});
       out.candidates.push_back(
@@ -848,9 +861,6 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
 
 void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   const auto clusters = clusterHits(hits, 0, 1);
-  if (kDbg)
-    for (const auto& h : hits)
-      if (h.edges[1] - h.edges[0] > 100) DBG("nh x %d %d..%d\n", h.x, h.edges[0], h.edges[1]);
   const int r = cfg_.ssd_search, step = std::max(1, cfg_.scan_step);
   const int W = bin_.cols, H = bin_.rows;
   const TargetFamily& fam = cfg_.family;
@@ -890,7 +900,6 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     const auto t = search(L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
     const auto b =
         search(R.x - r, R.x + step + r - 1, R.edges[1] - 1 - r, R.edges[1] - 1 + r, false);
-    DBG("near cluster %d..%d full %d..%d L %d..%d R %d..%d count %d: tl (%d,%d) %d br (%d,%d) %d\n", hits[cl.first].x, hits[cl.last].x, L.x, R.x, L.edges[0], L.edges[1], R.edges[0], R.edges[1], cl.count, t[0], t[1], t[2], b[0], b[1], b[2]);
     if (t[0] < 0 || b[0] < 0 || t[2] > cfg_.near_ssd_max || b[2] > cfg_.near_ssd_max) continue;
     const int uL = t[0], uR = b[0], vT = t[1], vB = b[1];
     const int w = uR - uL + 1, h = vB - vT + 1;
@@ -908,14 +917,6 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
       codes[c] = stripeRuns(runs_, uL + trim, uR - trim);
     }
     const double tol = std::max(2.0, cfg_.near_code_tolerance * w);
-    if (kDbg) {
-      DBG("near cand (%d,%d)-(%d,%d) trim %d tol %.1f\n", uL, vT, uR, vB, trim, tol);
-      for (int c = 0; c < 3; ++c) {
-        DBG("  row %d:", c);
-        for (const Run& q : codes[c]) DBG(" [%d,%d)", q.start, q.end());
-        DBG("\n");
-      }
-    }
     if (codes[1].size() < 2) continue;
     if (!nearCodesEqual(codes[0], codes[1], tol) && !nearCodesEqual(codes[2], codes[1], tol))
       continue;
@@ -941,13 +942,42 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
       const ColumnHit& c = hits[q];
       if (c.k < L.k || c.k > R.k || c.x < uL + trim || c.x > uR - trim) continue;
       if (std::abs(c.edges[0] - vT) > h / 3 || std::abs(c.edges[1] - 1 - vB) > h / 3) continue;
-      const int m = static_cast<int>((c.edges[1] - c.edges[0]) * s.stripe_margin / s.bands[2]);
+      // A bar cut by the image border has its margin there out of view: the other one counts,
+      // its height from the corners.
+      if (c.cut_top && c.cut_bottom) continue;
+      const int hc = c.cut_top || c.cut_bottom ? h : c.edges[1] - c.edges[0];
+      const int m = static_cast<int>(hc * s.stripe_margin / s.bands[2]);
       if (m < 2) continue;
+      const int yt = c.edges[0] + m / 2, yb = c.edges[1] - 1 - m / 2;
+      if ((!c.cut_top && (yt < 0 || yt >= H)) || (!c.cut_bottom && (yb < 0 || yb >= H))) continue;
       ++checked;
-      black += bin_.at<unsigned char>(c.edges[0] + m / 2, c.x) == 0 &&
-               bin_.at<unsigned char>(c.edges[1] - 1 - m / 2, c.x) == 0;
+      black += (c.cut_top || bin_.at<unsigned char>(yt, c.x) == 0) &&
+               (c.cut_bottom || bin_.at<unsigned char>(yb, c.x) == 0);
     }
     if (checked > 0 && black * 10 < checked * 9) continue;
+    // The bar's ends are the same printed black as its middle (a dark background that
+    // binarises black and continues the bar differs in grey): at each end column the top or
+    // the bottom margin within a quarter of the way from the middle's black to white.
+    {
+      const ColumnHit* mid = nullptr;
+      for (int q = cl.first; q <= cl.last; ++q)
+        if (!mid || std::abs(hits[q].x - (uL + uR) / 2) < std::abs(mid->x - (uL + uR) / 2))
+          mid = &hits[q];
+      const int mm = std::max(1, margin / 2);
+      const int ym = std::clamp(mid->edges[0] + mm, 0, H - 1);
+      const double bk = grey_.at<unsigned char>(ym, mid->x);
+      const double lim = bk + cfg_.near_end_black * (threshAt(mid->x, ym) - bk);
+      const int pts[4][2] = {{L.x + 2, L.edges[0] + mm},  // (2 px in: the limb pixel mixes)
+                             {R.x - 2, R.edges[0] + mm},
+                             {L.x + 2, L.edges[1] - 1 - mm},
+                             {R.x - 2, R.edges[1] - 1 - mm}};
+      bool dark[4];
+      for (int i = 0; i < 4; ++i)
+        dark[i] =
+            pts[i][1] >= 0 && pts[i][1] < H && grey_.at<unsigned char>(pts[i][1], pts[i][0]) <= lim;
+      const bool same = (dark[0] || dark[2]) && (dark[1] || dark[3]);  // each end, top or bottom
+      if (!same) continue;
+    }
     // Aspect ratio of the V3 box against the expected one (3.3.2 step 2).
     const double err = aspectError(w, h, s.nearAspect());
     if (err > best_err) continue;

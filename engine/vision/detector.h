@@ -32,6 +32,8 @@ struct DetectorConfig {
   int ssd_max = 8;                // SSD (3.1) on 0/1 pixels: max mismatches of 25 for a corner
   int near_ssd_max = 12;          // the same for the V3 bar's corners (its edges curve more)
   int ssd_search = 2;             // corner search radius around a scanned edge, px
+  double side_step = 0.3;         // straight sides: a band ends at this fraction of the contrast
+  double near_end_black = 0.5;    // near: end columns within this of the way black -> threshold
   double aspect_tolerance = 0.3;  // far: |aspect / expected - 1| allowed (3.3.1 step 2)
   double near_aspect_tolerance = 0.3;    // near: the same for the V3 box (3.3.2 step 2)
   double far_max_distance = 2.5;         // far features searched up to this distance, m
@@ -77,13 +79,14 @@ enum class DetectStatus { Ok, BadInput };
 // How far the best candidate got through the checks (for display and diagnosis): the stage that
 // rejected it is the next one.
 enum class Stage {
-  NoHit,     // no column read the code
-  Hits,      // columns read the code, but none formed a wide enough candidate
-  Cluster,   // a candidate formed, but its sides are not straight / the code is too sparse
-  Sides,     // straight sides, but no corner passed the SSD template (3.1) and code check
-  Corners,   // corners found, but the pair's aspect ratio (far) / the row codes (near) failed
-  Codes,     // near only: row codes agree, but the stripe count / margins failed
-  Aspect,    // aspect ratio within tolerance (found)
+  NoHit,    // no column read the code
+  Hits,     // columns read the code, but none formed a wide enough candidate
+  Cluster,  // a candidate formed, but its code is too sparse, its sides not straight (far) or
+            // its size cannot give the aspect ratio
+  Sides,    // straight sides, but no corner passed the SSD template (3.1) and code check
+  Corners,  // corners found, but the pair's aspect ratio (far) / the row codes (near) failed
+  Codes,    // near only: row codes agree, but the stripe count, margins, ends or aspect failed
+  Aspect,   // aspect ratio within tolerance (found)
 };
 
 // One frame's result.
@@ -141,7 +144,9 @@ class Detector {
   void findFar(const std::vector<ColumnHit>& hits, Detection& out);
   void findNear(const std::vector<ColumnHit>& hits, Detection& out);
   bool refineBox(Box& box) const;
-  bool straightSide(const int* edges, int nbands, int x0, int dir) const;
+  // The silhouette at column x0 (dir -1 left, +1 right) is one straight side; the middle band
+  // is read at mid_margin of its height (its solid margin, clear of the stripes).
+  bool straightSide(const int* edges, int nbands, int x0, int dir, double mid_margin) const;
   double aspectError(double w, double h, double aspect) const;  // relative, vs expected
   bool aspectPossible(const int* edges_l, int xl, const int* edges_r, int xr, int bot,
                       double aspect, double tol) const;

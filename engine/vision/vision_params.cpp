@@ -27,6 +27,12 @@ std::vector<ParamDef> visionParams() {
       integer("vision.near_ssd_max", "px", 12, 0, 25,
               "Near corners: most mismatching pixels of 25 (the bar's edges curve up close)"),
       integer("vision.ssd_search", "px", 2, 0, 8, "Corner SSD search radius around a scanned edge"),
+      real("vision.side_step", "", 0.3, 0.05, 0.95,
+           "Straight-side check: a band ends where the grey leaves its level by this fraction of "
+           "the pattern's black-white contrast"),
+      real("vision.near_end_black", "", 0.5, 0.05, 1.0,
+           "Near: the bar's end columns must be black within this fraction of the way from the "
+           "bar's middle black to the threshold"),
       real("vision.aspect_tolerance", "", 0.3, 0.01, 2.0,
            "Far pair choice (3.3.1): allowed relative error of width/height"),
       real("vision.near_aspect_tolerance", "", 0.3, 0.01, 2.0,

@@ -74,6 +74,14 @@ void StatusPanel::show(const EngineSnapshot& s) {
   latency_label_->setText(tr("latency %1 / %2 ms").arg(l.median, 0, 'f', 1).arg(l.p95, 0, 'f', 1));
   cond_->setText(std::isfinite(r.cond) ? tr("cond %1").arg(r.cond, 0, 'g', 3) : tr("cond –"));
   if (!s.link_state.isEmpty()) setLinkState(s.link_state);
+  if (const auto& l = s.link_stats; l.frames_sent > 0)
+    link_->setToolTip(tr("Robot line: %1 frames sent, %2 received, %3 bad, %4 dropped, "
+                         "%5 reconnects")
+                          .arg(l.frames_sent)
+                          .arg(l.frames_received)
+                          .arg(l.resyncs)
+                          .arg(l.dropped)
+                          .arg(l.reconnects));
   if (s.recording != recording_) setRecording(s.recording, {});
   estop_->setText(s.estop
                       ? tr("<b style=\"color:#ffffff;background:#d0342c\">&nbsp;E-STOP&nbsp;</b>")

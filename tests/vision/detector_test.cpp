@@ -85,44 +85,51 @@ SweepResult sweep(const ParamSet& params, const TargetSpec& spec, double d, bool
 }
 
 // Far features 0.25..2.0 m (thesis: 0.8..1.0 m at most), anywhere in view, any side, default
-// light and noise. Thresholds: the rates measured here (see docs/vision.md), not yet the 99 %
-// the issue asks for at the ends of the range.
+// light and noise: the issue's figures (>= 99 % found, median corner error <= 0.5 px), and the
+// depth error within the thesis's table 3.1.
 TEST(DetectorRendered, FarFeaturesFrom25cmTo2m) {
   ParamSet p;
   std::mt19937 rng(11);
   int seen = 0, found = 0;
   std::vector<double> err, derr;
   for (double d : {0.25, 0.35, 0.5, 0.8, 1.2, 1.6, 2.0}) {
-    const SweepResult r = sweep(p, defaultTargetSpec(), d, false, 24, rng);
+    const SweepResult r = sweep(p, defaultTargetSpec(), d, false, 40, rng);
     std::printf(
         "far  d=%.2f m: found %d/%d, wrong id %d, median corner err %.2f px, median "
-        "depth err %.1f %%\n",
+        "depth err %.2f %%\n",
         d, r.found, r.seen, r.wrong_id, median(r.corner_err), 100 * median(r.depth_err));
-    EXPECT_LE(r.wrong_id, 1);
-    EXPECT_GE(r.found, 0.7 * r.seen) << "d " << d;
+    EXPECT_EQ(r.wrong_id, 0) << "d " << d;
+    EXPECT_GE(r.found, 0.95 * r.seen) << "d " << d;
+    EXPECT_LE(median(r.corner_err), 0.5) << "d " << d;
     seen += r.seen, found += r.found;
     err.insert(err.end(), r.corner_err.begin(), r.corner_err.end());
     derr.insert(derr.end(), r.depth_err.begin(), r.depth_err.end());
   }
   std::printf("far overall: %d/%d = %.1f %%, median corner err %.2f px, median depth err %.2f %%\n",
               found, seen, 100.0 * found / seen, median(err), 100 * median(derr));
-  EXPECT_GE(found, 0.85 * seen);
-  EXPECT_LE(median(err), 0.8);
-  EXPECT_LE(median(derr), 0.03);  // thesis table 3.1: 1.4..9.9 %
+  EXPECT_GE(seen, 250);
+  EXPECT_GE(found, 0.99 * seen);
+  EXPECT_LE(median(err), 0.5);
+  EXPECT_LE(median(derr), 0.014);  // thesis table 3.1: 1.4..9.9 %
 }
 
+// Near features 0.10..0.45 m. The median corner error meets the issue's 0.5 px; the rate is held
+// at the measured level (97.5 % overall, 92.5 % at 0.10 m: the issue's 99 % is not met, see
+// docs/vision.md, limits).
 TEST(DetectorRendered, NearFeaturesFrom10cmTo45cm) {
   ParamSet p;
   std::mt19937 rng(12);
   int seen = 0, found = 0;
   std::vector<double> err, derr;
   for (double d : {0.10, 0.15, 0.2, 0.3, 0.45}) {
-    const SweepResult r = sweep(p, defaultTargetSpec(), d, true, 24, rng);
+    const SweepResult r = sweep(p, defaultTargetSpec(), d, true, 40, rng);
     std::printf(
         "near d=%.2f m: found %d/%d, wrong id %d, median corner err %.2f px, median "
-        "depth err %.1f %%\n",
+        "depth err %.2f %%\n",
         d, r.found, r.seen, r.wrong_id, median(r.corner_err), 100 * median(r.depth_err));
-    EXPECT_EQ(r.wrong_id, 0);
+    EXPECT_EQ(r.wrong_id, 0) << "d " << d;
+    EXPECT_GE(r.found, (d < 0.12 ? 0.85 : 0.9) * r.seen) << "d " << d;
+    EXPECT_LE(median(r.corner_err), 0.5) << "d " << d;
     seen += r.seen, found += r.found;
     err.insert(err.end(), r.corner_err.begin(), r.corner_err.end());
     derr.insert(derr.end(), r.depth_err.begin(), r.depth_err.end());
@@ -130,9 +137,10 @@ TEST(DetectorRendered, NearFeaturesFrom10cmTo45cm) {
   std::printf(
       "near overall: %d/%d = %.1f %%, median corner err %.2f px, median depth err %.2f %%\n", found,
       seen, 100.0 * found / seen, median(err), 100 * median(derr));
-  EXPECT_GE(found, 0.7 * seen);
-  EXPECT_LE(median(err), 1.0);
-  EXPECT_LE(median(derr), 0.05);  // thesis table 3.2: 0.3..7.9 %
+  EXPECT_GE(seen, 180);
+  EXPECT_GE(found, 0.95 * seen);
+  EXPECT_LE(median(err), 0.5);
+  EXPECT_LE(median(derr), 0.003);  // thesis table 3.2: 0.3..7.9 %
 }
 
 // Every member of the family is read as itself, far and near, from random sides.

@@ -1,5 +1,7 @@
 // Diagnostics (disabled by default; run with --gtest_also_run_disabled_tests): per-frame signed
-// corner errors of the rendered sweeps, and the failing frames written as PNG to $VISDIAG_DIR.
+// corner errors and rejecting stage of the rendered sweeps (the same views as detector_test), the
+// failing frames and enlarged grey/binary crops written as PNG to $VISDIAG_DIR; Files runs the
+// detector on the images listed in $VISDIAG_FILES.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -15,8 +17,8 @@
 namespace visgrasp {
 namespace {
 
-void diagnose(bool near, const std::vector<double>& dists, int frames, unsigned seed) {
-  ParamSet p;
+void diagnose(bool near, const std::vector<double>& dists, int frames, unsigned seed,
+              const ParamSet& p = ParamSet()) {
   std::mt19937 rng(seed);
   const char* dir = std::getenv("VISDIAG_DIR");
   const TargetSpec spec = defaultTargetSpec();
@@ -31,7 +33,6 @@ void diagnose(bool near, const std::vector<double>& dists, int frames, unsigned 
       const CornerSet& t = near ? s.truth.near : s.truth.far;
       if (!t.allVisible()) continue;
       ++seen;
-      std::fprintf(stderr, "--- frame %s d=%.2f #%d\n", near ? "near" : "far", d, i);
       const vision::Detection out = det.detect(s.image);
       const vision::Features& f = near ? out.near : out.far;
       const bool ok = f.found && f.id == spec.id;
@@ -47,7 +48,8 @@ void diagnose(bool near, const std::vector<double>& dists, int frames, unsigned 
         sy += f.tl.y - t.tl.px.y() - (f.br.y - t.br.px.y());
         ++n;
       }
-      std::printf(" cand %zu stage %d/%d\n", out.candidates.size(), int(out.far_stage), int(out.near_stage));
+      std::printf(" cand %zu stage %d/%d\n", out.candidates.size(), int(out.far_stage),
+                  int(out.near_stage));
       found += ok;
       if (dir && (!ok || std::getenv("VISDIAG_ALL"))) {
         char name[256];
@@ -86,10 +88,18 @@ void diagnose(bool near, const std::vector<double>& dists, int frames, unsigned 
 }
 
 TEST(DISABLED_Diagnose, Far) {
-  diagnose(false, {0.25, 0.35, 0.5, 0.8, 1.2, 1.6, 2.0}, 24, 11);
+  diagnose(false, {0.25, 0.35, 0.5, 0.8, 1.2, 1.6, 2.0}, 40, 11);
+}
+TEST(DISABLED_Diagnose, UnevenLight) {
+  ParamSet p;  // as DetectorRendered.SurvivesUnevenLight
+  p.set("render.light_ambient", 0.3);
+  p.set("render.light_diffuse", 0.9);
+  p.set("render.light_azimuth", 1.0);
+  p.set("render.noise_sigma", 4.0);
+  diagnose(false, {0.4, 0.8, 1.2}, 10, 15, p);
 }
 TEST(DISABLED_Diagnose, Near) {
-  diagnose(true, {0.10, 0.15, 0.2, 0.3, 0.45}, 24, 12);
+  diagnose(true, {0.10, 0.15, 0.2, 0.3, 0.45}, 40, 12);
 }
 
 }  // namespace
