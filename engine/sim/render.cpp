@@ -7,6 +7,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace visgrasp {
 
@@ -582,6 +585,14 @@ std::vector<Eigen::Vector2d> pixelPattern(int aa) {
   return pts;
 }
 
+// out[0..n) += v, in blocks the compiler vectorises at -O2.
+void addConstant(float* __restrict out, int n, float v) {
+  int i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (int q = 0; q < 8; ++q) out[i + q] += v;
+  for (; i < n; ++i) out[i] += v;
+}
+
 // Adds weight * radiance of one frame to acc (CV_32FC1). Corner samples sit at pixel corners;
 // a pixel whose corners agree is shaded from them (planes: texture box-filtered over their
 // footprint), a pixel with an edge inside gets the n-rooks supersamples.
@@ -641,9 +652,10 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
       // plain value, along the whole run of such pixels.
       const uint64_t k = kt[i];
       if (k == kt[i + 1] && k == kb[i] && k == kb[i + 1]) {
-        const float v = fweight * top.value[i];
-        out[i] += v;
-        while (i + 1 < W && kt[i + 2] == k && kb[i + 2] == k) out[++i] += v;
+        int e = i + 1;  // the run is the pixels [i, e)
+        while (e < W && ((kt[e + 1] ^ k) | (kb[e + 1] ^ k)) == 0) ++e;
+        addConstant(out + i, e - i, fweight * top.value[i]);
+        i = e - 1;
         continue;
       }
       // The corners' samples: cast when first needed (box stretch, background), then kept.
@@ -685,6 +697,30 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
     }
     std::swap(top, bottom);
   }
+}
+
+// 8-bit grey level of a radiance: rounded, clamped to 0..255.
+inline uint8_t quantise(float v) {
+  return uint8_t(std::min(std::max(v, 0.f), 255.f) + 0.5f);
+}
+constexpr int kQuantBlock = 16;
+// out[q] = quantise(in[q] + noise[q]) for one block (SSE2: the same float operations, 16 at a
+// time; -O2 does not vectorise the clamp without -ffast-math).
+void quantiseBlock(const float* in, const float* noise, uint8_t* out) {
+#if defined(__SSE2__)
+  static_assert(kQuantBlock == 16);
+  const __m128 lo = _mm_setzero_ps(), hi = _mm_set1_ps(255.f), half = _mm_set1_ps(0.5f);
+  __m128i r[4];
+  for (int k = 0; k < 4; ++k) {
+    const __m128 v = _mm_add_ps(_mm_loadu_ps(in + 4 * k), _mm_loadu_ps(noise + 4 * k));
+    r[k] = _mm_cvttps_epi32(_mm_add_ps(_mm_min_ps(_mm_max_ps(v, lo), hi), half));  // 0..255
+  }
+  const __m128i packed =
+      _mm_packus_epi16(_mm_packs_epi32(r[0], r[1]), _mm_packs_epi32(r[2], r[3]));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(out), packed);
+#else
+  for (int q = 0; q < kQuantBlock; ++q) out[q] = quantise(in[q] + noise[q]);
+#endif
 }
 
 bool validPose(const Pose& p) {
@@ -885,28 +921,26 @@ RenderStatus Renderer::render(const RenderScene& scene, const CameraModel& cam, 
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
   };
-  auto quantise = [](float v) { return uint8_t(std::min(std::max(v, 0.f), 255.f) + 0.5f); };
   const int W = accum_.cols;
   for (int j = 0; j < accum_.rows; ++j) {
     const float* in = accum_.ptr<float>(j);
     uint8_t* o = out.ptr<uint8_t>(j);
-    if (!(fsigma > 0)) {
-      for (int i = 0; i < W; ++i) o[i] = quantise(in[i]);
-      continue;
-    }
     // Pixels 4k .. 4k + 3 of a row take the four 16-bit fields of one draw, low bits first.
-    int i = 0;
-    for (; i + 4 <= W; i += 4) {
-      const uint64_t bits = next();
-      o[i] = quantise(in[i] + fsigma * gauss[bits & 0xffff]);
-      o[i + 1] = quantise(in[i + 1] + fsigma * gauss[(bits >> 16) & 0xffff]);
-      o[i + 2] = quantise(in[i + 2] + fsigma * gauss[(bits >> 32) & 0xffff]);
-      o[i + 3] = quantise(in[i + 3] + fsigma * gauss[bits >> 48]);
-    }
-    if (i < W) {
-      const uint64_t bits = next();
-      for (int q = 0; i + q < W; ++q)
-        o[i + q] = quantise(in[i + q] + fsigma * gauss[(bits >> (16 * q)) & 0xffff]);
+    for (int i = 0; i < W; i += kQuantBlock) {
+      const int n = std::min(kQuantBlock, W - i);
+      float noise[kQuantBlock] = {};
+      if (fsigma > 0)
+        for (int q = 0; q < n; q += 4) {  // a partial block still takes whole draws
+          const uint64_t bits = next();
+          noise[q] = fsigma * gauss[bits & 0xffff];
+          noise[q + 1] = fsigma * gauss[(bits >> 16) & 0xffff];
+          noise[q + 2] = fsigma * gauss[(bits >> 32) & 0xffff];
+          noise[q + 3] = fsigma * gauss[bits >> 48];
+        }
+      if (n == kQuantBlock)
+        quantiseBlock(in + i, noise, o + i);
+      else
+        for (int q = 0; q < n; ++q) o[i + q] = quantise(in[i + q] + noise[q]);
     }
   }
   return RenderStatus::Ok;
