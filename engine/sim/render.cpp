@@ -198,6 +198,15 @@ Range projectBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Pos
   return r;
 }
 
+// p[0..n) = v, in blocks of 8 that the compiler vectorises at -O2 (std::fill is not).
+template <class T>
+void fillRun(T* __restrict p, int n, T v) {
+  int i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (int q = 0; q < 8; ++q) p[i + q] = v;
+  for (; i < n; ++i) p[i] = v;
+}
+
 // One row of pixel corners: the full sample where a ray was traced, and every corner's key and
 // plain value (Tracer::cornerKey).
 struct CornerRow {
@@ -241,6 +250,23 @@ class Tracer {
     inside_can_ = cc_ <= 0 && ot_.y() >= can_top_ && ot_.y() <= can_bottom_;
     stripe_top_ = spec_.bandTop(2) + spec_.stripe_margin - 1e-9;
     stripe_bottom_ = spec_.bandBottom(2) - spec_.stripe_margin + 1e-9;
+    // The heights where the print's albedo changes (as targetAlbedoBox cuts), and the albedo
+    // between them off the stripes (NaN on the stripe rows).
+    h_cuts_ = {-spec_.pattern_top,
+               spec_.can_height - spec_.pattern_top,
+               -spec_.quiet,
+               spec_.patternHeight() + spec_.quiet,
+               spec_.bandTop(2) + spec_.stripe_margin,
+               spec_.bandBottom(2) - spec_.stripe_margin};
+    for (int k = 0; k <= 5; ++k) h_cuts_.push_back(spec_.bandTop(k));
+    std::sort(h_cuts_.begin(), h_cuts_.end());
+    h_cuts_.erase(std::unique(h_cuts_.begin(), h_cuts_.end()), h_cuts_.end());
+    for (size_t k = 0; k + 1 < h_cuts_.size(); ++k) {
+      const double mid = 0.5 * (h_cuts_[k] + h_cuts_[k + 1]);
+      h_albedo_.push_back(mid >= stripe_top_ && mid <= stripe_bottom_
+                              ? kNaN
+                              : targetAlbedo(spec_, mid, 0.0));
+    }
     if (sc.wall.enabled) {
       wall_n_ = sc.wall.normal_w.normalized();
       wall_side_ = wall_n_.dot(o_ - sc.wall.point_w);
@@ -438,10 +464,37 @@ class Tracer {
           (key[mid] == k ? lo : hi) = mid;
         }
       }
-      std::fill(key + i + 1, key + hi, k);
-      std::fill(value + i + 1, value + hi, value[i]);
+      fillRun(key + i + 1, hi - i - 1, k);
+      fillRun(value + i + 1, hi - i - 1, value[i]);
       i = std::min(hi, e);  // key[e] (and key[hi]) are known
     }
+  }
+
+  // targetAlbedo(spec, h, 0) off the stripe rows: looked up between the cuts (the print is
+  // piecewise constant in h there), computed on a cut.
+  // Neighbouring rays mostly fall between the same cuts: that interval is tried first.
+  double plainAlbedo(double h) const {
+    size_t k = h_hint_;
+    if (!(k + 1 < h_cuts_.size() && h_cuts_[k] < h && h < h_cuts_[k + 1])) {
+      k = std::upper_bound(h_cuts_.begin(), h_cuts_.end(), h) - h_cuts_.begin();
+      if (k == 0 || k == h_cuts_.size() || h_cuts_[k - 1] == h) return targetAlbedo(spec_, h, 0.0);
+      h_hint_ = --k;
+    }
+    return std::isnan(h_albedo_[k]) ? targetAlbedo(spec_, h, 0.0) : h_albedo_[k];
+  }
+
+  // targetAlbedoBox(spec, h0, h1, .) when [h0, h1] (h0 < h1) misses the stripe rows (the same
+  // pieces summed in the same order), else NaN.
+  double plainBox(double h0, double h1) const {
+    if (!(h1 > h0)) return kNaN;
+    double sum = 0;
+    for (size_t k = 0; k + 1 < h_cuts_.size(); ++k) {
+      const double lo = std::max(h_cuts_[k], h0), hi = std::min(h_cuts_[k + 1], h1);
+      if (!(hi > lo)) continue;
+      if (std::isnan(h_albedo_[k])) return kNaN;
+      sum += (hi - lo) * h_albedo_[k];
+    }
+    return sum / (h1 - h0);
   }
 
   // The angle on the can of a side sample.
@@ -451,7 +504,11 @@ class Tracer {
 
   // Radiance of a pixel whose four corners are on the can's side: the print box-filtered over
   // the footprint's bounds in (h, phi), times the mean lighting.
-  double sideFiltered(const Sample& a, const Sample& b, const Sample& c, const Sample& d) const {
+  double sideFiltered(Sample& a, Sample& b, Sample& c, Sample& d) const {
+    const double plain = plainBox(std::min(std::min(a.s, b.s), std::min(c.s, d.s)),
+                                  std::max(std::max(a.s, b.s), std::max(c.s, d.s)));
+    if (!std::isnan(plain)) return plain * 0.25 * (a.shade + b.shade + c.shade + d.shade);
+    for (Sample* q : {&a, &b, &c, &d}) q->phi = phiOf(*q);  // once per corner
     const double phi_a = phiOf(a);
     double h0 = a.s, h1 = a.s, p0 = phi_a, p1 = phi_a;
     for (const Sample* q : {&b, &c, &d}) {
@@ -535,7 +592,7 @@ class Tracer {
         // The angle only matters on the stripe rows of V3 (atan2 is the dearest step here).
         const bool stripes = s.s >= stripe_top_ && s.s <= stripe_bottom_;
         s.phi = stripes ? std::atan2(px, -pz) : kNaN;
-        s.albedo = float(targetAlbedo(spec_, s.s, stripes ? s.phi : 0.0));
+        s.albedo = float(stripes ? targetAlbedo(spec_, s.s, s.phi) : plainAlbedo(s.s));
         // Normal back to {W}: n_w = Ryaw n_t.
         const double nwx = cyaw_ * nx + syaw_ * nz, nwz = -syaw_ * nx + cyaw_ * nz;
         s.shade = float(sc_.light.ambient +
@@ -565,6 +622,8 @@ class Tracer {
   Eigen::Vector3d ot_;  // camera centre in {T}
   double cyaw_ = 1, syaw_ = 0, radius_ = 0, half_h_ = 0, can_top_ = 0, can_bottom_ = 0, cc_ = 0;
   double stripe_top_ = 0, stripe_bottom_ = 0;
+  std::vector<double> h_cuts_, h_albedo_;  // plainAlbedo
+  mutable size_t h_hint_ = 0;              // plainAlbedo's last interval (a Tracer is per frame)
   bool inside_can_ = false;
   Eigen::Vector3d wall_n_ = Eigen::Vector3d::Zero(), wall_tangent_ = Eigen::Vector3d::Zero();
   double wall_side_ = 0;
@@ -591,6 +650,24 @@ void addConstant(float* __restrict out, int n, float v) {
   for (; i + 8 <= n; i += 8)
     for (int q = 0; q < 8; ++q) out[i + q] += v;
   for (; i < n; ++i) out[i] += v;
+}
+
+// The first e' >= e where corner e' + 1 of the top or bottom row (keys kt, kb, corners 0..W) has
+// not the key k, or W.
+inline int runEnd(const uint64_t* kt, const uint64_t* kb, int e, int W, uint64_t k) {
+#if defined(__SSE2__)
+  const __m128i kk = _mm_set1_epi64x(int64_t(k));  // four corners at a time
+  auto same = [&](const uint64_t* p) {
+    const __m128i a = _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)), kk);
+    const __m128i b = _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 2)), kk);
+    return _mm_and_si128(a, b);
+  };
+  while (e + 4 <= W &&
+         _mm_movemask_epi8(_mm_and_si128(same(kt + e + 1), same(kb + e + 1))) == 0xffff)
+    e += 4;
+#endif
+  while (e < W && ((kt[e + 1] ^ k) | (kb[e + 1] ^ k)) == 0) ++e;
+  return e;
 }
 
 // Adds weight * radiance of one frame to acc (CV_32FC1). Corner samples sit at pixel corners;
@@ -652,8 +729,7 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
       // plain value, along the whole run of such pixels.
       const uint64_t k = kt[i];
       if (k == kt[i + 1] && k == kb[i] && k == kb[i + 1]) {
-        int e = i + 1;  // the run is the pixels [i, e)
-        while (e < W && ((kt[e + 1] ^ k) | (kb[e + 1] ^ k)) == 0) ++e;
+        const int e = runEnd(kt, kb, i + 1, W, k);  // the run is the pixels [i, e)
         addConstant(out + i, e - i, fweight * top.value[i]);
         i = e - 1;
         continue;
@@ -680,7 +756,6 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
                      0.02f) {
         v = 0.25 * (a.radiance + b.radiance + c.radiance + d.radiance);
       } else if (same && a.id == kSide) {
-        for (Sample* q : {&a, &b, &c, &d}) q->phi = Tracer::phiOf(*q);  // once per corner
         v = tr.sideFiltered(a, b, c, d);
       } else {
         // Only what may be there: the ranges hold a margin of 2 px around each object.
