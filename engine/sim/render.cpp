@@ -263,9 +263,8 @@ class Tracer {
     h_cuts_.erase(std::unique(h_cuts_.begin(), h_cuts_.end()), h_cuts_.end());
     for (size_t k = 0; k + 1 < h_cuts_.size(); ++k) {
       const double mid = 0.5 * (h_cuts_[k] + h_cuts_[k + 1]);
-      h_albedo_.push_back(mid >= stripe_top_ && mid <= stripe_bottom_
-                              ? kNaN
-                              : targetAlbedo(spec_, mid, 0.0));
+      h_albedo_.push_back(
+          mid >= stripe_top_ && mid <= stripe_bottom_ ? kNaN : targetAlbedo(spec_, mid, 0.0));
     }
     if (sc.wall.enabled) {
       wall_n_ = sc.wall.normal_w.normalized();
@@ -790,8 +789,7 @@ void quantiseBlock(const float* in, const float* noise, uint8_t* out) {
     const __m128 v = _mm_add_ps(_mm_loadu_ps(in + 4 * k), _mm_loadu_ps(noise + 4 * k));
     r[k] = _mm_cvttps_epi32(_mm_add_ps(_mm_min_ps(_mm_max_ps(v, lo), hi), half));  // 0..255
   }
-  const __m128i packed =
-      _mm_packus_epi16(_mm_packs_epi32(r[0], r[1]), _mm_packs_epi32(r[2], r[3]));
+  const __m128i packed = _mm_packus_epi16(_mm_packs_epi32(r[0], r[1]), _mm_packs_epi32(r[2], r[3]));
   _mm_storeu_si128(reinterpret_cast<__m128i*>(out), packed);
 #else
   for (int q = 0; q < kQuantBlock; ++q) out[q] = quantise(in[q] + noise[q]);

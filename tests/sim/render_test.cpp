@@ -466,6 +466,41 @@ TEST(RenderedFrame, GainOffsetNoiseAndSeeds) {
   EXPECT_GT(cv::norm(f1, f2, cv::NORM_L1), 0.0);
 }
 
+TEST(RenderedFrame, EightBitFrameIsTheRoundedClampedRadiance) {
+  // Without noise the 8-bit frame is the radiance rounded to nearest and clamped to 0..255, at
+  // every column (widths that do and do not fill whole blocks of 16) and where a high gain
+  // saturates the white print.
+  const TargetSpec spec = defaultTargetSpec();
+  const TargetPlacement place = placeOnSupport(spec, 0, 0.8, kFloorY);
+  const RenderScene sc = flatScene(place);
+  const Pose wMc = lookAt({0, 0.2, 0.3}, place.center_w);
+  for (int width : {640, 650, 7}) {
+    CameraModel cam;
+    cam.width = width;
+    cam.cx = 0.5 * (width - 1);
+    RenderOptions opt = noiseless();
+    opt.gain = 400;
+    Renderer renderer;
+    std::mt19937 rng(5);
+    cv::Mat radiance, frame;
+    ASSERT_EQ(renderer.renderRadiance(sc, cam, wMc, opt, radiance), RenderStatus::Ok);
+    ASSERT_EQ(renderer.render(sc, cam, wMc, opt, rng, frame), RenderStatus::Ok);
+    ASSERT_EQ(frame.cols, width);
+    int saturated = 0, mismatched = 0;
+    for (int j = 0; j < frame.rows; ++j)
+      for (int i = 0; i < width; ++i) {
+        const double v = radiance.at<float>(j, i);
+        const int expected = int(std::floor(std::clamp(v, 0.0, 255.0) + 0.5));
+        saturated += v > 255;
+        mismatched += frame.at<uint8_t>(j, i) != expected;
+      }
+    EXPECT_EQ(mismatched, 0) << "width " << width;
+    if (width > 100) {
+      EXPECT_GT(saturated, 100) << "width " << width;
+    }
+  }
+}
+
 TEST(RenderedFrame, MotionBlurPutsTheEdgeMidwayBetweenTheShutterPoses) {
   const TargetSpec spec = defaultTargetSpec();
   const CameraModel cam;
