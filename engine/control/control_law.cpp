@@ -200,8 +200,9 @@ ControlOutput IbvsController::step(const ControlInput& in) {
       Ja.row(4) << 0.0, 0.0, w, w;
       ea.head<4>() = out.error;
       ea(4) = w * (in.tilt_desired - in.arm.tilt());
-      Eigen::JacobiSVD<Eigen::Matrix<double, 5, 4>> svd(Ja, Eigen::ComputeThinU |
-                                                                Eigen::ComputeThinV);
+      // Full U (5x5): Eigen offers thin U/V only for dynamic sizes (Debug builds assert).
+      Eigen::JacobiSVD<Eigen::Matrix<double, 5, 4>> svd(Ja, Eigen::ComputeFullU |
+                                                                Eigen::ComputeFullV);
       out.cond = conditionOf(svd);
       v = dampedSolve(svd, ea, config_.damping_sigma, config_.damping_max, out.damping);
       if (ff) {

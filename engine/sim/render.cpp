@@ -292,6 +292,26 @@ class Tracer {
   }
 
   Eigen::Vector3d ray(double x, double y) const { return base_ + x * dx_ + y * dy_; }
+
+  // Narrows the corners [a, b] of corner row j that may see the can to those (2 corners of
+  // margin) whose rays meet its infinite cylinder: the discriminant of canHit is a quadratic in
+  // the column, b(x)^2 - cc a(x) = A x^2 + B x + C; left as is unless A < 0 and it has roots.
+  void canColumns(int j, int& a, int& b) const {
+    if (!(cc_ > 0) || a > b) return;
+    const Eigen::Vector3d r0 = base_ + (j - 0.5) * dy_;  // ray(x, j - 0.5) = r0 + x dx
+    const double p0 = cyaw_ * r0.x() - syaw_ * r0.z(), p1 = cyaw_ * dx_.x() - syaw_ * dx_.z();
+    const double q0 = syaw_ * r0.x() + cyaw_ * r0.z(), q1 = syaw_ * dx_.x() + cyaw_ * dx_.z();
+    const double b0 = ot_.x() * p0 + ot_.z() * q0, b1 = ot_.x() * p1 + ot_.z() * q1;
+    const double A = b1 * b1 - cc_ * (p1 * p1 + q1 * q1);
+    const double B = 2 * (b0 * b1 - cc_ * (p0 * p1 + q0 * q1));
+    const double C = b0 * b0 - cc_ * (p0 * p0 + q0 * q0);
+    const double D = B * B - 4 * A * C;
+    if (!(A < 0) || !(D >= 0)) return;
+    const double r = std::sqrt(D), x0 = (-B + r) / (2 * A), x1 = (-B - r) / (2 * A);  // x0 <= x1
+    // Corner i sits at x = i - 0.5.
+    a = std::max(a, int(std::clamp(std::floor(x0 + 0.5) - 2, -1.0, 1e8)));
+    b = std::min(b, int(std::clamp(std::ceil(x1 + 0.5) + 2, -1.0, 1e8)));
+  }
   const Range& canRange() const { return can_range_; }
   const std::vector<Range>& boxRanges() const { return box_ranges_; }
 
@@ -687,6 +707,7 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
     auto mark = [&](const Range& r, uint64_t bit) {
       int a, b;
       r.span(j, a, b);
+      if (bit >> 32) tr.canColumns(j, a, b);
       a = std::max(a, 0);
       b = std::min(b, W);
       for (int i = a; i <= b; ++i) row.what[i] |= bit;
