@@ -41,6 +41,9 @@ class EngineSerialTest : public ::testing::Test {
         << failures_.join("; ").toStdString();
   }
   // Runs the engine (real time: a robot keeps its own clock) until it reports an outcome.
+  // The loop is closed in real time at 30 Hz, which needs an optimised build: a Debug (and
+  // sanitizer) build renders a frame in ~0.4 s, so the robot would move 12x further per command
+  // than the controller assumes.
   void runToOutcome(int timeout_ms) {
     engine_.start();
     ASSERT_TRUE(waitFor([this] { return !outcome_.isEmpty(); }, timeout_ms))
@@ -56,6 +59,9 @@ class EngineSerialTest : public ::testing::Test {
 };
 
 TEST_F(EngineSerialTest, GraspClosedOverTheSerialLink) {
+#ifndef NDEBUG
+  GTEST_SKIP() << "a real-time grasp needs an optimised build (RelWithDebInfo or Release)";
+#endif
   open();
   runToOutcome(60000);
   EXPECT_EQ(outcome_, "grasped") << events_.join(" | ").toStdString();
@@ -76,6 +82,9 @@ TEST_F(EngineSerialTest, GraspClosedOverTheSerialLink) {
 }
 
 TEST_F(EngineSerialTest, GraspSurvivesTenPercentCorruptFramesEachWayAndCountsEveryOne) {
+#ifndef NDEBUG
+  GTEST_SKIP() << "a real-time grasp needs an optimised build (RelWithDebInfo or Release)";
+#endif
   robot::EndpointSettings settings;
   settings.faults.tx_corrupt = 0.10;  // robot -> engine
   settings.faults.rx_corrupt = 0.10;  // engine -> robot
