@@ -252,14 +252,8 @@ class Tracer {
     stripe_bottom_ = spec_.bandBottom(2) - spec_.stripe_margin + 1e-9;
     // The heights where the print's albedo changes (as targetAlbedoBox cuts), and the albedo
     // between them off the stripes (NaN on the stripe rows).
-    h_cuts_ = {-spec_.pattern_top,
-               spec_.can_height - spec_.pattern_top,
-               -spec_.quiet,
-               spec_.patternHeight() + spec_.quiet,
-               spec_.bandTop(2) + spec_.stripe_margin,
-               spec_.bandBottom(2) - spec_.stripe_margin};
-    for (int k = 0; k <= 5; ++k) h_cuts_.push_back(spec_.bandTop(k));
-    std::sort(h_cuts_.begin(), h_cuts_.end());
+    const auto cuts = albedoBreakpoints(spec_);
+    h_cuts_.assign(cuts.begin(), cuts.end());
     h_cuts_.erase(std::unique(h_cuts_.begin(), h_cuts_.end()), h_cuts_.end());
     for (size_t k = 0; k + 1 < h_cuts_.size(); ++k) {
       const double mid = 0.5 * (h_cuts_[k] + h_cuts_[k + 1]);

@@ -270,27 +270,32 @@ double targetAlbedo(const TargetSpec& s, double h, double phi) {
   return rowAlbedo(s, h, inStripe(s, phi) ? 1.0 : 0.0);
 }
 
+std::array<double, 12> albedoBreakpoints(const TargetSpec& s) {
+  std::array<double, 12> cuts = {-s.pattern_top,
+                                 s.can_height - s.pattern_top,
+                                 -s.quiet,
+                                 s.patternHeight() + s.quiet,
+                                 s.bandTop(2) + s.stripe_margin,
+                                 s.bandBottom(2) - s.stripe_margin};
+  for (int i = 0; i <= 5; ++i) cuts[size_t(6 + i)] = s.bandTop(i);
+  std::sort(cuts.begin(), cuts.end());
+  return cuts;
+}
+
 double targetAlbedoBox(const TargetSpec& s, double h0, double h1, double phi0, double phi1) {
   if (h1 < h0) std::swap(h0, h1);
   if (phi1 < phi0) std::swap(phi0, phi1);
   const double frac = stripeFraction(s, phi0, phi1);
   if (h1 - h0 <= 0) return rowAlbedo(s, h0, frac);
-  // Breakpoints in h where the row albedo changes.
-  std::vector<double> cuts = {h0,
-                              h1,
-                              -s.pattern_top,
-                              s.can_height - s.pattern_top,
-                              -s.quiet,
-                              s.patternHeight() + s.quiet,
-                              s.bandTop(2) + s.stripe_margin,
-                              s.bandBottom(2) - s.stripe_margin};
-  for (int i = 0; i <= 5; ++i) cuts.push_back(s.bandTop(i));
-  std::sort(cuts.begin(), cuts.end());
-  double sum = 0;
-  for (size_t i = 0; i + 1 < cuts.size(); ++i) {
-    const double a = std::max(cuts[i], h0), b = std::min(cuts[i + 1], h1);
-    if (b > a) sum += (b - a) * rowAlbedo(s, 0.5 * (a + b), frac);
+  // The pieces of [h0, h1] between breakpoints, in ascending order.
+  double sum = 0, lo = h0;
+  for (const double c : albedoBreakpoints(s)) {
+    if (c <= lo) continue;
+    if (c >= h1) break;
+    sum += (c - lo) * rowAlbedo(s, 0.5 * (lo + c), frac);
+    lo = c;
   }
+  sum += (h1 - lo) * rowAlbedo(s, 0.5 * (lo + h1), frac);
   return sum / (h1 - h0);
 }
 

@@ -82,6 +82,9 @@ int bandAt(const TargetSpec& spec, double h);
 // spans h in [-pattern_top, can_height - pattern_top]) and angle phi (rad, any value, wraps):
 // 0 black, 1 white (pattern and quiet zone), can_albedo elsewhere on the can.
 double targetAlbedo(const TargetSpec& spec, double h, double phi);
+// The heights (m, as targetAlbedo's h) where the print's albedo can change along the can: can
+// top and bottom, quiet zone, band edges, stripe margins; sorted (a height may repeat).
+std::array<double, 12> albedoBreakpoints(const TargetSpec& spec);
 // Fraction of white over a small rectangle [h0,h1] x [phi0,phi1] (exact box average of the
 // pattern, for anti-aliased rendering).
 double targetAlbedoBox(const TargetSpec& spec, double h0, double h1, double phi0, double phi1);
