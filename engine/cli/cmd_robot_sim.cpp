@@ -4,7 +4,6 @@
 #include <QFile>
 #include <QTextStream>
 #include <cstdio>
-#include <unistd.h>
 
 #include "cli_common.h"
 #include "command.h"

@@ -37,6 +37,14 @@ struct ArbiterFixture : ::testing::Test {
     p.near_depths = {0.2, 0.2};
     return p;
   }
+  // Far features, and near features exactly at their goal (what starts Grasp).
+  Perception atNearGoal() const {
+    Perception p = far();
+    p.near_found = true;
+    p.near = desired.near;
+    p.near_depths = {0.15, 0.15};
+    return p;
+  }
   Decision step(Arbiter& a, const Perception& p, RobotFeedback fb = {}, SafetyInputs s = {}) {
     const Decision d = a.tick(p, fb, s, time, dt);
     time += dt;
@@ -144,10 +152,7 @@ TEST_F(ArbiterFixture, GraspDrivesTheSetDistanceClosesAndConfirms) {
   config.grasp_distance = 0.05;
   Arbiter a = make();
   // Near features at their goal: Grasp starts.
-  Perception at_goal = far();
-  at_goal.near_found = true;
-  at_goal.near = desired.near;
-  at_goal.near_depths = {0.15, 0.15};
+  const Perception at_goal = atNearGoal();
   step(a, at_goal);
   Decision d = step(a, at_goal);
   EXPECT_EQ(d.behavior, Behavior::Grasp);
@@ -175,10 +180,7 @@ TEST_F(ArbiterFixture, AGripperThatClosesEmptyIsAMiss) {
   config.near_enter_frames = 1;
   config.grasp_distance = 0.0;
   Arbiter a = make();
-  Perception at_goal = far();
-  at_goal.near_found = true;
-  at_goal.near = desired.near;
-  at_goal.near_depths = {0.15, 0.15};
+  const Perception at_goal = atNearGoal();
   step(a, at_goal);
   step(a, at_goal);
   RobotFeedback fb;

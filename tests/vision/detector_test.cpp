@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 #include <opencv2/imgproc.hpp>
 
 #include "vision/detector.h"
@@ -84,63 +85,56 @@ SweepResult sweep(const ParamSet& params, const TargetSpec& spec, double d, bool
   return r;
 }
 
+// Sweeps the default target over `distances` (`frames` views each), prints the figures per
+// distance and overall, and checks at each distance: no wrong ID, at least min_rate(d) found,
+// median corner error at most 0.5 px. Returns every distance merged.
+SweepResult sweepDistances(const char* label, std::initializer_list<double> distances, bool near,
+                           int frames, std::mt19937& rng, double (*min_rate)(double)) {
+  const ParamSet p;
+  SweepResult all;
+  for (double d : distances) {
+    const SweepResult r = sweep(p, defaultTargetSpec(), d, near, frames, rng);
+    std::printf(
+        "%-4s d=%.2f m: found %d/%d, wrong id %d, median corner err %.2f px, median "
+        "depth err %.2f %%\n",
+        label, d, r.found, r.seen, r.wrong_id, median(r.corner_err), 100 * median(r.depth_err));
+    EXPECT_EQ(r.wrong_id, 0) << label << " d " << d;
+    EXPECT_GE(r.found, min_rate(d) * r.seen) << label << " d " << d;
+    EXPECT_LE(median(r.corner_err), 0.5) << label << " d " << d;
+    all.seen += r.seen, all.found += r.found, all.wrong_id += r.wrong_id;
+    all.corner_err.insert(all.corner_err.end(), r.corner_err.begin(), r.corner_err.end());
+    all.depth_err.insert(all.depth_err.end(), r.depth_err.begin(), r.depth_err.end());
+  }
+  std::printf("%s overall: %d/%d = %.1f %%, median corner err %.2f px, median depth err %.2f %%\n",
+              label, all.found, all.seen, 100.0 * all.found / all.seen, median(all.corner_err),
+              100 * median(all.depth_err));
+  return all;
+}
+
 // Far features 0.25..2.0 m (thesis: 0.8..1.0 m at most), anywhere in view, any side, default
 // light and noise: the figures (>= 99 % found, median corner error <= 0.5 px), and the
 // depth error within the thesis's table 3.1.
 TEST(DetectorRendered, FarFeaturesFrom25cmTo2m) {
-  ParamSet p;
   std::mt19937 rng(11);
-  int seen = 0, found = 0;
-  std::vector<double> err, derr;
-  for (double d : {0.25, 0.35, 0.5, 0.8, 1.2, 1.6, 2.0}) {
-    const SweepResult r = sweep(p, defaultTargetSpec(), d, false, 40, rng);
-    std::printf(
-        "far  d=%.2f m: found %d/%d, wrong id %d, median corner err %.2f px, median "
-        "depth err %.2f %%\n",
-        d, r.found, r.seen, r.wrong_id, median(r.corner_err), 100 * median(r.depth_err));
-    EXPECT_EQ(r.wrong_id, 0) << "d " << d;
-    EXPECT_GE(r.found, 0.95 * r.seen) << "d " << d;
-    EXPECT_LE(median(r.corner_err), 0.5) << "d " << d;
-    seen += r.seen, found += r.found;
-    err.insert(err.end(), r.corner_err.begin(), r.corner_err.end());
-    derr.insert(derr.end(), r.depth_err.begin(), r.depth_err.end());
-  }
-  std::printf("far overall: %d/%d = %.1f %%, median corner err %.2f px, median depth err %.2f %%\n",
-              found, seen, 100.0 * found / seen, median(err), 100 * median(derr));
-  EXPECT_GE(seen, 250);
-  EXPECT_GE(found, 0.99 * seen);
-  EXPECT_LE(median(err), 0.5);
-  EXPECT_LE(median(derr), 0.014);  // thesis table 3.1: 1.4..9.9 %
+  const SweepResult r = sweepDistances("far", {0.25, 0.35, 0.5, 0.8, 1.2, 1.6, 2.0}, false, 40,
+                                       rng, [](double) { return 0.95; });
+  EXPECT_GE(r.seen, 250);
+  EXPECT_GE(r.found, 0.99 * r.seen);
+  EXPECT_LE(median(r.corner_err), 0.5);
+  EXPECT_LE(median(r.depth_err), 0.014);  // thesis table 3.1: 1.4..9.9 %
 }
 
 // Near features 0.10..0.45 m. The median corner error meets the 0.5 px; the rate is held
 // at the measured level (97.5 % overall, 92.5 % at 0.10 m: the 99 % is not met, see
 // docs/vision.md, limits).
 TEST(DetectorRendered, NearFeaturesFrom10cmTo45cm) {
-  ParamSet p;
   std::mt19937 rng(12);
-  int seen = 0, found = 0;
-  std::vector<double> err, derr;
-  for (double d : {0.10, 0.15, 0.2, 0.3, 0.45}) {
-    const SweepResult r = sweep(p, defaultTargetSpec(), d, true, 40, rng);
-    std::printf(
-        "near d=%.2f m: found %d/%d, wrong id %d, median corner err %.2f px, median "
-        "depth err %.2f %%\n",
-        d, r.found, r.seen, r.wrong_id, median(r.corner_err), 100 * median(r.depth_err));
-    EXPECT_EQ(r.wrong_id, 0) << "d " << d;
-    EXPECT_GE(r.found, (d < 0.12 ? 0.85 : 0.9) * r.seen) << "d " << d;
-    EXPECT_LE(median(r.corner_err), 0.5) << "d " << d;
-    seen += r.seen, found += r.found;
-    err.insert(err.end(), r.corner_err.begin(), r.corner_err.end());
-    derr.insert(derr.end(), r.depth_err.begin(), r.depth_err.end());
-  }
-  std::printf(
-      "near overall: %d/%d = %.1f %%, median corner err %.2f px, median depth err %.2f %%\n", found,
-      seen, 100.0 * found / seen, median(err), 100 * median(derr));
-  EXPECT_GE(seen, 180);
-  EXPECT_GE(found, 0.95 * seen);
-  EXPECT_LE(median(err), 0.5);
-  EXPECT_LE(median(derr), 0.003);  // thesis table 3.2: 0.3..7.9 %
+  const SweepResult r = sweepDistances("near", {0.10, 0.15, 0.2, 0.3, 0.45}, true, 40, rng,
+                                       [](double d) { return d < 0.12 ? 0.85 : 0.9; });
+  EXPECT_GE(r.seen, 180);
+  EXPECT_GE(r.found, 0.95 * r.seen);
+  EXPECT_LE(median(r.corner_err), 0.5);
+  EXPECT_LE(median(r.depth_err), 0.003);  // thesis table 3.2: 0.3..7.9 %
 }
 
 // Every member of the family is read as itself, far and near, from random sides.
