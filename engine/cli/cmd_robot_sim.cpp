@@ -21,13 +21,13 @@ int runRobotSim(const QStringList& args) {
       "firmware would. With --pty, prints the pseudo-terminal's path on the first line.");
   parser.addOption({"pty", "Open a pseudo-terminal (default)."});
   parser.addOption({"port", "Use this serial device instead.", "DEVICE"});
-  parser.addOption({"link", "Also make a symlink at PATH to the pty (a stable name to reconnect to).",
-                    "PATH"});
+  parser.addOption(
+      {"link", "Also make a symlink at PATH to the pty (a stable name to reconnect to).", "PATH"});
   parser.addOption({"scenario", "Scenario whose robot and target to simulate.", "FILE"});
   parser.addOption({"drop", "Share of outgoing frames dropped.", "P", "0"});
   parser.addOption({"corrupt", "Share of outgoing frames with a bit flipped.", "P", "0"});
-  parser.addOption({"corrupt-rx", "Share of incoming frames with a bit flipped before decoding.",
-                    "P", "0"});
+  parser.addOption(
+      {"corrupt-rx", "Share of incoming frames with a bit flipped before decoding.", "P", "0"});
   parser.addOption({"delay", "Share of outgoing frames delayed 50 ms.", "P", "0"});
   parser.addOption({"silent-after", "Go silent after S seconds.", "S", "0"});
   parser.addOption({"close-after", "Close the port after S seconds.", "S", "0"});
@@ -42,7 +42,8 @@ int runRobotSim(const QStringList& args) {
   robot::EndpointSettings settings;
   if (!share("drop", settings.faults.tx_drop) || !share("corrupt", settings.faults.tx_corrupt) ||
       !share("delay", settings.faults.tx_delay) || !share("corrupt-rx", settings.faults.rx_corrupt))
-    return usageError(name, "--drop, --corrupt, --corrupt-rx and --delay need a share between 0 and 1");
+    return usageError(name,
+                      "--drop, --corrupt, --corrupt-rx and --delay need a share between 0 and 1");
   settings.faults.close_after_s = parser.value("close-after").toDouble();
   settings.faults.seed = parser.value("seed").toULongLong();
   settings.firmware = "robot-sim";  // at most 16 bytes (HelloAck)
@@ -86,14 +87,14 @@ int runRobotSim(const QStringList& args) {
   QTextStream out(stdout);
   out << path << "\n";
   out.flush();
-  QObject::connect(&endpoint, &robot::RobotEndpoint::transportClosed, &app, &QCoreApplication::quit);
+  QObject::connect(&endpoint, &robot::RobotEndpoint::transportClosed, &app,
+                   &QCoreApplication::quit);
   firmware.setSilentAfter(silent_after);
   firmware.start();
   return app.exec();
 }
 
-const Registrar reg("robot-sim", "The simulated robot behind a serial port or a pty",
-                    runRobotSim);
+const Registrar reg("robot-sim", "The simulated robot behind a serial port or a pty", runRobotSim);
 
 }  // namespace
 }  // namespace visgrasp::cli

@@ -18,10 +18,14 @@ int runRun(const QStringList& args) {
   parser.setApplicationDescription(
       "Runs the engine without a window: frames from --source, commands to --robot, one tick "
       "per frame; prints each behaviour event and, at the end, a JSON summary line.");
-  parser.addOption({"source", "Frame source: sim:SCENARIO, file:VIDEO, images:DIR, camera:N, "
-                              "gst:PIPELINE or run:DIR.", "URI"});
-  parser.addOption({"robot", "Robot: sim (the simulator of a sim: source), serial:DEVICE (a robot, or visgrasp-cli robot-sim, behind a serial port) or none.", "ROBOT",
-                    "sim"});
+  parser.addOption({"source",
+                    "Frame source: sim:SCENARIO, file:VIDEO, images:DIR, camera:N, "
+                    "gst:PIPELINE or run:DIR.",
+                    "URI"});
+  parser.addOption({"robot",
+                    "Robot: sim (the simulator of a sim: source), serial:DEVICE (a robot, or "
+                    "visgrasp-cli robot-sim, behind a serial port) or none.",
+                    "ROBOT", "sim"});
   parser.addOption({"record", "Record the run into this folder.", "DIR"});
   parser.addOption({"duration", "Stop after this many seconds of engine time.", "S", "60"});
   parser.addOption({"realtime", "Tick at the source's frame rate instead of as fast as possible."});
@@ -51,10 +55,11 @@ int runRun(const QStringList& args) {
     err << "visgrasp-cli run: " << m << "\n";
     err.flush();
   });
-  QObject::connect(&engine, &Engine::engineEvent, [&](double t, const QString& kind, const QString& text) {
-    out << QString::number(t, 'f', 3) << " " << kind << ": " << text << "\n";
-    out.flush();
-  });
+  QObject::connect(&engine, &Engine::engineEvent,
+                   [&](double t, const QString& kind, const QString& text) {
+                     out << QString::number(t, 'f', 3) << " " << kind << ": " << text << "\n";
+                     out.flush();
+                   });
   QString outcome = "running";
   QObject::connect(&engine, &Engine::finished, [&](const QString& o) { outcome = o; });
   if (!params.modified().empty()) engine.setParams(params);

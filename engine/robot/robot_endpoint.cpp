@@ -96,7 +96,9 @@ bool RobotEndpoint::openPty(QString* slave_path, QString* error) {
   const int fd = ::posix_openpt(O_RDWR | O_NOCTTY);
   char name[128] = {};
   if (fd < 0 || ::grantpt(fd) != 0 || ::unlockpt(fd) != 0 || ::ptsname_r(fd, name, sizeof name)) {
-    if (error) *error = tr("cannot open a pseudo-terminal: %1").arg(QString::fromLocal8Bit(std::strerror(errno)));
+    if (error)
+      *error =
+          tr("cannot open a pseudo-terminal: %1").arg(QString::fromLocal8Bit(std::strerror(errno)));
     if (fd >= 0) ::close(fd);
     return false;
   }

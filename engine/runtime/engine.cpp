@@ -42,7 +42,9 @@ Engine::Engine(QObject* parent) : QObject(parent), timer_(this) {
   connect(&timer_, &QTimer::timeout, this, [this] { tick(); });
 }
 
-Engine::~Engine() { close(); }
+Engine::~Engine() {
+  close();
+}
 
 void Engine::setParams(const ParamSet& params) {
   std::lock_guard lock(pending_mutex_);
@@ -63,13 +65,18 @@ void Engine::emergencyStop() {
   estop_.store(true);
   // The shortest path to the robot: the engine thread handles it as soon as the current tick
   // ends, whatever the caller's thread is doing; the next ticks send zero while latched.
-  QMetaObject::invokeMethod(this, [this] {
-    if (robot_) robot_->stop();
-    emit engineEvent(time_, "safety", tr("emergency stop"));
-  }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      this,
+      [this] {
+        if (robot_) robot_->stop();
+        emit engineEvent(time_, "safety", tr("emergency stop"));
+      },
+      Qt::QueuedConnection);
 }
 
-void Engine::clearEmergencyStop() { estop_.store(false); }
+void Engine::clearEmergencyStop() {
+  estop_.store(false);
+}
 
 SnapshotPtr Engine::latest() const {
   std::lock_guard lock(latest_mutex_);
@@ -143,7 +150,8 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
   }
   if (robot_uri_.startsWith("serial:")) {
     auto serial = std::make_unique<SerialRobot>(robot_uri_.mid(7), params_);
-    if (sim_) serial->setStartPose(sim_->scenario.world.start_base);  // odometry in the scenario's {W}
+    if (sim_)
+      serial->setStartPose(sim_->scenario.world.start_base);  // odometry in the scenario's {W}
     robot_ = std::move(serial);
     pace_ = Pace::RealTime;  // a real robot keeps its own time
   }
@@ -153,9 +161,8 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
     return false;
   }
   if (robot_) {
-    connect(robot_.get(), &Robot::problem, this, [this](const QString& m) {
-      emit engineEvent(time_, "robot", m);
-    });
+    connect(robot_.get(), &Robot::problem, this,
+            [this](const QString& m) { emit engineEvent(time_, "robot", m); });
     const bool has_line = robot_uri_.startsWith("serial:");
     connect(robot_.get(), &Robot::linkStateChanged, this, [this, has_line](const QString& state) {
       if (has_line && state != link_state_)
@@ -273,7 +280,9 @@ long Engine::runFor(double seconds) {
   return n;
 }
 
-bool Engine::tickOnce() { return arbiter_ && tick(); }
+bool Engine::tickOnce() {
+  return arbiter_ && tick();
+}
 
 bool Engine::nextFrame(cv::Mat& frame, std::optional<TargetTruth>& truth, double& age_s) {
   age_s = 0;
@@ -289,7 +298,9 @@ bool Engine::nextFrame(cv::Mat& frame, std::optional<TargetTruth>& truth, double
       const RobotFeedback fb = serial->feedback();
       wMc = cameraInWorld(sim_->scenario.world.robot, fb.odometry, fb.arm);
       target = sim_->mirror->targetAt(serial->robotTime());
-      if (fb.gripper == GripperState::Holding) target.center_w = wMc.t + baseInWorld(fb.odometry).R.col(2) * sim_->scenario.params.get("sim.gripper_reach");
+      if (fb.gripper == GripperState::Holding)
+        target.center_w = wMc.t + baseInWorld(fb.odometry).R.col(2) *
+                                      sim_->scenario.params.get("sim.gripper_reach");
     } else {
       return false;
     }
@@ -372,8 +383,10 @@ bool Engine::tick() {
   const Decision d = arbiter_->tick(seen, fb, safety, time_, dt_);
   snap->control_ms = msSince(t_control);
   if (robot_) {
-    if (estop_.load()) robot_->stop();
-    else robot_->send(d.u, d.close_gripper, ++seq_);
+    if (estop_.load())
+      robot_->stop();
+    else
+      robot_->send(d.u, d.close_gripper, ++seq_);
   }
   snap->record = makeTickRecord(time_, ticks_, seen, d, fb, truth);
   if (estop_.load()) snap->record.u.setZero();

@@ -15,11 +15,14 @@ SerialRobot::SerialRobot(const QString& port, const ParamSet& params, QObject* p
             emit linkStateChanged(name);
           });
   connect(&link_, &robot::SerialLink::portError, this, &Robot::problem);
-  connect(&link_, &robot::SerialLink::errorReceived, this,
-          [this](int code, const QString& text) { emit problem(tr("robot error %1: %2").arg(code).arg(text)); });
+  connect(&link_, &robot::SerialLink::errorReceived, this, [this](int code, const QString& text) {
+    emit problem(tr("robot error %1: %2").arg(code).arg(text));
+  });
 }
 
-SerialRobot::~SerialRobot() { link_.close(); }
+SerialRobot::~SerialRobot() {
+  link_.close();
+}
 
 bool SerialRobot::start(QString* /*error*/) {
   // Opening and the handshake are asynchronous; until the link streams, Safety holds the robot.
@@ -37,12 +40,15 @@ void SerialRobot::send(const Command& u, bool close_gripper, quint32 seq) {
                                   : g == GripperState::Opening || g == GripperState::Open;
   if (close_gripper != gripper_closed_ || !done) {
     gripper_closed_ = close_gripper;
-    link_.sendGripper(close_gripper ? robot::GripperAction::Close : robot::GripperAction::Open, seq);
+    link_.sendGripper(close_gripper ? robot::GripperAction::Close : robot::GripperAction::Open,
+                      seq);
   }
   link_.sendVelocity(u, seq);
 }
 
-void SerialRobot::stop() { link_.sendStop(seq_); }
+void SerialRobot::stop() {
+  link_.sendStop(seq_);
+}
 
 RobotFeedback SerialRobot::feedback() const {
   RobotFeedback fb = feedback_;
@@ -50,9 +56,13 @@ RobotFeedback SerialRobot::feedback() const {
   return fb;
 }
 
-double SerialRobot::robotTime() const { return robot_time_; }
+double SerialRobot::robotTime() const {
+  return robot_time_;
+}
 
-QString SerialRobot::describe() const { return tr("serial robot on %1").arg(port_); }
+QString SerialRobot::describe() const {
+  return tr("serial robot on %1").arg(port_);
+}
 
 void SerialRobot::onState(const robot::RobotState& s) {
   // Odometry from the wheel counts, as the simulated robot's (positive w: the left wheel faster).
@@ -60,8 +70,8 @@ void SerialRobot::onState(const robot::RobotState& s) {
   if (have_state_) {
     const double dl = double(s.left_ticks - last_ticks_[0]) * per_count;
     const double dr = double(s.right_ticks - last_ticks_[1]) * per_count;
-    feedback_.odometry = integrateUnicycle(feedback_.odometry, 0.5 * (dl + dr),
-                                           (dl - dr) / model_.wheel_base, 1.0);
+    feedback_.odometry =
+        integrateUnicycle(feedback_.odometry, 0.5 * (dl + dr), (dl - dr) / model_.wheel_base, 1.0);
     robot_time_ += double(std::uint32_t(s.time_us - last_time_us_)) * 1e-6;  // wraps
   } else {
     robot_time_ = double(s.time_us) * 1e-6;
@@ -72,15 +82,24 @@ void SerialRobot::onState(const robot::RobotState& s) {
   have_state_ = true;
   feedback_.arm = {s.theta1, s.theta2};
   switch (s.gripper) {
-    case robot::GripperState::Open: feedback_.gripper = GripperState::Open; break;
-    case robot::GripperState::Closed: feedback_.gripper = GripperState::Closed; break;
-    case robot::GripperState::Holding: feedback_.gripper = GripperState::Holding; break;
+    case robot::GripperState::Open:
+      feedback_.gripper = GripperState::Open;
+      break;
+    case robot::GripperState::Closed:
+      feedback_.gripper = GripperState::Closed;
+      break;
+    case robot::GripperState::Holding:
+      feedback_.gripper = GripperState::Holding;
+      break;
     case robot::GripperState::Moving:
       feedback_.gripper = gripper_closed_ ? GripperState::Closing : GripperState::Opening;
       break;
-    case robot::GripperState::Unknown: feedback_.gripper = GripperState::Open; break;
+    case robot::GripperState::Unknown:
+      feedback_.gripper = GripperState::Open;
+      break;
   }
-  feedback_.joint_fault = s.faults & (robot::kFaultMotor | robot::kFaultJointLimit | robot::kFaultEncoder);
+  feedback_.joint_fault =
+      s.faults & (robot::kFaultMotor | robot::kFaultJointLimit | robot::kFaultEncoder);
   feedback_.ranges.clear();
   for (std::size_t i = 0; i < s.range_count; ++i)  // 0 = no echo: nothing in range
     feedback_.ranges.push_back(s.ranges[i] > 0 ? double(s.ranges[i]) : INFINITY);

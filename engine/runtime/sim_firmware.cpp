@@ -15,10 +15,11 @@ SimFirmware::SimFirmware(const WorldConfig& world, const robot::EndpointSettings
             applied_ = Command(u.v, u.w, u.dtheta1, u.dtheta2);
             world_.command(applied_);
           });
-  connect(&endpoint_, &RobotEndpoint::motorsStopped, this, [this](robot::StopReason, std::uint32_t) {
-    applied_.setZero();
-    world_.command(applied_);
-  });
+  connect(&endpoint_, &RobotEndpoint::motorsStopped, this,
+          [this](robot::StopReason, std::uint32_t) {
+            applied_.setZero();
+            world_.command(applied_);
+          });
   connect(&endpoint_, &RobotEndpoint::gripperCommanded, this,
           [this](robot::GripperAction a, std::uint32_t) {
             world_.gripper(a == robot::GripperAction::Close);
@@ -43,10 +44,18 @@ void SimFirmware::step() {
   st.theta2 = float(s.arm.theta2);
   st.faults = s.joint_fault ? robot::kFaultJointLimit : 0;
   switch (s.gripper) {
-    case GripperState::Open: st.gripper = robot::GripperState::Open; break;
-    case GripperState::Closed: st.gripper = robot::GripperState::Closed; break;
-    case GripperState::Holding: st.gripper = robot::GripperState::Holding; break;
-    default: st.gripper = robot::GripperState::Moving; break;
+    case GripperState::Open:
+      st.gripper = robot::GripperState::Open;
+      break;
+    case GripperState::Closed:
+      st.gripper = robot::GripperState::Closed;
+      break;
+    case GripperState::Holding:
+      st.gripper = robot::GripperState::Holding;
+      break;
+    default:
+      st.gripper = robot::GripperState::Moving;
+      break;
   }
   endpoint_.setMeasuredState(st);
   if (silent_after_ > 0 && now > silent_after_) endpoint_.setSilent(true);

@@ -206,7 +206,8 @@ TEST_F(ArbiterFixture, ParametersChangeOnlyBetweenTicks) {
   faster.far.gains.k *= 0.5;
   a.setConfig(faster);
   const Decision after = a.tick(far(), {}, {}, time, dt);
-  EXPECT_NEAR(after.control.u.norm(), 0.5 * before.control.u.norm(), 0.05 * before.control.u.norm());
+  EXPECT_NEAR(after.control.u.norm(), 0.5 * before.control.u.norm(),
+              0.05 * before.control.u.norm());
 }
 
 std::string scenarioPath(const std::string& name) {

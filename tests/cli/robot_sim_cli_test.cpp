@@ -19,7 +19,8 @@ TEST(RobotSimCli, PrintsItsPtyAndAnswersTheProtocolUntilItClosesThePort) {
   QProcess sim;
   sim.start(VISGRASP_CLI_PATH, {"robot-sim", "--pty", "--close-after", "2"});
   ASSERT_TRUE(sim.waitForStarted(10000));
-  ASSERT_TRUE(waitFor([&] { return sim.canReadLine(); }, 20000)) << sim.readAllStandardError().toStdString();
+  ASSERT_TRUE(waitFor([&] { return sim.canReadLine(); }, 20000))
+      << sim.readAllStandardError().toStdString();
   const QString path = QString::fromLocal8Bit(sim.readLine()).trimmed();
   ASSERT_TRUE(path.startsWith("/dev/pts/")) << path.toStdString();
 

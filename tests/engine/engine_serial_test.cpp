@@ -36,8 +36,8 @@ class EngineSerialTest : public ::testing::Test {
                      [this](double, const QString& kind, const QString& text) {
                        events_ << kind + ": " + text;
                      });
-    ASSERT_TRUE(engine_.open(QString::fromStdString("sim:" + kScenario), "serial:" + path,
-                             Pace::Fast))
+    ASSERT_TRUE(
+        engine_.open(QString::fromStdString("sim:" + kScenario), "serial:" + path, Pace::Fast))
         << failures_.join("; ").toStdString();
   }
   // Runs the engine (real time: a robot keeps its own clock) until it reports an outcome.
@@ -115,12 +115,12 @@ TEST_F(EngineSerialTest, GraspSurvivesTenPercentCorruptFramesEachWayAndCountsEve
       3000))
       << ep.stats().rx.frames << " + " << ep.stats().rx_corrupted << " vs "
       << hostStats().frames_sent;
-  std::printf("robot->engine: %llu sent, %llu corrupted, %llu bad frames counted; engine->robot: "
-              "%llu sent, %llu corrupted, %llu bad frames counted\n",
-              (unsigned long long)r.frames_sent, (unsigned long long)r.corrupted,
-              (unsigned long long)hostStats().resyncs, (unsigned long long)hostStats().frames_sent,
-              (unsigned long long)ep.stats().rx_corrupted,
-              (unsigned long long)ep.stats().rx.errors());
+  std::printf(
+      "robot->engine: %llu sent, %llu corrupted, %llu bad frames counted; engine->robot: "
+      "%llu sent, %llu corrupted, %llu bad frames counted\n",
+      (unsigned long long)r.frames_sent, (unsigned long long)r.corrupted,
+      (unsigned long long)hostStats().resyncs, (unsigned long long)hostStats().frames_sent,
+      (unsigned long long)ep.stats().rx_corrupted, (unsigned long long)ep.stats().rx.errors());
   EXPECT_GE(ep.stats().rx.errors(), ep.stats().rx_corrupted);
   EXPECT_LE(ep.stats().rx.errors(), 2 * ep.stats().rx_corrupted);
 }
@@ -138,8 +138,8 @@ TEST_F(EngineSerialTest, SilentRobotIsReportedLostAndStoppedThenResumes) {
       [&] {
         const SnapshotPtr s = engine_.latest();
         return s->record.behavior == Behavior::Safety && s->record.u == Command::Zero() &&
-               firmware_->applied() == Command::Zero() &&
-               firmware_->world().truth().v == 0 && firmware_->world().truth().w == 0;
+               firmware_->applied() == Command::Zero() && firmware_->world().truth().v == 0 &&
+               firmware_->world().truth().w == 0;
       },
       3000));
   EXPECT_TRUE(events_.filter("robot link lost").size() > 0) << events_.join(" | ").toStdString();

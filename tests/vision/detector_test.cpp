@@ -116,8 +116,8 @@ SweepResult sweepDistances(const char* label, std::initializer_list<double> dist
 // depth error within the thesis's table 3.1.
 TEST(DetectorRendered, FarFeaturesFrom25cmTo2m) {
   std::mt19937 rng(11);
-  const SweepResult r = sweepDistances("far", {0.25, 0.35, 0.5, 0.8, 1.2, 1.6, 2.0}, false, 40,
-                                       rng, [](double) { return 0.95; });
+  const SweepResult r = sweepDistances("far", {0.25, 0.35, 0.5, 0.8, 1.2, 1.6, 2.0}, false, 40, rng,
+                                       [](double) { return 0.95; });
   EXPECT_GE(r.seen, 250);
   EXPECT_GE(r.found, 0.99 * r.seen);
   EXPECT_LE(median(r.corner_err), 0.5);
