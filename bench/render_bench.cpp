@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 
 #include "sim/render.h"
+#include "sim/scenario.h"
+#include "sim/sim_run.h"
 
 namespace visgrasp {
 namespace {
@@ -73,6 +75,39 @@ BENCHMARK(BM_RenderNear)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportA
 BENCHMARK(BM_RenderBlur4)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderNearCan)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderTable)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
+
+// Every frame of the demo's grasp (resources/scenarios/demo.yaml, rendered camera): from 1.3 m
+// to the can between the fingers, 326 frames. 1000 / items_per_second = the mean cost in ms of a
+// rendered frame over a run (the run is simulated once, with the rendered camera, to get its
+// camera poses).
+struct DemoRun {
+  Scenario sc = loadScenario(std::string(VISGRASP_RESOURCE_DIR) + "/scenarios/demo.yaml");
+  CameraModel cam = CameraModel::fromParams(sc.params);
+  RenderScene scene;
+  std::vector<Pose> poses;
+  DemoRun() {
+    const TargetPlacement& p = sc.world.target_start;
+    scene = makeRenderScene(sc.params, sc.world.target, p.center_w.x(), p.center_w.z(), p.yaw,
+                            sc.support_y);
+    for (const TickRecord& r : runScenario(sc).ticks)
+      poses.push_back(cameraInWorld(sc.world.robot, r.base, r.arm));
+  }
+};
+
+void BM_RenderDemoRun(benchmark::State& state) {
+  static const DemoRun run;
+  const RenderOptions opt = RenderOptions::fromParams(run.sc.params);
+  Renderer renderer;
+  std::mt19937 rng(1);
+  cv::Mat img;
+  for (auto _ : state)
+    for (const Pose& wMc : run.poses) {
+      renderer.render(run.scene, run.cam, wMc, opt, rng, img);
+      benchmark::DoNotOptimize(img.data);
+    }
+  state.SetItemsProcessed(state.iterations() * int64_t(run.poses.size()));  // frames per second
+}
+BENCHMARK(BM_RenderDemoRun)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 
 void BM_GroundTruth(benchmark::State& state) {
   Setup s(1.0, 0.45);

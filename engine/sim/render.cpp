@@ -55,6 +55,24 @@ inline double squareAverage(double x0, double x1) {
   return w > 1e-9 ? (triangleWave(x1) - triangleWave(x0)) / w : squareWave(x0);
 }
 
+// atan2(y, x) within 2e-8 rad, without libm and with one division: reduced to |z| <= tan(pi/8)
+// (atan r = pi/4 + atan((r - 1) / (r + 1))), then the Taylor series to z^15 (remainder below
+// z^17 / 17 < 2e-8).
+inline double roughAtan2(double y, double x) {
+  constexpr double kPi = std::numbers::pi;
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double hi = std::max(ax, ay), lo = std::min(ax, ay);
+  const bool big = lo > 0.41421356237309503 * hi;  // r = lo / hi > tan(pi/8)
+  const double z = big ? (lo - hi) / (lo + hi) : hi > 0 ? lo / hi : 0, q = z * z;
+  double a =
+      z * (1 + q * (-1.0 / 3 + q * (1.0 / 5 + q * (-1.0 / 7 + q * (1.0 / 9 + q * (-1.0 / 11 +
+                                                                        q * (1.0 / 13 - q / 15)))))));
+  if (big) a += kPi / 4;
+  if (ay > ax) a = kPi / 2 - a;
+  if (x < 0) a = kPi - a;
+  return y < 0 ? -a : a;
+}
+
 // Inverse of the standard normal CDF (Acklam's rational approximation, one Halley step).
 double normalQuantile(double p) {
   static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
@@ -250,6 +268,12 @@ class Tracer {
     inside_can_ = cc_ <= 0 && ot_.y() >= can_top_ && ot_.y() <= can_bottom_;
     stripe_top_ = spec_.bandTop(2) + spec_.stripe_margin - 1e-9;
     stripe_bottom_ = spec_.bandBottom(2) - spec_.stripe_margin + 1e-9;
+    stripes_from_ = spec_.bandTop(2) + spec_.stripe_margin;  // as targetAlbedo's stripe rows
+    stripes_to_ = spec_.bandBottom(2) - spec_.stripe_margin;
+    period_ = 2 * std::numbers::pi / spec_.stripe_count;  // as inStripe
+    inv_period_ = 1 / period_;
+    inv_radius_ = 1 / radius_;
+    half_white_ = 0.5 * spec_.stripe_white_fraction * period_;
     // The heights where the print's albedo changes (as targetAlbedoBox cuts), and the albedo
     // between them off the stripes (NaN on the stripe rows).
     const auto cuts = albedoBreakpoints(spec_);
@@ -313,18 +337,7 @@ class Tracer {
   // is set in `boxes`.
   Sample trace(const Eigen::Vector3d& d, bool test_can, uint32_t boxes) const {
     Sample s;
-    double best = kInf;
-    if (d.y() > 0 && o_.y() < sc_.floor_y) {
-      best = (sc_.floor_y - o_.y()) / d.y();
-      s.id = kFloor;
-    }
-    if (sc_.wall.enabled && wall_side_ > 0) {
-      const double nd = wall_n_.dot(d);
-      if (nd < 0 && -wall_side_ / nd < best) {
-        best = -wall_side_ / nd;
-        s.id = kWall;
-      }
-    }
+    double best = planes(d, s.id);
     int box_face = -1;
     if (boxes) {
       const Eigen::Vector3d inv = d.cwiseInverse();
@@ -376,6 +389,71 @@ class Tracer {
     }
     s.radiance = s.albedo * s.shade;
     return s;
+  }
+
+  // True when neither the floor nor the wall is met along d before t (planes(d) > t, without a
+  // division).
+  bool beforePlanes(const Eigen::Vector3d& d, double t) const {
+    if (d.y() > 0 && o_.y() < sc_.floor_y && !(t * d.y() < sc_.floor_y - o_.y())) return false;
+    if (!sc_.wall.enabled || !(wall_side_ > 0)) return true;
+    const double nd = wall_n_.dot(d);
+    return !(nd < 0) || t * -nd < wall_side_;
+  }
+
+  // True when no box of the mask meets the segment from the camera to p: for each box, both ends
+  // lie beyond one of its faces (the segment stays in that half-space). Cheap, and exact enough:
+  // false only means "trace it".
+  bool clearOfBoxes(const Eigen::Vector3d& p, uint32_t boxes) const {
+    for (uint32_t rest = boxes; rest; rest &= rest - 1) {
+      const BoxSpec& bx = sc_.boxes[size_t(std::countr_zero(rest))];
+      bool clear = false;
+      for (int k = 0; k < 3 && !clear; ++k)
+        clear = (o_[k] < bx.min_w[k] && p[k] < bx.min_w[k]) ||
+                (o_[k] > bx.max_w[k] && p[k] > bx.max_w[k]);
+      if (!clear) return false;
+    }
+    return true;
+  }
+
+  // The distance along d to the nearer of the floor and the wall (kInf: neither), and which.
+  double planes(const Eigen::Vector3d& d, uint8_t& id) const {
+    double best = kInf;
+    if (d.y() > 0 && o_.y() < sc_.floor_y) {
+      best = (sc_.floor_y - o_.y()) / d.y();
+      id = kFloor;
+    }
+    if (sc_.wall.enabled && wall_side_ > 0) {
+      const double nd = wall_n_.dot(d);
+      if (nd < 0 && -wall_side_ / nd < best) {
+        best = -wall_side_ / nd;
+        id = kWall;
+      }
+    }
+    return best;
+  }
+
+  // Keys and values of the corners [a, b) of corner row j whose rays may meet the can and the
+  // boxes of mask `boxes`. A corner on the can's side gets the key of its print's albedo (kSide
+  // and the albedo's bits) and its radiance as value, computed here without a Sample: a pixel
+  // whose four corners share that key is the mean of their radiances (as the pixel loop shades it
+  // from the samples). Any other corner, or one whose ray may pass through a box before it meets
+  // the side, is traced; a side corner is traced again if its pixel needs its sample.
+  void canStretch(int j, int a, int b, uint32_t boxes, CornerRow& row) const {
+    const double y = j - 0.5;
+    for (int i = a; i < b; ++i) {
+      const Eigen::Vector3d d = ray(i - 0.5, y);
+      SideHit hit;
+      if (!inside_can_ && cc_ > 0 && sideHit(d, kInf, hit) == SideHit::kSide &&
+          beforePlanes(d, hit.t) && clearOfBoxes(o_ + hit.t * d, boxes)) {
+        const float albedo = float(sideAlbedo(hit.h, hit.px, hit.pz));
+        row.key[i] = kSide | uint64_t(std::bit_cast<uint32_t>(albedo)) << 3;
+        row.value[i] = albedo * sideShade(hit.px, hit.pz);
+        continue;
+      }
+      row.full[i] = trace(d, true, boxes);
+      row.traced[i] = 1;
+      cornerKey(row.full[i], i, j, row.key[i], row.value[i]);
+    }
   }
 
   // What the ray through pixel coordinates (x, y) meets where only the floor, wall and background
@@ -584,36 +662,70 @@ class Tracer {
     return face >= 0 ? t_enter : kInf;  // camera inside a box: ignore that box
   }
 
+  // Where a ray enters the can's cylinder, the camera outside it (cc_ > 0): distance t, height h
+  // down from the top of V1, plan point (px, pz) in {T}, and what the entry means.
+  struct SideHit {
+    enum What { kNone, kSide, kAboveSide } what = kNone;  // kNone: misses, or not nearer than best
+    double t = kInf, h = 0, px = 0, pz = 0, dtx = 0, dtz = 0;
+  };
+  SideHit::What sideHit(const Eigen::Vector3d& d, double best, SideHit& hit) const {
+    hit.dtx = cyaw_ * d.x() - syaw_ * d.z();  // d in {T} (plan)
+    hit.dtz = syaw_ * d.x() + cyaw_ * d.z();
+    const double a = hit.dtx * hit.dtx + hit.dtz * hit.dtz;
+    const double b = ot_.x() * hit.dtx + ot_.z() * hit.dtz;
+    const double disc = b * b - a * cc_;
+    if (disc < 0 || b >= 0) return hit.what = SideHit::kNone;  // misses, or points away
+    hit.t = (-b - std::sqrt(disc)) / a;
+    if (hit.t >= best) return hit.what = SideHit::kNone;
+    const double y = ot_.y() + hit.t * d.y();
+    hit.h = y + half_h_;
+    hit.px = ot_.x() + hit.t * hit.dtx;
+    hit.pz = ot_.z() + hit.t * hit.dtz;
+    if (y >= can_top_ && y <= can_bottom_) return hit.what = SideHit::kSide;
+    // Enters below the lid level: under the can or past it; above it: it may meet the lid.
+    return hit.what = y > can_top_ ? SideHit::kNone : SideHit::kAboveSide;
+  }
+
+  // Lighting of the can's side at plan point (px, pz) in {T}.
+  float sideShade(double px, double pz) const {
+    const double nx = px * inv_radius_, nz = pz * inv_radius_;  // outward normal in {T}
+    const double nwx = cyaw_ * nx + syaw_ * nz, nwz = -syaw_ * nx + cyaw_ * nz;  // n_w = Ryaw n_t
+    return float(sc_.light.ambient +
+                 sc_.light.diffuse * std::max(0.0, nwx * light_.x() + nwz * light_.z()));
+  }
+
+  // targetAlbedo(spec, h, atan2(px, -pz)): the angle only matters on the stripe rows of V3, where
+  // a rough angle (roughAtan2, 2e-8 rad) tells a stripe from a gap unless within 1e-6 rad of a
+  // stripe's edge; there, and only there, the exact angle decides (atan2 is the dearest step).
+  double sideAlbedo(double h, double px, double pz) const {
+    if (!(h >= stripes_from_ && h < stripes_to_)) return plainAlbedo(h);
+    const double turns = roughAtan2(px, -pz) * inv_period_;  // in stripe periods
+    double whole = double(int64_t(turns));
+    whole -= double(whole > turns);  // floor
+    const double m = std::abs(turns - whole - 0.5) * period_ - half_white_;
+    if (std::abs(m) > 1e-6) return m < 0 ? 1.0 : 0.0;  // in a stripe (white) or between (black)
+    return targetAlbedo(spec_, h, std::atan2(px, -pz));
+  }
+
   // The can: side (outside only) and top lid. Fills s and returns true when nearer than best.
   bool canHit(const Eigen::Vector3d& d, double best, Sample& s) const {
-    const double dtx = cyaw_ * d.x() - syaw_ * d.z(), dtz = syaw_ * d.x() + cyaw_ * d.z();
-    const double a = dtx * dtx + dtz * dtz;
-    const double b = ot_.x() * dtx + ot_.z() * dtz;
+    SideHit hit;
     if (cc_ > 0) {
-      const double disc = b * b - a * cc_;
-      if (disc < 0 || b >= 0) return false;  // misses, or points away from the axis
-      const double t = (-b - std::sqrt(disc)) / a;
-      if (t >= best) return false;
-      const double y = ot_.y() + t * d.y();
-      if (y >= can_top_ && y <= can_bottom_) {
-        const double px = ot_.x() + t * dtx, pz = ot_.z() + t * dtz;
-        const double nx = px / radius_, nz = pz / radius_;  // outward normal in {T}
+      if (sideHit(d, best, hit) == SideHit::kNone) return false;
+      if (hit.what == SideHit::kSide) {
         s.id = kSide;
-        s.s = y + half_h_;  // h: down from the top of V1
-        s.Ts = px;          // plan position in {T}, for phi (target_spec.h) when needed
-        s.Tt = pz;
-        // The angle only matters on the stripe rows of V3 (atan2 is the dearest step here).
-        const bool stripes = s.s >= stripe_top_ && s.s <= stripe_bottom_;
-        s.phi = stripes ? std::atan2(px, -pz) : kNaN;
-        s.albedo = float(stripes ? targetAlbedo(spec_, s.s, s.phi) : plainAlbedo(s.s));
-        // Normal back to {W}: n_w = Ryaw n_t.
-        const double nwx = cyaw_ * nx + syaw_ * nz, nwz = -syaw_ * nx + cyaw_ * nz;
-        s.shade = float(sc_.light.ambient +
-                        sc_.light.diffuse * std::max(0.0, nwx * light_.x() + nwz * light_.z()));
+        s.s = hit.h;
+        s.Ts = hit.px;  // plan position in {T}, for phi (target_spec.h) when needed
+        s.Tt = hit.pz;
+        s.albedo = float(sideAlbedo(hit.h, hit.px, hit.pz));
+        s.shade = sideShade(hit.px, hit.pz);
         return true;
       }
-      if (y > can_top_) return false;  // enters below the lid level: under the can or past it
+    } else {
+      hit.dtx = cyaw_ * d.x() - syaw_ * d.z();
+      hit.dtz = syaw_ * d.x() + cyaw_ * d.z();
     }
+    const double dtx = hit.dtx, dtz = hit.dtz;
     // Lid: the ray must come down through the plane y = can_top inside the radius.
     if (ot_.y() < can_top_ && d.y() > 0) {
       const double t = (can_top_ - ot_.y()) / d.y();
@@ -635,6 +747,8 @@ class Tracer {
   Eigen::Vector3d ot_;  // camera centre in {T}
   double cyaw_ = 1, syaw_ = 0, radius_ = 0, half_h_ = 0, can_top_ = 0, can_bottom_ = 0, cc_ = 0;
   double stripe_top_ = 0, stripe_bottom_ = 0;
+  double stripes_from_ = 0, stripes_to_ = 0, period_ = 1, inv_period_ = 1, half_white_ = 0;
+  double inv_radius_ = 1;
   std::vector<double> h_cuts_, h_albedo_;  // plainAlbedo
   mutable size_t h_hint_ = 0;              // plainAlbedo's last interval (a Tracer is per frame)
   bool inside_can_ = false;
@@ -663,6 +777,14 @@ void addConstant(float* __restrict out, int n, float v) {
   for (; i + 8 <= n; i += 8)
     for (int q = 0; q < 8; ++q) out[i + q] += v;
   for (; i < n; ++i) out[i] += v;
+}
+
+// out[q] += weight * the mean of the four corners of pixel q, for q in [i, e) (corner values vt of
+// the top row, vb of the bottom one): summed as the pixel loop sums four samples' radiances.
+void addSideMeans(const float* vt, const float* vb, int i, int e, double weight,
+                  float* __restrict out) {
+  for (int q = i; q < e; ++q)
+    out[q] += float(weight * (0.25 * (vt[q] + vt[q + 1] + vb[q] + vb[q + 1])));
 }
 
 // The first e' >= e where corner e' + 1 of the top or bottom row (keys kt, kb, corners 0..W) has
@@ -721,6 +843,8 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
         while (b <= row.hi && row.what[b] == what) ++b;
       if (std::popcount(what) <= 1 && !(what >> 32)) {
         tr.stretchKeys(j, a, b, uint32_t(what), row.key.data(), row.value.data());
+      } else if (what >> 32) {
+        tr.canStretch(j, a, b, uint32_t(what), row);
       } else {
         for (int i = a; i < b; ++i) {
           row.full[i] = tr.trace(tr.ray(i - 0.5, y), what >> 32, uint32_t(what));
@@ -744,16 +868,19 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
       const uint64_t k = kt[i];
       if (k == kt[i + 1] && k == kb[i] && k == kb[i + 1]) {
         const int e = runEnd(kt, kb, i + 1, W, k);  // the run is the pixels [i, e)
-        addConstant(out + i, e - i, fweight * top.value[i]);
+        if ((k & 7) == kSide)  // the can's side, one albedo: the mean of the corners' radiances
+          addSideMeans(top.value.data(), bottom.value.data(), i, e, weight, out);
+        else
+          addConstant(out + i, e - i, fweight * top.value[i]);
         i = e - 1;
         continue;
       }
       // The corners' samples: cast when first needed (box stretch, background), then kept.
       auto corner = [&](CornerRow& row, int ci, int cj) -> Sample& {
         if (!row.traced[ci]) {
-          row.full[ci] = row.what[ci]
-                             ? tr.trace(tr.ray(ci - 0.5, cj - 0.5), false, uint32_t(row.what[ci]))
-                             : tr.background(ci - 0.5, cj - 0.5);
+          const uint64_t what = row.what[ci];
+          row.full[ci] = what ? tr.trace(tr.ray(ci - 0.5, cj - 0.5), what >> 32, uint32_t(what))
+                              : tr.background(ci - 0.5, cj - 0.5);
           row.traced[ci] = 1;
         }
         return row.full[ci];
