@@ -58,7 +58,7 @@ inline double squareAverage(double x0, double x1) {
 // atan2(y, x) within 2e-8 rad, without libm and with one division: reduced to |z| <= tan(pi/8)
 // (atan r = pi/4 + atan((r - 1) / (r + 1))), then the Taylor series to z^15 (remainder below
 // z^17 / 17 < 2e-8).
-inline double roughAtan2(double y, double x) {
+[[gnu::always_inline]] inline double roughAtan2(double y, double x) {
   constexpr double kPi = std::numbers::pi;
   const double ax = std::abs(x), ay = std::abs(y);
   const double hi = std::max(ax, ay), lo = std::min(ax, ay);
@@ -67,9 +67,9 @@ inline double roughAtan2(double y, double x) {
   double a =
       z * (1 + q * (-1.0 / 3 + q * (1.0 / 5 + q * (-1.0 / 7 + q * (1.0 / 9 + q * (-1.0 / 11 +
                                                                         q * (1.0 / 13 - q / 15)))))));
-  if (big) a += kPi / 4;
-  if (ay > ax) a = kPi / 2 - a;
-  if (x < 0) a = kPi - a;
+  a = big ? a + kPi / 4 : a;  // selects, not branches: rows of rays vectorise
+  a = ay > ax ? kPi / 2 - a : a;
+  a = x < 0 ? kPi - a : a;
   return y < 0 ? -a : a;
 }
 
@@ -225,6 +225,59 @@ void fillRun(T* __restrict p, int n, T v) {
   for (; i < n; ++i) p[i] = v;
 }
 
+// The per-frame constants of the can's side, as plain doubles so that a row of rays vectorises
+// (a local copy stays in registers). {T}: the target's frame (plan coordinates x, z).
+struct SideFrame {
+  double cyaw = 1, syaw = 0;           // yaw of {T}
+  double otx = 0, oty = 0, otz = 0;    // camera centre in {T}
+  double cc = 0;                       // otx^2 + otz^2 - radius^2 (> 0: outside the cylinder)
+  double half_h = 0, top = 0, bottom = 0, inv_radius = 1;  // y in {T} of the can's lid, bottom
+  double ambient = 1, diffuse = 0, lx = 0, lz = 0;         // light (world x, z of its direction)
+  double inv_period = 1, period = 1, half_white = 0;       // V3 stripes (angle)
+  double floor_num = kInf;  // floor_y - o.y with the camera above the floor, else +inf
+  double wall_nx = 0, wall_nz = 0, wall_side = kInf;  // wall facing the camera, else side +inf
+};
+
+// Where a ray (dX, dY, dZ) enters the can's cylinder, the camera outside it (cc > 0): `meets`
+// (else it misses or points away), distance t (0 when it does not meet), y in {T}, plan point.
+struct SideRay {
+  bool meets;
+  double t, y, px, pz;
+};
+[[gnu::always_inline]] inline SideRay sideRay(const SideFrame& f, double dX, double dY,
+                                              double dZ) {
+  const double dtx = f.cyaw * dX - f.syaw * dZ, dtz = f.syaw * dX + f.cyaw * dZ;  // d in {T}
+  const double a = dtx * dtx + dtz * dtz, b = f.otx * dtx + f.otz * dtz;
+  const double disc = b * b - a * f.cc;
+  const bool meets = !(disc < 0) & !(b >= 0);
+  const double t = meets ? (-b - std::sqrt(meets ? disc : 0.0)) / a : 0.0;
+  return {meets, t, f.oty + t * dY, f.otx + t * dtx, f.otz + t * dtz};
+}
+// Whether the y of a cylinder entry is on the can's side (between the lid and the bottom).
+[[gnu::always_inline]] inline bool onSide(const SideFrame& f, double y) {
+  return (y >= f.top) & (y <= f.bottom);
+}
+// True when neither the floor nor the wall is met along the ray before t (no division).
+[[gnu::always_inline]] inline bool beforePlanes(const SideFrame& f, double dX, double dY,
+                                                double dZ, double t) {
+  const double nd = f.wall_nx * dX + f.wall_nz * dZ;  // the wall is vertical
+  return (!(dY > 0) | (t * dY < f.floor_num)) & (!(nd < 0) | (t * -nd < f.wall_side));
+}
+// Lighting of the can's side at plan point (px, pz) in {T}.
+[[gnu::always_inline]] inline float sideShade(const SideFrame& f, double px, double pz) {
+  const double nx = px * f.inv_radius, nz = pz * f.inv_radius;  // outward normal in {T}
+  const double nwx = f.cyaw * nx + f.syaw * nz, nwz = -f.syaw * nx + f.cyaw * nz;  // to {W}
+  const double l = nwx * f.lx + nwz * f.lz;
+  return float(f.ambient + f.diffuse * (l > 0 ? l : 0.0));
+}
+// How far (rad, roughly: roughAtan2) the angle of plan point (px, pz) is from the edge of the
+// nearest V3 stripe, negative inside it.
+[[gnu::always_inline]] inline double stripeMargin(const SideFrame& f, double px, double pz) {
+  const double turns = roughAtan2(px, -pz) * f.inv_period;  // in stripe periods
+  const double whole = double(int(turns)), down = whole > turns ? whole - 1 : whole;  // floor
+  return std::abs(turns - down - 0.5) * f.period - f.half_white;
+}
+
 // One row of pixel corners: the full sample where a ray was traced, and every corner's key and
 // plain value (Tracer::cornerKey).
 struct CornerRow {
@@ -234,7 +287,12 @@ struct CornerRow {
   std::vector<uint64_t> key;
   std::vector<float> value;
   int lo = 0, hi = -1;  // what is zero outside [lo, hi]
-  explicit CornerRow(int n) : traced(n), full(n), what(n), key(n), value(n) {}
+  // Tracer::canStretch's side geometry per corner: height, stripe margin, plan point, distance.
+  std::vector<double> h, margin, px, pz, t;
+  std::vector<float> shade;
+  explicit CornerRow(int n)
+      : traced(n), full(n), what(n), key(n), value(n), h(n), margin(n), px(n), pz(n), t(n),
+        shade(n) {}
 };
 
 // Per-frame constants and the ray cast itself. Rays: d_w(x, y) = base + x * dx + y * dy.
@@ -271,8 +329,6 @@ class Tracer {
     stripes_from_ = spec_.bandTop(2) + spec_.stripe_margin;  // as targetAlbedo's stripe rows
     stripes_to_ = spec_.bandBottom(2) - spec_.stripe_margin;
     period_ = 2 * std::numbers::pi / spec_.stripe_count;  // as inStripe
-    inv_period_ = 1 / period_;
-    inv_radius_ = 1 / radius_;
     half_white_ = 0.5 * spec_.stripe_white_fraction * period_;
     // The heights where the print's albedo changes (as targetAlbedoBox cuts), and the albedo
     // between them off the stripes (NaN on the stripe rows).
@@ -307,6 +363,23 @@ class Tracer {
     can_range_ = projectBox({c.x() - radius_, c.y() + can_top_, c.z() - radius_},
                             {c.x() + radius_, c.y() + can_bottom_, c.z() + radius_}, cMw, cam);
     for (const auto& b : sc.boxes) box_ranges_.push_back(projectBox(b.min_w, b.max_w, cMw, cam));
+    // The boxes that may stand between the camera and the can's side: not those with the camera
+    // and the can's whole bounding box beyond one of their faces (a table the can stands on,
+    // seen from above, and its legs).
+    const Eigen::Vector3d can_lo(c.x() - radius_, c.y() + can_top_, c.z() - radius_);
+    const Eigen::Vector3d can_hi(c.x() + radius_, c.y() + can_bottom_, c.z() + radius_);
+    for (size_t k = 0; k < sc.boxes.size() && k < 32; ++k) {
+      const BoxSpec& bx = sc.boxes[k];
+      bool apart = false;
+      for (int a = 0; a < 3; ++a)
+        apart = apart || (o_[a] < bx.min_w[a] && can_hi[a] <= bx.min_w[a]) ||
+                (o_[a] > bx.max_w[a] && can_lo[a] >= bx.max_w[a]);
+      if (!apart) side_boxes_ |= uint32_t(1) << k;
+    }
+    side_ = {cyaw_, syaw_, ot_.x(), ot_.y(), ot_.z(), cc_, half_h_, can_top_, can_bottom_,
+             1 / radius_, sc.light.ambient, sc.light.diffuse, l.x(), l.z(), 1 / period_, period_,
+             half_white_, o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf, wall_n_.x(),
+             wall_n_.z(), wall_side_ > 0 ? wall_side_ : kInf};
   }
 
   Eigen::Vector3d ray(double x, double y) const { return base_ + x * dx_ + y * dy_; }
@@ -391,15 +464,6 @@ class Tracer {
     return s;
   }
 
-  // True when neither the floor nor the wall is met along d before t (planes(d) > t, without a
-  // division).
-  bool beforePlanes(const Eigen::Vector3d& d, double t) const {
-    if (d.y() > 0 && o_.y() < sc_.floor_y && !(t * d.y() < sc_.floor_y - o_.y())) return false;
-    if (!sc_.wall.enabled || !(wall_side_ > 0)) return true;
-    const double nd = wall_n_.dot(d);
-    return !(nd < 0) || t * -nd < wall_side_;
-  }
-
   // True when no box of the mask meets the segment from the camera to p: for each box, both ends
   // lie beyond one of its faces (the segment stays in that half-space). Cheap, and exact enough:
   // false only means "trace it".
@@ -440,17 +504,42 @@ class Tracer {
   // the side, is traced; a side corner is traced again if its pixel needs its sample.
   void canStretch(int j, int a, int b, uint32_t boxes, CornerRow& row) const {
     const double y = j - 0.5;
+    const uint32_t hiding = boxes & side_boxes_;
+    double *__restrict H = row.h.data(), *__restrict M = row.margin.data(),
+           *__restrict PX = row.px.data(), *__restrict PZ = row.pz.data(),
+           *__restrict T = row.t.data();  // T < 0: not on the side
+    float* __restrict S = row.shade.data();
+    if (!inside_can_ && cc_ > 0) {
+      // The side's geometry for every corner, branch-free (vectorised): ray(i - 0.5, y) summed
+      // as ray() sums it, so the values are trace()'s.
+      const SideFrame f = side_;
+      const double bx = base_.x(), by = base_.y(), bz = base_.z();
+      const double ax = dx_.x(), ay = dx_.y(), az = dx_.z(), cx = dy_.x(), cy = dy_.y(),
+                   cz = dy_.z();
+#pragma omp simd
+      for (int i = a; i < b; ++i) {
+        const double x = i - 0.5;
+        const double dX = (bx + x * ax) + y * cx, dY = (by + x * ay) + y * cy,
+                     dZ = (bz + x * az) + y * cz;
+        const SideRay r = sideRay(f, dX, dY, dZ);
+        T[i] = r.meets & onSide(f, r.y) & beforePlanes(f, dX, dY, dZ, r.t) ? r.t : -1.0;
+        H[i] = r.y + f.half_h;
+        M[i] = stripeMargin(f, r.px, r.pz);
+        PX[i] = r.px;
+        PZ[i] = r.pz;
+        S[i] = sideShade(f, r.px, r.pz);
+      }
+    } else {
+      std::fill(T + a, T + b, -1.0);
+    }
     for (int i = a; i < b; ++i) {
-      const Eigen::Vector3d d = ray(i - 0.5, y);
-      SideHit hit;
-      if (!inside_can_ && cc_ > 0 && sideHit(d, kInf, hit) == SideHit::kSide &&
-          beforePlanes(d, hit.t) && clearOfBoxes(o_ + hit.t * d, boxes)) {
-        const float albedo = float(sideAlbedo(hit.h, hit.px, hit.pz));
+      if (T[i] >= 0 && (!hiding || clearOfBoxes(o_ + T[i] * ray(i - 0.5, y), hiding))) {
+        const float albedo = float(sideAlbedo(H[i], M[i], PX[i], PZ[i]));
         row.key[i] = kSide | uint64_t(std::bit_cast<uint32_t>(albedo)) << 3;
-        row.value[i] = albedo * sideShade(hit.px, hit.pz);
+        row.value[i] = albedo * S[i];
         continue;
       }
-      row.full[i] = trace(d, true, boxes);
+      row.full[i] = trace(ray(i - 0.5, y), true, boxes);
       row.traced[i] = 1;
       cornerKey(row.full[i], i, j, row.key[i], row.value[i]);
     }
@@ -662,70 +751,32 @@ class Tracer {
     return face >= 0 ? t_enter : kInf;  // camera inside a box: ignore that box
   }
 
-  // Where a ray enters the can's cylinder, the camera outside it (cc_ > 0): distance t, height h
-  // down from the top of V1, plan point (px, pz) in {T}, and what the entry means.
-  struct SideHit {
-    enum What { kNone, kSide, kAboveSide } what = kNone;  // kNone: misses, or not nearer than best
-    double t = kInf, h = 0, px = 0, pz = 0, dtx = 0, dtz = 0;
-  };
-  SideHit::What sideHit(const Eigen::Vector3d& d, double best, SideHit& hit) const {
-    hit.dtx = cyaw_ * d.x() - syaw_ * d.z();  // d in {T} (plan)
-    hit.dtz = syaw_ * d.x() + cyaw_ * d.z();
-    const double a = hit.dtx * hit.dtx + hit.dtz * hit.dtz;
-    const double b = ot_.x() * hit.dtx + ot_.z() * hit.dtz;
-    const double disc = b * b - a * cc_;
-    if (disc < 0 || b >= 0) return hit.what = SideHit::kNone;  // misses, or points away
-    hit.t = (-b - std::sqrt(disc)) / a;
-    if (hit.t >= best) return hit.what = SideHit::kNone;
-    const double y = ot_.y() + hit.t * d.y();
-    hit.h = y + half_h_;
-    hit.px = ot_.x() + hit.t * hit.dtx;
-    hit.pz = ot_.z() + hit.t * hit.dtz;
-    if (y >= can_top_ && y <= can_bottom_) return hit.what = SideHit::kSide;
-    // Enters below the lid level: under the can or past it; above it: it may meet the lid.
-    return hit.what = y > can_top_ ? SideHit::kNone : SideHit::kAboveSide;
-  }
-
-  // Lighting of the can's side at plan point (px, pz) in {T}.
-  float sideShade(double px, double pz) const {
-    const double nx = px * inv_radius_, nz = pz * inv_radius_;  // outward normal in {T}
-    const double nwx = cyaw_ * nx + syaw_ * nz, nwz = -syaw_ * nx + cyaw_ * nz;  // n_w = Ryaw n_t
-    return float(sc_.light.ambient +
-                 sc_.light.diffuse * std::max(0.0, nwx * light_.x() + nwz * light_.z()));
-  }
-
-  // targetAlbedo(spec, h, atan2(px, -pz)): the angle only matters on the stripe rows of V3, where
-  // a rough angle (roughAtan2, 2e-8 rad) tells a stripe from a gap unless within 1e-6 rad of a
-  // stripe's edge; there, and only there, the exact angle decides (atan2 is the dearest step).
-  double sideAlbedo(double h, double px, double pz) const {
+  // targetAlbedo(spec, h, atan2(px, -pz)), m = stripeMargin(px, pz): the angle only matters on
+  // the stripe rows of V3, where the rough angle tells a stripe from a gap unless within 1e-6 rad
+  // of a stripe's edge; there, and only there, the exact angle decides (atan2 is the dearest step).
+  double sideAlbedo(double h, double m, double px, double pz) const {
     if (!(h >= stripes_from_ && h < stripes_to_)) return plainAlbedo(h);
-    const double turns = roughAtan2(px, -pz) * inv_period_;  // in stripe periods
-    double whole = double(int64_t(turns));
-    whole -= double(whole > turns);  // floor
-    const double m = std::abs(turns - whole - 0.5) * period_ - half_white_;
     if (std::abs(m) > 1e-6) return m < 0 ? 1.0 : 0.0;  // in a stripe (white) or between (black)
     return targetAlbedo(spec_, h, std::atan2(px, -pz));
   }
 
   // The can: side (outside only) and top lid. Fills s and returns true when nearer than best.
   bool canHit(const Eigen::Vector3d& d, double best, Sample& s) const {
-    SideHit hit;
     if (cc_ > 0) {
-      if (sideHit(d, best, hit) == SideHit::kNone) return false;
-      if (hit.what == SideHit::kSide) {
+      const SideRay r = sideRay(side_, d.x(), d.y(), d.z());
+      if (!r.meets || r.t >= best) return false;
+      if (onSide(side_, r.y)) {
         s.id = kSide;
-        s.s = hit.h;
-        s.Ts = hit.px;  // plan position in {T}, for phi (target_spec.h) when needed
-        s.Tt = hit.pz;
-        s.albedo = float(sideAlbedo(hit.h, hit.px, hit.pz));
-        s.shade = sideShade(hit.px, hit.pz);
+        s.s = r.y + half_h_;  // h: down from the top of V1
+        s.Ts = r.px;          // plan position in {T}, for phi (target_spec.h) when needed
+        s.Tt = r.pz;
+        s.albedo = float(sideAlbedo(s.s, stripeMargin(side_, r.px, r.pz), r.px, r.pz));
+        s.shade = sideShade(side_, r.px, r.pz);
         return true;
       }
-    } else {
-      hit.dtx = cyaw_ * d.x() - syaw_ * d.z();
-      hit.dtz = syaw_ * d.x() + cyaw_ * d.z();
+      if (r.y > can_top_) return false;  // enters below the lid level: under the can or past it
     }
-    const double dtx = hit.dtx, dtz = hit.dtz;
+    const double dtx = cyaw_ * d.x() - syaw_ * d.z(), dtz = syaw_ * d.x() + cyaw_ * d.z();
     // Lid: the ray must come down through the plane y = can_top inside the radius.
     if (ot_.y() < can_top_ && d.y() > 0) {
       const double t = (can_top_ - ot_.y()) / d.y();
@@ -747,8 +798,9 @@ class Tracer {
   Eigen::Vector3d ot_;  // camera centre in {T}
   double cyaw_ = 1, syaw_ = 0, radius_ = 0, half_h_ = 0, can_top_ = 0, can_bottom_ = 0, cc_ = 0;
   double stripe_top_ = 0, stripe_bottom_ = 0;
-  double stripes_from_ = 0, stripes_to_ = 0, period_ = 1, inv_period_ = 1, half_white_ = 0;
-  double inv_radius_ = 1;
+  double stripes_from_ = 0, stripes_to_ = 0, period_ = 1, half_white_ = 0;
+  SideFrame side_;
+  uint32_t side_boxes_ = 0;  // boxes that may hide part of the can's side (canStretch)
   std::vector<double> h_cuts_, h_albedo_;  // plainAlbedo
   mutable size_t h_hint_ = 0;              // plainAlbedo's last interval (a Tracer is per frame)
   bool inside_can_ = false;
@@ -1125,8 +1177,14 @@ RenderStatus Renderer::render(const RenderScene& scene, const CameraModel& cam, 
     return st;
   }
   const double sigma = std::isfinite(opt.noise_sigma) ? std::max(0.0, opt.noise_sigma) : 0.0;
-  const auto& gauss = gaussianTable();
   const float fsigma = float(sigma);
+  if (!(noise_sigma_ == fsigma)) {  // the Gaussian table times sigma, kept while sigma is
+    const auto& gauss = gaussianTable();
+    noise_table_.resize(gauss.size());
+    for (size_t k = 0; k < gauss.size(); ++k) noise_table_[k] = fsigma * gauss[k];
+    noise_sigma_ = fsigma;
+  }
+  const float* gauss = noise_table_.data();
   // The caller's generator seeds a fast per-frame stream (splitmix64: four 16-bit Gaussian
   // samples per draw), so a seed still fixes every frame.
   uint64_t state = (uint64_t(rng()) << 32) | uint64_t(rng());
@@ -1147,10 +1205,10 @@ RenderStatus Renderer::render(const RenderScene& scene, const CameraModel& cam, 
       if (fsigma > 0)
         for (int q = 0; q < n; q += 4) {  // a partial block still takes whole draws
           const uint64_t bits = next();
-          noise[q] = fsigma * gauss[bits & 0xffff];
-          noise[q + 1] = fsigma * gauss[(bits >> 16) & 0xffff];
-          noise[q + 2] = fsigma * gauss[(bits >> 32) & 0xffff];
-          noise[q + 3] = fsigma * gauss[bits >> 48];
+          noise[q] = gauss[bits & 0xffff];
+          noise[q + 1] = gauss[(bits >> 16) & 0xffff];
+          noise[q + 2] = gauss[(bits >> 32) & 0xffff];
+          noise[q + 3] = gauss[bits >> 48];
         }
       if (n == kQuantBlock)
         quantiseBlock(in + i, noise, o + i);

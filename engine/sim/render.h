@@ -112,6 +112,8 @@ class Renderer {
 
  private:
   cv::Mat accum_;
+  std::vector<float> noise_table_;  // sigma x the Gaussian table, for noise_sigma_
+  float noise_sigma_ = -1;
 };
 
 }  // namespace visgrasp
