@@ -9,8 +9,10 @@ target_include_directories(visgrasp_algo SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(visgrasp_algo PUBLIC Eigen3::Eigen ${OpenCV_LIBS} PRIVATE visgrasp::warnings)
 # The renderer's row loops carry `#pragma omp simd` (vectorisation only: no OpenMP runtime);
 # sqrt without errno and arithmetic without trapping (nothing reads either) lets selects replace
-# their branches. Neither changes a result.
-set_source_files_properties(sim/render.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math")
+# their branches; no contraction into FMA, so its AVX-512/AVX2 clones compute what the baseline
+# code does. None of these changes a result.
+set_source_files_properties(sim/render.cpp PROPERTIES COMPILE_OPTIONS
+  "-fopenmp-simd;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 target_compile_definitions(visgrasp_algo PUBLIC
   VISGRASP_RESOURCE_DIR="${VISGRASP_RESOURCE_DIR}"
   VISGRASP_VERSION="${PROJECT_VERSION}")

@@ -63,10 +63,12 @@ inline double squareAverage(double x0, double x1) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double hi = std::max(ax, ay), lo = std::min(ax, ay);
   const bool big = lo > 0.41421356237309503 * hi;  // r = lo / hi > tan(pi/8)
-  const double z = big ? (lo - hi) / (lo + hi) : hi > 0 ? lo / hi : 0, q = z * z;
+  const double z = (big ? lo - hi : lo) / (big ? lo + hi : hi > 0 ? hi : 1.0), q = z * z;
   double a =
-      z * (1 + q * (-1.0 / 3 + q * (1.0 / 5 + q * (-1.0 / 7 + q * (1.0 / 9 + q * (-1.0 / 11 +
-                                                                        q * (1.0 / 13 - q / 15)))))));
+      z * (1 + q * (-1.0 / 3 +
+                    q * (1.0 / 5 +
+                         q * (-1.0 / 7 +
+                              q * (1.0 / 9 + q * (-1.0 / 11 + q * (1.0 / 13 - q * (1.0 / 15))))))));
   a = big ? a + kPi / 4 : a;  // selects, not branches: rows of rays vectorise
   a = ay > ax ? kPi / 2 - a : a;
   a = x < 0 ? kPi - a : a;
@@ -234,8 +236,13 @@ struct SideFrame {
   double half_h = 0, top = 0, bottom = 0, inv_radius = 1;  // y in {T} of the can's lid, bottom
   double ambient = 1, diffuse = 0, lx = 0, lz = 0;         // light (world x, z of its direction)
   double inv_period = 1, period = 1, half_white = 0;       // V3 stripes (angle)
+  double stripes_from = 0, stripes_to = 0;                  // h of the stripe rows
   double floor_num = kInf;  // floor_y - o.y with the camera above the floor, else +inf
   double wall_nx = 0, wall_nz = 0, wall_side = kInf;  // wall facing the camera, else side +inf
+  // The print's albedo off the stripes: piece[k] between cut[k] and cut[k + 1] (NaN on the stripe
+  // rows; unused cuts +inf).
+  std::array<double, 12> cut;
+  std::array<double, 11> piece;
 };
 
 // Where a ray (dX, dY, dZ) enters the can's cylinder, the camera outside it (cc > 0): `meets`
@@ -288,12 +295,58 @@ struct CornerRow {
   std::vector<float> value;
   int lo = 0, hi = -1;  // what is zero outside [lo, hi]
   // Tracer::canStretch's side geometry per corner: height, stripe margin, plan point, distance.
-  std::vector<double> h, margin, px, pz, t;
+  std::vector<double> h, margin, px, pz, t, albedo;
   std::vector<float> shade;
   explicit CornerRow(int n)
       : traced(n), full(n), what(n), key(n), value(n), h(n), margin(n), px(n), pz(n), t(n),
-        shade(n) {}
+        albedo(n), shade(n) {}
 };
+
+// The can's side seen by the corners [a, b) of a row (rays (base + x dx) + y dy, x = i - 0.5,
+// summed as Tracer::ray sums them): row.t (the distance, -1 where the side is not what the ray
+// meets first among the side, the floor and the wall), h, px, pz, shade, the print's albedo (NaN
+// where only Tracer::sideAlbedo can tell: on a cut, or within 1e-6 rad of a stripe's edge), and
+// the stripe margin where the row reaches the stripe rows. Branch-free loops, vectorised,
+// compiled for AVX-512, AVX2 and baseline x86-64 (chosen at load time); plain IEEE arithmetic
+// (no contraction), so every version gives trace()'s values.
+[[gnu::target_clones("avx512f", "avx2", "default")]] void sideRow(
+    const SideFrame& frame, const double* base, const double* dx, const double* dy, double y,
+    int a, int b, CornerRow& row) {
+  const SideFrame f = frame;  // in registers
+  double *__restrict H = row.h.data(), *__restrict PX = row.px.data(),
+         *__restrict PZ = row.pz.data(), *__restrict T = row.t.data(),
+         *__restrict A = row.albedo.data();
+  float* __restrict S = row.shade.data();
+  const double bx = base[0], by = base[1], bz = base[2], ax = dx[0], ay = dx[1], az = dx[2],
+               cx = dy[0], cy = dy[1], cz = dy[2];
+  int stripes = 0;
+#pragma omp simd reduction(| : stripes)
+  for (int i = a; i < b; ++i) {
+    const double x = i - 0.5;
+    const double dX = (bx + x * ax) + y * cx, dY = (by + x * ay) + y * cy,
+                 dZ = (bz + x * az) + y * cz;
+    const SideRay r = sideRay(f, dX, dY, dZ);
+    T[i] = r.meets & onSide(f, r.y) & beforePlanes(f, dX, dY, dZ, r.t) ? r.t : -1.0;
+    H[i] = r.y + f.half_h;
+    PX[i] = r.px;
+    PZ[i] = r.pz;
+    S[i] = sideShade(f, r.px, r.pz);
+    double albedo = kNaN;  // as Tracer::plainAlbedo: strictly between two cuts
+#pragma GCC unroll 11
+    for (size_t k = 0; k < f.piece.size(); ++k)
+      albedo = (H[i] > f.cut[k]) & (H[i] < f.cut[k + 1]) ? f.piece[k] : albedo;
+    A[i] = albedo;
+    stripes |= int((H[i] >= f.stripes_from) & (H[i] < f.stripes_to));
+  }
+  if (!stripes) return;  // the margin is only read on the stripe rows
+  double* __restrict M = row.margin.data();
+#pragma omp simd
+  for (int i = a; i < b; ++i) {
+    M[i] = stripeMargin(f, PX[i], PZ[i]);
+    const double stripe = M[i] < -1e-6 ? 1.0 : M[i] > 1e-6 ? 0.0 : kNaN;  // as sideAlbedo
+    A[i] = (H[i] >= f.stripes_from) & (H[i] < f.stripes_to) ? stripe : A[i];
+  }
+}
 
 // Per-frame constants and the ray cast itself. Rays: d_w(x, y) = base + x * dx + y * dy.
 class Tracer {
@@ -378,8 +431,14 @@ class Tracer {
     }
     side_ = {cyaw_, syaw_, ot_.x(), ot_.y(), ot_.z(), cc_, half_h_, can_top_, can_bottom_,
              1 / radius_, sc.light.ambient, sc.light.diffuse, l.x(), l.z(), 1 / period_, period_,
-             half_white_, o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf, wall_n_.x(),
-             wall_n_.z(), wall_side_ > 0 ? wall_side_ : kInf};
+             half_white_, stripes_from_, stripes_to_,
+             o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf, wall_n_.x(),
+             wall_n_.z(), wall_side_ > 0 ? wall_side_ : kInf, {}, {}};
+    side_.cut.fill(kInf);
+    side_.piece.fill(kNaN);
+    for (size_t k = 0; k < h_cuts_.size() && k < side_.cut.size(); ++k) side_.cut[k] = h_cuts_[k];
+    for (size_t k = 0; k < h_albedo_.size() && k < side_.piece.size(); ++k)
+      side_.piece[k] = h_albedo_[k];
   }
 
   Eigen::Vector3d ray(double x, double y) const { return base_ + x * dx_ + y * dy_; }
@@ -505,36 +564,16 @@ class Tracer {
   void canStretch(int j, int a, int b, uint32_t boxes, CornerRow& row) const {
     const double y = j - 0.5;
     const uint32_t hiding = boxes & side_boxes_;
-    double *__restrict H = row.h.data(), *__restrict M = row.margin.data(),
-           *__restrict PX = row.px.data(), *__restrict PZ = row.pz.data(),
-           *__restrict T = row.t.data();  // T < 0: not on the side
-    float* __restrict S = row.shade.data();
-    if (!inside_can_ && cc_ > 0) {
-      // The side's geometry for every corner, branch-free (vectorised): ray(i - 0.5, y) summed
-      // as ray() sums it, so the values are trace()'s.
-      const SideFrame f = side_;
-      const double bx = base_.x(), by = base_.y(), bz = base_.z();
-      const double ax = dx_.x(), ay = dx_.y(), az = dx_.z(), cx = dy_.x(), cy = dy_.y(),
-                   cz = dy_.z();
-#pragma omp simd
-      for (int i = a; i < b; ++i) {
-        const double x = i - 0.5;
-        const double dX = (bx + x * ax) + y * cx, dY = (by + x * ay) + y * cy,
-                     dZ = (bz + x * az) + y * cz;
-        const SideRay r = sideRay(f, dX, dY, dZ);
-        T[i] = r.meets & onSide(f, r.y) & beforePlanes(f, dX, dY, dZ, r.t) ? r.t : -1.0;
-        H[i] = r.y + f.half_h;
-        M[i] = stripeMargin(f, r.px, r.pz);
-        PX[i] = r.px;
-        PZ[i] = r.pz;
-        S[i] = sideShade(f, r.px, r.pz);
-      }
-    } else {
-      std::fill(T + a, T + b, -1.0);
-    }
+    const double *H = row.h.data(), *M = row.margin.data(), *PX = row.px.data(),
+                 *PZ = row.pz.data(), *T = row.t.data(), *A = row.albedo.data();
+    const float* S = row.shade.data();
+    if (!inside_can_ && cc_ > 0)
+      sideRow(side_, base_.data(), dx_.data(), dy_.data(), y, a, b, row);
+    else
+      std::fill(row.t.begin() + a, row.t.begin() + b, -1.0);
     for (int i = a; i < b; ++i) {
       if (T[i] >= 0 && (!hiding || clearOfBoxes(o_ + T[i] * ray(i - 0.5, y), hiding))) {
-        const float albedo = float(sideAlbedo(H[i], M[i], PX[i], PZ[i]));
+        const float albedo = float(A[i] == A[i] ? A[i] : sideAlbedo(H[i], M[i], PX[i], PZ[i]));
         row.key[i] = kSide | uint64_t(std::bit_cast<uint32_t>(albedo)) << 3;
         row.value[i] = albedo * S[i];
         continue;
