@@ -385,8 +385,8 @@ class Tracer {
     half_white_ = 0.5 * spec_.stripe_white_fraction * period_;
     // The heights where the print's albedo changes (as targetAlbedoBox cuts), and the albedo
     // between them off the stripes (NaN on the stripe rows).
-    const auto cuts = albedoBreakpoints(spec_);
-    h_cuts_.assign(cuts.begin(), cuts.end());
+    cuts_ = albedoBreakpoints(spec_);
+    h_cuts_.assign(cuts_.begin(), cuts_.end());
     h_cuts_.erase(std::unique(h_cuts_.begin(), h_cuts_.end()), h_cuts_.end());
     for (size_t k = 0; k + 1 < h_cuts_.size(); ++k) {
       const double mid = 0.5 * (h_cuts_[k] + h_cuts_[k + 1]);
@@ -737,7 +737,8 @@ class Tracer {
       p0 = std::min(p0, phi);
       p1 = std::max(p1, phi);
     }
-    return targetAlbedoBox(spec_, h0, h1, p0, p1) * 0.25 * (a.shade + b.shade + c.shade + d.shade);
+    return targetAlbedoBox(spec_, h0, h1, p0, p1, &cuts_) * 0.25 *
+           (a.shade + b.shade + c.shade + d.shade);
   }
 
   // Point-sampled radiance.
@@ -840,6 +841,7 @@ class Tracer {
   double stripes_from_ = 0, stripes_to_ = 0, period_ = 1, half_white_ = 0;
   SideFrame side_;
   uint32_t side_boxes_ = 0;  // boxes that may hide part of the can's side (canStretch)
+  std::array<double, 12> cuts_{};           // albedoBreakpoints
   std::vector<double> h_cuts_, h_albedo_;  // plainAlbedo
   mutable size_t h_hint_ = 0;              // plainAlbedo's last interval (a Tracer is per frame)
   bool inside_can_ = false;
@@ -868,6 +870,20 @@ void addConstant(float* __restrict out, int n, float v) {
   for (; i + 8 <= n; i += 8)
     for (int q = 0; q < 8; ++q) out[i + q] += v;
   for (; i < n; ++i) out[i] += v;
+}
+
+// The sample of corner i of a row that Tracer::canStretch keyed as on the can's side, from what
+// it kept: the same sample as Tracer::trace (sideSample) gives.
+Sample sideCorner(const CornerRow& row, int i) {
+  Sample s;
+  s.id = kSide;
+  s.albedo = std::bit_cast<float>(uint32_t(row.key[size_t(i)] >> 3));
+  s.shade = row.shade[size_t(i)];
+  s.radiance = row.value[size_t(i)];
+  s.s = row.h[size_t(i)];
+  s.Ts = row.px[size_t(i)];
+  s.Tt = row.pz[size_t(i)];
+  return s;
 }
 
 // out[q] += weight * the mean of the four corners of pixel q, for q in [i, e) (corner values vt of
@@ -966,12 +982,16 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
         i = e - 1;
         continue;
       }
-      // The corners' samples: cast when first needed (box stretch, background), then kept.
+      // The corners' samples: cast when first needed (box stretch, background), or made from
+      // the side's row kernel (what trace() would give), then kept.
       auto corner = [&](CornerRow& row, int ci, int cj) -> Sample& {
         if (!row.traced[ci]) {
-          const uint64_t what = row.what[ci];
-          row.full[ci] = what ? tr.trace(tr.ray(ci - 0.5, cj - 0.5), what >> 32, uint32_t(what))
-                              : tr.background(ci - 0.5, cj - 0.5);
+          const uint64_t what = row.what[ci], key = row.key[ci];
+          if (!(key >> 63) && (key & 7) == kSide)
+            row.full[ci] = sideCorner(row, ci);
+          else
+            row.full[ci] = what ? tr.trace(tr.ray(ci - 0.5, cj - 0.5), what >> 32, uint32_t(what))
+                                : tr.background(ci - 0.5, cj - 0.5);
           row.traced[ci] = 1;
         }
         return row.full[ci];

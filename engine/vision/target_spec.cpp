@@ -282,14 +282,15 @@ std::array<double, 12> albedoBreakpoints(const TargetSpec& s) {
   return cuts;
 }
 
-double targetAlbedoBox(const TargetSpec& s, double h0, double h1, double phi0, double phi1) {
+double targetAlbedoBox(const TargetSpec& s, double h0, double h1, double phi0, double phi1,
+                       const std::array<double, 12>* cuts) {
   if (h1 < h0) std::swap(h0, h1);
   if (phi1 < phi0) std::swap(phi0, phi1);
   const double frac = stripeFraction(s, phi0, phi1);
   if (h1 - h0 <= 0) return rowAlbedo(s, h0, frac);
   // The pieces of [h0, h1] between breakpoints, in ascending order.
   double sum = 0, lo = h0;
-  for (const double c : albedoBreakpoints(s)) {
+  for (const double c : cuts ? *cuts : albedoBreakpoints(s)) {
     if (c <= lo) continue;
     if (c >= h1) break;
     sum += (c - lo) * rowAlbedo(s, 0.5 * (lo + c), frac);

@@ -86,8 +86,9 @@ double targetAlbedo(const TargetSpec& spec, double h, double phi);
 // top and bottom, quiet zone, band edges, stripe margins; sorted (a height may repeat).
 std::array<double, 12> albedoBreakpoints(const TargetSpec& spec);
 // Fraction of white over a small rectangle [h0,h1] x [phi0,phi1] (exact box average of the
-// pattern, for anti-aliased rendering).
-double targetAlbedoBox(const TargetSpec& spec, double h0, double h1, double phi0, double phi1);
+// pattern, for anti-aliased rendering). `cuts`: albedoBreakpoints(spec), if the caller keeps them.
+double targetAlbedoBox(const TargetSpec& spec, double h0, double h1, double phi0, double phi1,
+                       const std::array<double, 12>* cuts = nullptr);
 // True when angle phi (rad) is inside a white stripe of V3 (ignores the height).
 bool inStripe(const TargetSpec& spec, double phi);
 
