@@ -1049,6 +1049,40 @@ void quantiseBlock(const float* in, const float* noise, uint8_t* out) {
 #endif
 }
 
+// splitmix64's output for the state s (the stream adds kGolden before each draw).
+constexpr uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
+[[gnu::always_inline]] inline uint64_t splitmix(uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// One row of the 8-bit frame with noise: pixels 4k .. 4k + 3 take the four 16-bit fields of the
+// stream's draw k (low bits first) as indices into `table` (sigma x the Gaussian table); the
+// stream advances by the row's ceil(n / 4) draws. The draws are independent (draw k uses
+// state + (k + 1) kGolden), so the loop vectorises; cloned for AVX-512, AVX2 and baseline x86-64,
+// the same integer and float operations in each.
+[[gnu::target_clones("avx512f", "avx2", "default")]] void noisyRow(const float* __restrict in,
+                                                                   const float* __restrict table,
+                                                                   int n, uint64_t& state,
+                                                                   uint8_t* __restrict out) {
+  const uint64_t s0 = state;
+#pragma omp simd
+  for (int k = 0; k < n / 4; ++k) {
+    const uint64_t bits = splitmix(s0 + uint64_t(k + 1) * kGolden);
+#pragma GCC unroll 4
+    for (int f = 0; f < 4; ++f)
+      out[4 * k + f] = quantise(in[4 * k + f] + table[int(bits >> (16 * f)) & 0xffff]);
+  }
+  const int draws = (n + 3) / 4;
+  if (n % 4) {  // the last, partial draw
+    const uint64_t bits = splitmix(s0 + uint64_t(draws) * kGolden);
+    for (int q = n / 4 * 4; q < n; ++q)
+      out[q] = quantise(in[q] + table[(bits >> (16 * (q % 4))) & 0xffff]);
+  }
+  state = s0 + uint64_t(draws) * kGolden;
+}
+
 bool validPose(const Pose& p) {
   if (!p.R.allFinite() || !p.t.allFinite()) return false;
   return (p.R.transpose() * p.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
@@ -1247,33 +1281,17 @@ RenderStatus Renderer::render(const RenderScene& scene, const CameraModel& cam, 
   // The caller's generator seeds a fast per-frame stream (splitmix64: four 16-bit Gaussian
   // samples per draw), so a seed still fixes every frame.
   uint64_t state = (uint64_t(rng()) << 32) | uint64_t(rng());
-  auto next = [&state] {
-    uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  };
-  const int W = accum_.cols;
   for (int j = 0; j < accum_.rows; ++j) {
     const float* in = accum_.ptr<float>(j);
     uint8_t* o = out.ptr<uint8_t>(j);
-    // Pixels 4k .. 4k + 3 of a row take the four 16-bit fields of one draw, low bits first.
-    for (int i = 0; i < W; i += kQuantBlock) {
-      const int n = std::min(kQuantBlock, W - i);
-      float noise[kQuantBlock] = {};
-      if (fsigma > 0)
-        for (int q = 0; q < n; q += 4) {  // a partial block still takes whole draws
-          const uint64_t bits = next();
-          noise[q] = gauss[bits & 0xffff];
-          noise[q + 1] = gauss[(bits >> 16) & 0xffff];
-          noise[q + 2] = gauss[(bits >> 32) & 0xffff];
-          noise[q + 3] = gauss[bits >> 48];
-        }
-      if (n == kQuantBlock)
-        quantiseBlock(in + i, noise, o + i);
-      else
-        for (int q = 0; q < n; ++q) o[i + q] = quantise(in[i + q] + noise[q]);
+    if (fsigma > 0) {
+      noisyRow(in, gauss, accum_.cols, state, o);
+      continue;
     }
+    int i = 0;
+    for (const float zero[kQuantBlock] = {}; i + kQuantBlock <= accum_.cols; i += kQuantBlock)
+      quantiseBlock(in + i, zero, o + i);
+    for (; i < accum_.cols; ++i) o[i] = quantise(in[i]);
   }
   return RenderStatus::Ok;
 }
