@@ -230,13 +230,13 @@ void fillRun(T* __restrict p, int n, T v) {
 // The per-frame constants of the can's side, as plain doubles so that a row of rays vectorises
 // (a local copy stays in registers). {T}: the target's frame (plan coordinates x, z).
 struct SideFrame {
-  double cyaw = 1, syaw = 0;           // yaw of {T}
-  double otx = 0, oty = 0, otz = 0;    // camera centre in {T}
-  double cc = 0;                       // otx^2 + otz^2 - radius^2 (> 0: outside the cylinder)
+  double cyaw = 1, syaw = 0;         // yaw of {T}
+  double otx = 0, oty = 0, otz = 0;  // camera centre in {T}
+  double cc = 0;                     // otx^2 + otz^2 - radius^2 (> 0: outside the cylinder)
   double half_h = 0, top = 0, bottom = 0, inv_radius = 1;  // y in {T} of the can's lid, bottom
   double ambient = 1, diffuse = 0, lx = 0, lz = 0;         // light (world x, z of its direction)
   double inv_period = 1, period = 1, half_white = 0;       // V3 stripes (angle)
-  double stripes_from = 0, stripes_to = 0;                  // h of the stripe rows
+  double stripes_from = 0, stripes_to = 0;                 // h of the stripe rows
   double floor_num = kInf;  // floor_y - o.y with the camera above the floor, else +inf
   double wall_nx = 0, wall_nz = 0, wall_side = kInf;  // wall facing the camera, else side +inf
   // The print's albedo off the stripes: piece[k] between cut[k] and cut[k + 1] (NaN on the stripe
@@ -251,8 +251,7 @@ struct SideRay {
   bool meets;
   double t, y, px, pz;
 };
-[[gnu::always_inline]] inline SideRay sideRay(const SideFrame& f, double dX, double dY,
-                                              double dZ) {
+[[gnu::always_inline]] inline SideRay sideRay(const SideFrame& f, double dX, double dY, double dZ) {
   const double dtx = f.cyaw * dX - f.syaw * dZ, dtz = f.syaw * dX + f.cyaw * dZ;  // d in {T}
   const double a = dtx * dtx + dtz * dtz, b = f.otx * dtx + f.otz * dtz;
   const double disc = b * b - a * f.cc;
@@ -265,8 +264,8 @@ struct SideRay {
   return (y >= f.top) & (y <= f.bottom);
 }
 // True when neither the floor nor the wall is met along the ray before t (no division).
-[[gnu::always_inline]] inline bool beforePlanes(const SideFrame& f, double dX, double dY,
-                                                double dZ, double t) {
+[[gnu::always_inline]] inline bool beforePlanes(const SideFrame& f, double dX, double dY, double dZ,
+                                                double t) {
   const double nd = f.wall_nx * dX + f.wall_nz * dZ;  // the wall is vertical
   return (!(dY > 0) | (t * dY < f.floor_num)) & (!(nd < 0) | (t * -nd < f.wall_side));
 }
@@ -297,9 +296,9 @@ struct CornerRow {
   // Tracer::canStretch's side geometry per corner: height, stripe margin, plan point, distance.
   std::vector<double> h, margin, px, pz, t, albedo;
   std::vector<float> shade;
-  explicit CornerRow(int n)
-      : traced(n), full(n), what(n), key(n), value(n), h(n), margin(n), px(n), pz(n), t(n),
-        albedo(n), shade(n) {}
+  explicit CornerRow(int n) : traced(n), full(n), what(n), key(n), value(n), shade(n) {
+    for (std::vector<double>* v : {&h, &margin, &px, &pz, &t, &albedo}) v->resize(size_t(n));
+  }
 };
 
 // The can's side seen by the corners [a, b) of a row (rays (base + x dx) + y dy, x = i - 0.5,
@@ -309,9 +308,11 @@ struct CornerRow {
 // the stripe margin where the row reaches the stripe rows. Branch-free loops, vectorised,
 // compiled for AVX-512, AVX2 and baseline x86-64 (chosen at load time); plain IEEE arithmetic
 // (no contraction), so every version gives trace()'s values.
-[[gnu::target_clones("avx512f", "avx2", "default")]] void sideRow(
-    const SideFrame& frame, const double* base, const double* dx, const double* dy, double y,
-    int a, int b, CornerRow& row) {
+[[gnu::target_clones("avx512f", "avx2", "default")]] void sideRow(const SideFrame& frame,
+                                                                  const double* base,
+                                                                  const double* dx,
+                                                                  const double* dy, double y, int a,
+                                                                  int b, CornerRow& row) {
   const SideFrame f = frame;  // in registers
   double *__restrict H = row.h.data(), *__restrict PX = row.px.data(),
          *__restrict PZ = row.pz.data(), *__restrict T = row.t.data(),
@@ -429,11 +430,31 @@ class Tracer {
                 (o_[a] > bx.max_w[a] && can_lo[a] >= bx.max_w[a]);
       if (!apart) side_boxes_ |= uint32_t(1) << k;
     }
-    side_ = {cyaw_, syaw_, ot_.x(), ot_.y(), ot_.z(), cc_, half_h_, can_top_, can_bottom_,
-             1 / radius_, sc.light.ambient, sc.light.diffuse, l.x(), l.z(), 1 / period_, period_,
-             half_white_, stripes_from_, stripes_to_,
-             o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf, wall_n_.x(),
-             wall_n_.z(), wall_side_ > 0 ? wall_side_ : kInf, {}, {}};
+    side_ = {cyaw_,
+             syaw_,
+             ot_.x(),
+             ot_.y(),
+             ot_.z(),
+             cc_,
+             half_h_,
+             can_top_,
+             can_bottom_,
+             1 / radius_,
+             sc.light.ambient,
+             sc.light.diffuse,
+             l.x(),
+             l.z(),
+             1 / period_,
+             period_,
+             half_white_,
+             stripes_from_,
+             stripes_to_,
+             o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf,
+             wall_n_.x(),
+             wall_n_.z(),
+             wall_side_ > 0 ? wall_side_ : kInf,
+             {},
+             {}};
     side_.cut.fill(kInf);
     side_.piece.fill(kNaN);
     for (size_t k = 0; k < h_cuts_.size() && k < side_.cut.size(); ++k) side_.cut[k] = h_cuts_[k];
@@ -840,8 +861,8 @@ class Tracer {
   double stripe_top_ = 0, stripe_bottom_ = 0;
   double stripes_from_ = 0, stripes_to_ = 0, period_ = 1, half_white_ = 0;
   SideFrame side_;
-  uint32_t side_boxes_ = 0;  // boxes that may hide part of the can's side (canStretch)
-  std::array<double, 12> cuts_{};           // albedoBreakpoints
+  uint32_t side_boxes_ = 0;        // boxes that may hide part of the can's side (canStretch)
+  std::array<double, 12> cuts_{};  // albedoBreakpoints
   std::vector<double> h_cuts_, h_albedo_;  // plainAlbedo
   mutable size_t h_hint_ = 0;              // plainAlbedo's last interval (a Tracer is per frame)
   bool inside_can_ = false;
