@@ -241,8 +241,8 @@ struct SideFrame {
   double wall_nx = 0, wall_nz = 0, wall_side = kInf;  // wall facing the camera, else side +inf
   // The print's albedo off the stripes: piece[k] between cut[k] and cut[k + 1] (NaN on the stripe
   // rows; unused cuts +inf).
-  std::array<double, 12> cut;
-  std::array<double, 11> piece;
+  std::array<double, 12> cut{};
+  std::array<double, 11> piece{};
 };
 
 // Where a ray (dX, dY, dZ) enters the can's cylinder, the camera outside it (cc > 0): `meets`
@@ -276,6 +276,25 @@ struct SideRay {
   const double l = nwx * f.lx + nwz * f.lz;
   return float(f.ambient + f.diffuse * (l > 0 ? l : 0.0));
 }
+// The print's albedo at height h strictly between two cuts (NaN on a cut, on the stripe rows and
+// off the can).
+[[gnu::always_inline]] inline double pieceAlbedo(const SideFrame& f, double h) {
+  double albedo = kNaN;
+#pragma GCC unroll 11
+  for (size_t k = 0; k < f.piece.size(); ++k)
+    albedo = (h > f.cut[k]) & (h < f.cut[k + 1]) ? f.piece[k] : albedo;
+  return albedo;
+}
+// Whether height h is on the stripe rows of V3 (as targetAlbedo's).
+[[gnu::always_inline]] inline bool onStripes(const SideFrame& f, double h) {
+  return (h >= f.stripes_from) & (h < f.stripes_to);
+}
+// The stripe rows' albedo from the stripe margin m: white inside a stripe, black between, NaN
+// within 1e-6 rad of an edge (where the rough angle cannot tell).
+[[gnu::always_inline]] inline double stripeAlbedo(double m) {
+  return m < -1e-6 ? 1.0 : m > 1e-6 ? 0.0 : kNaN;
+}
+
 // How far (rad, roughly: roughAtan2) the angle of plan point (px, pz) is from the edge of the
 // nearest V3 stripe, negative inside it.
 [[gnu::always_inline]] inline double stripeMargin(const SideFrame& f, double px, double pz) {
@@ -305,9 +324,9 @@ struct CornerRow {
 // summed as Tracer::ray sums them): row.t (the distance, -1 where the side is not what the ray
 // meets first among the side, the floor and the wall), h, px, pz, shade, the print's albedo (NaN
 // where only Tracer::sideAlbedo can tell: on a cut, or within 1e-6 rad of a stripe's edge), and
-// the stripe margin where the row reaches the stripe rows. Branch-free loops, vectorised,
-// compiled for AVX-512, AVX2 and baseline x86-64 (chosen at load time); plain IEEE arithmetic
-// (no contraction), so every version gives trace()'s values.
+// the stripe margin where the row reaches the stripe rows (Tracer::sideAlbedo's rule). Branch-free
+// loops, vectorised, compiled for AVX-512, AVX2 and baseline x86-64 (chosen at load time); plain
+// IEEE arithmetic (no contraction), so every version gives trace()'s values.
 [[gnu::target_clones("avx512f", "avx2", "default")]] void sideRow(const SideFrame& frame,
                                                                   const double* base,
                                                                   const double* dx,
@@ -332,20 +351,15 @@ struct CornerRow {
     PX[i] = r.px;
     PZ[i] = r.pz;
     S[i] = sideShade(f, r.px, r.pz);
-    double albedo = kNaN;  // as Tracer::plainAlbedo: strictly between two cuts
-#pragma GCC unroll 11
-    for (size_t k = 0; k < f.piece.size(); ++k)
-      albedo = (H[i] > f.cut[k]) & (H[i] < f.cut[k + 1]) ? f.piece[k] : albedo;
-    A[i] = albedo;
-    stripes |= int((H[i] >= f.stripes_from) & (H[i] < f.stripes_to));
+    A[i] = pieceAlbedo(f, H[i]);
+    stripes |= int(onStripes(f, H[i]));
   }
   if (!stripes) return;  // the margin is only read on the stripe rows
   double* __restrict M = row.margin.data();
 #pragma omp simd
   for (int i = a; i < b; ++i) {
     M[i] = stripeMargin(f, PX[i], PZ[i]);
-    const double stripe = M[i] < -1e-6 ? 1.0 : M[i] > 1e-6 ? 0.0 : kNaN;  // as sideAlbedo
-    A[i] = (H[i] >= f.stripes_from) & (H[i] < f.stripes_to) ? stripe : A[i];
+    A[i] = onStripes(f, H[i]) ? stripeAlbedo(M[i]) : A[i];
   }
 }
 
@@ -380,10 +394,6 @@ class Tracer {
     inside_can_ = cc_ <= 0 && ot_.y() >= can_top_ && ot_.y() <= can_bottom_;
     stripe_top_ = spec_.bandTop(2) + spec_.stripe_margin - 1e-9;
     stripe_bottom_ = spec_.bandBottom(2) - spec_.stripe_margin + 1e-9;
-    stripes_from_ = spec_.bandTop(2) + spec_.stripe_margin;  // as targetAlbedo's stripe rows
-    stripes_to_ = spec_.bandBottom(2) - spec_.stripe_margin;
-    period_ = 2 * std::numbers::pi / spec_.stripe_count;  // as inStripe
-    half_white_ = 0.5 * spec_.stripe_white_fraction * period_;
     // The heights where the print's albedo changes (as targetAlbedoBox cuts), and the albedo
     // between them off the stripes (NaN on the stripe rows).
     cuts_ = albedoBreakpoints(spec_);
@@ -430,36 +440,25 @@ class Tracer {
                 (o_[a] > bx.max_w[a] && can_lo[a] >= bx.max_w[a]);
       if (!apart) side_boxes_ |= uint32_t(1) << k;
     }
-    side_ = {cyaw_,
-             syaw_,
-             ot_.x(),
-             ot_.y(),
-             ot_.z(),
-             cc_,
-             half_h_,
-             can_top_,
-             can_bottom_,
-             1 / radius_,
-             sc.light.ambient,
-             sc.light.diffuse,
-             l.x(),
-             l.z(),
-             1 / period_,
-             period_,
-             half_white_,
-             stripes_from_,
-             stripes_to_,
-             o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf,
-             wall_n_.x(),
-             wall_n_.z(),
-             wall_side_ > 0 ? wall_side_ : kInf,
-             {},
-             {}};
-    side_.cut.fill(kInf);
-    side_.piece.fill(kNaN);
-    for (size_t k = 0; k < h_cuts_.size() && k < side_.cut.size(); ++k) side_.cut[k] = h_cuts_[k];
-    for (size_t k = 0; k < h_albedo_.size() && k < side_.piece.size(); ++k)
-      side_.piece[k] = h_albedo_[k];
+    SideFrame& f = side_;
+    f.cyaw = cyaw_;
+    f.syaw = syaw_;
+    f.otx = ot_.x(), f.oty = ot_.y(), f.otz = ot_.z();
+    f.cc = cc_;
+    f.half_h = half_h_, f.top = can_top_, f.bottom = can_bottom_, f.inv_radius = 1 / radius_;
+    f.ambient = sc.light.ambient, f.diffuse = sc.light.diffuse, f.lx = l.x(), f.lz = l.z();
+    f.period = 2 * std::numbers::pi / spec_.stripe_count;  // as inStripe
+    f.inv_period = 1 / f.period;
+    f.half_white = 0.5 * spec_.stripe_white_fraction * f.period;
+    f.stripes_from = spec_.bandTop(2) + spec_.stripe_margin;  // as targetAlbedo's stripe rows
+    f.stripes_to = spec_.bandBottom(2) - spec_.stripe_margin;
+    f.floor_num = o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf;
+    f.wall_nx = wall_n_.x(), f.wall_nz = wall_n_.z();
+    f.wall_side = wall_side_ > 0 ? wall_side_ : kInf;
+    f.cut.fill(kInf);
+    f.piece.fill(kNaN);
+    for (size_t k = 0; k < h_cuts_.size() && k < f.cut.size(); ++k) f.cut[k] = h_cuts_[k];
+    for (size_t k = 0; k < h_albedo_.size() && k < f.piece.size(); ++k) f.piece[k] = h_albedo_[k];
   }
 
   Eigen::Vector3d ray(double x, double y) const { return base_ + x * dx_ + y * dy_; }
@@ -710,19 +709,6 @@ class Tracer {
     }
   }
 
-  // targetAlbedo(spec, h, 0) off the stripe rows: looked up between the cuts (the print is
-  // piecewise constant in h there), computed on a cut.
-  // Neighbouring rays mostly fall between the same cuts: that interval is tried first.
-  double plainAlbedo(double h) const {
-    size_t k = h_hint_;
-    if (!(k + 1 < h_cuts_.size() && h_cuts_[k] < h && h < h_cuts_[k + 1])) {
-      k = std::upper_bound(h_cuts_.begin(), h_cuts_.end(), h) - h_cuts_.begin();
-      if (k == 0 || k == h_cuts_.size() || h_cuts_[k - 1] == h) return targetAlbedo(spec_, h, 0.0);
-      h_hint_ = --k;
-    }
-    return std::isnan(h_albedo_[k]) ? targetAlbedo(spec_, h, 0.0) : h_albedo_[k];
-  }
-
   // targetAlbedoBox(spec, h0, h1, .) when [h0, h1] (h0 < h1) misses the stripe rows (the same
   // pieces summed in the same order), else NaN.
   double plainBox(double h0, double h1) const {
@@ -812,13 +798,13 @@ class Tracer {
     return face >= 0 ? t_enter : kInf;  // camera inside a box: ignore that box
   }
 
-  // targetAlbedo(spec, h, atan2(px, -pz)), m = stripeMargin(px, pz): the angle only matters on
-  // the stripe rows of V3, where the rough angle tells a stripe from a gap unless within 1e-6 rad
-  // of a stripe's edge; there, and only there, the exact angle decides (atan2 is the dearest step).
+  // targetAlbedo(spec, h, atan2(px, -pz)), m = stripeMargin(px, pz): between two cuts off the
+  // stripe rows, the piece's albedo; on the stripe rows the rough angle tells a stripe from a gap
+  // unless within 1e-6 rad of a stripe's edge; there, on a cut and off the can, targetAlbedo with
+  // the exact angle decides (atan2 is the dearest step; the angle only matters on the stripes).
   double sideAlbedo(double h, double m, double px, double pz) const {
-    if (!(h >= stripes_from_ && h < stripes_to_)) return plainAlbedo(h);
-    if (std::abs(m) > 1e-6) return m < 0 ? 1.0 : 0.0;  // in a stripe (white) or between (black)
-    return targetAlbedo(spec_, h, std::atan2(px, -pz));
+    const double albedo = onStripes(side_, h) ? stripeAlbedo(m) : pieceAlbedo(side_, h);
+    return albedo == albedo ? albedo : targetAlbedo(spec_, h, std::atan2(px, -pz));
   }
 
   // The can: side (outside only) and top lid. Fills s and returns true when nearer than best.
@@ -859,12 +845,10 @@ class Tracer {
   Eigen::Vector3d ot_;  // camera centre in {T}
   double cyaw_ = 1, syaw_ = 0, radius_ = 0, half_h_ = 0, can_top_ = 0, can_bottom_ = 0, cc_ = 0;
   double stripe_top_ = 0, stripe_bottom_ = 0;
-  double stripes_from_ = 0, stripes_to_ = 0, period_ = 1, half_white_ = 0;
   SideFrame side_;
   uint32_t side_boxes_ = 0;        // boxes that may hide part of the can's side (canStretch)
   std::array<double, 12> cuts_{};  // albedoBreakpoints
-  std::vector<double> h_cuts_, h_albedo_;  // plainAlbedo
-  mutable size_t h_hint_ = 0;              // plainAlbedo's last interval (a Tracer is per frame)
+  std::vector<double> h_cuts_, h_albedo_;  // the print's cuts and pieces (plainBox, side_)
   bool inside_can_ = false;
   Eigen::Vector3d wall_n_ = Eigen::Vector3d::Zero(), wall_tangent_ = Eigen::Vector3d::Zero();
   double wall_side_ = 0;
@@ -1052,21 +1036,21 @@ inline uint8_t quantise(float v) {
   return uint8_t(std::min(std::max(v, 0.f), 255.f) + 0.5f);
 }
 constexpr int kQuantBlock = 16;
-// out[q] = quantise(in[q] + noise[q]) for one block (SSE2: the same float operations, 16 at a
-// time; -O2 does not vectorise the clamp without -ffast-math).
-void quantiseBlock(const float* in, const float* noise, uint8_t* out) {
+// out[q] = quantise(in[q]) for one block (SSE2: the same float operations, 16 at a time; -O2
+// does not vectorise the clamp without -ffast-math).
+void quantiseBlock(const float* in, uint8_t* out) {
 #if defined(__SSE2__)
   static_assert(kQuantBlock == 16);
   const __m128 lo = _mm_setzero_ps(), hi = _mm_set1_ps(255.f), half = _mm_set1_ps(0.5f);
   __m128i r[4];
   for (int k = 0; k < 4; ++k) {
-    const __m128 v = _mm_add_ps(_mm_loadu_ps(in + 4 * k), _mm_loadu_ps(noise + 4 * k));
+    const __m128 v = _mm_loadu_ps(in + 4 * k);
     r[k] = _mm_cvttps_epi32(_mm_add_ps(_mm_min_ps(_mm_max_ps(v, lo), hi), half));  // 0..255
   }
   const __m128i packed = _mm_packus_epi16(_mm_packs_epi32(r[0], r[1]), _mm_packs_epi32(r[2], r[3]));
   _mm_storeu_si128(reinterpret_cast<__m128i*>(out), packed);
 #else
-  for (int q = 0; q < kQuantBlock; ++q) out[q] = quantise(in[q] + noise[q]);
+  for (int q = 0; q < kQuantBlock; ++q) out[q] = quantise(in[q]);
 #endif
 }
 
@@ -1310,8 +1294,7 @@ RenderStatus Renderer::render(const RenderScene& scene, const CameraModel& cam, 
       continue;
     }
     int i = 0;
-    for (const float zero[kQuantBlock] = {}; i + kQuantBlock <= accum_.cols; i += kQuantBlock)
-      quantiseBlock(in + i, zero, o + i);
+    for (; i + kQuantBlock <= accum_.cols; i += kQuantBlock) quantiseBlock(in + i, o + i);
     for (; i < accum_.cols; ++i) o[i] = quantise(in[i]);
   }
   return RenderStatus::Ok;
