@@ -33,15 +33,18 @@ struct Sample {
   double phi = kNaN;      // side: the angle on the can (target_spec.h), once computed
 };
 
-// x mod 2 in [0, 2) for |x| < 1e12 (texture coordinates are clamped to that), without libm.
-inline double mod2(double x) {
-  const double h = 0.5 * x;
-  double f = double(int64_t(h));
-  f -= double(f > h);  // floor(h), branch-free
-  return x - 2 * f;
+// floor(x) for |x| < 2^51, exactly, without libm or a conversion (vectorises on any x86-64).
+[[gnu::always_inline]] inline double floorSmall(double x) {
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: (x + kRound) - kRound rounds x
+  const double r = (x + kRound) - kRound;
+  return r > x ? r - 1 : r;
+}
+// x mod 2 in [0, 2) for |x| < 1e12 (texture coordinates are clamped to that).
+[[gnu::always_inline]] inline double mod2(double x) {
+  return x - 2 * floorSmall(0.5 * x);
 }
 // Square wave of period 2 (+1 on [0,1)) and its integral (a triangle wave).
-inline double squareWave(double x) {
+[[gnu::always_inline]] inline double squareWave(double x) {
   return mod2(x) < 1 ? 1.0 : -1.0;
 }
 inline double triangleWave(double x) {
@@ -227,31 +230,99 @@ void fillRun(T* __restrict p, int n, T v) {
   for (; i < n; ++i) p[i] = v;
 }
 
-// The per-frame constants of the can's side, as plain doubles so that a row of rays vectorises
-// (a local copy stays in registers). {T}: the target's frame (plan coordinates x, z).
-struct SideFrame {
+// The per-frame constants of the ray cast as plain doubles, so that loops over rays vectorise (a
+// local copy stays in registers). {T}: the target's frame (plan coordinates x, z).
+struct RayFrame {
+  double ox = 0, oy = 0, oz = 0;  // camera centre in {W}
+  // Floor and wall. floor_num: floor_y - o.y with the camera above the floor, else +inf; wall:
+  // unit normal and the camera's distance in front of it (+inf: no wall faces the camera).
+  double floor_num = kInf;
+  double wall_nx = 0, wall_ny = 0, wall_nz = 0, wall_side = kInf;
+  double wall_tx = 0, wall_tz = 0;               // the wall's horizontal texture axis
+  double inv_floor_tile = 1, inv_wall_tile = 1;  // texture coordinates per metre
+  double floor_contrast = 0, wall_contrast = 0;
+  float floor_rad = 0, wall_rad = 0, cap_rad = 0, sky_rad = 0;  // radiance before texture
+  // The can.
   double cyaw = 1, syaw = 0;         // yaw of {T}
   double otx = 0, oty = 0, otz = 0;  // camera centre in {T}
   double cc = 0;                     // otx^2 + otz^2 - radius^2 (> 0: outside the cylinder)
-  double half_h = 0, top = 0, bottom = 0, inv_radius = 1;  // y in {T} of the can's lid, bottom
-  double ambient = 1, diffuse = 0, lx = 0, lz = 0;         // light (world x, z of its direction)
-  double inv_period = 1, period = 1, half_white = 0;       // V3 stripes (angle)
-  double stripes_from = 0, stripes_to = 0;                 // h of the stripe rows
-  double floor_num = kInf;  // floor_y - o.y with the camera above the floor, else +inf
-  double wall_nx = 0, wall_nz = 0, wall_side = kInf;  // wall facing the camera, else side +inf
+  double half_h = 0, top = 0, bottom = 0, radius2 = 0, inv_radius = 1;  // y in {T} of lid, bottom
+  double ambient = 1, diffuse = 0, lx = 0, lz = 0;    // light (world x, z of its direction)
+  double inv_period = 1, period = 1, half_white = 0;  // V3 stripes (angle)
+  double stripes_from = 0, stripes_to = 0;            // h of the stripe rows
   // The print's albedo off the stripes: piece[k] between cut[k] and cut[k + 1] (NaN on the stripe
   // rows; unused cuts +inf).
   std::array<double, 12> cut{};
   std::array<double, 11> piece{};
 };
 
-// Where a ray (dX, dY, dZ) enters the can's cylinder, the camera outside it (cc > 0): `meets`
-// (else it misses or points away), distance t (0 when it does not meet), y in {T}, plan point.
+// The floor and the wall along a ray (dX, dY, dZ): the distance to the nearer (+inf: neither)
+// and which (kSky: neither; the floor wins a tie, as it is tested first).
+struct PlaneHit {
+  double t;
+  int id;
+};
+[[gnu::always_inline]] inline double wallDot(const RayFrame& f, double dX, double dY, double dZ) {
+  return (f.wall_nx * dX + f.wall_ny * dY) + f.wall_nz * dZ;
+}
+[[gnu::always_inline]] inline PlaneHit planeHit(const RayFrame& f, double dX, double dY,
+                                                double dZ) {
+  const double tf = dY > 0 ? f.floor_num / dY : kInf;
+  const double nd = wallDot(f, dX, dY, dZ);
+  const double tw = nd < 0 ? -f.wall_side / nd : kInf;
+  return tw < tf ? PlaneHit{tw, kWall} : PlaneHit{tf, tf < kInf ? kFloor : kSky};
+}
+// Texture coordinates (in checker squares, clamped) where a ray meets the floor or the wall at
+// distance t; the wall's texture axis is horizontal.
+[[gnu::always_inline]] inline double texCoord(double x, double inv_tile) {
+  return std::clamp(x * inv_tile, -kMaxTexture, kMaxTexture);
+}
+[[gnu::always_inline]] inline void floorCoords(const RayFrame& f, double t, double dX, double dZ,
+                                               double& s, double& u) {
+  s = texCoord(f.ox + t * dX, f.inv_floor_tile);
+  u = texCoord(f.oz + t * dZ, f.inv_floor_tile);
+}
+[[gnu::always_inline]] inline void wallCoords(const RayFrame& f, double t, double dX, double dY,
+                                              double dZ, double& s, double& u) {
+  s = texCoord(f.wall_tx * (f.ox + t * dX) + f.wall_tz * (f.oz + t * dZ), f.inv_wall_tile);
+  u = texCoord(f.oy + t * dY, f.inv_wall_tile);
+}
+// Point-sampled radiance of a checker texture (radiance before the texture, its contrast).
+[[gnu::always_inline]] inline double checker(float radiance, double contrast, double s, double u) {
+  return radiance * (1 + contrast * squareWave(s) * squareWave(u));
+}
+
+// A box as plain doubles: its faces relative to the camera (min - o, max - o per axis) and the
+// radiance of each face (-x, +x, -y, +y, -z, +z).
+struct BoxFrame {
+  std::array<double, 3> lo{}, hi{};
+  std::array<double, 6> rad{};
+};
+// Where a ray (its direction's componentwise inverse inv) enters the box (+inf if it misses, or if
+// the camera is inside the box), and the face (0..5; -1 with the camera inside). A ray parallel to
+// a pair of faces gets infinite (or NaN, on a face's plane) slab distances, which leave the entry
+// as the slab test wants: outside the slab it misses, inside it the slab does not bound it.
+[[gnu::always_inline]] inline double boxEntry(const BoxFrame& b, const double (&inv)[3],
+                                              int& face) {
+  double enter = 0, exit = kInf;
+  face = -1;
+#pragma GCC unroll 3
+  for (int a = 0; a < 3; ++a) {
+    const double t0 = b.lo[a] * inv[a], t1 = b.hi[a] * inv[a];
+    const bool flip = t0 > t1;  // entering through the max face (+axis normal)
+    const double tn = flip ? t1 : t0, tx = flip ? t0 : t1;
+    face = tn > enter ? 2 * a + flip : face;
+    enter = tn > enter ? tn : enter;
+    exit = tx < exit ? tx : exit;
+  }
+  return !(enter > exit) & (face >= 0) ? enter : kInf;
+}
+
 struct SideRay {
   bool meets;
   double t, y, px, pz;
 };
-[[gnu::always_inline]] inline SideRay sideRay(const SideFrame& f, double dX, double dY, double dZ) {
+[[gnu::always_inline]] inline SideRay sideRay(const RayFrame& f, double dX, double dY, double dZ) {
   const double dtx = f.cyaw * dX - f.syaw * dZ, dtz = f.syaw * dX + f.cyaw * dZ;  // d in {T}
   const double a = dtx * dtx + dtz * dtz, b = f.otx * dtx + f.otz * dtz;
   const double disc = b * b - a * f.cc;
@@ -259,18 +330,25 @@ struct SideRay {
   const double t = meets ? (-b - std::sqrt(meets ? disc : 0.0)) / a : 0.0;
   return {meets, t, f.oty + t * dY, f.otx + t * dtx, f.otz + t * dtz};
 }
+// Where a ray meets the can's lid from above, within its radius: the distance, else +inf.
+[[gnu::always_inline]] inline double lidHit(const RayFrame& f, double dX, double dY, double dZ) {
+  const double dtx = f.cyaw * dX - f.syaw * dZ, dtz = f.syaw * dX + f.cyaw * dZ;  // d in {T}
+  const double t = (f.top - f.oty) / dY;
+  const double px = f.otx + t * dtx, pz = f.otz + t * dtz;
+  return (f.oty < f.top) & (dY > 0) & (px * px + pz * pz <= f.radius2) ? t : kInf;
+}
 // Whether the y of a cylinder entry is on the can's side (between the lid and the bottom).
-[[gnu::always_inline]] inline bool onSide(const SideFrame& f, double y) {
+[[gnu::always_inline]] inline bool onSide(const RayFrame& f, double y) {
   return (y >= f.top) & (y <= f.bottom);
 }
 // True when neither the floor nor the wall is met along the ray before t (no division).
-[[gnu::always_inline]] inline bool beforePlanes(const SideFrame& f, double dX, double dY, double dZ,
+[[gnu::always_inline]] inline bool beforePlanes(const RayFrame& f, double dX, double dY, double dZ,
                                                 double t) {
-  const double nd = f.wall_nx * dX + f.wall_nz * dZ;  // the wall is vertical
+  const double nd = wallDot(f, dX, dY, dZ);
   return (!(dY > 0) | (t * dY < f.floor_num)) & (!(nd < 0) | (t * -nd < f.wall_side));
 }
 // Lighting of the can's side at plan point (px, pz) in {T}.
-[[gnu::always_inline]] inline float sideShade(const SideFrame& f, double px, double pz) {
+[[gnu::always_inline]] inline float sideShade(const RayFrame& f, double px, double pz) {
   const double nx = px * f.inv_radius, nz = pz * f.inv_radius;  // outward normal in {T}
   const double nwx = f.cyaw * nx + f.syaw * nz, nwz = -f.syaw * nx + f.cyaw * nz;  // to {W}
   const double l = nwx * f.lx + nwz * f.lz;
@@ -278,7 +356,7 @@ struct SideRay {
 }
 // The print's albedo at height h strictly between two cuts (NaN on a cut, on the stripe rows and
 // off the can).
-[[gnu::always_inline]] inline double pieceAlbedo(const SideFrame& f, double h) {
+[[gnu::always_inline]] inline double pieceAlbedo(const RayFrame& f, double h) {
   double albedo = kNaN;
 #pragma GCC unroll 11
   for (size_t k = 0; k < f.piece.size(); ++k)
@@ -286,7 +364,7 @@ struct SideRay {
   return albedo;
 }
 // Whether height h is on the stripe rows of V3 (as targetAlbedo's).
-[[gnu::always_inline]] inline bool onStripes(const SideFrame& f, double h) {
+[[gnu::always_inline]] inline bool onStripes(const RayFrame& f, double h) {
   return (h >= f.stripes_from) & (h < f.stripes_to);
 }
 // The stripe rows' albedo from the stripe margin m: white inside a stripe, black between, NaN
@@ -297,7 +375,7 @@ struct SideRay {
 
 // How far (rad, roughly: roughAtan2) the angle of plan point (px, pz) is from the edge of the
 // nearest V3 stripe, negative inside it.
-[[gnu::always_inline]] inline double stripeMargin(const SideFrame& f, double px, double pz) {
+[[gnu::always_inline]] inline double stripeMargin(const RayFrame& f, double px, double pz) {
   const double turns = roughAtan2(px, -pz) * f.inv_period;  // in stripe periods
   const double whole = double(int(turns)), down = whole > turns ? whole - 1 : whole;  // floor
   return std::abs(turns - down - 0.5) * f.period - f.half_white;
@@ -327,12 +405,12 @@ struct CornerRow {
 // the stripe margin where the row reaches the stripe rows (Tracer::sideAlbedo's rule). Branch-free
 // loops, vectorised, compiled for AVX-512, AVX2 and baseline x86-64 (chosen at load time); plain
 // IEEE arithmetic (no contraction), so every version gives trace()'s values.
-[[gnu::target_clones("avx512f", "avx2", "default")]] void sideRow(const SideFrame& frame,
+[[gnu::target_clones("avx512f", "avx2", "default")]] void sideRow(const RayFrame& frame,
                                                                   const double* base,
                                                                   const double* dx,
                                                                   const double* dy, double y, int a,
                                                                   int b, CornerRow& row) {
-  const SideFrame f = frame;  // in registers
+  const RayFrame f = frame;  // in registers
   double *__restrict H = row.h.data(), *__restrict PX = row.px.data(),
          *__restrict PZ = row.pz.data(), *__restrict T = row.t.data(),
          *__restrict A = row.albedo.data();
@@ -375,11 +453,8 @@ class Tracer {
     auto lambert = [&](const Eigen::Vector3d& n) {
       return float(sc.light.ambient + sc.light.diffuse * std::max(0.0, n.dot(l)));
     };
-    light_ = l;
     floor_shade_ = lambert({0, -1, 0});
     floor_rad_ = float(sc.floor.albedo) * floor_shade_;
-    inv_floor_tile_ = 1.0 / sc.floor.tile;
-    inv_wall_tile_ = 1.0 / sc.wall.look.tile;
     cap_shade_ = floor_shade_;
     // Target frame: rotation about y by the yaw.
     cyaw_ = std::cos(sc.placement.yaw);
@@ -407,7 +482,6 @@ class Tracer {
     if (sc.wall.enabled) {
       wall_n_ = sc.wall.normal_w.normalized();
       wall_side_ = wall_n_.dot(o_ - sc.wall.point_w);
-      wall_tangent_ = {wall_n_.z(), 0, -wall_n_.x()};
       wall_shade_ = lambert(wall_n_);
     }
     wall_rad_ = float(sc.wall.look.albedo) * wall_shade_;
@@ -419,7 +493,12 @@ class Tracer {
           n[a] = sgn ? 1.0 : -1.0;
           shades[2 * a + sgn] = lambert(n);
         }
-      box_shades_.push_back(shades);
+      BoxFrame& bf = box_frames_.emplace_back();
+      for (int a = 0; a < 3; ++a) {
+        bf.lo[a] = sc.boxes[k].min_w[a] - o_[a];
+        bf.hi[a] = sc.boxes[k].max_w[a] - o_[a];
+      }
+      for (int q = 0; q < 6; ++q) bf.rad[q] = float(sc.boxes[k].albedo) * shades[q];
     }
     // Image regions where the can and the boxes may appear.
     const Pose cMw = wMc.inverse();
@@ -440,7 +519,14 @@ class Tracer {
                 (o_[a] > bx.max_w[a] && can_lo[a] >= bx.max_w[a]);
       if (!apart) side_boxes_ |= uint32_t(1) << k;
     }
-    SideFrame& f = side_;
+    RayFrame& f = frame_;
+    f.ox = o_.x(), f.oy = o_.y(), f.oz = o_.z();
+    f.wall_tx = wall_n_.z(), f.wall_tz = -wall_n_.x();
+    f.inv_floor_tile = 1.0 / sc.floor.tile, f.inv_wall_tile = 1.0 / sc.wall.look.tile;
+    f.floor_contrast = sc.floor.contrast, f.wall_contrast = sc.wall.look.contrast;
+    f.floor_rad = floor_rad_, f.wall_rad = wall_rad_;
+    f.cap_rad = float(sc.cap_albedo) * cap_shade_, f.sky_rad = float(sc.background_albedo);
+    f.radius2 = radius_ * radius_;
     f.cyaw = cyaw_;
     f.syaw = syaw_;
     f.otx = ot_.x(), f.oty = ot_.y(), f.otz = ot_.z();
@@ -453,7 +539,7 @@ class Tracer {
     f.stripes_from = spec_.bandTop(2) + spec_.stripe_margin;  // as targetAlbedo's stripe rows
     f.stripes_to = spec_.bandBottom(2) - spec_.stripe_margin;
     f.floor_num = o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf;
-    f.wall_nx = wall_n_.x(), f.wall_nz = wall_n_.z();
+    f.wall_nx = wall_n_.x(), f.wall_ny = wall_n_.y(), f.wall_nz = wall_n_.z();
     f.wall_side = wall_side_ > 0 ? wall_side_ : kInf;
     f.cut.fill(kInf);
     f.piece.fill(kNaN);
@@ -488,23 +574,22 @@ class Tracer {
   // Casts one ray (d need not be unit length), testing the can if asked and the boxes whose bit
   // is set in `boxes`.
   Sample trace(const Eigen::Vector3d& d, bool test_can, uint32_t boxes) const {
-    Sample s;
-    double best = planes(d, s.id);
+    const PlaneHit plane = planeHit(frame_, d.x(), d.y(), d.z());
+    double best = plane.t;
     int box_face = -1;
     if (boxes) {
-      const Eigen::Vector3d inv = d.cwiseInverse();
+      const double inv[3] = {1 / d.x(), 1 / d.y(), 1 / d.z()};
       for (uint32_t rest = boxes; rest; rest &= rest - 1) {
         const int k = std::countr_zero(rest);
-        int face = -1;
-        const double t = boxHit(sc_.boxes[k], d, inv, face);
+        int face;
+        const double t = boxEntry(box_frames_[size_t(k)], inv, face);
         if (t < best) {
           best = t;
-          s.id = kBox;
-          s.albedo = float(sc_.boxes[k].albedo);
-          box_face = int(k) * 6 + face;
+          box_face = k * 6 + face;
         }
       }
     }
+    Sample s;
     if (test_can) {
       if (inside_can_) {
         s.id = kInside;
@@ -517,29 +602,29 @@ class Tracer {
         return s;
       }
     }
-    const Eigen::Vector3d p = o_ + best * d;
-    switch (s.id) {
-      case kFloor:
-        s.albedo = float(sc_.floor.albedo);
-        s.shade = floor_shade_;
-        s.s = std::clamp(p.x() * inv_floor_tile_, -kMaxTexture, kMaxTexture);
-        s.t = std::clamp(p.z() * inv_floor_tile_, -kMaxTexture, kMaxTexture);
-        break;
-      case kWall:
-        s.albedo = float(sc_.wall.look.albedo);
-        s.shade = wall_shade_;
-        s.s = std::clamp(wall_tangent_.dot(p) * inv_wall_tile_, -kMaxTexture, kMaxTexture);
-        s.t = std::clamp(p.y() * inv_wall_tile_, -kMaxTexture, kMaxTexture);
-        break;
-      case kBox:
-        s.face = box_face;
-        s.shade = box_shades_[box_face / 6][box_face % 6];
-        break;
-      default:
-        s.albedo = float(sc_.background_albedo);
-        s.shade = 1;
+    if (box_face < 0) return planeSample(plane, d.x(), d.y(), d.z());
+    s.id = kBox;
+    s.face = box_face;
+    s.albedo = float(sc_.boxes[size_t(box_face / 6)].albedo);
+    s.radiance = float(box_frames_[size_t(box_face / 6)].rad[size_t(box_face % 6)]);
+    return s;
+  }
+
+  // The sample of a ray (dX, dY, dZ) whose first hit is the plane hit p.
+  Sample planeSample(const PlaneHit& p, double dX, double dY, double dZ) const {
+    Sample s;
+    s.id = uint8_t(p.id);
+    if (p.id == kFloor) {
+      s.albedo = float(sc_.floor.albedo);
+      s.radiance = floor_rad_;
+      floorCoords(frame_, p.t, dX, dZ, s.s, s.t);
+    } else if (p.id == kWall) {
+      s.albedo = float(sc_.wall.look.albedo);
+      s.radiance = wall_rad_;
+      wallCoords(frame_, p.t, dX, dY, dZ, s.s, s.t);
+    } else {
+      s.albedo = s.radiance = frame_.sky_rad;
     }
-    s.radiance = s.albedo * s.shade;
     return s;
   }
 
@@ -558,23 +643,6 @@ class Tracer {
     return true;
   }
 
-  // The distance along d to the nearer of the floor and the wall (kInf: neither), and which.
-  double planes(const Eigen::Vector3d& d, uint8_t& id) const {
-    double best = kInf;
-    if (d.y() > 0 && o_.y() < sc_.floor_y) {
-      best = (sc_.floor_y - o_.y()) / d.y();
-      id = kFloor;
-    }
-    if (sc_.wall.enabled && wall_side_ > 0) {
-      const double nd = wall_n_.dot(d);
-      if (nd < 0 && -wall_side_ / nd < best) {
-        best = -wall_side_ / nd;
-        id = kWall;
-      }
-    }
-    return best;
-  }
-
   // Keys and values of the corners [a, b) of corner row j whose rays may meet the can and the
   // boxes of mask `boxes`. A corner on the can's side gets the key of its print's albedo (kSide
   // and the albedo's bits) and its radiance as value, computed here without a Sample: a pixel
@@ -588,7 +656,7 @@ class Tracer {
                  *PZ = row.pz.data(), *T = row.t.data(), *A = row.albedo.data();
     const float* S = row.shade.data();
     if (!inside_can_ && cc_ > 0)
-      sideRow(side_, base_.data(), dx_.data(), dy_.data(), y, a, b, row);
+      sideRow(frame_, base_.data(), dx_.data(), dy_.data(), y, a, b, row);
     else
       std::fill(row.t.begin() + a, row.t.begin() + b, -1.0);
     for (int i = a; i < b; ++i) {
@@ -611,30 +679,7 @@ class Tracer {
     const double dX = (base_.x() + y * dy_.x()) + x * dx_.x();
     const double dY = (base_.y() + y * dy_.y()) + x * dx_.y();
     const double dZ = (base_.z() + y * dy_.z()) + x * dx_.z();
-    const double floor_num = sc_.floor_y - o_.y();
-    const double tf = floor_num > 0 && dY > 0 ? floor_num / dY : kInf;
-    const double nd = wall_n_.x() * dX + wall_n_.z() * dZ;
-    const double tw = sc_.wall.enabled && wall_side_ > 0 && nd < 0 ? -wall_side_ / nd : kInf;
-    Sample s;
-    if (tf <= tw && tf < kInf) {
-      s.id = kFloor;
-      s.albedo = float(sc_.floor.albedo);
-      s.radiance = floor_rad_;
-      s.s = std::clamp((o_.x() + tf * dX) * inv_floor_tile_, -kMaxTexture, kMaxTexture);
-      s.t = std::clamp((o_.z() + tf * dZ) * inv_floor_tile_, -kMaxTexture, kMaxTexture);
-    } else if (tw < kInf) {
-      s.id = kWall;
-      s.albedo = float(sc_.wall.look.albedo);
-      s.radiance = wall_rad_;
-      const double px = o_.x() + tw * dX, pz = o_.z() + tw * dZ;
-      s.s = std::clamp((wall_tangent_.x() * px + wall_tangent_.z() * pz) * inv_wall_tile_,
-                       -kMaxTexture, kMaxTexture);
-      s.t = std::clamp((o_.y() + tw * dY) * inv_wall_tile_, -kMaxTexture, kMaxTexture);
-    } else {
-      s.id = kSky;
-      s.albedo = s.radiance = float(sc_.background_albedo);
-    }
-    return s;
+    return planeSample(planeHit(frame_, dX, dY, dZ), dX, dY, dZ);
   }
 
   // The key and plain value of sample q at corner (i, j): corners on the same floor or wall
@@ -752,9 +797,9 @@ class Tracer {
   double value(const Sample& s) const {
     switch (s.id) {
       case kFloor:
-        return s.radiance * (1 + sc_.floor.contrast * squareWave(s.s) * squareWave(s.t));
+        return checker(s.radiance, sc_.floor.contrast, s.s, s.t);
       case kWall:
-        return s.radiance * (1 + sc_.wall.look.contrast * squareWave(s.s) * squareWave(s.t));
+        return checker(s.radiance, sc_.wall.look.contrast, s.s, s.t);
       default:
         return s.radiance;
     }
@@ -773,88 +818,53 @@ class Tracer {
   }
 
  private:
-  // Entry distance of the ray into box b (kInf if missed), and the face hit (0..5).
-  double boxHit(const BoxSpec& b, const Eigen::Vector3d& d, const Eigen::Vector3d& inv,
-                int& face) const {
-    double t_enter = 0, t_exit = kInf;
-    for (int a = 0; a < 3; ++a) {
-      if (d[a] == 0) {
-        if (o_[a] < b.min_w[a] || o_[a] > b.max_w[a]) return kInf;
-        continue;
-      }
-      double t0 = (b.min_w[a] - o_[a]) * inv[a], t1 = (b.max_w[a] - o_[a]) * inv[a];
-      int f = 2 * a;  // entering through the min face (-axis normal)
-      if (t0 > t1) {
-        std::swap(t0, t1);
-        f = 2 * a + 1;
-      }
-      if (t0 > t_enter) {
-        t_enter = t0;
-        face = f;
-      }
-      t_exit = std::min(t_exit, t1);
-      if (t_enter > t_exit) return kInf;
-    }
-    return face >= 0 ? t_enter : kInf;  // camera inside a box: ignore that box
-  }
-
   // targetAlbedo(spec, h, atan2(px, -pz)), m = stripeMargin(px, pz): between two cuts off the
   // stripe rows, the piece's albedo; on the stripe rows the rough angle tells a stripe from a gap
   // unless within 1e-6 rad of a stripe's edge; there, on a cut and off the can, targetAlbedo with
   // the exact angle decides (atan2 is the dearest step; the angle only matters on the stripes).
   double sideAlbedo(double h, double m, double px, double pz) const {
-    const double albedo = onStripes(side_, h) ? stripeAlbedo(m) : pieceAlbedo(side_, h);
+    const double albedo = onStripes(frame_, h) ? stripeAlbedo(m) : pieceAlbedo(frame_, h);
     return albedo == albedo ? albedo : targetAlbedo(spec_, h, std::atan2(px, -pz));
   }
 
   // The can: side (outside only) and top lid. Fills s and returns true when nearer than best.
   bool canHit(const Eigen::Vector3d& d, double best, Sample& s) const {
     if (cc_ > 0) {
-      const SideRay r = sideRay(side_, d.x(), d.y(), d.z());
+      const SideRay r = sideRay(frame_, d.x(), d.y(), d.z());
       if (!r.meets || r.t >= best) return false;
-      if (onSide(side_, r.y)) {
+      if (onSide(frame_, r.y)) {
         s.id = kSide;
         s.s = r.y + half_h_;  // h: down from the top of V1
         s.Ts = r.px;          // plan position in {T}, for phi (target_spec.h) when needed
         s.Tt = r.pz;
-        s.albedo = float(sideAlbedo(s.s, stripeMargin(side_, r.px, r.pz), r.px, r.pz));
-        s.shade = sideShade(side_, r.px, r.pz);
+        s.albedo = float(sideAlbedo(s.s, stripeMargin(frame_, r.px, r.pz), r.px, r.pz));
+        s.shade = sideShade(frame_, r.px, r.pz);
         return true;
       }
       if (r.y > can_top_) return false;  // enters below the lid level: under the can or past it
     }
-    const double dtx = cyaw_ * d.x() - syaw_ * d.z(), dtz = syaw_ * d.x() + cyaw_ * d.z();
-    // Lid: the ray must come down through the plane y = can_top inside the radius.
-    if (ot_.y() < can_top_ && d.y() > 0) {
-      const double t = (can_top_ - ot_.y()) / d.y();
-      if (t >= best) return false;
-      const double px = ot_.x() + t * dtx, pz = ot_.z() + t * dtz;
-      if (px * px + pz * pz <= radius_ * radius_) {
-        s.id = kCap;
-        s.albedo = float(sc_.cap_albedo);
-        s.shade = cap_shade_;
-        return true;
-      }
-    }
-    return false;
+    if (!(lidHit(frame_, d.x(), d.y(), d.z()) < best)) return false;
+    s.id = kCap;
+    s.albedo = float(sc_.cap_albedo);
+    s.shade = cap_shade_;
+    return true;
   }
 
   const RenderScene& sc_;
   const TargetSpec& spec_;
-  Eigen::Vector3d o_, dx_, dy_, base_, light_;
+  Eigen::Vector3d o_, dx_, dy_, base_;
   Eigen::Vector3d ot_;  // camera centre in {T}
   double cyaw_ = 1, syaw_ = 0, radius_ = 0, half_h_ = 0, can_top_ = 0, can_bottom_ = 0, cc_ = 0;
   double stripe_top_ = 0, stripe_bottom_ = 0;
-  SideFrame side_;
+  RayFrame frame_;
   uint32_t side_boxes_ = 0;        // boxes that may hide part of the can's side (canStretch)
   std::array<double, 12> cuts_{};  // albedoBreakpoints
-  std::vector<double> h_cuts_, h_albedo_;  // the print's cuts and pieces (plainBox, side_)
+  std::vector<double> h_cuts_, h_albedo_;  // the print's cuts and pieces (plainBox, frame_)
   bool inside_can_ = false;
-  Eigen::Vector3d wall_n_ = Eigen::Vector3d::Zero(), wall_tangent_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d wall_n_ = Eigen::Vector3d::Zero();
   double wall_side_ = 0;
   float floor_shade_ = 1, cap_shade_ = 1, wall_shade_ = 1, floor_rad_ = 0, wall_rad_ = 0;
-  double inv_floor_tile_ = 1, inv_wall_tile_ = 1;
-  std::vector<std::array<float, 6>> box_shades_;
+  std::vector<BoxFrame> box_frames_;
   Range can_range_;
   std::vector<Range> box_ranges_;
 };

@@ -66,10 +66,14 @@ class EndpointTest : public ::testing::Test {
     QObject::connect(robot.get(), &RobotEndpoint::motorsStopped,
                      [this](StopReason r, std::uint32_t) {
                        stops.push_back(r);
-                       stop_clock.start();
+                       if (stops.size() == 1 && apply_clock.isValid())
+                         first_stop_after_apply_ms = apply_clock.elapsed();
                      });
     QObject::connect(robot.get(), &RobotEndpoint::velocityApplied,
-                     [this](const VelocityCommand& u) { applied.push_back(u); });
+                     [this](const VelocityCommand& u) {
+                       applied.push_back(u);
+                       apply_clock.start();
+                     });
   }
   void TearDown() override {
     if (robot) QObject::disconnect(robot.get(), nullptr, nullptr, nullptr);
@@ -88,7 +92,10 @@ class EndpointTest : public ::testing::Test {
   std::unique_ptr<RobotEndpoint> robot;
   std::vector<StopReason> stops;
   std::vector<VelocityCommand> applied;
-  QElapsedTimer stop_clock;
+  // Timed in the signal handlers themselves: how late the test's wait loop notices a signal
+  // (a loaded machine) does not enter the interval.
+  QElapsedTimer apply_clock;  // since the last command the robot applied
+  qint64 first_stop_after_apply_ms = -1;
 };
 
 }  // namespace
@@ -100,10 +107,8 @@ TEST_F(EndpointTest, WatchdogStopsTheMotorsWhenCommandsStop) {
   EXPECT_EQ(ack.firmwareName(), "ep-test");
   host.send(VelocityCommand{1, 0.2f, 0.1f, 0, 0});
   ASSERT_TRUE(waitFor([&] { return applied.size() == 1; }, 5000));
-  QElapsedTimer since_command;
-  since_command.start();
   ASSERT_TRUE(waitFor([&] { return !stops.empty(); }, 5000));
-  const qint64 after = since_command.elapsed();
+  const qint64 after = first_stop_after_apply_ms;
   EXPECT_EQ(stops[0], StopReason::Watchdog);
   EXPECT_GE(after, 250 - 15);
   EXPECT_LE(after, 250 + 300);  // generous: the test machine may be loaded
