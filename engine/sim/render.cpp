@@ -295,27 +295,40 @@ struct PlaneHit {
 // A box as plain doubles: its faces relative to the camera (min - o, max - o per axis) and the
 // radiance of each face (-x, +x, -y, +y, -z, +z).
 struct BoxFrame {
-  std::array<double, 3> lo{}, hi{};
-  std::array<double, 6> rad{};
-};
-// Where a ray (its direction's componentwise inverse inv) enters the box (+inf if it misses, or if
-// the camera is inside the box), and the face (0..5; -1 with the camera inside). A ray parallel to
-// a pair of faces gets infinite (or NaN, on a face's plane) slab distances, which leave the entry
-// as the slab test wants: outside the slab it misses, inside it the slab does not bound it.
-[[gnu::always_inline]] inline double boxEntry(const BoxFrame& b, const double (&inv)[3],
-                                              int& face) {
-  double enter = 0, exit = kInf;
-  face = -1;
-#pragma GCC unroll 3
-  for (int a = 0; a < 3; ++a) {
-    const double t0 = b.lo[a] * inv[a], t1 = b.hi[a] * inv[a];
-    const bool flip = t0 > t1;  // entering through the max face (+axis normal)
-    const double tn = flip ? t1 : t0, tx = flip ? t0 : t1;
-    face = tn > enter ? 2 * a + flip : face;
-    enter = tn > enter ? tn : enter;
-    exit = tx < exit ? tx : exit;
+  double lx = 0, ly = 0, lz = 0, hx = 0, hy = 0, hz = 0;  // scalars: loops over rays vectorise
+  double r0 = 0, r1 = 0, r2 = 0, r3 = 0, r4 = 0, r5 = 0;
+  // The radiance of face f.
+  [[gnu::always_inline]] double rad(double f) const {
+    return f == 0 ? r0 : f == 1 ? r1 : f == 2 ? r2 : f == 3 ? r3 : f == 4 ? r4 : r5;
   }
-  return !(enter > exit) & (face >= 0) ? enter : kInf;
+};
+// Where a ray enters a box: the distance (+inf if it misses, or if the camera is inside the box)
+// and the face (0..5; a double, as the rest, so that loops over rays vectorise).
+struct BoxHit {
+  double t, face;
+};
+// One slab of the box test: the ray's distances to the planes lo and hi of axis a (inv: the
+// inverse of its direction's component there) narrow the stretch [enter, exit] of the ray inside
+// the slabs so far; face: the one it enters through.
+[[gnu::always_inline]] inline void slab(double lo, double hi, double inv, int a, double& enter,
+                                        double& exit, double& face) {
+  const double t0 = lo * inv, t1 = hi * inv;
+  const bool flip = t0 > t1;  // entering through the max face (+axis normal)
+  const double tn = flip ? t1 : t0, tx = flip ? t0 : t1;
+  face = tn > enter ? (flip ? 2 * a + 1.0 : 2 * a + 0.0) : face;
+  enter = tn > enter ? tn : enter;
+  exit = tx < exit ? tx : exit;
+}
+// The box test of a ray (ix, iy, iz: its direction's componentwise inverse). A ray parallel to a
+// pair of faces gets infinite (or NaN, on a face's plane) slab distances, which leave the stretch
+// as the slab test wants: outside the slab it misses, inside it the slab does not bound it.
+[[gnu::always_inline]] inline BoxHit boxEntry(const BoxFrame& b, double ix, double iy, double iz) {
+  double enter = 0, exit = kInf, face = -1;
+  slab(b.lx, b.hx, ix, 0, enter, exit, face);
+  slab(b.ly, b.hy, iy, 1, enter, exit, face);
+  slab(b.lz, b.hz, iz, 2, enter, exit, face);
+  const double t = face >= 0 ? enter : kInf;  // two selects: (a & b) ? : does not vectorise
+  return {enter > exit ? kInf : t, face};
 }
 
 struct SideRay {
@@ -441,6 +454,113 @@ struct CornerRow {
   }
 }
 
+// The supersamples of edge pixels cast together: up to kPixels pixels of a row that test the
+// same boxes (and the can, or not), their rays (the pixel pattern's, in its order), what each ray
+// meets first and its point-sampled radiance (Tracer::value of Tracer::trace).
+struct RayBatch {
+  static constexpr int kPixels = 16;
+  int pixels = 0, rays = 0;
+  uint32_t boxes = 0;
+  bool with_can = false;
+  std::array<int, kPixels> column{};
+  // Per ray: direction, its inverse, distance to the nearest plane or box, what it meets
+  // (kSky...), a box's radiance, on the can's side h, plan point, shade, albedo and stripe
+  // margin, and the radiance.
+  std::vector<double> dX, dY, dZ, iX, iY, iZ, t, id, box_rad, h, px, pz, shade, albedo, margin,
+      value;
+  explicit RayBatch(size_t per_pixel) {
+    for (auto* v : {&dX, &dY, &dZ, &iX, &iY, &iZ, &t, &id, &box_rad, &h, &px, &pz, &shade, &albedo,
+                    &margin, &value})
+      v->resize(kPixels * per_pixel);
+  }
+};
+
+// What the rays of batch b see (Tracer::trace's tests in the same order, then Tracer::value), the
+// camera inside the can or not: branch-free loops over the rays, vectorised and cloned as sideRow
+// is. Side rays whose albedo only Tracer::sideAlbedo can tell get NaN albedo and value.
+[[gnu::target_clones("avx512f", "avx2", "default")]] void castBatch(const RayFrame& frame,
+                                                                    const BoxFrame* box_frames,
+                                                                    bool inside_can, RayBatch& b) {
+  const RayFrame f = frame;  // in registers
+  const int n = b.rays;
+  const double* __restrict X = b.dX.data(), * __restrict Y = b.dY.data(), * __restrict Z = b.dZ.data();
+  double* __restrict T = b.t.data(), * __restrict ID = b.id.data(), * __restrict R = b.box_rad.data();
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const PlaneHit p = planeHit(f, X[i], Y[i], Z[i]);
+    T[i] = p.t;
+    ID[i] = p.id;
+  }
+  if (b.boxes) {
+    double* __restrict IX = b.iX.data(), * __restrict IY = b.iY.data(), * __restrict IZ = b.iZ.data();
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+      IX[i] = 1 / X[i];
+      IY[i] = 1 / Y[i];
+      IZ[i] = 1 / Z[i];
+    }
+    for (uint32_t rest = b.boxes; rest; rest &= rest - 1) {
+      const BoxFrame& bx = box_frames[std::countr_zero(rest)];
+#pragma omp simd
+      for (int i = 0; i < n; ++i) {
+        const BoxHit e = boxEntry(bx, IX[i], IY[i], IZ[i]);
+        const double t = e.t, face = e.face;
+        const double rad = bx.rad(face);
+        const bool hit = t < T[i];
+        T[i] = hit ? t : T[i];
+        ID[i] = hit ? double(kBox) : ID[i];
+        R[i] = hit ? rad : R[i];
+      }
+    }
+  }
+  double *__restrict H = b.h.data(), *__restrict PX = b.px.data(), *__restrict PZ = b.pz.data(),
+         *__restrict S = b.shade.data(), *__restrict A = b.albedo.data();
+  if (b.with_can && inside_can) {
+    std::fill(ID, ID + n, double(kInside));
+  } else if (b.with_can) {
+    int stripes = 0;
+#pragma omp simd reduction(| : stripes)
+    for (int i = 0; i < n; ++i) {
+      const SideRay r = sideRay(f, X[i], Y[i], Z[i]);  // as Tracer::canHit
+      const bool outside = f.cc > 0, ahead = r.meets & (r.t < T[i]);
+      const bool side = outside & ahead & onSide(f, r.y);
+      const bool lid_seen = (!outside) | (ahead & !side & !(r.y > f.top));
+      const bool cap = !side & lid_seen & (lidHit(f, X[i], Y[i], Z[i]) < T[i]);
+      ID[i] = side ? double(kSide) : cap ? double(kCap) : ID[i];
+      H[i] = r.y + f.half_h;
+      PX[i] = r.px;
+      PZ[i] = r.pz;
+      S[i] = sideShade(f, r.px, r.pz);
+      A[i] = pieceAlbedo(f, H[i]);
+      stripes |= int(side & onStripes(f, H[i]));
+    }
+    if (stripes) {
+      double* __restrict M = b.margin.data();
+#pragma omp simd
+      for (int i = 0; i < n; ++i) {
+        M[i] = stripeMargin(f, PX[i], PZ[i]);
+        A[i] = onStripes(f, H[i]) ? stripeAlbedo(M[i]) : A[i];
+      }
+    }
+  }
+  double* __restrict V = b.value.data();
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    double s, u, sw, uw;
+    floorCoords(f, T[i], X[i], Z[i], s, u);
+    wallCoords(f, T[i], X[i], Y[i], Z[i], sw, uw);
+    const double id = ID[i];
+    const double side = double(float(A[i]) * float(S[i]));  // radiance as a Sample's (float)
+    V[i] = id == double(kFloor)  ? checker(f.floor_rad, f.floor_contrast, s, u)
+           : id == double(kWall) ? checker(f.wall_rad, f.wall_contrast, sw, uw)
+           : id == double(kBox)  ? R[i]
+           : id == double(kSide) ? side
+           : id == double(kCap)  ? double(f.cap_rad)
+           : id == double(kSky)  ? double(f.sky_rad)
+                                 : 0.0;  // inside the can
+  }
+}
+
 // Per-frame constants and the ray cast itself. Rays: d_w(x, y) = base + x * dx + y * dy.
 class Tracer {
  public:
@@ -494,11 +614,12 @@ class Tracer {
           shades[2 * a + sgn] = lambert(n);
         }
       BoxFrame& bf = box_frames_.emplace_back();
-      for (int a = 0; a < 3; ++a) {
-        bf.lo[a] = sc.boxes[k].min_w[a] - o_[a];
-        bf.hi[a] = sc.boxes[k].max_w[a] - o_[a];
-      }
-      for (int q = 0; q < 6; ++q) bf.rad[q] = float(sc.boxes[k].albedo) * shades[q];
+      const Eigen::Vector3d lo = sc.boxes[k].min_w - o_, hi = sc.boxes[k].max_w - o_;
+      bf.lx = lo.x(), bf.ly = lo.y(), bf.lz = lo.z(), bf.hx = hi.x(), bf.hy = hi.y(),
+      bf.hz = hi.z();
+      const float albedo = float(sc.boxes[k].albedo);
+      bf.r0 = albedo * shades[0], bf.r1 = albedo * shades[1], bf.r2 = albedo * shades[2];
+      bf.r3 = albedo * shades[3], bf.r4 = albedo * shades[4], bf.r5 = albedo * shades[5];
     }
     // Image regions where the can and the boxes may appear.
     const Pose cMw = wMc.inverse();
@@ -578,14 +699,13 @@ class Tracer {
     double best = plane.t;
     int box_face = -1;
     if (boxes) {
-      const double inv[3] = {1 / d.x(), 1 / d.y(), 1 / d.z()};
+      const double ix = 1 / d.x(), iy = 1 / d.y(), iz = 1 / d.z();
       for (uint32_t rest = boxes; rest; rest &= rest - 1) {
         const int k = std::countr_zero(rest);
-        int face;
-        const double t = boxEntry(box_frames_[size_t(k)], inv, face);
-        if (t < best) {
-          best = t;
-          box_face = k * 6 + face;
+        const BoxHit e = boxEntry(box_frames_[size_t(k)], ix, iy, iz);
+        if (e.t < best) {
+          best = e.t;
+          box_face = k * 6 + int(e.face);
         }
       }
     }
@@ -606,7 +726,7 @@ class Tracer {
     s.id = kBox;
     s.face = box_face;
     s.albedo = float(sc_.boxes[size_t(box_face / 6)].albedo);
-    s.radiance = float(box_frames_[size_t(box_face / 6)].rad[size_t(box_face % 6)]);
+    s.radiance = float(box_frames_[size_t(box_face / 6)].rad(box_face % 6));
     return s;
   }
 
@@ -626,6 +746,26 @@ class Tracer {
       s.albedo = s.radiance = frame_.sky_rad;
     }
     return s;
+  }
+
+  // Adds pixel (i, j)'s rays to batch b (b.boxes and b.with_can set by the caller).
+  void addPixel(const std::vector<Eigen::Vector2d>& pattern, int i, int j, RayBatch& b) const {
+    b.column[size_t(b.pixels++)] = i;
+    for (const auto& off : pattern) {
+      const Eigen::Vector3d d = ray(i + off.x(), j + off.y());
+      b.dX[size_t(b.rays)] = d.x(), b.dY[size_t(b.rays)] = d.y(), b.dZ[size_t(b.rays)] = d.z();
+      ++b.rays;
+    }
+  }
+  // Each ray's radiance in b.value: castBatch, then the side albedos it left to sideAlbedo.
+  void cast(RayBatch& b) const {
+    castBatch(frame_, box_frames_.data(), inside_can_, b);
+    for (int k = 0; k < b.rays; ++k) {
+      if (b.id[size_t(k)] != double(kSide) || b.albedo[size_t(k)] == b.albedo[size_t(k)]) continue;
+      const float albedo =
+          float(sideAlbedo(b.h[size_t(k)], b.margin[size_t(k)], b.px[size_t(k)], b.pz[size_t(k)]));
+      b.value[size_t(k)] = albedo * float(b.shade[size_t(k)]);
+    }
   }
 
   // True when no box of the mask meets the segment from the camera to p: for each box, both ends
@@ -691,7 +831,8 @@ class Tracer {
     constexpr uint64_t m29 = (uint64_t(1) << 29) - 1;
     key = (uint64_t(1) << 63) | (uint64_t(i) << 1) | uint64_t(j & 1);
     value = 0;
-    if (q.id == kSky || q.id == kCap || q.id == kBox) {  // flat shaded: sky, lid, a box face
+    if (q.id == double(kSky) || q.id == double(kCap) ||
+        q.id == kBox) {  // flat shaded: sky, lid, a box face
       key = (uint64_t(std::max(q.face, 0)) << 3) | q.id;
       value = q.radiance;
       return;
@@ -704,7 +845,7 @@ class Tracer {
     ct -= double(ct) > q.t;
     key = uint64_t(q.id) | (uint64_t(cs) & m29) << 3 | (uint64_t(ct) & m29) << 32;
     // squareWave(s) * squareWave(t): +1 when floor(s) and floor(t) have the same parity.
-    const float c = float(q.id == kFloor ? sc_.floor.contrast : sc_.wall.look.contrast);
+    const float c = float(q.id == double(kFloor) ? sc_.floor.contrast : sc_.wall.look.contrast);
     value = q.radiance * (1 + (((cs ^ ct) & 1) ? -c : c));
   }
 
@@ -807,7 +948,7 @@ class Tracer {
 
   // Radiance of a textured plane box-filtered over the texture-space bounds of four samples.
   double filtered(const Sample& a, const Sample& b, const Sample& c, const Sample& d) const {
-    const double contrast = a.id == kFloor ? sc_.floor.contrast : sc_.wall.look.contrast;
+    const double contrast = a.id == double(kFloor) ? sc_.floor.contrast : sc_.wall.look.contrast;
     if (contrast == 0) return a.radiance;
     // Texture-space bounds of the pixel's footprint (branch-free min / max).
     const double s0 = std::min(std::min(a.s, b.s), std::min(c.s, d.s));
@@ -979,6 +1120,18 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
   };
   cornerRow(0, top);
   const double inv_n = 1.0 / double(pattern.size());
+  // Edge pixels: the mean of their supersamples, cast in batches.
+  RayBatch batch(pattern.size());
+  auto flush = [&](float* out) {
+    if (!batch.pixels) return;
+    tr.cast(batch);
+    for (int p = 0, k = 0; p < batch.pixels; ++p) {
+      double v = 0;
+      for (size_t q = 0; q < pattern.size(); ++q) v += batch.value[size_t(k++)];
+      out[batch.column[size_t(p)]] += float(weight * (v * inv_n));
+    }
+    batch.pixels = batch.rays = 0;
+  };
   const float fweight = float(weight);
   for (int j = 0; j < H; ++j) {
     cornerRow(j + 1, bottom);
@@ -1015,7 +1168,7 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
              &d = corner(bottom, i + 1, j + 1);
       double v;
       const bool same = a.id == b.id && a.id == c.id && a.id == d.id;
-      if (same && (a.id == kFloor || a.id == kWall)) {
+      if (same && (a.id == double(kFloor) || a.id == kWall)) {
         v = tr.filtered(a, b, c, d);
       } else if (same &&
                  std::max(std::max(a.albedo, b.albedo), std::max(c.albedo, d.albedo)) -
@@ -1030,13 +1183,17 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
         for (size_t k = 0; k < boxes.size() && k < 32; ++k)
           mask |= uint32_t(boxes[k].contains(i, j) || boxes[k].contains(i + 1, j + 1)) << k;
         const bool with_can = can.contains(i, j) || can.contains(i + 1, j + 1);
-        v = 0;
-        for (const auto& off : pattern)
-          v += tr.value(tr.trace(tr.ray(i + off.x(), j + off.y()), with_can, mask));
-        v *= inv_n;
+        if (batch.pixels == RayBatch::kPixels ||
+            (batch.pixels && (mask != batch.boxes || with_can != batch.with_can)))
+          flush(out);
+        batch.boxes = mask;
+        batch.with_can = with_can;
+        tr.addPixel(pattern, i, j, batch);
+        continue;  // shaded when the batch is cast
       }
       out[i] += float(weight * v);
     }
+    flush(out);
     std::swap(top, bottom);
   }
 }
