@@ -1046,6 +1046,7 @@ Sample sideCorner(const CornerRow& row, int i) {
 // the top row, vb of the bottom one): summed as the pixel loop sums four samples' radiances.
 void addSideMeans(const float* vt, const float* vb, int i, int e, double weight,
                   float* __restrict out) {
+#pragma omp simd  // -O2's cheap cost model leaves it scalar (runtime alias checks)
   for (int q = i; q < e; ++q)
     out[q] += float(weight * (0.25 * (vt[q] + vt[q + 1] + vb[q] + vb[q + 1])));
 }
