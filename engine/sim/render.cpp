@@ -855,9 +855,10 @@ class Tracer {
   // face, nearer than a plane, form a convex set), where its texture coordinates are monotonic
   // (ratios of linear functions of the column): two corners on the same checker square (the same
   // box face) have every corner between them on it. So the row is walked in strides, filling runs
-  // between equal keys and bisecting where the key changes.
+  // between equal keys and bisecting where the key changes. The stride doubles while the key
+  // holds (large checker squares far away) and starts again at kStride where it changed.
   void stretchKeys(int j, int a, int b, uint32_t box, uint64_t* key, float* value) const {
-    constexpr int kStride = 16;
+    constexpr int kStride = 16, kMaxStride = 512;
     const double y = j - 0.5;
     auto at = [&](int i) {
       cornerKey(box ? trace(ray(i - 0.5, y), false, box) : background(i - 0.5, y), i, j, key[i],
@@ -869,9 +870,9 @@ class Tracer {
     };
     if (a >= b) return;
     at(a);
-    int i = a;
+    int i = a, stride = kStride;
     while (i + 1 < b) {
-      const int e = std::min(i + kStride, b - 1);
+      const int e = std::min(i + stride, b - 1);
       const uint64_t k = key[i];
       if (!fills(k)) {  // corner by corner
         at(++i);
@@ -880,7 +881,9 @@ class Tracer {
       at(e);
       // key k holds on [i, m), not at m: m = e + 1 or found in (i, e] by bisection; fill [i, m).
       int hi = e + 1;
+      stride = std::min(2 * stride, kMaxStride);
       if (key[e] != k) {
+        stride = kStride;
         int lo = i;  // key(lo) == k, key(hi) != k
         hi = e;
         while (hi - lo > 1) {
