@@ -394,6 +394,11 @@ struct SideRay {
   return std::abs(turns - down - 0.5) * f.period - f.half_white;
 }
 
+// The key of a corner on the can's side whose print has that albedo (Tracer::canStretch).
+[[gnu::always_inline]] inline uint64_t sideKey(float albedo) {
+  return kSide | uint64_t(std::bit_cast<uint32_t>(albedo)) << 3;
+}
+
 // One row of pixel corners: the full sample where a ray was traced, and every corner's key and
 // plain value (Tracer::cornerKey).
 struct CornerRow {
@@ -415,7 +420,8 @@ struct CornerRow {
 // summed as Tracer::ray sums them): row.t (the distance, -1 where the side is not what the ray
 // meets first among the side, the floor and the wall), h, px, pz, shade, the print's albedo (NaN
 // where only Tracer::sideAlbedo can tell: on a cut, or within 1e-6 rad of a stripe's edge), and
-// the stripe margin where the row reaches the stripe rows (Tracer::sideAlbedo's rule). Branch-free
+// the stripe margin where the row reaches the stripe rows (Tracer::sideAlbedo's rule), and the
+// corners' keys and values as Tracer::canStretch gives a side corner's (sideKey). Branch-free
 // loops, vectorised, compiled for AVX-512, AVX2 and baseline x86-64 (chosen at load time); plain
 // IEEE arithmetic (no contraction), so every version gives trace()'s values.
 [[gnu::target_clones("avx512f", "avx2", "default")]] void sideRow(const RayFrame& frame,
@@ -445,12 +451,21 @@ struct CornerRow {
     A[i] = pieceAlbedo(f, H[i]);
     stripes |= int(onStripes(f, H[i]));
   }
-  if (!stripes) return;  // the margin is only read on the stripe rows
-  double* __restrict M = row.margin.data();
+  if (stripes) {  // the margin is only read on the stripe rows
+    double* __restrict M = row.margin.data();
+#pragma omp simd
+    for (int i = a; i < b; ++i) {
+      M[i] = stripeMargin(f, PX[i], PZ[i]);
+      A[i] = onStripes(f, H[i]) ? stripeAlbedo(M[i]) : A[i];
+    }
+  }
+  uint64_t* __restrict K = row.key.data();
+  float* __restrict V = row.value.data();
 #pragma omp simd
   for (int i = a; i < b; ++i) {
-    M[i] = stripeMargin(f, PX[i], PZ[i]);
-    A[i] = onStripes(f, H[i]) ? stripeAlbedo(M[i]) : A[i];
+    const float albedo = float(A[i]);
+    K[i] = sideKey(albedo);
+    V[i] = albedo * S[i];
   }
 }
 
@@ -801,9 +816,11 @@ class Tracer {
       std::fill(row.t.begin() + a, row.t.begin() + b, -1.0);
     for (int i = a; i < b; ++i) {
       if (T[i] >= 0 && (!hiding || clearOfBoxes(o_ + T[i] * ray(i - 0.5, y), hiding))) {
-        const float albedo = float(A[i] == A[i] ? A[i] : sideAlbedo(H[i], M[i], PX[i], PZ[i]));
-        row.key[i] = kSide | uint64_t(std::bit_cast<uint32_t>(albedo)) << 3;
-        row.value[i] = albedo * S[i];
+        if (A[i] != A[i]) {  // sideRow's key and value hold unless the albedo was left to us
+          const float albedo = float(sideAlbedo(H[i], M[i], PX[i], PZ[i]));
+          row.key[i] = sideKey(albedo);
+          row.value[i] = albedo * S[i];
+        }
         continue;
       }
       row.full[i] = trace(ray(i - 0.5, y), true, boxes);
