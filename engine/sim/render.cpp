@@ -1072,7 +1072,7 @@ void addSideMeans(const float* vt, const float* vb, int i, int e, double weight,
 }
 
 // The first e' >= e where corner e' + 1 of the top or bottom row (keys kt, kb, corners 0..W) has
-// not the key k, or W.
+// not the key k, or W (kt = kb: of one row).
 inline int runEnd(const uint64_t* kt, const uint64_t* kb, int e, int W, uint64_t k) {
 #if defined(__SSE2__)
   const __m128i kk = _mm_set1_epi64x(int64_t(k));  // four corners at a time
@@ -1110,7 +1110,9 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
       if (bit >> 32) tr.canColumns(j, a, b);
       a = std::max(a, 0);
       b = std::min(b, W);
-      for (int i = a; i <= b; ++i) row.what[i] |= bit;
+      uint64_t* __restrict what = row.what.data();
+#pragma omp simd
+      for (int i = a; i <= b; ++i) what[i] |= bit;
       if (a <= b) row.lo = std::min(row.lo, a), row.hi = std::max(row.hi, b);
     };
     mark(can, uint64_t(1) << 32);
@@ -1124,7 +1126,7 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
       else if (a < row.lo)
         b = row.lo;
       else
-        while (b <= row.hi && row.what[b] == what) ++b;
+        b = runEnd(row.what.data(), row.what.data(), a, row.hi, what) + 1;
       if (std::popcount(what) <= 1 && !(what >> 32)) {
         tr.stretchKeys(j, a, b, uint32_t(what), row.key.data(), row.value.data());
       } else if (what >> 32) {
