@@ -251,7 +251,7 @@ struct RayFrame {
   double inv_period = 1, period = 1, half_white = 0;  // V3 stripes (angle)
   double stripes_from = 0, stripes_to = 0;            // h of the stripe rows
   // The print's albedo off the stripes: piece[k] between cut[k] and cut[k + 1] (NaN on the stripe
-  // rows; unused cuts +inf).
+  // rows; cuts ascending, unused ones +inf).
   std::array<double, 12> cut{};
   std::array<double, 11> piece{};
 };
@@ -370,11 +370,16 @@ struct SideRay {
 // The print's albedo at height h strictly between two cuts (NaN on a cut, on the stripe rows and
 // off the can).
 [[gnu::always_inline]] inline double pieceAlbedo(const RayFrame& f, double h) {
-  double albedo = kNaN;
+  // The cuts ascend, so h is above cut[0..c) and no other: the piece below h is piece[c - 1],
+  // strictly between its cuts unless h is on cut[c] (the next one).
+  double albedo = kNaN, next = f.cut[0];
 #pragma GCC unroll 11
-  for (size_t k = 0; k < f.piece.size(); ++k)
-    albedo = (h > f.cut[k]) & (h < f.cut[k + 1]) ? f.piece[k] : albedo;
-  return albedo;
+  for (size_t k = 0; k < f.piece.size(); ++k) {
+    const bool above = h > f.cut[k];
+    albedo = above ? f.piece[k] : albedo;
+    next = above ? f.cut[k + 1] : next;
+  }
+  return h < next ? albedo : kNaN;
 }
 // Whether height h is on the stripe rows of V3 (as targetAlbedo's).
 [[gnu::always_inline]] inline bool onStripes(const RayFrame& f, double h) {
