@@ -5,6 +5,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #if defined(__SSE2__)
@@ -1260,25 +1261,27 @@ constexpr uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
 // One row of the 8-bit frame with noise: pixels 4k .. 4k + 3 take the four 16-bit fields of the
 // stream's draw k (low bits first) as indices into `table` (sigma x the Gaussian table); the
 // stream advances by the row's ceil(n / 4) draws. The draws are independent (draw k uses
-// state + (k + 1) kGolden), so the loop vectorises; cloned for AVX-512, AVX2 and baseline x86-64,
-// the same integer and float operations in each.
+// state + (k + 1) kGolden): a block of them is one vector loop, and read as 16-bit words (x86 is
+// little-endian) they are the pixels' indices in order, so the pixels are a second, contiguous
+// vector loop. Cloned for AVX-512, AVX2 and baseline x86-64, the same integer and float
+// operations in each.
 [[gnu::target_clones("avx512f", "avx2", "default")]] void noisyRow(const float* __restrict in,
                                                                    const float* __restrict table,
                                                                    int n, uint64_t& state,
                                                                    uint8_t* __restrict out) {
+  static_assert(std::endian::native == std::endian::little);
+  constexpr int kBlock = 256;  // draws
   const uint64_t s0 = state;
-#pragma omp simd
-  for (int k = 0; k < n / 4; ++k) {
-    const uint64_t bits = splitmix(s0 + uint64_t(k + 1) * kGolden);
-#pragma GCC unroll 4
-    for (int f = 0; f < 4; ++f)
-      out[4 * k + f] = quantise(in[4 * k + f] + table[int(bits >> (16 * f)) & 0xffff]);
-  }
   const int draws = (n + 3) / 4;
-  if (n % 4) {  // the last, partial draw
-    const uint64_t bits = splitmix(s0 + uint64_t(draws) * kGolden);
-    for (int q = n / 4 * 4; q < n; ++q)
-      out[q] = quantise(in[q] + table[(bits >> (16 * (q % 4))) & 0xffff]);
+  for (int c = 0; c < draws; c += kBlock) {
+    uint64_t bits[kBlock];
+    uint16_t index[4 * kBlock];
+    const int m = std::min(kBlock, draws - c), p0 = 4 * c, np = std::min(4 * m, n - p0);
+#pragma omp simd
+    for (int k = 0; k < m; ++k) bits[k] = splitmix(s0 + uint64_t(c + k + 1) * kGolden);
+    std::memcpy(index, bits, sizeof(uint64_t) * size_t(m));
+#pragma omp simd
+    for (int p = 0; p < np; ++p) out[p0 + p] = quantise(in[p0 + p] + table[index[p]]);
   }
   state = s0 + uint64_t(draws) * kGolden;
 }
