@@ -293,10 +293,12 @@ struct PlaneHit {
   return radiance * (1 + contrast * squareWave(s) * squareWave(u));
 }
 
-// A box as plain doubles: its faces relative to the camera (min - o, max - o per axis) and the
-// radiance of each face (-x, +x, -y, +y, -z, +z).
+// A box as plain doubles: its faces relative to the camera (min - o, max - o per axis), where a
+// ray parallel to a pair of faces enters their slab (-inf with the camera between them, +inf
+// outside: it never does), and the radiance of each face (-x, +x, -y, +y, -z, +z).
 struct BoxFrame {
   double lx = 0, ly = 0, lz = 0, hx = 0, hy = 0, hz = 0;  // scalars: loops over rays vectorise
+  double px = 0, py = 0, pz = 0;
   double r0 = 0, r1 = 0, r2 = 0, r3 = 0, r4 = 0, r5 = 0;
   // The radiance of face f.
   [[gnu::always_inline]] double rad(double f) const {
@@ -309,25 +311,24 @@ struct BoxHit {
   double t, face;
 };
 // One slab of the box test: the ray's distances to the planes lo and hi of axis a (inv: the
-// inverse of its direction's component there) narrow the stretch [enter, exit] of the ray inside
-// the slabs so far; face: the one it enters through.
-[[gnu::always_inline]] inline void slab(double lo, double hi, double inv, int a, double& enter,
-                                        double& exit, double& face) {
+// inverse of its direction's component there; par: where it enters if parallel to them) narrow
+// the stretch [enter, exit] of the ray inside the slabs so far; face: the one it enters through.
+[[gnu::always_inline]] inline void slab(double lo, double hi, double par, double inv, int a,
+                                        double& enter, double& exit, double& face) {
   const double t0 = lo * inv, t1 = hi * inv;
-  const bool flip = t0 > t1;  // entering through the max face (+axis normal)
-  const double tn = flip ? t1 : t0, tx = flip ? t0 : t1;
+  const bool flip = t0 > t1;                      // entering through the max face (+axis normal)
+  const bool parallel = !(std::abs(inv) < kInf);  // the direction's component is +-0
+  const double tn = parallel ? par : flip ? t1 : t0, tx = parallel ? -par : flip ? t0 : t1;
   face = tn > enter ? (flip ? 2 * a + 1.0 : 2 * a + 0.0) : face;
   enter = tn > enter ? tn : enter;
   exit = tx < exit ? tx : exit;
 }
-// The box test of a ray (ix, iy, iz: its direction's componentwise inverse). A ray parallel to a
-// pair of faces gets infinite (or NaN, on a face's plane) slab distances, which leave the stretch
-// as the slab test wants: outside the slab it misses, inside it the slab does not bound it.
+// The box test of a ray (ix, iy, iz: its direction's componentwise inverse).
 [[gnu::always_inline]] inline BoxHit boxEntry(const BoxFrame& b, double ix, double iy, double iz) {
   double enter = 0, exit = kInf, face = -1;
-  slab(b.lx, b.hx, ix, 0, enter, exit, face);
-  slab(b.ly, b.hy, iy, 1, enter, exit, face);
-  slab(b.lz, b.hz, iz, 2, enter, exit, face);
+  slab(b.lx, b.hx, b.px, ix, 0, enter, exit, face);
+  slab(b.ly, b.hy, b.py, iy, 1, enter, exit, face);
+  slab(b.lz, b.hz, b.pz, iz, 2, enter, exit, face);
   const double t = face >= 0 ? enter : kInf;  // two selects: (a & b) ? : does not vectorise
   return {enter > exit ? kInf : t, face};
 }
@@ -638,6 +639,9 @@ class Tracer {
       const Eigen::Vector3d lo = sc.boxes[k].min_w - o_, hi = sc.boxes[k].max_w - o_;
       bf.lx = lo.x(), bf.ly = lo.y(), bf.lz = lo.z(), bf.hx = hi.x(), bf.hy = hi.y(),
       bf.hz = hi.z();
+      auto parallel = [](double l, double h) { return l > 0 || h < 0 ? kInf : -kInf; };
+      bf.px = parallel(bf.lx, bf.hx), bf.py = parallel(bf.ly, bf.hy),
+      bf.pz = parallel(bf.lz, bf.hz);
       const float albedo = float(sc.boxes[k].albedo);
       bf.r0 = albedo * shades[0], bf.r1 = albedo * shades[1], bf.r2 = albedo * shades[2];
       bf.r3 = albedo * shades[3], bf.r4 = albedo * shades[4], bf.r5 = albedo * shades[5];
