@@ -858,7 +858,7 @@ class Tracer {
     constexpr uint64_t m29 = (uint64_t(1) << 29) - 1;
     key = (uint64_t(1) << 63) | (uint64_t(i) << 1) | uint64_t(j & 1);
     value = 0;
-    if (q.id == double(kSky) || q.id == double(kCap) ||
+    if (q.id == kSky || q.id == kCap ||
         q.id == kBox) {  // flat shaded: sky, lid, a box face
       key = (uint64_t(std::max(q.face, 0)) << 3) | q.id;
       value = q.radiance;
@@ -872,7 +872,7 @@ class Tracer {
     ct -= double(ct) > q.t;
     key = uint64_t(q.id) | (uint64_t(cs) & m29) << 3 | (uint64_t(ct) & m29) << 32;
     // squareWave(s) * squareWave(t): +1 when floor(s) and floor(t) have the same parity.
-    const float c = float(q.id == double(kFloor) ? sc_.floor.contrast : sc_.wall.look.contrast);
+    const float c = float(q.id == kFloor ? sc_.floor.contrast : sc_.wall.look.contrast);
     value = q.radiance * (1 + (((cs ^ ct) & 1) ? -c : c));
   }
 
@@ -978,7 +978,7 @@ class Tracer {
 
   // Radiance of a textured plane box-filtered over the texture-space bounds of four samples.
   double filtered(const Sample& a, const Sample& b, const Sample& c, const Sample& d) const {
-    const double contrast = a.id == double(kFloor) ? sc_.floor.contrast : sc_.wall.look.contrast;
+    const double contrast = a.id == kFloor ? sc_.floor.contrast : sc_.wall.look.contrast;
     if (contrast == 0) return a.radiance;
     // Texture-space bounds of the pixel's footprint (branch-free min / max).
     const double s0 = std::min(std::min(a.s, b.s), std::min(c.s, d.s));
@@ -1201,7 +1201,7 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
              &d = corner(bottom, i + 1, j + 1);
       double v;
       const bool same = a.id == b.id && a.id == c.id && a.id == d.id;
-      if (same && (a.id == double(kFloor) || a.id == kWall)) {
+      if (same && (a.id == kFloor || a.id == kWall)) {
         v = tr.filtered(a, b, c, d);
       } else if (same &&
                  std::max(std::max(a.albedo, b.albedo), std::max(c.albedo, d.albedo)) -
