@@ -35,6 +35,17 @@ int ssdTopLeft(const cv::Mat& bin, int x, int y) {
 int ssdBottomRight(const cv::Mat& bin, int x, int y) {
   return ssdCorner(bin, x, y, false);
 }
+// The best (least SSD) top-left or bottom-right corner in [x0, x1] x [y0, y1] (kept 2 px inside
+// the image): {x, y, SSD}, x = -1 if the window is empty.
+std::array<int, 3> bestCorner(const cv::Mat& bin, int x0, int x1, int y0, int y1, bool top_left) {
+  int bs = 1 << 20, bx = -1, by = -1;
+  for (int y = std::max(2, y0); y <= std::min(bin.rows - 3, y1); ++y)
+    for (int x = std::max(2, x0); x <= std::min(bin.cols - 3, x1); ++x) {
+      const int s = top_left ? ssdTopLeft(bin, x, y) : ssdBottomRight(bin, x, y);
+      if (s < bs) bs = s, bx = x, by = y;
+    }
+  return {bx, by, bs};
+}
 
 // Least-squares line u = a + b v through points; one pass of outlier rejection.
 bool fitLine(const std::vector<cv::Point2d>& pts, double* a, double* b) {
@@ -742,17 +753,10 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
       continue;
     reach(Stage::Sides);
     // SSD (3.1) around the scanned corner, then the thesis's code check from the corner.
-    auto best = [&](int x0, int x1, int y0, int y1, bool tl) {
-      int bs = 1 << 20, bx = -1, by = -1;
-      for (int y = std::max(2, y0); y <= std::min(H - 3, y1); ++y)
-        for (int x = std::max(2, x0); x <= std::min(W - 3, x1); ++x) {
-          const int s = tl ? ssdTopLeft(bin_, x, y) : ssdBottomRight(bin_, x, y);
-          if (s < bs) bs = s, bx = x, by = y;
-        }
-      return std::array<int, 3>{bx, by, bs};
-    };
-    const auto t = best(L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
-    const auto b = best(R.x - r, R.x + step + r - 1, R.edges[5] - 1 - r, R.edges[5] - 1 + r, false);
+    const auto t =
+        bestCorner(bin_, L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
+    const auto b = bestCorner(bin_, R.x - r, R.x + step + r - 1, R.edges[5] - 1 - r,
+                              R.edges[5] - 1 + r, false);
     auto codeFrom = [&](int x, int y, bool down) {
       // Reads the runs from (x, y) along the column, down or up, and tests the ratio.
       if (x < 0 || x >= W) return -1;
@@ -862,7 +866,7 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
 void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   const auto clusters = clusterHits(hits, 0, 1);
   const int r = cfg_.ssd_search, step = std::max(1, cfg_.scan_step);
-  const int W = bin_.cols, H = bin_.rows;
+  const int H = bin_.rows;
   const TargetFamily& fam = cfg_.family;
   double best_err = cfg_.near_aspect_tolerance;
   Box best_box;
@@ -888,18 +892,10 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
       possible |= aspectPossible(L.edges, L.x, R.edges, R.x, 1, ts.nearAspect(),
                                  cfg_.near_aspect_tolerance);
     if (!possible || R.x - L.x + 2 * (step + r) < min_near_width) continue;
-    auto search = [&](int x0, int x1, int y0, int y1, bool tl) {
-      int bs = 1 << 20, bx = -1, by = -1;
-      for (int y = std::max(2, y0); y <= std::min(H - 3, y1); ++y)
-        for (int x = std::max(2, x0); x <= std::min(W - 3, x1); ++x) {
-          const int s = tl ? ssdTopLeft(bin_, x, y) : ssdBottomRight(bin_, x, y);
-          if (s < bs) bs = s, bx = x, by = y;
-        }
-      return std::array<int, 3>{bx, by, bs};
-    };
-    const auto t = search(L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
-    const auto b =
-        search(R.x - r, R.x + step + r - 1, R.edges[1] - 1 - r, R.edges[1] - 1 + r, false);
+    const auto t =
+        bestCorner(bin_, L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
+    const auto b = bestCorner(bin_, R.x - r, R.x + step + r - 1, R.edges[1] - 1 - r,
+                              R.edges[1] - 1 + r, false);
     if (t[0] < 0 || b[0] < 0 || t[2] > cfg_.near_ssd_max || b[2] > cfg_.near_ssd_max) continue;
     const int uL = t[0], uR = b[0], vT = t[1], vB = b[1];
     const int w = uR - uL + 1, h = vB - vT + 1;
