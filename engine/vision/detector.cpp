@@ -551,6 +551,12 @@ bool fitCurve(const std::vector<std::array<double, 3>>& pts, bool three, double 
 // the band's top (bottom) edge measured in columns (its step between the local black and white
 // levels of the same column) and extrapolated to the silhouette along the ellipse the circle
 // projects to; each corner is the intersection of the two.
+void Detector::setFound(const Box& box, Features& f) {
+  f.found = true;
+  f.tl = box.tl, f.br = box.br, f.tr = box.tr, f.bl = box.bl;
+  f.has_tr = box.has_tr, f.has_bl = box.has_bl;
+}
+
 bool Detector::refineBox(Box& box) const {
   const cv::Mat& g = grey_;
   const int W = g.cols, H = g.rows;
@@ -848,13 +854,7 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     box.bl = {double(tls[bi].x), double(Lr.edges[5] - 1)};
     box.has_tr = box.has_bl = true;
   }
-  f.found = true;
-  f.tl = box.tl;
-  f.br = box.br;
-  f.tr = box.tr;
-  f.bl = box.bl;
-  f.has_tr = box.has_tr;
-  f.has_bl = box.has_bl;
+  setFound(box, f);
   f.id = cfg_.family.targets[tls[bi].fam].id;
   f.aspect_error = best_err;
   const double code_err = std::max(L.error, Rh.error);
@@ -1017,13 +1017,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     box.has_tr = box.has_bl = true;
   }
   Features f;
-  f.found = true;
-  f.tl = box.tl;
-  f.br = box.br;
-  f.tr = box.tr;
-  f.bl = box.bl;
-  f.has_tr = box.has_tr;
-  f.has_bl = box.has_bl;
+  setFound(box, f);
   f.id = fam.targets[best_fam].id;
   f.aspect_error = best_err;
   f.confidence = std::clamp(1 - best_err / cfg_.near_aspect_tolerance, 0.0, 1.0);

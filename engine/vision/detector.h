@@ -144,6 +144,8 @@ class Detector {
   void findFar(const std::vector<ColumnHit>& hits, Detection& out);
   void findNear(const std::vector<ColumnHit>& hits, Detection& out);
   bool refineBox(Box& box) const;
+  // f found, with the box's corners.
+  static void setFound(const Box& box, Features& f);
   // The silhouette at column x0 (dir -1 left, +1 right) is one straight side; the middle band
   // is read at mid_margin of its height (its solid margin, clear of the stripes).
   bool straightSide(const int* edges, int nbands, int x0, int dir, double mid_margin) const;
