@@ -478,7 +478,7 @@ struct CornerRow {
 
 // The supersamples of edge pixels cast together: up to kPixels pixels of a row that test the
 // same boxes (and the can, or not), their rays (the pixel pattern's, in its order), what each ray
-// meets first and its point-sampled radiance (Tracer::value of Tracer::trace).
+// meets first and its point-sampled radiance (the planes' checker texture at the hit).
 struct RayBatch {
   static constexpr int kPixels = 16;
   int pixels = 0, rays = 0;
@@ -497,7 +497,7 @@ struct RayBatch {
   }
 };
 
-// What the rays of batch b see (Tracer::trace's tests in the same order, then Tracer::value), the
+// What the rays of batch b see (Tracer::trace's tests in the same order) and their radiance, the
 // camera inside the can or not: branch-free loops over the rays, vectorised and cloned as sideRow
 // is. Side rays whose albedo only Tracer::sideAlbedo can tell get NaN albedo and value.
 [[gnu::target_clones("avx512f", "avx2", "default")]] void castBatch(const RayFrame& frame,
@@ -595,38 +595,62 @@ class Tracer {
     auto lambert = [&](const Eigen::Vector3d& n) {
       return float(sc.light.ambient + sc.light.diffuse * std::max(0.0, n.dot(l)));
     };
-    floor_shade_ = lambert({0, -1, 0});
-    floor_rad_ = float(sc.floor.albedo) * floor_shade_;
-    cap_shade_ = floor_shade_;
-    // Target frame: rotation about y by the yaw.
-    cyaw_ = std::cos(sc.placement.yaw);
-    syaw_ = std::sin(sc.placement.yaw);
+    RayFrame& f = frame_;
+    f.ox = o_.x(), f.oy = o_.y(), f.oz = o_.z();
+    // Floor and wall.
+    cap_shade_ = lambert({0, -1, 0});  // the lid faces up, as the floor
+    f.floor_rad = float(sc.floor.albedo) * cap_shade_;
+    f.floor_num = o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf;
+    f.inv_floor_tile = 1.0 / sc.floor.tile, f.floor_contrast = sc.floor.contrast;
+    Eigen::Vector3d wall_n = Eigen::Vector3d::Zero();
+    double wall_side = 0;
+    float wall_shade = 1;
+    if (sc.wall.enabled) {
+      wall_n = sc.wall.normal_w.normalized();
+      wall_side = wall_n.dot(o_ - sc.wall.point_w);
+      wall_shade = lambert(wall_n);
+    }
+    f.wall_nx = wall_n.x(), f.wall_ny = wall_n.y(), f.wall_nz = wall_n.z();
+    f.wall_side = wall_side > 0 ? wall_side : kInf;
+    f.wall_tx = wall_n.z(), f.wall_tz = -wall_n.x();
+    f.wall_rad = float(sc.wall.look.albedo) * wall_shade;
+    f.inv_wall_tile = 1.0 / sc.wall.look.tile, f.wall_contrast = sc.wall.look.contrast;
+    f.cap_rad = float(sc.cap_albedo) * cap_shade_, f.sky_rad = float(sc.background_albedo);
+    // The can, in its frame {T}: rotation about y by the yaw.
+    f.cyaw = std::cos(sc.placement.yaw);
+    f.syaw = std::sin(sc.placement.yaw);
     const Eigen::Vector3d rel = o_ - sc.placement.center_w;
-    ot_ = {cyaw_ * rel.x() - syaw_ * rel.z(), rel.y(), syaw_ * rel.x() + cyaw_ * rel.z()};
-    radius_ = spec_.radius();
-    half_h_ = 0.5 * spec_.patternHeight();
-    can_top_ = -half_h_ - spec_.pattern_top;  // y in {T}
-    can_bottom_ = can_top_ + spec_.can_height;
-    cc_ = ot_.x() * ot_.x() + ot_.z() * ot_.z() - radius_ * radius_;
-    inside_can_ = cc_ <= 0 && ot_.y() >= can_top_ && ot_.y() <= can_bottom_;
-    stripe_top_ = spec_.bandTop(2) + spec_.stripe_margin - 1e-9;
-    stripe_bottom_ = spec_.bandBottom(2) - spec_.stripe_margin + 1e-9;
-    // The heights where the print's albedo changes (as targetAlbedoBox cuts), and the albedo
-    // between them off the stripes (NaN on the stripe rows).
+    f.otx = f.cyaw * rel.x() - f.syaw * rel.z(), f.oty = rel.y();
+    f.otz = f.syaw * rel.x() + f.cyaw * rel.z();
+    const double radius = spec_.radius();
+    f.radius2 = radius * radius, f.inv_radius = 1 / radius;
+    f.half_h = 0.5 * spec_.patternHeight();
+    f.top = -f.half_h - spec_.pattern_top;  // y in {T}
+    f.bottom = f.top + spec_.can_height;
+    f.cc = f.otx * f.otx + f.otz * f.otz - radius * radius;
+    inside_can_ = f.cc <= 0 && f.oty >= f.top && f.oty <= f.bottom;
+    f.ambient = sc.light.ambient, f.diffuse = sc.light.diffuse, f.lx = l.x(), f.lz = l.z();
+    // The print: the stripes, and the heights where its albedo changes (as targetAlbedoBox cuts)
+    // with the albedo between them off the stripes (NaN on the stripe rows).
+    f.period = 2 * std::numbers::pi / spec_.stripe_count;  // as inStripe
+    f.inv_period = 1 / f.period;
+    f.half_white = 0.5 * spec_.stripe_white_fraction * f.period;
+    f.stripes_from = spec_.bandTop(2) + spec_.stripe_margin;  // as targetAlbedo's stripe rows
+    f.stripes_to = spec_.bandBottom(2) - spec_.stripe_margin;
+    const double stripe_top = f.stripes_from - 1e-9, stripe_bottom = f.stripes_to + 1e-9;
     cuts_ = albedoBreakpoints(spec_);
     h_cuts_.assign(cuts_.begin(), cuts_.end());
     h_cuts_.erase(std::unique(h_cuts_.begin(), h_cuts_.end()), h_cuts_.end());
     for (size_t k = 0; k + 1 < h_cuts_.size(); ++k) {
       const double mid = 0.5 * (h_cuts_[k] + h_cuts_[k + 1]);
       h_albedo_.push_back(
-          mid >= stripe_top_ && mid <= stripe_bottom_ ? kNaN : targetAlbedo(spec_, mid, 0.0));
+          mid >= stripe_top && mid <= stripe_bottom ? kNaN : targetAlbedo(spec_, mid, 0.0));
     }
-    if (sc.wall.enabled) {
-      wall_n_ = sc.wall.normal_w.normalized();
-      wall_side_ = wall_n_.dot(o_ - sc.wall.point_w);
-      wall_shade_ = lambert(wall_n_);
-    }
-    wall_rad_ = float(sc.wall.look.albedo) * wall_shade_;
+    f.cut.fill(kInf);
+    f.piece.fill(kNaN);
+    for (size_t k = 0; k < h_cuts_.size() && k < f.cut.size(); ++k) f.cut[k] = h_cuts_[k];
+    for (size_t k = 0; k < h_albedo_.size() && k < f.piece.size(); ++k) f.piece[k] = h_albedo_[k];
+    // The boxes.
     for (size_t k = 0; k < sc.boxes.size(); ++k) {
       std::array<float, 6> shades;  // faces -x, +x, -y, +y, -z, +z
       for (int a = 0; a < 3; ++a)
@@ -649,14 +673,13 @@ class Tracer {
     // Image regions where the can and the boxes may appear.
     const Pose cMw = wMc.inverse();
     const Eigen::Vector3d& c = sc.placement.center_w;
-    can_range_ = projectBox({c.x() - radius_, c.y() + can_top_, c.z() - radius_},
-                            {c.x() + radius_, c.y() + can_bottom_, c.z() + radius_}, cMw, cam);
+    const Eigen::Vector3d can_lo(c.x() - radius, c.y() + f.top, c.z() - radius);
+    const Eigen::Vector3d can_hi(c.x() + radius, c.y() + f.bottom, c.z() + radius);
+    can_range_ = projectBox(can_lo, can_hi, cMw, cam);
     for (const auto& b : sc.boxes) box_ranges_.push_back(projectBox(b.min_w, b.max_w, cMw, cam));
     // The boxes that may stand between the camera and the can's side: not those with the camera
     // and the can's whole bounding box beyond one of their faces (a table the can stands on,
     // seen from above, and its legs).
-    const Eigen::Vector3d can_lo(c.x() - radius_, c.y() + can_top_, c.z() - radius_);
-    const Eigen::Vector3d can_hi(c.x() + radius_, c.y() + can_bottom_, c.z() + radius_);
     for (size_t k = 0; k < sc.boxes.size() && k < 32; ++k) {
       const BoxSpec& bx = sc.boxes[k];
       bool apart = false;
@@ -665,32 +688,6 @@ class Tracer {
                 (o_[a] > bx.max_w[a] && can_lo[a] >= bx.max_w[a]);
       if (!apart) side_boxes_ |= uint32_t(1) << k;
     }
-    RayFrame& f = frame_;
-    f.ox = o_.x(), f.oy = o_.y(), f.oz = o_.z();
-    f.wall_tx = wall_n_.z(), f.wall_tz = -wall_n_.x();
-    f.inv_floor_tile = 1.0 / sc.floor.tile, f.inv_wall_tile = 1.0 / sc.wall.look.tile;
-    f.floor_contrast = sc.floor.contrast, f.wall_contrast = sc.wall.look.contrast;
-    f.floor_rad = floor_rad_, f.wall_rad = wall_rad_;
-    f.cap_rad = float(sc.cap_albedo) * cap_shade_, f.sky_rad = float(sc.background_albedo);
-    f.radius2 = radius_ * radius_;
-    f.cyaw = cyaw_;
-    f.syaw = syaw_;
-    f.otx = ot_.x(), f.oty = ot_.y(), f.otz = ot_.z();
-    f.cc = cc_;
-    f.half_h = half_h_, f.top = can_top_, f.bottom = can_bottom_, f.inv_radius = 1 / radius_;
-    f.ambient = sc.light.ambient, f.diffuse = sc.light.diffuse, f.lx = l.x(), f.lz = l.z();
-    f.period = 2 * std::numbers::pi / spec_.stripe_count;  // as inStripe
-    f.inv_period = 1 / f.period;
-    f.half_white = 0.5 * spec_.stripe_white_fraction * f.period;
-    f.stripes_from = spec_.bandTop(2) + spec_.stripe_margin;  // as targetAlbedo's stripe rows
-    f.stripes_to = spec_.bandBottom(2) - spec_.stripe_margin;
-    f.floor_num = o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf;
-    f.wall_nx = wall_n_.x(), f.wall_ny = wall_n_.y(), f.wall_nz = wall_n_.z();
-    f.wall_side = wall_side_ > 0 ? wall_side_ : kInf;
-    f.cut.fill(kInf);
-    f.piece.fill(kNaN);
-    for (size_t k = 0; k < h_cuts_.size() && k < f.cut.size(); ++k) f.cut[k] = h_cuts_[k];
-    for (size_t k = 0; k < h_albedo_.size() && k < f.piece.size(); ++k) f.piece[k] = h_albedo_[k];
   }
 
   Eigen::Vector3d ray(double x, double y) const { return base_ + x * dx_ + y * dy_; }
@@ -699,14 +696,15 @@ class Tracer {
   // margin) whose rays meet its infinite cylinder: the discriminant of canHit is a quadratic in
   // the column, b(x)^2 - cc a(x) = A x^2 + B x + C; left as is unless A < 0 and it has roots.
   void canColumns(int j, int& a, int& b) const {
-    if (!(cc_ > 0) || a > b) return;
+    const RayFrame& f = frame_;
+    if (!(f.cc > 0) || a > b) return;
     const Eigen::Vector3d r0 = base_ + (j - 0.5) * dy_;  // ray(x, j - 0.5) = r0 + x dx
-    const double p0 = cyaw_ * r0.x() - syaw_ * r0.z(), p1 = cyaw_ * dx_.x() - syaw_ * dx_.z();
-    const double q0 = syaw_ * r0.x() + cyaw_ * r0.z(), q1 = syaw_ * dx_.x() + cyaw_ * dx_.z();
-    const double b0 = ot_.x() * p0 + ot_.z() * q0, b1 = ot_.x() * p1 + ot_.z() * q1;
-    const double A = b1 * b1 - cc_ * (p1 * p1 + q1 * q1);
-    const double B = 2 * (b0 * b1 - cc_ * (p0 * p1 + q0 * q1));
-    const double C = b0 * b0 - cc_ * (p0 * p0 + q0 * q0);
+    const double p0 = f.cyaw * r0.x() - f.syaw * r0.z(), p1 = f.cyaw * dx_.x() - f.syaw * dx_.z();
+    const double q0 = f.syaw * r0.x() + f.cyaw * r0.z(), q1 = f.syaw * dx_.x() + f.cyaw * dx_.z();
+    const double b0 = f.otx * p0 + f.otz * q0, b1 = f.otx * p1 + f.otz * q1;
+    const double A = b1 * b1 - f.cc * (p1 * p1 + q1 * q1);
+    const double B = 2 * (b0 * b1 - f.cc * (p0 * p1 + q0 * q1));
+    const double C = b0 * b0 - f.cc * (p0 * p0 + q0 * q0);
     const double D = B * B - 4 * A * C;
     if (!(A < 0) || !(D >= 0)) return;
     const double r = std::sqrt(D), x0 = (-B + r) / (2 * A), x1 = (-B - r) / (2 * A);  // x0 <= x1
@@ -761,11 +759,11 @@ class Tracer {
     s.id = uint8_t(p.id);
     if (p.id == kFloor) {
       s.albedo = float(sc_.floor.albedo);
-      s.radiance = floor_rad_;
+      s.radiance = frame_.floor_rad;
       floorCoords(frame_, p.t, dX, dZ, s.s, s.t);
     } else if (p.id == kWall) {
       s.albedo = float(sc_.wall.look.albedo);
-      s.radiance = wall_rad_;
+      s.radiance = frame_.wall_rad;
       wallCoords(frame_, p.t, dX, dY, dZ, s.s, s.t);
     } else {
       s.albedo = s.radiance = frame_.sky_rad;
@@ -820,7 +818,7 @@ class Tracer {
     const double *H = row.h.data(), *M = row.margin.data(), *PX = row.px.data(),
                  *PZ = row.pz.data(), *T = row.t.data(), *A = row.albedo.data();
     const float* S = row.shade.data();
-    if (!inside_can_ && cc_ > 0)
+    if (!inside_can_ && frame_.cc > 0)
       sideRow(frame_, base_.data(), dx_.data(), dy_.data(), y, a, b, row);
     else
       std::fill(row.t.begin() + a, row.t.begin() + b, -1.0);
@@ -858,8 +856,7 @@ class Tracer {
     constexpr uint64_t m29 = (uint64_t(1) << 29) - 1;
     key = (uint64_t(1) << 63) | (uint64_t(i) << 1) | uint64_t(j & 1);
     value = 0;
-    if (q.id == kSky || q.id == kCap ||
-        q.id == kBox) {  // flat shaded: sky, lid, a box face
+    if (q.id == kSky || q.id == kCap || q.id == kBox) {  // flat shaded: sky, lid, a box face
       key = (uint64_t(std::max(q.face, 0)) << 3) | q.id;
       value = q.radiance;
       return;
@@ -964,18 +961,6 @@ class Tracer {
            (a.shade + b.shade + c.shade + d.shade);
   }
 
-  // Point-sampled radiance.
-  double value(const Sample& s) const {
-    switch (s.id) {
-      case kFloor:
-        return checker(s.radiance, sc_.floor.contrast, s.s, s.t);
-      case kWall:
-        return checker(s.radiance, sc_.wall.look.contrast, s.s, s.t);
-      default:
-        return s.radiance;
-    }
-  }
-
   // Radiance of a textured plane box-filtered over the texture-space bounds of four samples.
   double filtered(const Sample& a, const Sample& b, const Sample& c, const Sample& d) const {
     const double contrast = a.id == kFloor ? sc_.floor.contrast : sc_.wall.look.contrast;
@@ -1000,19 +985,19 @@ class Tracer {
 
   // The can: side (outside only) and top lid. Fills s and returns true when nearer than best.
   bool canHit(const Eigen::Vector3d& d, double best, Sample& s) const {
-    if (cc_ > 0) {
+    if (frame_.cc > 0) {
       const SideRay r = sideRay(frame_, d.x(), d.y(), d.z());
       if (!r.meets || r.t >= best) return false;
       if (onSide(frame_, r.y)) {
         s.id = kSide;
-        s.s = r.y + half_h_;  // h: down from the top of V1
-        s.Ts = r.px;          // plan position in {T}, for phi (target_spec.h) when needed
+        s.s = r.y + frame_.half_h;  // h: down from the top of V1
+        s.Ts = r.px;                // plan position in {T}, for phi (target_spec.h) when needed
         s.Tt = r.pz;
         s.albedo = float(sideAlbedo(s.s, stripeMargin(frame_, r.px, r.pz), r.px, r.pz));
         s.shade = sideShade(frame_, r.px, r.pz);
         return true;
       }
-      if (r.y > can_top_) return false;  // enters below the lid level: under the can or past it
+      if (r.y > frame_.top) return false;  // enters below the lid level: under the can or past it
     }
     if (!(lidHit(frame_, d.x(), d.y(), d.z()) < best)) return false;
     s.id = kCap;
@@ -1024,17 +1009,12 @@ class Tracer {
   const RenderScene& sc_;
   const TargetSpec& spec_;
   Eigen::Vector3d o_, dx_, dy_, base_;
-  Eigen::Vector3d ot_;  // camera centre in {T}
-  double cyaw_ = 1, syaw_ = 0, radius_ = 0, half_h_ = 0, can_top_ = 0, can_bottom_ = 0, cc_ = 0;
-  double stripe_top_ = 0, stripe_bottom_ = 0;
   RayFrame frame_;
   uint32_t side_boxes_ = 0;        // boxes that may hide part of the can's side (canStretch)
   std::array<double, 12> cuts_{};  // albedoBreakpoints
   std::vector<double> h_cuts_, h_albedo_;  // the print's cuts and pieces (plainBox, frame_)
   bool inside_can_ = false;
-  Eigen::Vector3d wall_n_ = Eigen::Vector3d::Zero();
-  double wall_side_ = 0;
-  float floor_shade_ = 1, cap_shade_ = 1, wall_shade_ = 1, floor_rad_ = 0, wall_rad_ = 0;
+  float cap_shade_ = 1;
   std::vector<BoxFrame> box_frames_;
   Range can_range_;
   std::vector<Range> box_ranges_;
