@@ -547,16 +547,16 @@ bool fitCurve(const std::vector<std::array<double, 3>>& pts, bool three, double 
 
 }  // namespace
 
-// Sub-pixel corners: silhouette lines fitted to the grey-level step edges of the band rows, and
-// the band's top (bottom) edge measured in columns (its step between the local black and white
-// levels of the same column) and extrapolated to the silhouette along the ellipse the circle
-// projects to; each corner is the intersection of the two.
 void Detector::setFound(const Box& box, Features& f) {
   f.found = true;
   f.tl = box.tl, f.br = box.br, f.tr = box.tr, f.bl = box.bl;
   f.has_tr = box.has_tr, f.has_bl = box.has_bl;
 }
 
+// Sub-pixel corners: silhouette lines fitted to the grey-level step edges of the band rows, and
+// the band's top (bottom) edge measured in columns (its step between the local black and white
+// levels of the same column) and extrapolated to the silhouette along the ellipse the circle
+// projects to; each corner is the intersection of the two.
 bool Detector::refineBox(Box& box) const {
   const cv::Mat& g = grey_;
   const int W = g.cols, H = g.rows;
