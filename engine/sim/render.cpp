@@ -418,8 +418,17 @@ struct CornerRow {
   // Tracer::canStretch's side geometry per corner: height, stripe margin, plan point, distance.
   std::vector<double> h, margin, px, pz, t, albedo;
   std::vector<float> shade;
-  explicit CornerRow(int n) : traced(n), full(n), what(n), key(n), value(n), shade(n) {
-    for (std::vector<double>* v : {&h, &margin, &px, &pz, &t, &albedo}) v->resize(size_t(n));
+  // n corners, what all zero (kept, with the vectors' memory, while n is).
+  void resize(int n) {
+    if (what.size() == size_t(n)) return;
+    traced.assign(size_t(n), 0);
+    full.resize(size_t(n));
+    what.assign(size_t(n), 0);
+    lo = 0, hi = -1;
+    key.resize(size_t(n));
+    value.resize(size_t(n));
+    shade.resize(size_t(n));
+    for (auto* v : {&h, &margin, &px, &pz, &t, &albedo}) v->resize(size_t(n));
   }
 };
 
@@ -490,7 +499,8 @@ struct RayBatch {
   // margin, and the radiance.
   std::vector<double> dX, dY, dZ, iX, iY, iZ, t, id, box_rad, h, px, pz, shade, albedo, margin,
       value;
-  explicit RayBatch(size_t per_pixel) {
+  // Room for kPixels pixels of per_pixel rays (kept while per_pixel is).
+  void resize(size_t per_pixel) {
     for (auto* v : {&dX, &dY, &dZ, &iX, &iY, &iZ, &t, &id, &box_rad, &h, &px, &pz, &shade, &albedo,
                     &margin, &value})
       v->resize(kPixels * per_pixel);
@@ -1083,9 +1093,10 @@ inline int runEnd(const uint64_t* kt, const uint64_t* kb, int e, int W, uint64_t
 // a pixel whose corners agree is shaded from them (planes: texture box-filtered over their
 // footprint), a pixel with an edge inside gets the n-rooks supersamples.
 void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& pattern, double weight,
-                     cv::Mat& acc) {
+                     CornerRow& top, CornerRow& bottom, RayBatch& batch, cv::Mat& acc) {
   const int W = acc.cols, H = acc.rows;
-  CornerRow top(W + 1), bottom(W + 1);
+  top.resize(W + 1);
+  bottom.resize(W + 1);
   const Range& can = tr.canRange();
   const std::vector<Range>& boxes = tr.boxRanges();
   auto cornerRow = [&](int j, CornerRow& row) {
@@ -1134,7 +1145,7 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
   cornerRow(0, top);
   const double inv_n = 1.0 / double(pattern.size());
   // Edge pixels: the mean of their supersamples, cast in batches.
-  RayBatch batch(pattern.size());
+  batch.resize(pattern.size());
   auto flush = [&](float* out) {
     if (!batch.pixels) return;
     tr.cast(batch);
@@ -1411,6 +1422,18 @@ const char* renderStatusText(RenderStatus s) {
   return "unknown";
 }
 
+// What accumulateFrame works in, kept from frame to frame (allocating it for every frame cost
+// page faults and heap trims, about 5 % of a rendered run).
+struct Renderer::FrameBuffers {
+  CornerRow top, bottom;
+  RayBatch batch;
+};
+
+Renderer::Renderer() = default;
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
 RenderStatus Renderer::renderRadiance(const RenderScene& scene, const CameraModel& cam,
                                       const Pose& wMc, const RenderOptions& opt, cv::Mat& out,
                                       const Pose* wMc_prev) {
@@ -1434,11 +1457,13 @@ RenderStatus Renderer::renderRadiance(const RenderScene& scene, const CameraMode
   const int frames = wMc_prev ? std::clamp(opt.blur_samples, 1, 64) : 1;
   const double exposure =
       std::isfinite(opt.exposure_fraction) ? std::clamp(opt.exposure_fraction, 0.0, 1.0) : 0.0;
+  if (!buffers_) buffers_ = std::make_unique<FrameBuffers>();  // also after a move from this
   for (int k = 0; k < frames; ++k) {
     // Sub-frame k at the middle of its 1/frames slice of the exposure, which ends at wMc.
     const double s = 1 - exposure + exposure * (k + 0.5) / frames;
     const Pose pose = frames == 1 ? wMc : interpolate(*wMc_prev, wMc, s);
-    accumulateFrame(Tracer(scene, cam, pose), pattern, opt.gain / frames, out);
+    accumulateFrame(Tracer(scene, cam, pose), pattern, opt.gain / frames, buffers_->top,
+                    buffers_->bottom, buffers_->batch, out);
   }
   return RenderStatus::Ok;
 }

@@ -7,6 +7,7 @@
 // (i, j) integrates the square [i - 0.5, i + 0.5] x [j - 0.5, j + 0.5]. Grey level =
 // offset + gain * radiance (+ noise), radiance = albedo * (ambient + diffuse * max(0, n.l)).
 #include <Eigen/Core>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <random>
 #include <string>
@@ -95,6 +96,10 @@ const char* renderStatusText(RenderStatus s);
 // Ray-casts frames; keeps its buffers between calls (one per thread of the caller).
 class Renderer {
  public:
+  Renderer();
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
   // Renders the scene seen from wMc into `out` (CV_8UC1, cam.height x cam.width). With
   // opt.blur_samples > 1 and wMc_prev (the camera pose at the previous frame) given, the shutter
   // is open over the last opt.exposure_fraction of the frame interval: averages sub-frames at
@@ -111,6 +116,8 @@ class Renderer {
                               const Pose* wMc_prev = nullptr);
 
  private:
+  struct FrameBuffers;
+  std::unique_ptr<FrameBuffers> buffers_;  // the corner rows and edge batch of accumulateFrame
   cv::Mat accum_;
   std::vector<float> noise_table_;  // sigma x the Gaussian table, for noise_sigma_
   float noise_sigma_ = -1;

@@ -612,6 +612,51 @@ TEST(RenderedFrame, TargetBehindOrOutOfViewLeavesOnlyTheBackground) {
   }
 }
 
+TEST(RenderedFrame, ARendererKeepsNothingOfOneFrameInTheNext) {
+  // A renderer keeps its working rows from frame to frame: whatever came before (another camera
+  // size, supersampling, motion blur, a bad pose), a frame is the one a new renderer gives.
+  const TargetSpec spec = defaultTargetSpec();
+  const TargetPlacement place = placeOnSupport(spec, 0.02, 0.8, kFloorY, 0.4);
+  const RenderScene sc = flatScene(place);
+  CameraModel small;
+  small.width = 323, small.height = 241, small.cx = 161, small.cy = 120;
+  RenderOptions fine = noiseless(), blur = noiseless();
+  fine.aa = 8;
+  blur.blur_samples = 3;
+  const Pose near = lookAt({0.03, 0.12, 0.55}, place.center_w, 0.1);
+  const Pose far = level({-0.05, 0.05, 0.1}, 0.1);
+  Pose bad = far;
+  bad.t.x() = kNaN;
+  struct View {
+    CameraModel cam;
+    Pose pose;
+    RenderOptions opt;
+    const Pose* prev;
+  };
+  const std::vector<View> views = {{CameraModel{}, near, fine, nullptr},
+                                   {small, far, noiseless(), nullptr},
+                                   {CameraModel{}, far, blur, &near},
+                                   {CameraModel{}, bad, noiseless(), nullptr},
+                                   {small, near, blur, &far},
+                                   {CameraModel{}, near, noiseless(), nullptr}};
+  Renderer kept;
+  for (size_t k = 0; k < views.size(); ++k) {
+    const View& v = views[k];
+    Renderer fresh;
+    cv::Mat a, b;
+    const RenderStatus sa = kept.renderRadiance(sc, v.cam, v.pose, v.opt, a, v.prev);
+    ASSERT_EQ(sa, fresh.renderRadiance(sc, v.cam, v.pose, v.opt, b, v.prev)) << "view " << k;
+    ASSERT_EQ(a.size(), b.size()) << "view " << k;
+    EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << "view " << k;
+    EXPECT_GT(cv::norm(a, cv::NORM_INF), sa == RenderStatus::Ok ? 100.0 : -1.0) << "view " << k;
+  }
+  Renderer moved = std::move(kept);  // a renderer moved from still renders
+  cv::Mat a, b;
+  ASSERT_EQ(kept.renderRadiance(sc, CameraModel{}, near, fine, a), RenderStatus::Ok);
+  ASSERT_EQ(moved.renderRadiance(sc, CameraModel{}, near, fine, b), RenderStatus::Ok);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
 TEST(RenderedFrame, BadInputGivesAStatusAndABlackFrame) {
   const TargetSpec spec = defaultTargetSpec();
   const CameraModel cam;
