@@ -32,18 +32,25 @@ struct Setup {
   }
 };
 
-void renderFrame(benchmark::State& state, const Setup& s, int blur) {
+// Frames of the view s (blur: sub-frames), every one rendered in full (moving: the camera
+// alternates between two poses 1 nm apart, as a renderer reuses the radiance of a repeated view),
+// or a still camera's frames (the same view again: only the noise is new).
+void renderFrame(benchmark::State& state, const Setup& s, int blur, bool moving = true) {
   RenderOptions opt = RenderOptions::fromParams(s.params);
   opt.blur_samples = blur;
-  Pose previous = s.wMc;
-  previous.t.z() -= 0.015;  // 15 mm per frame: 5 mm during an exposure of 1/3 of the frame
   opt.exposure_fraction = 1.0 / 3;
+  Pose poses[2] = {s.wMc, s.wMc};
+  poses[1].t.x() += 1e-9;
   Renderer renderer;
   std::mt19937 rng(1);
   cv::Mat img;
+  int k = 0;
   for (auto _ : state) {
-    renderer.render(s.scene, s.cam, s.wMc, opt, rng, img, blur > 1 ? &previous : nullptr);
+    Pose previous = poses[k];
+    previous.t.z() -= 0.015;  // 15 mm per frame: 5 mm during an exposure of 1/3 of the frame
+    renderer.render(s.scene, s.cam, poses[k], opt, rng, img, blur > 1 ? &previous : nullptr);
     benchmark::DoNotOptimize(img.data);
+    k = moving ? 1 - k : k;
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -69,12 +76,21 @@ void BM_RenderTable(benchmark::State& st) {
   const Eigen::Vector3d eye(0.0, -0.05, 0.3);
   renderFrame(st, Setup(0.9, 0.45 - 0.33, &eye), 1);
 }
+// The near view from a camera that holds still (the robot waiting, the gripper closing).
+void BM_RenderStillCamera(benchmark::State& st) {
+  const Eigen::Vector3d eye(0.0, 0.3, 0.62);
+  renderFrame(st, Setup(0.82, 0.45, &eye), 1, false);
+}
 
 BENCHMARK(BM_RenderFar)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderNear)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderBlur4)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderNearCan)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderTable)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK(BM_RenderStillCamera)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly();
 
 // Every frame of the demo's grasp (resources/scenarios/demo.yaml, rendered camera): from 1.3 m
 // to the can between the fingers, 326 frames. 1000 / items_per_second = the mean cost in ms of a

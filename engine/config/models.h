@@ -6,10 +6,10 @@ namespace visgrasp {
 
 // Two-wheel base, 2-joint arm in the vertical plane, camera on the last link (method.md 1-2).
 struct RobotModel {
-  double L1 = 0.40, L2 = 0.25, L3 = 0.15;  // m
-  double theta_x = 0.0;                    // camera mounting yaw about its Y axis, rad
-  double shoulder_height = 0.45;           // shoulder axis above the floor, m
-  double wheel_base = 0.40, wheel_radius = 0.075;  // m
+  double L1 = 0.40, L2 = 0.25, L3 = 0.15;            // m
+  double theta_x = 0.0;                              // camera mounting yaw about its Y axis, rad
+  double shoulder_height = 0.45;                     // shoulder axis above the floor, m
+  double wheel_base = 0.40, wheel_radius = 0.075;    // m
   double theta1_min = -0.5236, theta1_max = 0.5236;  // rad
   double theta2_min = -1.5708, theta2_max = 1.5708;  // rad
   double v_max = 0.3, w_max = 1.0;                   // m/s, rad/s
@@ -18,7 +18,7 @@ struct RobotModel {
   double joint_accel_max = 3.0;                      // rad/s^2
   double joint_time_constant = 0.05;                 // first-order lag of the joint servos, s
   int wheel_encoder_cpr = 4096, joint_encoder_cpr = 4096;  // counts per revolution
-  double gripper_time = 0.8;                         // open or close, s
+  double gripper_time = 0.8;                               // open or close, s
 
   static RobotModel fromParams(const ParamSet& p);
 };
@@ -30,6 +30,7 @@ struct CameraModel {
   int width = 640, height = 480;    // px
 
   static CameraModel fromParams(const ParamSet& p);
+  bool operator==(const CameraModel&) const = default;
 };
 
 }  // namespace visgrasp

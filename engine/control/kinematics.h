@@ -27,6 +27,7 @@ struct Pose {
   Pose operator*(const Pose& o) const { return {R * o.R, R * o.t + t}; }
   Eigen::Vector3d operator*(const Eigen::Vector3d& p) const { return R * p + t; }
   Pose inverse() const { return {R.transpose(), -R.transpose() * t}; }
+  bool operator==(const Pose&) const = default;
 };
 
 // Planar pose of the base in {W}: position on the floor plane and heading (rotation about y,
@@ -36,7 +37,7 @@ struct BasePose {
 };
 
 struct ArmState {
-  double theta1 = 0, theta2 = 0;  // rad
+  double theta1 = 0, theta2 = 0;                   // rad
   double tilt() const { return theta1 + theta2; }  // camera pitch, positive looks up
 };
 

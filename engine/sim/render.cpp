@@ -1471,7 +1471,25 @@ RenderStatus Renderer::renderRadiance(const RenderScene& scene, const CameraMode
 RenderStatus Renderer::render(const RenderScene& scene, const CameraModel& cam, const Pose& wMc,
                               const RenderOptions& opt, std::mt19937& rng, cv::Mat& out,
                               const Pose* wMc_prev) {
-  const RenderStatus st = renderRadiance(scene, cam, wMc, opt, accum_, wMc_prev);
+  RenderOptions radiance_opt = opt;
+  radiance_opt.noise_sigma = 0;
+  const bool same_view = last_ && last_->wMc == wMc && last_->prev.has_value() == bool(wMc_prev) &&
+                         (!wMc_prev || *last_->prev == *wMc_prev) && last_->opt == radiance_opt &&
+                         last_->cam == cam && last_->scene == scene;
+  RenderStatus st = RenderStatus::Ok;
+  if (!same_view) {
+    st = renderRadiance(scene, cam, wMc, opt, accum_, wMc_prev);
+    if (st == RenderStatus::Ok) {
+      if (!last_) last_.emplace();
+      last_->scene = scene;  // assigned, so that the vectors' memory is kept
+      last_->cam = cam;
+      last_->wMc = wMc;
+      last_->prev = wMc_prev ? std::optional<Pose>(*wMc_prev) : std::nullopt;
+      last_->opt = radiance_opt;
+    } else {
+      last_.reset();
+    }
+  }
   if (accum_.empty()) {
     out.release();
     return st;

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@ struct SurfaceLook {
   double albedo = 0.5;
   double contrast = 0.0;  // 0..1
   double tile = 0.3;      // checker square size, m
+  bool operator==(const SurfaceLook&) const = default;
 };
 
 // A world-fixed vertical wall: the plane through point_w with horizontal normal_w (unit, pointing
@@ -35,6 +37,7 @@ struct WallSpec {
   Eigen::Vector3d point_w = Eigen::Vector3d(0, 0, 10);
   Eigen::Vector3d normal_w = Eigen::Vector3d(0, 0, -1);
   SurfaceLook look = {0.6, 0.15, 0.5};
+  bool operator==(const WallSpec&) const = default;
 };
 // The wall `distance` behind the target's axis as seen from `viewer_w` (e.g. the robot's start).
 WallSpec wallBehind(const TargetPlacement& place, const Eigen::Vector3d& viewer_w, double distance,
@@ -44,6 +47,7 @@ WallSpec wallBehind(const TargetPlacement& place, const Eigen::Vector3d& viewer_
 struct BoxSpec {
   Eigen::Vector3d min_w = Eigen::Vector3d::Zero(), max_w = Eigen::Vector3d::Zero();
   double albedo = 0.4;
+  bool operator==(const BoxSpec&) const = default;
 };
 // A table whose top (y = top_y) is a square of half size `half` centred on the axis at (x, z),
 // `thickness` thick, on four legs down to the floor.
@@ -54,6 +58,7 @@ std::vector<BoxSpec> tableBoxes(double x, double z, double top_y, double floor_y
 struct LightSpec {
   Eigen::Vector3d towards_light_w = Eigen::Vector3d(0.35, -0.71, -0.61).normalized();
   double ambient = 0.55, diffuse = 0.45;
+  bool operator==(const LightSpec&) const = default;
 };
 
 // Everything the camera can see.
@@ -68,6 +73,7 @@ struct RenderScene {
   LightSpec light;
   double cap_albedo = 0.7;         // the can's top lid (aluminium)
   double background_albedo = 0.8;  // rays that hit nothing (unlit)
+  bool operator==(const RenderScene&) const = default;
 };
 
 // The scene of the parameters render.*: can standing on the support (placed at (x, z) with the
@@ -88,6 +94,7 @@ struct RenderOptions {
   double exposure_fraction = 1.0 / 3;  // shutter open time / frame interval, 0..1
   int aa = 4;  // edge pixels get aa x aa samples (n-rooks pattern: aa^2 positions)
   static RenderOptions fromParams(const ParamSet& p);
+  bool operator==(const RenderOptions&) const = default;
 };
 
 enum class RenderStatus { Ok, BadPose, BadCamera, BadScene };
@@ -105,6 +112,8 @@ class Renderer {
   // is open over the last opt.exposure_fraction of the frame interval: averages sub-frames at
   // poses interpolated (slerp, lerp) from wMc_prev to wMc over that stretch, ending at wMc.
   // Takes two values from rng per frame to seed the frame's noise (deterministic for a seed).
+  // A frame of the same view as the last one (scene, camera, poses and options other than the
+  // noise all equal) reuses its radiance: a still camera costs only the noise.
   // On bad input returns the reason and an all-black frame (an empty one if the camera size is
   // unusable).
   RenderStatus render(const RenderScene& scene, const CameraModel& cam, const Pose& wMc,
@@ -118,7 +127,16 @@ class Renderer {
  private:
   struct FrameBuffers;
   std::unique_ptr<FrameBuffers> buffers_;  // the corner rows and edge batch of accumulateFrame
-  cv::Mat accum_;
+  cv::Mat accum_;                          // the last frame's radiance
+  // What accum_ is the radiance of (when the last frame rendered), noise_sigma ignored.
+  struct View {
+    RenderScene scene;
+    CameraModel cam;
+    Pose wMc;
+    std::optional<Pose> prev;
+    RenderOptions opt;
+  };
+  std::optional<View> last_;
   std::vector<float> noise_table_;  // sigma x the Gaussian table, for noise_sigma_
   float noise_sigma_ = -1;
 };

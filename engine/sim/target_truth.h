@@ -25,6 +25,7 @@ namespace visgrasp {
 struct TargetPlacement {
   Eigen::Vector3d center_w = Eigen::Vector3d::Zero();
   double yaw = 0.0;  // rad
+  bool operator==(const TargetPlacement&) const = default;
 };
 
 // The placement of a can standing on a support whose top is at height y = support_y in {W}.

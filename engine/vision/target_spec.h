@@ -51,6 +51,7 @@ struct TargetSpec {
   double codeBottom() const;
   double aspect() const { return diameter / patternHeight(); }  // width / height of far box
   double nearAspect() const { return diameter / bands[2]; }     // width / height of V3 box
+  bool operator==(const TargetSpec&) const = default;
 };
 
 // Several targets that can be told apart (distinct far codes and distinct stripe counts).

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 
 #include "sim/target_truth.h"
 
@@ -655,6 +656,70 @@ TEST(RenderedFrame, ARendererKeepsNothingOfOneFrameInTheNext) {
   ASSERT_EQ(kept.renderRadiance(sc, CameraModel{}, near, fine, a), RenderStatus::Ok);
   ASSERT_EQ(moved.renderRadiance(sc, CameraModel{}, near, fine, b), RenderStatus::Ok);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+TEST(RenderedFrame, ARepeatedViewGivesTheFrameAFullRenderGives) {
+  // A renderer reuses the radiance of a view it rendered last: the frame must be the one a new
+  // renderer gives with the same generator state, and any change of what is seen, or of how it
+  // is imaged, must be rendered again.
+  const TargetSpec spec = defaultTargetSpec();
+  const TargetPlacement place = placeOnSupport(spec, 0.02, 0.8, kFloorY, 0.4);
+  RenderScene scene = makeRenderScene(ParamSet{}, spec, 0.02, 0.8, 0.4, kFloorY);
+  CameraModel cam;
+  Pose wMc = lookAt({0.03, 0.12, 0.55}, place.center_w, 0.1);
+  RenderOptions opt;
+  std::optional<Pose> prev;
+  Renderer kept;
+  std::mt19937 rng(7);
+  auto check = [&](const std::string& what) {
+    for (int repeat = 0; repeat < 2; ++repeat) {  // the change, then the same view again
+      std::mt19937 fresh_rng = rng;
+      Renderer fresh;
+      cv::Mat a, b;
+      const Pose* p = prev ? &*prev : nullptr;
+      ASSERT_EQ(kept.render(scene, cam, wMc, opt, rng, a, p), RenderStatus::Ok) << what;
+      ASSERT_EQ(fresh.render(scene, cam, wMc, opt, fresh_rng, b, p), RenderStatus::Ok) << what;
+      ASSERT_EQ(a.size(), b.size()) << what;
+      EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0) << what << (repeat ? ", repeated" : "");
+    }
+  };
+  check("first frame");
+  scene.placement.center_w.x() += 1e-4;
+  check("target moved");
+  scene.target.stripe_count = 10;
+  check("target printed otherwise");
+  scene.floor.contrast = 0.5;
+  check("floor");
+  scene.wall.look.albedo = 0.3;
+  check("wall");
+  scene.boxes = tableBoxes(0.02, 0.8, kFloorY - 0.1, kFloorY, 0.2, 0.02, 0.4);
+  check("a table");
+  scene.light.diffuse = 0.2;
+  check("light");
+  scene.cap_albedo = 0.2;
+  check("lid");
+  cam.lx += 1;
+  check("camera");
+  wMc.t.y() += 1e-3;
+  check("camera moved");
+  opt.gain = 200;
+  check("gain");
+  opt.aa = 2;
+  check("supersampling");
+  opt.noise_sigma = 5;
+  check("noise");
+  opt.blur_samples = 3;
+  prev = wMc;
+  prev->t.z() -= 0.01;
+  check("motion blur");
+  prev->t.z() -= 0.01;
+  check("previous pose");
+  // A bad frame in between: the next good one is rendered, not taken from before it.
+  cv::Mat black;
+  Pose bad = wMc;
+  bad.t.x() = kNaN;
+  EXPECT_EQ(kept.render(scene, cam, bad, opt, rng, black), RenderStatus::BadPose);
+  check("after a bad pose");
 }
 
 TEST(RenderedFrame, BadInputGivesAStatusAndABlackFrame) {
