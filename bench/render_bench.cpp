@@ -105,8 +105,13 @@ struct DemoRun {
     const TargetPlacement& p = sc.world.target_start;
     scene = makeRenderScene(sc.params, sc.world.target, p.center_w.x(), p.center_w.z(), p.yaw,
                             sc.support_y);
-    for (const TickRecord& r : runScenario(sc).ticks)
+    // The ticks hold the measured (quantised) arm angles, which repeat while the true ones, that
+    // the run renders from, still creep: 1 nm between consecutive poses keeps a renderer from
+    // reusing a frame that the run renders.
+    for (const TickRecord& r : runScenario(sc).ticks) {
       poses.push_back(cameraInWorld(sc.world.robot, r.base, r.arm));
+      poses.back().t.x() += double(poses.size() % 2) * 1e-9;
+    }
   }
 };
 
