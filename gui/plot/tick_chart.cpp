@@ -172,6 +172,7 @@ TickChart::TickChart(ChartKind kind, QGraphicsItem* parent) : QChart(parent), ki
   setTitle(defaultTitle(kind));
   legend()->setAlignment(Qt::AlignBottom);
   legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);  // lines show their dash style
+  legend()->setShowToolTips(true);  // the whole name of an entry the chart's width cut short
   QFont legend_font = legend()->font();
   legend_font.setPointSizeF(9.0);
   legend()->setFont(legend_font);
