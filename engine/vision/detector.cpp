@@ -557,7 +557,7 @@ void Detector::setFound(const Box& box, Features& f) {
 // the band's top (bottom) edge measured in columns (its step between the local black and white
 // levels of the same column) and extrapolated to the silhouette along the ellipse the circle
 // projects to; each corner is the intersection of the two.
-bool Detector::refineBox(Box& box) const {
+int Detector::refineBox(Box& box) const {
   const cv::Mat& g = grey_;
   const int W = g.cols, H = g.rows;
   const int reach = cfg_.scan_step + 4;
@@ -633,9 +633,11 @@ bool Detector::refineBox(Box& box) const {
       for (int x = x0 + (dir == side ? dir : 0);; x += dir) {
         const double delta = (x - uS) * -side;
         if (delta > 0.6 * half || (dir == side && delta < 1.0) || x < 0 || x >= W) break;
-        const double ve = measure(x, v + slope, 3 + std::abs(slope));
+        // Each miss widens the next column's search by 3 rows (near the limb the edge steepens
+        // faster than the prediction, and the shading can hide it for a few columns).
+        const double ve = measure(x, v + slope, 3 + std::abs(slope) + 3 * misses);
         if (std::isnan(ve)) {
-          if (++misses > 3) break;
+          if (++misses > 5) break;
           v += slope;
           continue;
         }
@@ -663,7 +665,7 @@ bool Detector::refineBox(Box& box) const {
   box.br = {aR + bR * vbr, vbr};
   box.has_tr = ok_tr;
   box.has_bl = ok_bl;
-  return ok_tl && ok_br;
+  return int(ok_tl) | int(ok_br) << 1;
 }
 
 double Detector::aspectError(double w, double h, double aspect) const {
@@ -847,9 +849,11 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     }
   }
   Features f;
-  if (!cfg_.subpixel || !refineBox(box)) {
-    box.tl = {double(tls[bi].x), double(tls[bi].y)};
-    box.br = {double(brs[bj].x), double(brs[bj].y)};
+  // A corner that could not be refined keeps its template position (all four when none was).
+  const int refined = cfg_.subpixel ? refineBox(box) : 0;
+  if (!(refined & 1)) box.tl = {double(tls[bi].x), double(tls[bi].y)};
+  if (!(refined & 2)) box.br = {double(brs[bj].x), double(brs[bj].y)};
+  if (!refined) {
     box.tr = {double(brs[bj].x), double(Rt.edges[0])};
     box.bl = {double(tls[bi].x), double(Lr.edges[5] - 1)};
     box.has_tr = box.has_bl = true;
@@ -1012,8 +1016,12 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   if (best_fam < 0) return;
   Box box = best_box;
   const cv::Point2d tl0 = box.tl, br0 = box.br, tr0 = box.tr, bl0 = box.bl;
-  if (!cfg_.subpixel || !refineBox(box)) {
-    box.tl = tl0, box.br = br0, box.tr = tr0, box.bl = bl0;
+  // A corner that could not be refined keeps its template position (all four when none was).
+  const int refined = cfg_.subpixel ? refineBox(box) : 0;
+  if (!(refined & 1)) box.tl = tl0;
+  if (!(refined & 2)) box.br = br0;
+  if (!refined) {
+    box.tr = tr0, box.bl = bl0;
     box.has_tr = box.has_bl = true;
   }
   Features f;

@@ -143,7 +143,9 @@ class Detector {
   void scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits);
   void findFar(const std::vector<ColumnHit>& hits, Detection& out);
   void findNear(const std::vector<ColumnHit>& hits, Detection& out);
-  bool refineBox(Box& box) const;
+  // Refines the box's corners; returns which of tl (bit 0) and br (bit 1) it could place (the
+  // others keep the silhouette line at their approximate row).
+  int refineBox(Box& box) const;
   // f found, with the box's corners.
   static void setFound(const Box& box, Features& f);
   // The silhouette at column x0 (dir -1 left, +1 right) is one straight side; the middle band

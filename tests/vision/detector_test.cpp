@@ -22,6 +22,12 @@ double median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
 }
+// The share of v above `limit`.
+double shareAbove(const std::vector<double>& v, double limit) {
+  if (v.empty()) return 1;
+  return double(std::count_if(v.begin(), v.end(), [&](double x) { return x > limit; })) /
+         double(v.size());
+}
 
 TEST(Detector, BadInputIsReportedNotThrown) {
   Detector det;
@@ -105,9 +111,12 @@ SweepResult sweepDistances(const char* label, std::initializer_list<double> dist
     all.corner_err.insert(all.corner_err.end(), r.corner_err.begin(), r.corner_err.end());
     all.depth_err.insert(all.depth_err.end(), r.depth_err.begin(), r.depth_err.end());
   }
-  std::printf("%s overall: %d/%d = %.1f %%, median corner err %.2f px, median depth err %.2f %%\n",
-              label, all.found, all.seen, 100.0 * all.found / all.seen, median(all.corner_err),
-              100 * median(all.depth_err));
+  std::printf(
+      "%s overall: %d/%d = %.1f %%, median corner err %.2f px (%.1f %% over 1 px, %.1f %% over "
+      "2 px), median depth err %.2f %%\n",
+      label, all.found, all.seen, 100.0 * all.found / all.seen, median(all.corner_err),
+      100 * shareAbove(all.corner_err, 1), 100 * shareAbove(all.corner_err, 2),
+      100 * median(all.depth_err));
   return all;
 }
 
@@ -121,12 +130,15 @@ TEST(DetectorRendered, FarFeaturesFrom25cmTo2m) {
   EXPECT_GE(r.seen, 250);
   EXPECT_GE(r.found, 0.99 * r.seen);
   EXPECT_LE(median(r.corner_err), 0.5);
-  EXPECT_LE(median(r.depth_err), 0.014);  // thesis table 3.1: 1.4..9.9 %
+  EXPECT_LE(shareAbove(r.corner_err, 2), 0.01);  // the tail: measured 0.5 %
+  EXPECT_LE(median(r.depth_err), 0.014);         // thesis table 3.1: 1.4..9.9 %
 }
 
 // Near features 0.10..0.45 m. The median corner error meets the 0.5 px; the rate is held
 // at the measured level (97.5 % overall, 92.5 % at 0.10 m: the 99 % is not met, see
-// docs/vision.md, limits).
+// docs/vision.md, limits). The tail of the corner error is held too: a corner whose edge could
+// not be tracked keeps its template position, 2-5 px off (measured 4.9 % of corners over 2 px;
+// 8.5 % when one such corner also threw away the other's refined position).
 TEST(DetectorRendered, NearFeaturesFrom10cmTo45cm) {
   std::mt19937 rng(12);
   const SweepResult r = sweepDistances("near", {0.10, 0.15, 0.2, 0.3, 0.45}, true, 40, rng,
@@ -134,6 +146,7 @@ TEST(DetectorRendered, NearFeaturesFrom10cmTo45cm) {
   EXPECT_GE(r.seen, 180);
   EXPECT_GE(r.found, 0.95 * r.seen);
   EXPECT_LE(median(r.corner_err), 0.5);
+  EXPECT_LE(shareAbove(r.corner_err, 2), 0.06);
   EXPECT_LE(median(r.depth_err), 0.003);  // thesis table 3.2: 0.3..7.9 %
 }
 
