@@ -560,7 +560,10 @@ void Detector::setFound(const Box& box, Features& f) {
 int Detector::refineBox(Box& box) const {
   const cv::Mat& g = grey_;
   const int W = g.cols, H = g.rows;
-  const int reach = cfg_.scan_step + 4;
+  // How far out from the box's side the silhouette is looked for: up close the columns next to
+  // the limb may not read (foreshortened stripes, a shaded limb), leaving the outermost hit
+  // column a few scan steps inside (one step and 4 px missed it by up to 25 px in the demo).
+  const int reach = 3 * cfg_.scan_step + 6;
   const int stride = static_cast<int>(g.step[0]);
   // Silhouette points: the strongest step going outwards from inside (u0) in each row, placed
   // by edgeOffset between the band's level inside and the background's level outside. Rows of

@@ -137,7 +137,7 @@ TEST(DetectorRendered, FarFeaturesFrom25cmTo2m) {
 // Near features 0.10..0.45 m. The median corner error meets the 0.5 px; the rate is held
 // at the measured level (97.5 % overall, 92.5 % at 0.10 m: the 99 % is not met, see
 // docs/vision.md, limits). The tail of the corner error is held too: a corner whose edge could
-// not be tracked keeps its template position, 2-5 px off (measured 4.9 % of corners over 2 px;
+// not be tracked keeps its template position, 2-5 px off (measured 4.4 % of corners over 2 px;
 // 8.5 % when one such corner also threw away the other's refined position).
 TEST(DetectorRendered, NearFeaturesFrom10cmTo45cm) {
   std::mt19937 rng(12);
