@@ -47,11 +47,13 @@ std::array<int, 3> bestCorner(const cv::Mat& bin, int x0, int x1, int y0, int y1
   return {bx, by, bs};
 }
 
-// Least-squares line u = a + b v through points; one pass of outlier rejection.
+// Least-squares line u = a + b v through points; two passes of outlier rejection (a few rows
+// past a corner, where the band's edge curves into the silhouette, pull the first fit over by
+// up to a pixel, which one pass does not undo).
 bool fitLine(const std::vector<cv::Point2d>& pts, double* a, double* b) {
   if (pts.size() < 3) return false;
   std::vector<char> use(pts.size(), 1);
-  for (int pass = 0; pass < 2; ++pass) {
+  for (int pass = 0; pass < 3; ++pass) {
     double n = 0, sv = 0, su = 0, svv = 0, svu = 0;
     for (size_t i = 0; i < pts.size(); ++i) {
       if (!use[i]) continue;
@@ -1008,9 +1010,12 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     box.top_white = -std::clamp(v2 / 2, 2, 6);
     box.bot_black = -std::clamp(margin / 2, 1, 6) - 1;
     box.bot_white = std::clamp(v4 / 2, 1, 6);
+    // (The rows next to the corners are left out: the template's corner rows can be 2-3 px past
+    // the true ones, where the bar's edge curves into the silhouette.)
+    const int skip = std::clamp(gap / 4, 0, 3);
     for (std::vector<int>* rows : {&box.rowsL, &box.rowsR}) {
-      for (int y = vT + 1; y < vT + gap; ++y) rows->push_back(y);
-      for (int y = vB - gap + 1; y < vB; ++y) rows->push_back(y);
+      for (int y = vT + 1 + skip; y < vT + gap; ++y) rows->push_back(y);
+      for (int y = vB - gap + 1; y < vB - skip; ++y) rows->push_back(y);
       for (int y = vT - v2 + 2; y < vT - 1; y += std::max(1, v2 / 6)) rows->push_back(y);
       for (int y = vB + 2; y < vB + v4 - 1; y += std::max(1, v4 / 6)) rows->push_back(y);
     }

@@ -137,8 +137,8 @@ TEST(DetectorRendered, FarFeaturesFrom25cmTo2m) {
 // Near features 0.10..0.45 m. The median corner error meets the 0.5 px; the rate is held
 // at the measured level (97.5 % overall, 92.5 % at 0.10 m: the 99 % is not met, see
 // docs/vision.md, limits). The tail of the corner error is held too: a corner whose edge could
-// not be tracked keeps its template position, 2-5 px off (measured 4.4 % of corners over 2 px;
-// 8.5 % when one such corner also threw away the other's refined position).
+// not be tracked keeps its template position, 2-5 px off (measured 3.6 % of corners over 2 px;
+// 8.5 % before session 5, when one such corner also threw away the other's refined position).
 TEST(DetectorRendered, NearFeaturesFrom10cmTo45cm) {
   std::mt19937 rng(12);
   const SweepResult r = sweepDistances("near", {0.10, 0.15, 0.2, 0.3, 0.45}, true, 40, rng,
@@ -146,7 +146,7 @@ TEST(DetectorRendered, NearFeaturesFrom10cmTo45cm) {
   EXPECT_GE(r.seen, 180);
   EXPECT_GE(r.found, 0.95 * r.seen);
   EXPECT_LE(median(r.corner_err), 0.5);
-  EXPECT_LE(shareAbove(r.corner_err, 2), 0.06);
+  EXPECT_LE(shareAbove(r.corner_err, 2), 0.05);
   EXPECT_LE(median(r.depth_err), 0.003);  // thesis table 3.2: 0.3..7.9 %
 }
 
