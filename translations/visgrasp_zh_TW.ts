@@ -557,6 +557,30 @@ Ctrl+S	儲存調校設定檔</translation>
       <source>Resume</source>
       <translation>繼續</translation>
     </message>
+    <message>
+      <source>switch</source>
+      <translation>切換</translation>
+    </message>
+    <message>
+      <source>grasp</source>
+      <translation>夾取</translation>
+    </message>
+    <message>
+      <source>reached</source>
+      <translation>到達</translation>
+    </message>
+    <message>
+      <source>robot</source>
+      <translation>機器人</translation>
+    </message>
+    <message>
+      <source>source</source>
+      <translation>來源</translation>
+    </message>
+    <message>
+      <source>target lost</source>
+      <translation>目標遺失</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::app::PlotsPanel</name>
@@ -986,6 +1010,153 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>Reset to the default (%1)</source>
       <translation>重設為預設值（%1）</translation>
+    </message>
+  </context>
+  <context>
+    <name>visgrasp::events</name>
+    <message>
+      <source>%1 -&gt; %2: %3</source>
+      <translation>%1 → %2：%3</translation>
+    </message>
+    <message>
+      <source>running</source>
+      <translation>執行中</translation>
+    </message>
+    <message>
+      <source>reached</source>
+      <translation>到達</translation>
+    </message>
+    <message>
+      <source>grasped</source>
+      <translation>已夾取</translation>
+    </message>
+    <message>
+      <source>missed</source>
+      <translation>未夾到</translation>
+    </message>
+    <message>
+      <source>gripper_timeout</source>
+      <translation>夾爪逾時</translation>
+    </message>
+    <message>
+      <source>target_lost</source>
+      <translation>目標遺失</translation>
+    </message>
+    <message>
+      <source>stopped</source>
+      <translation>已停止</translation>
+    </message>
+    <message>
+      <source>emergency stop</source>
+      <translation>緊急停止</translation>
+    </message>
+    <message>
+      <source>robot link lost</source>
+      <translation>機器人連線中斷</translation>
+    </message>
+    <message>
+      <source>joint fault</source>
+      <translation>關節故障</translation>
+    </message>
+    <message>
+      <source>no camera frame</source>
+      <translation>無攝影機影像</translation>
+    </message>
+    <message>
+      <source>stale camera frame</source>
+      <translation>攝影機影像過時</translation>
+    </message>
+    <message>
+      <source>obstacle at %1 m</source>
+      <translation>障礙物在 %1 公尺處</translation>
+    </message>
+    <message>
+      <source>drove %1 m: closing the gripper</source>
+      <translation>已前進 %1 公尺：關閉夾爪</translation>
+    </message>
+    <message>
+      <source>gripper closed on the target: grasped</source>
+      <translation>夾爪夾住目標物：夾取成功</translation>
+    </message>
+    <message>
+      <source>gripper closed empty: missed</source>
+      <translation>夾爪空夾：未夾到</translation>
+    </message>
+    <message>
+      <source>gripper did not close in time</source>
+      <translation>夾爪未能及時關閉</translation>
+    </message>
+    <message>
+      <source>near features seen for %1 frames</source>
+      <translation>近距特徵已連續 %1 張影像可見</translation>
+    </message>
+    <message>
+      <source>near features lost</source>
+      <translation>近距特徵遺失</translation>
+    </message>
+    <message>
+      <source>far features seen</source>
+      <translation>看到遠距特徵</translation>
+    </message>
+    <message>
+      <source>near feature error %1 px under the threshold</source>
+      <translation>近距特徵誤差 %1 px，低於門檻</translation>
+    </message>
+    <message>
+      <source>far feature error %1 px under the threshold; no near goal</source>
+      <translation>遠距特徵誤差 %1 px，低於門檻；無近距目標</translation>
+    </message>
+    <message>
+      <source>far goal reached</source>
+      <translation>已到達遠距目標</translation>
+    </message>
+    <message>
+      <source>searching</source>
+      <translation>搜尋中</translation>
+    </message>
+    <message>
+      <source>target not in view</source>
+      <translation>目標不在視野內</translation>
+    </message>
+    <message>
+      <source>no desired features</source>
+      <translation>無期望特徵</translation>
+    </message>
+    <message>
+      <source>target lost after the prediction time</source>
+      <translation>超過預測時間，目標遺失</translation>
+    </message>
+    <message>
+      <source>idle</source>
+      <translation>閒置</translation>
+    </message>
+    <message>
+      <source>search</source>
+      <translation>搜尋</translation>
+    </message>
+    <message>
+      <source>approach_far</source>
+      <translation>遠距接近</translation>
+    </message>
+    <message>
+      <source>approach_near</source>
+      <translation>近距接近</translation>
+    </message>
+    <message>
+      <source>grasp</source>
+      <translation>夾取</translation>
+    </message>
+    <message>
+      <source>avoid</source>
+      <translation>避障</translation>
+    </message>
+    <message>
+      <source>safety</source>
+      <translation>安全</translation>
+    </message>
+    <message>
+      <source>done</source>
+      <translation>完成</translation>
     </message>
   </context>
   <context>

@@ -3,19 +3,43 @@
 #include <algorithm>
 #include <cmath>
 
+// Marks the events' formats for lupdate (this library has no Qt; the window translates them).
+#define QT_TRANSLATE_NOOP(context, text) text
+
 namespace visgrasp {
 
 const char* outcomeName(Outcome o) {
   switch (o) {
-    case Outcome::Running: return "running";
-    case Outcome::Reached: return "reached";
-    case Outcome::Grasped: return "grasped";
-    case Outcome::Missed: return "missed";
-    case Outcome::GripperTimeout: return "gripper_timeout";
-    case Outcome::TargetLost: return "target_lost";
-    case Outcome::Stopped: return "stopped";
+    case Outcome::Running:
+      return QT_TRANSLATE_NOOP("visgrasp::events", "running");
+    case Outcome::Reached:
+      return QT_TRANSLATE_NOOP("visgrasp::events", "reached");
+    case Outcome::Grasped:
+      return QT_TRANSLATE_NOOP("visgrasp::events", "grasped");
+    case Outcome::Missed:
+      return QT_TRANSLATE_NOOP("visgrasp::events", "missed");
+    case Outcome::GripperTimeout:
+      return QT_TRANSLATE_NOOP("visgrasp::events", "gripper_timeout");
+    case Outcome::TargetLost:
+      return QT_TRANSLATE_NOOP("visgrasp::events", "target_lost");
+    case Outcome::Stopped:
+      return QT_TRANSLATE_NOOP("visgrasp::events", "stopped");
   }
   return "?";
+}
+
+std::string EventMessage::text() const {
+  std::string out;
+  for (const char* p = format; *p; ++p) {
+    const size_t k = p[0] == '%' && p[1] >= '1' && p[1] <= '9' ? size_t(p[1] - '1') : args.size();
+    if (k < args.size()) {
+      out += args[k];
+      ++p;
+    } else {
+      out += *p;
+    }
+  }
+  return out;
 }
 
 BehaviorConfig BehaviorConfig::fromParams(const ParamSet& p) {
@@ -74,13 +98,19 @@ std::vector<BehaviorEvent> Arbiter::takeEvents() {
   return out;
 }
 
-void Arbiter::switchTo(Behavior b, double time, const std::string& reason) {
+void Arbiter::switchTo(Behavior b, double time, const EventMessage& reason) {
   if (b == active_) return;
-  events_.push_back({time, "switch",
-                     std::string(behaviorName(active_)) + " -> " + behaviorName(b) + ": " + reason});
+  events_.push_back(
+      {time, "switch",
+       std::string(behaviorName(active_)) + " -> " + behaviorName(b) + ": " + reason.text(), reason,
+       active_, b});
   if (b == Behavior::ApproachFar) far_.reset();
   if (b == Behavior::ApproachNear) near_.reset();
   active_ = b;
+}
+
+void Arbiter::note(double time, const char* kind, const EventMessage& message) {
+  events_.push_back({time, kind, message.text(), message, Behavior::Idle, Behavior::Idle});
 }
 
 Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedback& robot,
@@ -110,11 +140,12 @@ Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedbac
   if (found) {
     f = measured;
     z = near ? seen.near_depths : seen.far_depths;
-    if (config_.track_moving && have_last_ && last_near_ == near && time - last_seen_time_ < 2 * dt + 1e-9) {
+    if (config_.track_moving && have_last_ && last_near_ == near &&
+        time - last_seen_time_ < 2 * dt + 1e-9) {
       // Image motion the robot did not cause: measured change minus J * (measured robot motion).
-      const auto fj = featureJacobian(robot_, camera_, last_robot_.arm,
-                                      centerFeatures(last_features_, camera_), last_depths_,
-                                      law.config().model);
+      const auto fj =
+          featureJacobian(robot_, camera_, last_robot_.arm, centerFeatures(last_features_, camera_),
+                          last_depths_, law.config().model);
       const Eigen::Vector4d rate = (f - last_features_) / (time - last_seen_time_) - fj.J * moved;
       const double a = dt / (config_.track_filter + dt);
       if (rate.allFinite()) target_rate_ += a * (rate - target_rate_);
@@ -128,8 +159,9 @@ Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedbac
     last_seen_time_ = time;
   } else {
     // Lost: predict from the last features with the robot's measured motion and the target's.
-    const auto fj = featureJacobian(robot_, camera_, robot.arm, centerFeatures(last_features_, camera_),
-                                    last_depths_, law.config().model);
+    const auto fj =
+        featureJacobian(robot_, camera_, robot.arm, centerFeatures(last_features_, camera_),
+                        last_depths_, law.config().model);
     last_features_ += (fj.J * moved + target_rate_) * dt;
     f = last_features_;
     z = last_depths_;
@@ -168,20 +200,25 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
   };
 
   // Safety: e-stop, link lost, joint fault, stale or missing frames: zero velocity.
-  std::string unsafe;
-  if (safety.estop) unsafe = "emergency stop";
-  else if (!robot.link_ok) unsafe = "robot link lost";
-  else if (robot.joint_fault) unsafe = "joint fault";
-  else if (safety.frame_missing) unsafe = "no camera frame";
-  else if (seen.frame_age > config_.stale_frame_age) unsafe = "stale camera frame";
-  if (!unsafe.empty()) {
-    if (active_ != Behavior::Safety) events_.push_back({time, "safety", unsafe});
-    switchTo(Behavior::Safety, time, unsafe);
+  const char* unsafe = nullptr;
+  if (safety.estop)
+    unsafe = QT_TRANSLATE_NOOP("visgrasp::events", "emergency stop");
+  else if (!robot.link_ok)
+    unsafe = QT_TRANSLATE_NOOP("visgrasp::events", "robot link lost");
+  else if (robot.joint_fault)
+    unsafe = QT_TRANSLATE_NOOP("visgrasp::events", "joint fault");
+  else if (safety.frame_missing)
+    unsafe = QT_TRANSLATE_NOOP("visgrasp::events", "no camera frame");
+  else if (seen.frame_age > config_.stale_frame_age)
+    unsafe = QT_TRANSLATE_NOOP("visgrasp::events", "stale camera frame");
+  if (unsafe) {
+    if (active_ != Behavior::Safety) note(time, "safety", {unsafe});
+    switchTo(Behavior::Safety, time, {unsafe});
     d.close_gripper = grasp_closing_;
     return finish(d);
   }
   if (outcome_ != Outcome::Running) {
-    switchTo(Behavior::Done, time, outcomeName(outcome_));
+    switchTo(Behavior::Done, time, {outcomeName(outcome_)});
     d.close_gripper = outcome_ == Outcome::Grasped;
     return finish(d);
   }
@@ -190,7 +227,8 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
   if (config_.avoid_distance > 0 && active_ != Behavior::Grasp) {
     for (double r : robot.ranges) {
       if (std::isfinite(r) && r < config_.avoid_distance) {
-        switchTo(Behavior::Avoid, time, "obstacle at " + std::to_string(r) + " m");
+        switchTo(Behavior::Avoid, time,
+                 {QT_TRANSLATE_NOOP("visgrasp::events", "obstacle at %1 m"), {std::to_string(r)}});
         if (config_.avoid_turn) d.u = Command(0, config_.avoid_turn_rate, 0, 0);
         return finish(d);
       }
@@ -200,7 +238,8 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
   // Grasp: drive forward by odometry, close, confirm. While the near features are in view the
   // near law keeps steering (yaw and arm), so a moving target stays between the jaws.
   if (active_ == Behavior::Grasp) {
-    const double driven = std::hypot(robot.odometry.x - grasp_start_.x, robot.odometry.z - grasp_start_.z);
+    const double driven =
+        std::hypot(robot.odometry.x - grasp_start_.x, robot.odometry.z - grasp_start_.z);
     Command steer = Command::Zero();
     if (seen.near_found) {
       const Decision n = approach(true, seen, robot, time, dt);
@@ -217,22 +256,25 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
       }
       grasp_closing_ = true;
       grasp_close_time_ = time;
-      events_.push_back({time, "grasp", "drove " + std::to_string(driven) + " m: closing the gripper"});
+      note(time, "grasp",
+           {QT_TRANSLATE_NOOP("visgrasp::events", "drove %1 m: closing the gripper"),
+            {std::to_string(driven)}});
     }
     d.close_gripper = true;
     d.u = Command(std::clamp(steer[0], 0.0, config_.grasp_speed), steer[1], steer[2], steer[3]);
     if (robot.gripper == GripperState::Holding) {
       d.u.setZero();
       outcome_ = Outcome::Grasped;
-      events_.push_back({time, "grasp", "gripper closed on the target: grasped"});
+      note(time, "grasp",
+           {QT_TRANSLATE_NOOP("visgrasp::events", "gripper closed on the target: grasped")});
     } else if (robot.gripper == GripperState::Closed) {
       outcome_ = Outcome::Missed;
-      events_.push_back({time, "grasp", "gripper closed empty: missed"});
+      note(time, "grasp", {QT_TRANSLATE_NOOP("visgrasp::events", "gripper closed empty: missed")});
     } else if (time - grasp_close_time_ > config_.grasp_timeout) {
       outcome_ = Outcome::GripperTimeout;
-      events_.push_back({time, "grasp", "gripper did not close in time"});
+      note(time, "grasp", {QT_TRANSLATE_NOOP("visgrasp::events", "gripper did not close in time")});
     }
-    if (outcome_ != Outcome::Running) switchTo(Behavior::Done, time, outcomeName(outcome_));
+    if (outcome_ != Outcome::Running) switchTo(Behavior::Done, time, {outcomeName(outcome_)});
     return finish(d);
   }
 
@@ -244,43 +286,60 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
     near_missed_ = std::min(near_missed_ + 1, 1 << 20);
     near_seen_ = 0;
   }
-  if (!near_mode_ && desired_.hasNear() && near_seen_ >= config_.near_enter_frames) near_mode_ = true;
+  if (!near_mode_ && desired_.hasNear() && near_seen_ >= config_.near_enter_frames)
+    near_mode_ = true;
   if (near_mode_ && near_missed_ >= config_.near_exit_frames && seen.far_found) near_mode_ = false;
 
   const bool found = near_mode_ ? seen.near_found : seen.far_found;
-  const bool can_predict = have_last_ && last_near_ == near_mode_ && time - last_seen_time_ <= config_.lost_hold;
+  const bool can_predict =
+      have_last_ && last_near_ == near_mode_ && time - last_seen_time_ <= config_.lost_hold;
   const bool has_goal = near_mode_ ? desired_.hasNear() : desired_.hasFar();
   if (has_goal && (found || can_predict)) {
     const Behavior b = near_mode_ ? Behavior::ApproachNear : Behavior::ApproachFar;
     switchTo(b, time,
-             near_mode_ ? "near features seen for " + std::to_string(config_.near_enter_frames) + " frames"
-                        : (active_ == Behavior::ApproachNear ? "near features lost" : "far features seen"));
+             near_mode_ ? EventMessage{QT_TRANSLATE_NOOP("visgrasp::events",
+                                                         "near features seen for %1 frames"),
+                                       {std::to_string(config_.near_enter_frames)}}
+             : active_ == Behavior::ApproachNear
+                 ? EventMessage{QT_TRANSLATE_NOOP("visgrasp::events", "near features lost")}
+                 : EventMessage{QT_TRANSLATE_NOOP("visgrasp::events", "far features seen")});
     d = approach(near_mode_, seen, robot, time, dt);
     if (found && near_mode_ && d.control.error_norm1 < config_.near_threshold) {
-      switchTo(Behavior::Grasp, time,
-               "near feature error " + std::to_string(d.control.error_norm1) + " px under the threshold");
+      switchTo(
+          Behavior::Grasp, time,
+          {QT_TRANSLATE_NOOP("visgrasp::events", "near feature error %1 px under the threshold"),
+           {std::to_string(d.control.error_norm1)}});
       grasp_start_ = robot.odometry;
       grasp_closing_ = false;
       d.u = Command::Zero();
     } else if (found && !near_mode_ && !desired_.hasNear() &&
                d.control.error_norm1 < config_.far_threshold) {
       outcome_ = Outcome::Reached;
-      events_.push_back({time, "reached", "far feature error " + std::to_string(d.control.error_norm1) +
-                                              " px under the threshold; no near goal"});
-      switchTo(Behavior::Done, time, "far goal reached");
+      note(time, "reached",
+           {QT_TRANSLATE_NOOP("visgrasp::events",
+                              "far feature error %1 px under the threshold; no near goal"),
+            {std::to_string(d.control.error_norm1)}});
+      switchTo(Behavior::Done, time, {QT_TRANSLATE_NOOP("visgrasp::events", "far goal reached")});
       d.u = Command::Zero();
     }
     return finish(d);
   }
   // Lost (or no goal): search, or stop.
   if (config_.search && has_goal) {
-    if (have_last_) search_dir_ = last_features_[0] + last_features_[2] > 2 * camera_.cx ? 1.0 : -1.0;
-    switchTo(Behavior::Search, time, found ? "searching" : "target not in view");
+    if (have_last_)
+      search_dir_ = last_features_[0] + last_features_[2] > 2 * camera_.cx ? 1.0 : -1.0;
+    switchTo(Behavior::Search, time,
+             {found ? QT_TRANSLATE_NOOP("visgrasp::events", "searching")
+                    : QT_TRANSLATE_NOOP("visgrasp::events", "target not in view")});
     d.u = Command(0, search_dir_ * config_.search_rate, 0, 0);
   } else {
     const bool was_running = active_ == Behavior::ApproachFar || active_ == Behavior::ApproachNear;
-    switchTo(Behavior::Idle, time, has_goal ? "target not in view" : "no desired features");
-    if (was_running) events_.push_back({time, "lost", "target lost after the prediction time"});
+    switchTo(Behavior::Idle, time,
+             {has_goal ? QT_TRANSLATE_NOOP("visgrasp::events", "target not in view")
+                       : QT_TRANSLATE_NOOP("visgrasp::events", "no desired features")});
+    if (was_running)
+      note(time, "lost",
+           {QT_TRANSLATE_NOOP("visgrasp::events", "target lost after the prediction time")});
   }
   return finish(d);
 }

@@ -4,6 +4,7 @@
 // plain values in, one command out; every switch is an event with its reason.
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "behavior/tick_record.h"
@@ -17,8 +18,8 @@ namespace visgrasp {
 struct Perception {
   bool far_found = false, near_found = false;
   Eigen::Vector4d far = Eigen::Vector4d::Zero(), near = Eigen::Vector4d::Zero();  // [tl br], px
-  Eigen::Vector2d far_depths = Eigen::Vector2d::Zero();   // m
-  Eigen::Vector2d near_depths = Eigen::Vector2d::Zero();  // m
+  Eigen::Vector2d far_depths = Eigen::Vector2d::Zero();                           // m
+  Eigen::Vector2d near_depths = Eigen::Vector2d::Zero();                          // m
   int id = -1;
   double frame_age = 0.0;  // s between the frame's capture and this tick
 };
@@ -45,27 +46,39 @@ struct BehaviorConfig {
   LawConfig far, near;
   double far_threshold = 8.0, near_threshold = 8.0;  // 1-norm, px
   int near_enter_frames = 3, near_exit_frames = 10;  // hysteresis of the far/near switch
-  double lost_hold = 0.5;           // s of prediction after the features are lost
-  bool search = false;              // turn in place to find the target when lost
-  double search_rate = 0.3;         // rad/s
-  double stale_frame_age = 0.3;     // s: older frames mean Safety stops the robot
-  double avoid_distance = 0.0;      // m: a range reading below stops (0 = off)
-  bool avoid_turn = false;          // turn away instead of stopping
-  double avoid_turn_rate = 0.4;     // rad/s
-  double grasp_distance = 0.05;     // m driven forward (odometry) before closing
-  double grasp_speed = 0.05;        // m/s
-  double grasp_timeout = 4.0;       // s for the gripper to close
-  bool track_moving = true;         // feed the target's own image motion forward
-  double track_filter = 0.3;        // s, time constant of that estimate
-  int target_id = -1;               // servo to this ID only (-1: any)
+  double lost_hold = 0.5;                            // s of prediction after the features are lost
+  bool search = false;                               // turn in place to find the target when lost
+  double search_rate = 0.3;                          // rad/s
+  double stale_frame_age = 0.3;                      // s: older frames mean Safety stops the robot
+  double avoid_distance = 0.0;                       // m: a range reading below stops (0 = off)
+  bool avoid_turn = false;                           // turn away instead of stopping
+  double avoid_turn_rate = 0.4;                      // rad/s
+  double grasp_distance = 0.05;                      // m driven forward (odometry) before closing
+  double grasp_speed = 0.05;                         // m/s
+  double grasp_timeout = 4.0;                        // s for the gripper to close
+  bool track_moving = true;                          // feed the target's own image motion forward
+  double track_filter = 0.3;                         // s, time constant of that estimate
+  int target_id = -1;                                // servo to this ID only (-1: any)
 
   static BehaviorConfig fromParams(const ParamSet& p);
 };
 
+// What an event says: an English format with %1, %2... for its arguments. The window shows it
+// translated (context "visgrasp::events": lupdate reads the formats from arbiter.cpp).
+struct EventMessage {
+  EventMessage(const char* f = "", std::vector<std::string> a = {})
+      : format(f), args(std::move(a)) {}
+  const char* format;
+  std::vector<std::string> args;
+  std::string text() const;  // the format with its arguments in place
+};
+
 struct BehaviorEvent {
   double time = 0.0;
-  std::string kind;  // "switch", "grasp", "lost", "safety"...
-  std::string text;
+  std::string kind;                                     // "switch", "grasp", "lost", "safety"...
+  std::string text;                                     // in English (events.csv, the command line)
+  EventMessage message;                                 // what text says; a switch's reason
+  Behavior from = Behavior::Idle, to = Behavior::Idle;  // a switch's behaviours
 };
 
 // Reached: the far goal was reached and there is no near goal (the thesis's approach runs).
@@ -77,7 +90,8 @@ struct Decision {
   bool close_gripper = false;
   Behavior behavior = Behavior::Idle;
   ControlOutput control;  // of the approach behaviour that ran (if any)
-  Eigen::Vector4d features = Eigen::Vector4d::Constant(NAN);  // what the law used (may be predicted)
+  Eigen::Vector4d features =
+      Eigen::Vector4d::Constant(NAN);  // what the law used (may be predicted)
   Eigen::Vector4d desired = Eigen::Vector4d::Constant(NAN);
   Eigen::Vector2d depths = Eigen::Vector2d::Constant(NAN);
   double tilt_desired = NAN;
@@ -111,7 +125,8 @@ class Arbiter {
   Outcome outcome() const { return outcome_; }
 
  private:
-  void switchTo(Behavior b, double time, const std::string& reason);
+  void switchTo(Behavior b, double time, const EventMessage& reason);
+  void note(double time, const char* kind, const EventMessage& message);
   Decision approach(bool near, const Perception& seen, const RobotFeedback& robot, double time,
                     double dt);
 

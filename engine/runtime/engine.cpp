@@ -1,5 +1,6 @@
 #include "runtime/engine.h"
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QLoggingCategory>
@@ -30,6 +31,15 @@ struct SimCamera {
   bool has_previous = false;
   std::unique_ptr<World> mirror;  // the scenario's target motion, for a robot behind a serial port
 };
+
+QString eventText(const BehaviorEvent& e) {
+  auto tr = [](const char* s) { return QCoreApplication::translate("visgrasp::events", s); };
+  QString reason = tr(e.message.format);
+  for (const std::string& a : e.message.args) reason = reason.arg(QString::fromStdString(a));
+  if (e.kind != "switch") return reason;
+  return QCoreApplication::translate("visgrasp::events", "%1 -> %2: %3")
+      .arg(tr(behaviorName(e.from)), tr(behaviorName(e.to)), reason);
+}
 
 namespace {
 double msSince(std::chrono::steady_clock::time_point t0) {
@@ -397,7 +407,7 @@ bool Engine::tick() {
   snap->desired = arbiter_->desired();
   snap->events = arbiter_->takeEvents();
   for (const auto& e : snap->events)
-    emit engineEvent(e.time, QString::fromStdString(e.kind), QString::fromStdString(e.text));
+    emit engineEvent(e.time, QString::fromStdString(e.kind), eventText(e));
 
   if (recorder_) {
     QString error;

@@ -31,18 +31,22 @@ class FrameGrabber;
 class Recorder;
 }  // namespace runtime
 
+// An arbiter event's text in the language of the installed translation (context
+// "visgrasp::events"); with none, its English text.
+QString eventText(const BehaviorEvent& e);
+
 // Everything one tick did, immutable once published.
 struct EngineSnapshot {
   long tick = 0;
-  cv::Mat frame;                    // CV_8UC1, this tick's frame (shared, never written again)
-  vision::Detection detection;      // with candidates, for display
-  TickRecord record;                // features, desired, depth, command, joints, behaviour...
+  cv::Mat frame;                // CV_8UC1, this tick's frame (shared, never written again)
+  vision::Detection detection;  // with candidates, for display
+  TickRecord record;            // features, desired, depth, command, joints, behaviour...
   DesiredFeatures desired;
-  std::optional<TargetTruth> truth;  // simulation only
-  std::vector<BehaviorEvent> events;  // events of this tick
+  std::optional<TargetTruth> truth;                   // simulation only
+  std::vector<BehaviorEvent> events;                  // events of this tick
   double detect_ms = 0, control_ms = 0, tick_ms = 0;  // timings of this tick
-  double latency_ms = 0;            // frame capture to command sent
-  long frames_dropped = 0;          // total so far (live sources: newest frame wins)
+  double latency_ms = 0;                              // frame capture to command sent
+  long frames_dropped = 0;               // total so far (live sources: newest frame wins)
   double frame_rate = 0, tick_rate = 0;  // measured, 1/s
   bool recording = false;
   bool running = false;
@@ -81,10 +85,10 @@ class Engine : public QObject {
   // run:DIR) and the robot ("sim" = the simulated robot of a sim: source; "serial:DEVICE").
   // Emits failed(message) and returns false when either cannot be opened.
   bool open(const QString& source_uri, const QString& robot_uri, Pace pace = Pace::RealTime);
-  void start();   // tick
-  void pause();   // stop ticking, robot stopped
-  void stopRun(); // pause and close the recording
-  void close();   // stop, release source and robot
+  void start();    // tick
+  void pause();    // stop ticking, robot stopped
+  void stopRun();  // pause and close the recording
+  void close();    // stop, release source and robot
   // Records into a run folder from the next tick on (false + failed() when it cannot).
   bool startRecording(const QString& dir);
   void stopRecording();
@@ -112,7 +116,7 @@ class Engine : public QObject {
   mutable std::mutex pending_mutex_;
   std::optional<ParamSet> pending_params_;
   std::optional<DesiredFeatures> pending_desired_;
-  ParamSet params_;                 // engine thread
+  ParamSet params_;                   // engine thread
   std::string depth_mode_ = "width";  // params_'s sim.depth, read once per change (engine thread)
   std::atomic<bool> estop_{false};
   mutable std::atomic<bool> snapshot_taken_{true};

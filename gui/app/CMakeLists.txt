@@ -14,14 +14,17 @@ target_compile_definitions(visgrasp_app PUBLIC VISGRASP_HAVE_APP
   VISGRASP_TRANSLATIONS_DIR="${PROJECT_SOURCE_DIR}/translations")
 
 # Translations: the .qm files are embedded in the library under :/i18n. lupdate scans the
-# window's sources, the plot library's (titles and legends) and the engine runtime's (its
-# messages and events reach the window's log and dialogs).
+# window's sources, the plot library's (titles and legends), the engine runtime's (its
+# messages and events reach the window's log and dialogs) and the arbiter's event formats and
+# behaviour names (marked with QT_TRANSLATE_NOOP; the runtime translates them, eventText).
 file(GLOB VISGRASP_PLOT_TR_SOURCES ${PROJECT_SOURCE_DIR}/gui/plot/*.cpp
      ${PROJECT_SOURCE_DIR}/engine/runtime/*.cpp ${PROJECT_SOURCE_DIR}/engine/runtime/*.h)
 qt_add_translations(visgrasp_app
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/visgrasp_zh_TW.ts
   SOURCES ${VISGRASP_APP_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
           ${VISGRASP_PLOT_TR_SOURCES} ${PROJECT_SOURCE_DIR}/engine/robot/serial_link.cpp
+          ${PROJECT_SOURCE_DIR}/engine/behavior/arbiter.cpp
+          ${PROJECT_SOURCE_DIR}/engine/behavior/tick_record.cpp
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -no-obsolete -locations none)
 

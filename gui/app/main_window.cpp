@@ -101,7 +101,17 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   connect(
       e, &Engine::engineEvent, this,
       [this](double t, const QString& kind, const QString& text) {
-        log(kind, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
+        // The engine's event kinds, as the log shows them (the text comes translated).
+        const QString label = kind == "switch"    ? tr("switch")
+                              : kind == "safety"  ? tr("safety")
+                              : kind == "grasp"   ? tr("grasp")
+                              : kind == "reached" ? tr("reached")
+                              : kind == "lost"    ? tr("target lost")
+                              : kind == "robot"   ? tr("robot")
+                              : kind == "link"    ? tr("link")
+                              : kind == "source"  ? tr("source")
+                                                  : kind;
+        log(label, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
       },
       Qt::QueuedConnection);
   connect(

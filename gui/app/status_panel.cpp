@@ -1,5 +1,6 @@
 #include "app/status_panel.h"
 
+#include <QCoreApplication>
 #include <QLabel>
 #include <QStatusBar>
 #include <algorithm>
@@ -62,11 +63,12 @@ void StatusPanel::addSample(const EngineSnapshot& s) {
 
 void StatusPanel::show(const EngineSnapshot& s) {
   const TickRecord& r = s.record;
-  behavior_->setText(tr("%1 · %2 · t = %3 s · frame %4")
-                         .arg(QString::fromLatin1(behaviorName(r.behavior)),
-                              QString::fromLatin1(statusName(r.status)))
-                         .arg(r.time, 0, 'f', 2)
-                         .arg(r.frame));
+  behavior_->setText(
+      tr("%1 · %2 · t = %3 s · frame %4")
+          .arg(QCoreApplication::translate("visgrasp::events", behaviorName(r.behavior)),
+               QString::fromLatin1(statusName(r.status)))
+          .arg(r.time, 0, 'f', 2)
+          .arg(r.frame));
   fps_->setText(tr("camera %1 fps").arg(frameRate(), 0, 'f', 1) +
                 (s.frames_dropped > 0 ? tr(" (%1 dropped)").arg(s.frames_dropped) : QString()));
   tick_->setText(tr("engine %1 Hz").arg(tickRate(), 0, 'f', 1));

@@ -1,5 +1,6 @@
 #include "plot/video_view.h"
 
+#include <QCoreApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -57,7 +58,7 @@ VideoOverlay VideoOverlay::fromTick(const TickRecord& r) {
   if (set == 0) o.desired_far = r.desired;
   if (set == 1) o.desired_near = r.desired;
   if (r.depth_est.allFinite()) o.depth = r.depth_est.mean();
-  o.behavior = QString::fromLatin1(behaviorName(r.behavior));
+  o.behavior = QCoreApplication::translate("visgrasp::events", behaviorName(r.behavior));
   o.status = QString::fromLatin1(statusText(r.status));
   return o;
 }

@@ -15,6 +15,9 @@
 #include "app/status_panel.h"
 #include "app/translation.h"
 #include "app/tuning_panel.h"
+#include "runtime/engine.h"
+#include "sim/scenario.h"
+#include "sim/sim_run.h"
 
 namespace {
 const QString kTsFile = QStringLiteral(VISGRASP_RESOURCE_DIR "/../translations/visgrasp_zh_TW.ts");
@@ -69,6 +72,39 @@ TEST(Translation, LoadingZhTwChangesTheWindowStrings) {
   EXPECT_EQ(QCoreApplication::translate(ctx, "EMERGENCY STOP"), QString("EMERGENCY STOP"));
   QTranslator none;
   EXPECT_FALSE(visgrasp::app::loadTranslation(none, "xx_YY"));
+}
+
+TEST(Translation, TheArbitersEventsReachTheLogTranslated) {
+  // Every event of a grasp (switches with their reasons, the grasp's steps), and the safety
+  // switch of an emergency stop: English as the arbiter wrote it without a translation, and
+  // translated with zh_TW, the arguments kept.
+  visgrasp::Scenario sc =
+      visgrasp::loadScenario(std::string(VISGRASP_RESOURCE_DIR) + "/scenarios/demo.yaml");
+  sc.params.setFromText("sim.camera", "ideal", "test");
+  std::vector<visgrasp::BehaviorEvent> events = visgrasp::runScenario(sc).events;
+  ASSERT_GE(events.size(), 5u);
+  visgrasp::Arbiter stop(visgrasp::RobotModel::fromParams(sc.params),
+                         visgrasp::CameraModel::fromParams(sc.params),
+                         visgrasp::BehaviorConfig::fromParams(sc.params));
+  visgrasp::SafetyInputs estop;
+  estop.estop = true;
+  stop.tick({}, {}, estop, 0.0, 1 / 30.0);
+  for (const auto& e : stop.takeEvents()) events.push_back(e);
+  for (const auto& e : events) EXPECT_EQ(visgrasp::eventText(e).toStdString(), e.text);
+  QTranslator translator;
+  ASSERT_TRUE(visgrasp::app::loadTranslation(translator, "zh_TW"));
+  QCoreApplication::installTranslator(&translator);
+  const QRegularExpression han(QStringLiteral("[\\x{4e00}-\\x{9fff}]"));
+  for (const auto& e : events) {
+    const QString zh = visgrasp::eventText(e);
+    EXPECT_TRUE(zh.contains(han)) << e.text << " -> " << zh.toStdString();
+    visgrasp::BehaviorEvent reason = e;  // a switch's reason on its own
+    reason.kind = "reason";
+    EXPECT_TRUE(visgrasp::eventText(reason).contains(han)) << e.text;
+    for (const std::string& a : e.message.args)
+      EXPECT_TRUE(zh.contains(QString::fromStdString(a))) << e.text << " -> " << zh.toStdString();
+  }
+  QCoreApplication::removeTranslator(&translator);
 }
 
 TEST(Translation, LanguageFromTheSettingElseTheSystemLocale) {
