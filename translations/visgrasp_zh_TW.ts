@@ -1480,4 +1480,55 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>機器人使用協定 v%1，本主機為 v%2</translation>
     </message>
   </context>
+  <context>
+    <name>visgrasp::status</name>
+    <message>
+      <source>invalid_input</source>
+      <translation>輸入無效</translation>
+    </message>
+    <message>
+      <source>stopped_singular</source>
+      <translation>奇異點停止</translation>
+    </message>
+    <message>
+      <source>slowing_singular</source>
+      <translation>近奇異點減速</translation>
+    </message>
+    <message>
+      <source>joint_at_bound</source>
+      <translation>關節達極限</translation>
+    </message>
+    <message>
+      <source>saturated</source>
+      <translation>速度飽和</translation>
+    </message>
+    <message>
+      <source>ok</source>
+      <translation>正常</translation>
+    </message>
+    <message>
+      <source>Invalid input (NaN, infinity or bad depth): stopped</source>
+      <translation>輸入無效（NaN、無限大或深度錯誤）：已停止</translation>
+    </message>
+    <message>
+      <source>Stopped at a singularity of the feature Jacobian</source>
+      <translation>於特徵雅可比矩陣的奇異點停止</translation>
+    </message>
+    <message>
+      <source>Slowing near a singularity of the feature Jacobian</source>
+      <translation>接近特徵雅可比矩陣的奇異點，減速中</translation>
+    </message>
+    <message>
+      <source>An arm joint is at its bound: not commanded further</source>
+      <translation>手臂關節已達極限：不再往該方向命令</translation>
+    </message>
+    <message>
+      <source>Speed limit reached: command scaled, direction kept</source>
+      <translation>達到速度上限：命令已縮放，方向不變</translation>
+    </message>
+    <message>
+      <source>OK</source>
+      <translation>正常</translation>
+    </message>
+  </context>
 </TS>

@@ -5,25 +5,37 @@
 #include <cmath>
 #include <limits>
 
+// Marks the status names and texts for lupdate (no Qt here; the window translates them).
+#define QT_TRANSLATE_NOOP(context, text) text
+
 namespace visgrasp {
 
 const char* lawName(Law law) {
   switch (law) {
-    case Law::Thesis: return "thesis";
-    case Law::Dls: return "dls";
-    case Law::Augmented: return "augmented";
+    case Law::Thesis:
+      return "thesis";
+    case Law::Dls:
+      return "dls";
+    case Law::Augmented:
+      return "augmented";
   }
   return "?";
 }
 
 const char* statusName(ControlStatus s) {
   switch (s) {
-    case ControlStatus::InvalidInput: return "invalid_input";
-    case ControlStatus::StoppedAtSingularity: return "stopped_singular";
-    case ControlStatus::SlowingNearSingularity: return "slowing_singular";
-    case ControlStatus::JointAtBound: return "joint_at_bound";
-    case ControlStatus::Saturated: return "saturated";
-    case ControlStatus::Ok: return "ok";
+    case ControlStatus::InvalidInput:
+      return QT_TRANSLATE_NOOP("visgrasp::status", "invalid_input");
+    case ControlStatus::StoppedAtSingularity:
+      return QT_TRANSLATE_NOOP("visgrasp::status", "stopped_singular");
+    case ControlStatus::SlowingNearSingularity:
+      return QT_TRANSLATE_NOOP("visgrasp::status", "slowing_singular");
+    case ControlStatus::JointAtBound:
+      return QT_TRANSLATE_NOOP("visgrasp::status", "joint_at_bound");
+    case ControlStatus::Saturated:
+      return QT_TRANSLATE_NOOP("visgrasp::status", "saturated");
+    case ControlStatus::Ok:
+      return QT_TRANSLATE_NOOP("visgrasp::status", "ok");
   }
   return "?";
 }
@@ -31,17 +43,22 @@ const char* statusName(ControlStatus s) {
 const char* statusText(ControlStatus s) {
   switch (s) {
     case ControlStatus::InvalidInput:
-      return "Invalid input (NaN, infinity or bad depth): stopped";
+      return QT_TRANSLATE_NOOP("visgrasp::status",
+                               "Invalid input (NaN, infinity or bad depth): stopped");
     case ControlStatus::StoppedAtSingularity:
-      return "Stopped at a singularity of the feature Jacobian";
+      return QT_TRANSLATE_NOOP("visgrasp::status",
+                               "Stopped at a singularity of the feature Jacobian");
     case ControlStatus::SlowingNearSingularity:
-      return "Slowing near a singularity of the feature Jacobian";
+      return QT_TRANSLATE_NOOP("visgrasp::status",
+                               "Slowing near a singularity of the feature Jacobian");
     case ControlStatus::JointAtBound:
-      return "An arm joint is at its bound: not commanded further";
+      return QT_TRANSLATE_NOOP("visgrasp::status",
+                               "An arm joint is at its bound: not commanded further");
     case ControlStatus::Saturated:
-      return "Speed limit reached: command scaled, direction kept";
+      return QT_TRANSLATE_NOOP("visgrasp::status",
+                               "Speed limit reached: command scaled, direction kept");
     case ControlStatus::Ok:
-      return "OK";
+      return QT_TRANSLATE_NOOP("visgrasp::status", "OK");
   }
   return "?";
 }
@@ -75,7 +92,9 @@ IbvsController::IbvsController(const RobotModel& robot, const CameraModel& camer
                                const LawConfig& config)
     : robot_(robot), camera_(camera), config_(config) {}
 
-void IbvsController::setConfig(const LawConfig& config) { config_ = config; }
+void IbvsController::setConfig(const LawConfig& config) {
+  config_ = config;
+}
 
 void IbvsController::setModels(const RobotModel& robot, const CameraModel& camera) {
   robot_ = robot;
@@ -84,7 +103,9 @@ void IbvsController::setModels(const RobotModel& robot, const CameraModel& camer
 
 namespace {
 
-bool finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+bool finite(const Eigen::MatrixXd& m) {
+  return m.allFinite();
+}
 
 template <typename M>
 double conditionOf(const Eigen::JacobiSVD<M>& svd) {
@@ -154,8 +175,8 @@ ControlOutput IbvsController::step(const ControlInput& in) {
 
   if (!in.features.allFinite() || !in.desired.allFinite() || !in.depths.allFinite() ||
       !(in.depths.minCoeff() > 0.0) || !std::isfinite(in.arm.theta1) ||
-      !std::isfinite(in.arm.theta2) || !std::isfinite(in.tilt_desired) ||
-      !std::isfinite(in.time) || !(in.dt > 0.0) || !in.feedforward.allFinite())
+      !std::isfinite(in.arm.theta2) || !std::isfinite(in.tilt_desired) || !std::isfinite(in.time) ||
+      !(in.dt > 0.0) || !in.feedforward.allFinite())
     return stop(ControlStatus::InvalidInput);
 
   const Eigen::Vector4d f = centerFeatures(in.features, camera_);
@@ -166,7 +187,7 @@ ControlOutput IbvsController::step(const ControlInput& in) {
   if (!finite(out.J)) return stop(ControlStatus::InvalidInput);
 
   out.gain_factor = config_.gains.factor(out.error.lpNorm<Eigen::Infinity>());
-  Command v = Command::Zero();   // J^-1 e (or its bounded variant), before gains
+  Command v = Command::Zero();    // J^-1 e (or its bounded variant), before gains
   Command vff = Command::Zero();  // J^-1 feedforward
   const bool ff = in.feedforward.allFinite() && !in.feedforward.isZero();
   switch (config_.law) {
@@ -175,8 +196,7 @@ ControlOutput IbvsController::step(const ControlInput& in) {
       out.cond = conditionOf(svd);
       if (!(out.cond <= config_.cond_stop)) return stop(ControlStatus::StoppedAtSingularity);
       if (out.cond > config_.cond_slow) {
-        out.slow_factor =
-            (config_.cond_stop - out.cond) / (config_.cond_stop - config_.cond_slow);
+        out.slow_factor = (config_.cond_stop - out.cond) / (config_.cond_stop - config_.cond_slow);
         flag(ControlStatus::SlowingNearSingularity);
       }
       v = svd.solve(out.error) * out.slow_factor;
@@ -187,12 +207,15 @@ ControlOutput IbvsController::step(const ControlInput& in) {
       Eigen::JacobiSVD<Eigen::Matrix4d> svd(out.J, Eigen::ComputeFullU | Eigen::ComputeFullV);
       out.cond = conditionOf(svd);
       v = dampedSolve(svd, out.error, config_.damping_sigma, config_.damping_max, out.damping);
-      if (ff) vff = dampedSolve(svd, in.feedforward, config_.damping_sigma, config_.damping_max, out.damping);
+      if (ff)
+        vff = dampedSolve(svd, in.feedforward, config_.damping_sigma, config_.damping_max,
+                          out.damping);
       if (out.damping > 0.0) flag(ControlStatus::SlowingNearSingularity);
       break;
     }
     case Law::Augmented: {
-      // Fifth row: lx * w * d(tilt)/dt = lx * w * (dtheta1 + dtheta2), error lx * w * (tilt_d - tilt).
+      // Fifth row: lx * w * d(tilt)/dt = lx * w * (dtheta1 + dtheta2), error lx * w * (tilt_d -
+      // tilt).
       Eigen::Matrix<double, 5, 4> Ja;
       Eigen::Matrix<double, 5, 1> ea;
       const double w = camera_.lx * config_.tilt_weight;
@@ -201,8 +224,8 @@ ControlOutput IbvsController::step(const ControlInput& in) {
       ea.head<4>() = out.error;
       ea(4) = w * (in.tilt_desired - in.arm.tilt());
       // Full U (5x5): Eigen offers thin U/V only for dynamic sizes (Debug builds assert).
-      Eigen::JacobiSVD<Eigen::Matrix<double, 5, 4>> svd(Ja, Eigen::ComputeFullU |
-                                                                Eigen::ComputeFullV);
+      Eigen::JacobiSVD<Eigen::Matrix<double, 5, 4>> svd(Ja,
+                                                        Eigen::ComputeFullU | Eigen::ComputeFullV);
       out.cond = conditionOf(svd);
       v = dampedSolve(svd, ea, config_.damping_sigma, config_.damping_max, out.damping);
       if (ff) {

@@ -25,6 +25,7 @@ qt_add_translations(visgrasp_app
           ${VISGRASP_PLOT_TR_SOURCES} ${PROJECT_SOURCE_DIR}/engine/robot/serial_link.cpp
           ${PROJECT_SOURCE_DIR}/engine/behavior/arbiter.cpp
           ${PROJECT_SOURCE_DIR}/engine/behavior/tick_record.cpp
+          ${PROJECT_SOURCE_DIR}/engine/control/control_law.cpp
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -no-obsolete -locations none)
 

@@ -66,7 +66,7 @@ void StatusPanel::show(const EngineSnapshot& s) {
   behavior_->setText(
       tr("%1 · %2 · t = %3 s · frame %4")
           .arg(QCoreApplication::translate("visgrasp::events", behaviorName(r.behavior)),
-               QString::fromLatin1(statusName(r.status)))
+               QCoreApplication::translate("visgrasp::status", statusName(r.status)))
           .arg(r.time, 0, 'f', 2)
           .arg(r.frame));
   fps_->setText(tr("camera %1 fps").arg(frameRate(), 0, 'f', 1) +

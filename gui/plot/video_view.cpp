@@ -59,7 +59,7 @@ VideoOverlay VideoOverlay::fromTick(const TickRecord& r) {
   if (set == 1) o.desired_near = r.desired;
   if (r.depth_est.allFinite()) o.depth = r.depth_est.mean();
   o.behavior = QCoreApplication::translate("visgrasp::events", behaviorName(r.behavior));
-  o.status = QString::fromLatin1(statusText(r.status));
+  o.status = QCoreApplication::translate("visgrasp::status", statusText(r.status));
   return o;
 }
 

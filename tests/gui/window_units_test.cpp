@@ -107,6 +107,27 @@ TEST(Translation, TheArbitersEventsReachTheLogTranslated) {
   QCoreApplication::removeTranslator(&translator);
 }
 
+TEST(Translation, TheControllersStatusIsShownTranslated) {
+  using visgrasp::ControlStatus;
+  const ControlStatus all[] = {ControlStatus::Ok,
+                               ControlStatus::Saturated,
+                               ControlStatus::JointAtBound,
+                               ControlStatus::SlowingNearSingularity,
+                               ControlStatus::StoppedAtSingularity,
+                               ControlStatus::InvalidInput};
+  auto tr = [](const char* s) { return QCoreApplication::translate("visgrasp::status", s); };
+  QTranslator translator;
+  ASSERT_TRUE(visgrasp::app::loadTranslation(translator, "zh_TW"));
+  QCoreApplication::installTranslator(&translator);
+  const QRegularExpression han(QStringLiteral("[\\x{4e00}-\\x{9fff}]"));
+  for (ControlStatus s : all) {
+    EXPECT_TRUE(tr(visgrasp::statusName(s)).contains(han)) << visgrasp::statusName(s);
+    EXPECT_TRUE(tr(visgrasp::statusText(s)).contains(han)) << visgrasp::statusText(s);
+  }
+  QCoreApplication::removeTranslator(&translator);
+  EXPECT_EQ(tr(visgrasp::statusName(ControlStatus::Ok)).toStdString(), "ok");
+}
+
 TEST(Translation, LanguageFromTheSettingElseTheSystemLocale) {
   using visgrasp::app::chooseLanguage;
   EXPECT_EQ(chooseLanguage("en", "zh_TW"), "en");
