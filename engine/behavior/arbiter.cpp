@@ -42,6 +42,13 @@ std::string EventMessage::text() const {
   return out;
 }
 
+const char* const kSwitchFormat = QT_TRANSLATE_NOOP("visgrasp::events", "%1 -> %2: %3");
+
+std::string BehaviorEvent::text() const {
+  if (kind != "switch") return message.text();
+  return EventMessage(kSwitchFormat, {behaviorName(from), behaviorName(to), message.text()}).text();
+}
+
 BehaviorConfig BehaviorConfig::fromParams(const ParamSet& p) {
   BehaviorConfig c;
   c.far = LawConfig::fromParams(p, "far");
@@ -100,17 +107,14 @@ std::vector<BehaviorEvent> Arbiter::takeEvents() {
 
 void Arbiter::switchTo(Behavior b, double time, const EventMessage& reason) {
   if (b == active_) return;
-  events_.push_back(
-      {time, "switch",
-       std::string(behaviorName(active_)) + " -> " + behaviorName(b) + ": " + reason.text(), reason,
-       active_, b});
+  events_.push_back({time, "switch", reason, active_, b});
   if (b == Behavior::ApproachFar) far_.reset();
   if (b == Behavior::ApproachNear) near_.reset();
   active_ = b;
 }
 
 void Arbiter::note(double time, const char* kind, const EventMessage& message) {
-  events_.push_back({time, kind, message.text(), message, Behavior::Idle, Behavior::Idle});
+  events_.push_back({time, kind, message, Behavior::Idle, Behavior::Idle});
 }
 
 Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedback& robot,

@@ -76,10 +76,12 @@ struct EventMessage {
 struct BehaviorEvent {
   double time = 0.0;
   std::string kind;                                     // "switch", "grasp", "lost", "safety"...
-  std::string text;                                     // in English (events.csv, the command line)
-  EventMessage message;                                 // what text says; a switch's reason
+  EventMessage message;                                 // what it says; a switch's reason
   Behavior from = Behavior::Idle, to = Behavior::Idle;  // a switch's behaviours
+  std::string text() const;                             // in English (events.csv, the command line)
 };
+// A switch's text from its behaviours' names and its reason (marked for lupdate in arbiter.cpp).
+extern const char* const kSwitchFormat;
 
 // Reached: the far goal was reached and there is no near goal (the thesis's approach runs).
 enum class Outcome { Running, Reached, Grasped, Missed, GripperTimeout, TargetLost, Stopped };

@@ -189,7 +189,7 @@ int runSimulate(const QStringList& args) {
     ev << "time[s],kind,text\n";
     for (const auto& e : run.events)
       ev << e.time << "," << QString::fromStdString(e.kind) << ",\""
-         << QString::fromStdString(e.text).replace('"', "'") << "\"\n";
+         << QString::fromStdString(e.text()).replace('"', "'") << "\"\n";
     sc.params.saveFile((dir + "/config.yaml").toStdString());
   } catch (const ConfigError& e) {
     QTextStream(stderr) << "visgrasp-cli simulate: " << e.what() << "\n";

@@ -37,8 +37,7 @@ QString eventText(const BehaviorEvent& e) {
   QString reason = tr(e.message.format);
   for (const std::string& a : e.message.args) reason = reason.arg(QString::fromStdString(a));
   if (e.kind != "switch") return reason;
-  return QCoreApplication::translate("visgrasp::events", "%1 -> %2: %3")
-      .arg(tr(behaviorName(e.from)), tr(behaviorName(e.to)), reason);
+  return tr(kSwitchFormat).arg(tr(behaviorName(e.from)), tr(behaviorName(e.to)), reason);
 }
 
 namespace {
@@ -417,7 +416,7 @@ bool Engine::tick() {
       recorder_.reset();
     } else {
       for (const auto& e : snap->events)
-        recorder_->event(e.time, QString::fromStdString(e.kind), QString::fromStdString(e.text));
+        recorder_->event(e.time, QString::fromStdString(e.kind), QString::fromStdString(e.text()));
     }
   }
   if (robot_) robot_->advance(dt_);

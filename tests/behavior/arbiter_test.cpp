@@ -59,7 +59,7 @@ TEST_F(ArbiterFixture, FarFeaturesDriveApproachFar) {
   EXPECT_GT(d.u.norm(), 0.0);
   const auto events = a.takeEvents();
   ASSERT_EQ(events.size(), 1u);
-  EXPECT_NE(events[0].text.find("approach_far"), std::string::npos);
+  EXPECT_NE(events[0].text().find("approach_far"), std::string::npos);
 }
 
 TEST_F(ArbiterFixture, NearSuppressesFarOnlyAfterEnoughFramesAndFallsBackWithHysteresis) {
@@ -76,7 +76,7 @@ TEST_F(ArbiterFixture, NearSuppressesFarOnlyAfterEnoughFramesAndFallsBackWithHys
   // ...but five misses in a row with far features in view do.
   EXPECT_EQ(step(a, far()).behavior, Behavior::ApproachFar);
   const auto events = a.takeEvents();
-  EXPECT_EQ(events.back().text, "approach_near -> approach_far: near features lost");
+  EXPECT_EQ(events.back().text(), "approach_near -> approach_far: near features lost");
 }
 
 TEST_F(ArbiterFixture, LostFeaturesArePredictedForTheHoldTimeThenTheRobotStops) {
@@ -221,8 +221,8 @@ TEST(GraspEndToEnd, TheThesisExperimentEndsInAGraspWithTheIdealCamera) {
   EXPECT_EQ(r.summary.outcome, "grasped");
   bool saw_near = false, saw_grasp = false;
   for (const auto& e : r.events) {
-    saw_near |= e.text.find("-> approach_near") != std::string::npos;
-    saw_grasp |= e.text.find("-> grasp") != std::string::npos;
+    saw_near |= e.text().find("-> approach_near") != std::string::npos;
+    saw_grasp |= e.text().find("-> grasp") != std::string::npos;
   }
   EXPECT_TRUE(saw_near);
   EXPECT_TRUE(saw_grasp);

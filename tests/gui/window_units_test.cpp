@@ -90,19 +90,19 @@ TEST(Translation, TheArbitersEventsReachTheLogTranslated) {
   estop.estop = true;
   stop.tick({}, {}, estop, 0.0, 1 / 30.0);
   for (const auto& e : stop.takeEvents()) events.push_back(e);
-  for (const auto& e : events) EXPECT_EQ(visgrasp::eventText(e).toStdString(), e.text);
+  for (const auto& e : events) EXPECT_EQ(visgrasp::eventText(e).toStdString(), e.text());
   QTranslator translator;
   ASSERT_TRUE(visgrasp::app::loadTranslation(translator, "zh_TW"));
   QCoreApplication::installTranslator(&translator);
   const QRegularExpression han(QStringLiteral("[\\x{4e00}-\\x{9fff}]"));
   for (const auto& e : events) {
     const QString zh = visgrasp::eventText(e);
-    EXPECT_TRUE(zh.contains(han)) << e.text << " -> " << zh.toStdString();
+    EXPECT_TRUE(zh.contains(han)) << e.text() << " -> " << zh.toStdString();
     visgrasp::BehaviorEvent reason = e;  // a switch's reason on its own
     reason.kind = "reason";
-    EXPECT_TRUE(visgrasp::eventText(reason).contains(han)) << e.text;
+    EXPECT_TRUE(visgrasp::eventText(reason).contains(han)) << e.text();
     for (const std::string& a : e.message.args)
-      EXPECT_TRUE(zh.contains(QString::fromStdString(a))) << e.text << " -> " << zh.toStdString();
+      EXPECT_TRUE(zh.contains(QString::fromStdString(a))) << e.text() << " -> " << zh.toStdString();
   }
   QCoreApplication::removeTranslator(&translator);
 }
