@@ -214,8 +214,8 @@ ControlOutput IbvsController::step(const ControlInput& in) {
       break;
     }
     case Law::Augmented: {
-      // Fifth row: lx * w * d(tilt)/dt = lx * w * (dtheta1 + dtheta2), error lx * w * (tilt_d -
-      // tilt).
+      // Fifth row: lx * w * d(tilt)/dt = lx * w * (dtheta1 + dtheta2),
+      // error lx * w * (tilt_d - tilt).
       Eigen::Matrix<double, 5, 4> Ja;
       Eigen::Matrix<double, 5, 1> ea;
       const double w = camera_.lx * config_.tilt_weight;
