@@ -379,7 +379,11 @@ DecodeStatus decodeRaw(std::span<const std::uint8_t> raw, Frame& out) {
   const std::uint8_t version = r.u8();
   const std::uint8_t type = r.u8();
   const std::uint16_t seq = r.u16();
-  if (version != kProtocolVersion) return DecodeStatus::BadVersion;
+  if (version != kProtocolVersion) {
+    out.version = version;
+    out.seq = seq;
+    return DecodeStatus::BadVersion;
+  }
   if (!knownType(type)) return DecodeStatus::UnknownType;
   if (!readPayload(static_cast<MessageType>(type), Reader{raw.data() + kHeaderSize},
                    body - kHeaderSize, out.message)) {
@@ -392,6 +396,7 @@ DecodeStatus decodeRaw(std::span<const std::uint8_t> raw, Frame& out) {
 
 bool Decoder::finish() {
   DecodeStatus status = DecodeStatus::Malformed;
+  foreign_version_ = 0;
   if (overflow_) {
     ++stats_.oversize;
   } else {
@@ -409,6 +414,7 @@ bool Decoder::finish() {
         break;
       case DecodeStatus::BadVersion:
         ++stats_.bad_version;
+        foreign_version_ = frame_.version;
         break;
       case DecodeStatus::UnknownType:
         ++stats_.unknown_type;

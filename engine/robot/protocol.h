@@ -70,6 +70,7 @@ enum class ErrorCode : std::uint8_t {
 struct Hello {
   std::uint16_t command_timeout_ms = 0;
   std::uint16_t state_period_ms = 0;
+  std::uint32_t nonce = 0;  // the host link's session nonce (random, non-zero), echoed in HelloAck
   bool operator==(const Hello&) const = default;
 };
 // Host -> robot: keeps the session alive while no command is due (feeds the robot watchdog).
@@ -100,6 +101,8 @@ struct HelloAck {
   std::uint16_t command_timeout_ms = 250;
   std::uint16_t state_period_ms = 20;
   std::array<char, kFirmwareNameSize> firmware{};  // ASCII, NUL-padded
+  std::uint32_t nonce = 0;     // the nonce of the Hello this answers
+  std::uint32_t robot_id = 0;  // the robot's serial number (0: none); with firmware, its identity
   std::string_view firmwareName() const;
   void setFirmwareName(std::string_view name);
   bool operator==(const HelloAck&) const = default;
@@ -186,6 +189,12 @@ class Decoder {
  public:
   template <class OnFrame>
   void feed(std::span<const std::uint8_t> chunk, OnFrame&& on_frame) {
+    feed(chunk, on_frame, [](std::uint8_t) {});
+  }
+  // As above; on_foreign(version) is called for each frame with a good CRC and another version
+  // byte (dropped and counted as bad_version all the same), so the receiver can say why.
+  template <class OnFrame, class OnForeign>
+  void feed(std::span<const std::uint8_t> chunk, OnFrame&& on_frame, OnForeign&& on_foreign) {
     stats_.bytes += chunk.size();
     for (std::uint8_t b : chunk) {
       if (b != 0) {
@@ -197,7 +206,12 @@ class Decoder {
         ++len_;
         continue;
       }
-      if (len_ > 0 && finish()) on_frame(static_cast<const Frame&>(frame_));
+      if (len_ > 0) {
+        if (finish())
+          on_frame(static_cast<const Frame&>(frame_));
+        else if (foreign_version_ != 0)
+          on_foreign(foreign_version_);
+      }
       len_ = 0;
       overflow_ = false;
     }
@@ -217,6 +231,7 @@ class Decoder {
   std::array<std::uint8_t, kMaxEncodedFrame> raw_{};
   std::size_t len_ = 0;
   bool overflow_ = false;
+  std::uint8_t foreign_version_ = 0;  // the version byte of the last frame refused for it
   Frame frame_;
   DecoderStats stats_;
 };
