@@ -207,6 +207,8 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
   const char* unsafe = nullptr;
   if (safety.estop)
     unsafe = QT_TRANSLATE_NOOP("visgrasp::events", "emergency stop");
+  else if (safety.held)
+    unsafe = QT_TRANSLATE_NOOP("visgrasp::events", "held until Start");
   else if (!robot.link_ok)
     unsafe = QT_TRANSLATE_NOOP("visgrasp::events", "robot link lost");
   else if (robot.joint_fault)

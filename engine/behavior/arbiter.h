@@ -105,6 +105,7 @@ struct Decision {
 struct SafetyInputs {
   bool estop = false;
   bool frame_missing = false;  // no new frame this tick (source ended or stalled)
+  bool held = false;           // the runtime holds the robot until the operator presses Start
 };
 
 class Arbiter {

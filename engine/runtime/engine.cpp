@@ -84,7 +84,29 @@ void Engine::emergencyStop() {
 }
 
 void Engine::clearEmergencyStop() {
+  if (!estop_.load()) return;
+  hold(tr("emergency stop released: press Start to resume"));  // before the e-stop goes
   estop_.store(false);
+}
+
+void Engine::hold(const QString& reason) {
+  {
+    std::lock_guard lock(hold_mutex_);
+    if (held_ == reason) return;
+    held_ = reason;
+  }
+  QMetaObject::invokeMethod(
+      this,
+      [this, reason] {
+        if (robot_) robot_->stop();
+        emit engineEvent(time_, "safety", tr("held: %1").arg(reason));
+      },
+      Qt::QueuedConnection);
+}
+
+QString Engine::heldReason() const {
+  std::lock_guard lock(hold_mutex_);
+  return held_;
 }
 
 SnapshotPtr Engine::latest() const {
@@ -212,6 +234,10 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
 
 void Engine::start() {
   if (!arbiter_) return;
+  {
+    std::lock_guard lock(hold_mutex_);
+    held_.clear();
+  }
   running_ = true;
   if (!grabber_ || pace_ == Pace::Fast) timer_.start();
 }
@@ -387,18 +413,20 @@ bool Engine::tick() {
   }
   SafetyInputs safety;
   safety.estop = estop_.load();
+  const QString held = heldReason();
+  safety.held = !held.isEmpty();
   safety.frame_missing = !have_frame;
   const auto t_control = std::chrono::steady_clock::now();
   const Decision d = arbiter_->tick(seen, fb, safety, time_, dt_);
   snap->control_ms = msSince(t_control);
   if (robot_) {
-    if (estop_.load())
+    if (safety.estop || safety.held)
       robot_->stop();
     else
       robot_->send(d.u, d.close_gripper, ++seq_);
   }
   snap->record = makeTickRecord(time_, ticks_, seen, d, fb, truth);
-  if (estop_.load()) snap->record.u.setZero();
+  if (safety.estop || safety.held) snap->record.u.setZero();
   if (sim_) {
     if (auto* sim_robot = dynamic_cast<SimRobot*>(robot_.get()))
       snap->record.base = sim_robot->world().truth().base;
@@ -439,6 +467,7 @@ bool Engine::tick() {
   snap->recording = recorder_ != nullptr;
   snap->running = running_;
   snap->estop = estop_.load();
+  snap->held = held;
   snap->source = source_uri_;
   snap->robot = robot_ ? robot_->describe() : tr("no robot");
   snap->link_state = link_state_;

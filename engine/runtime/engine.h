@@ -51,6 +51,7 @@ struct EngineSnapshot {
   bool recording = false;
   bool running = false;
   bool estop = false;
+  QString held;  // why the robot is held at rest until the operator presses Start (empty: not)
   QString source, robot, link_state;
   visgrasp::robot::LinkStats link_stats;  // the robot's line (zero without one)
 };
@@ -73,8 +74,13 @@ class Engine : public QObject {
   void setDesired(const DesiredFeatures& desired);
   // Emergency stop: zero velocity at once, latched until clearEmergencyStop().
   void emergencyStop();
+  // Releases the e-stop into a hold: the robot stays at rest until start().
   void clearEmergencyStop();
   bool emergencyStopped() const { return estop_.load(); }
+  // Holds the robot at rest (zero velocity every tick) until the operator's next start(): after
+  // a link loss, a new robot session, an e-stop release or a fault nothing resumes by itself.
+  void hold(const QString& reason);
+  QString heldReason() const;
   // The newest snapshot (nullptr before the first tick).
   SnapshotPtr latest() const;
   ParamSet params() const;
@@ -85,7 +91,7 @@ class Engine : public QObject {
   // run:DIR) and the robot ("sim" = the simulated robot of a sim: source; "serial:DEVICE").
   // Emits failed(message) and returns false when either cannot be opened.
   bool open(const QString& source_uri, const QString& robot_uri, Pace pace = Pace::RealTime);
-  void start();    // tick
+  void start();    // tick; the operator's Start: releases a hold
   void pause();    // stop ticking, robot stopped
   void stopRun();  // pause and close the recording
   void close();    // stop, release source and robot
@@ -119,6 +125,8 @@ class Engine : public QObject {
   ParamSet params_;                   // engine thread
   std::string depth_mode_ = "width";  // params_'s sim.depth, read once per change (engine thread)
   std::atomic<bool> estop_{false};
+  mutable std::mutex hold_mutex_;
+  QString held_;  // guarded by hold_mutex_
   mutable std::atomic<bool> snapshot_taken_{true};
   mutable std::mutex latest_mutex_;
   SnapshotPtr latest_;
