@@ -8,9 +8,11 @@ foreach(src ${bench_sources})
 endforeach()
 
 # link_bench (robot link latency over a pty) needs the runtime library: Qt Core + SerialPort.
-if(TARGET link_bench)
-  target_link_libraries(link_bench PRIVATE visgrasp::runtime)
-endif()
+foreach(t link_bench link_gap_bench)
+  if(TARGET ${t})
+    target_link_libraries(${t} PRIVATE visgrasp::runtime)
+  endif()
+endforeach()
 
 # vision_bench compares the detector with AprilTag 3 (Debian libapriltag-dev) and OpenCV ArUco
 # (opencv_aruco from libopencv-contrib-dev), linked to this benchmark only.

@@ -8,6 +8,7 @@
 #include "cli_common.h"
 #include "command.h"
 #include "runtime/engine.h"
+#include "runtime/termination.h"
 
 namespace visgrasp::cli {
 namespace {
@@ -30,6 +31,10 @@ int runRun(const QStringList& args) {
   parser.addOption({"duration", "Stop after this many seconds of engine time.", "S", "60"});
   parser.addOption({"realtime", "Tick at the source's frame rate instead of as fast as possible."});
   parser.addOption({"param", "Override a declared parameter (repeatable).", "KEY=VALUE"});
+  parser.addOption({"auto-resume",
+                    "After a link loss, a new robot session or a robot fault, resume by itself "
+                    "once the robot streams fresh states again. Default: the run ends held "
+                    "(there is no operator to press Start)."});
   int code = 0;
   if (!parseArgs(parser, name, args, code)) return code;
   if (!parser.isSet("source")) return usageError(name, "--source URI is required");
@@ -62,6 +67,34 @@ int runRun(const QStringList& args) {
                    });
   QString outcome = "running";
   QObject::connect(&engine, &Engine::finished, [&](const QString& o) { outcome = o; });
+  // Told to exit (Ctrl-C, SIGTERM, SIGHUP): the robot stops, the recording closes, then we go.
+  runtime::TerminationSignals termination;
+  int interrupted = 0;
+  QObject::connect(&termination, &runtime::TerminationSignals::received, [&](int signo) {
+    if (interrupted) return;
+    interrupted = signo;
+    err << "visgrasp-cli run: " << runtime::TerminationSignals::name(signo)
+        << ": stopping the robot\n";
+    err.flush();
+    engine.emergencyStop();
+    outcome = QStringLiteral("interrupted");
+    engine.stopRun();
+    app.quit();
+  });
+  const bool auto_resume = parser.isSet("auto-resume");
+  engine.setAutoResume(auto_resume);
+  if (!auto_resume) {
+    // Nobody can press Start here: a hold ends the run, the robot at rest.
+    QObject::connect(&engine, &Engine::held, [&](const QString& why) {
+      if (outcome != "running") return;
+      outcome = QStringLiteral("held");
+      err << "visgrasp-cli run: held (" << why
+          << "); the run ends here (--auto-resume resumes by itself)\n";
+      err.flush();
+      engine.stopRun();
+      app.quit();
+    });
+  }
   if (!params.modified().empty()) engine.setParams(params);
   const Pace pace = parser.isSet("realtime") ? Pace::RealTime : Pace::Fast;
   if (!engine.open(parser.value("source"), parser.value("robot"), pace)) return 1;
@@ -96,7 +129,9 @@ int runRun(const QStringList& args) {
                                   {"reconnects", double(l.reconnects)}};
   }
   out << QJsonDocument(summary).toJson(QJsonDocument::Compact) << "\n";
-  engine.close();
+  out.flush();
+  engine.close();  // the robot's line: a last Stop, on the wire before the port closes
+  if (interrupted) return 128 + interrupted;
   return failure.isEmpty() ? 0 : 1;
 }
 

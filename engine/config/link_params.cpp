@@ -18,14 +18,19 @@ std::vector<ParamDef> linkParams() {
            "Retry period for re-opening a lost port and for repeating Hello", "ms", 1000),
       integer("link.queue_length", "frames", 8, 1, 256,
               "Write queue bound; the oldest velocity commands are dropped first when full"),
-      real("link.heartbeat_period", "s", 0.1, 0.01, 1.0,
+      real("link.heartbeat_period", "s", 0.05, 0.01, 1.0,
            "Send a heartbeat when nothing else was sent for this long", "ms", 1000),
       real("link.robot_command_timeout", "s", 0.25, 0.05, 2.0,
            "Robot-side watchdog asked for in Hello: no command for this long stops the motors; "
            "the host sends Stop itself when no velocity came for this long",
            "ms", 1000),
-      real("link.state_period", "s", 0.02, 0.005, 1.0, "Robot state period asked for in Hello",
+      real("link.state_period", "s", 0.02, 0.005, 1.0,
+           "Robot state period asked for in Hello; a robot that answers with more than a third "
+           "of link.watchdog_timeout is refused",
            "ms", 1000),
+      angle("link.joint_margin", 5.0, 0.0, 60.0,
+            "A State whose joint angle lies further than this outside the joint's range is "
+            "refused as implausible"),
   };
 }
 

@@ -157,13 +157,19 @@ void RobotEndpoint::readFd() {
   for (;;) {
     const ssize_t n = ::read(fd_, buf.data(), buf.size());
     if (n > 0) {
+      host_present_ = true;
       onBytes({buf.data(), std::size_t(n)});
       if (fd_ < 0) return;  // closed while handling
       continue;
     }
     if (n < 0 && (errno == EAGAIN || errno == EINTR)) return;
-    // EOF or EIO: nobody holds the other side of the pty right now. Poll again shortly instead
-    // of spinning on a permanently readable fd.
+    // EOF or EIO: nobody holds the other side of the pty right now (everything the host wrote
+    // before it closed has been read). Poll again shortly instead of spinning on a permanently
+    // readable fd.
+    if (host_present_) {
+      host_present_ = false;
+      emit hostHungUp();
+    }
     if (read_notifier_) read_notifier_->setEnabled(false);
     fd_retry_timer_.start(kFdRetryMs);
     return;

@@ -83,6 +83,8 @@ class RobotEndpoint : public QObject {
   void motorsStopped(visgrasp::robot::StopReason reason, std::uint32_t last_command_seq);
   void gripperCommanded(visgrasp::robot::GripperAction action, std::uint32_t seq);
   void transportClosed();
+  // The host closed its side of the pty (read after every byte it wrote before).
+  void hostHungUp();
 
  private:
   void onBytes(std::span<const std::uint8_t> data);
@@ -113,6 +115,7 @@ class RobotEndpoint : public QObject {
   std::mt19937_64 rng_;
   RobotState measured_;
   bool session_ = false;
+  bool host_present_ = false;  // bytes came from the pty's slave side since it last hung up
   bool moving_ = false;
   bool timeout_fault_ = false, invalid_fault_ = false;
   std::uint16_t command_timeout_ms_ = 250, state_period_ms_ = 20;

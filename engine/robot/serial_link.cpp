@@ -3,8 +3,10 @@
 
 #include <QLoggingCategory>
 #include <QMetaMethod>
+#include <QRandomGenerator>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 namespace visgrasp::robot {
 
@@ -30,12 +32,40 @@ int ms(double seconds) {
   return int(std::lround(seconds * 1000.0));
 }
 
-Hello helloFor(const LinkSettings& s) {
+Hello helloFor(const LinkSettings& s, std::uint32_t nonce) {
   return Hello{std::uint16_t(std::clamp(s.robot_command_timeout_ms, 0, 65535)),
-               std::uint16_t(std::clamp(s.state_period_ms, 0, 65535))};
+               std::uint16_t(std::clamp(s.state_period_ms, 0, 65535)), nonce};
+}
+
+QString num(double v) {
+  return QString::number(v, 'g', 6);
+}
+
+// Where a (possibly garbage) identity is shown: printable ASCII only.
+QString printable(std::string_view s) {
+  QString out;
+  for (char c : s) out += (c >= 0x20 && c < 0x7f) ? QChar(c) : QChar('?');
+  return out;
 }
 
 }  // namespace
+
+StateLimits StateLimits::fromParams(const ParamSet& p) {
+  const double margin = p.get("link.joint_margin");
+  StateLimits l;
+  l.theta1_min = p.get("robot.theta1_min") - margin;
+  l.theta1_max = p.get("robot.theta1_max") + margin;
+  l.theta2_min = p.get("robot.theta2_min") - margin;
+  l.theta2_max = p.get("robot.theta2_max") + margin;
+  // A wheel's top speed is the base's top speed plus the turn's share; twice that is implausible.
+  const double wheel_speed =
+      p.get("robot.v_max") + p.get("robot.w_max") * p.get("robot.wheel_base") / 2;
+  l.wheel_counts_per_s = 2 * wheel_speed / (2 * std::numbers::pi * p.get("robot.wheel_radius")) *
+                         p.get("robot.wheel_encoder_cpr");
+  return l;
+}
+
+namespace {}  // namespace
 
 LinkSettings LinkSettings::fromParams(const ParamSet& p, const QString& port) {
   LinkSettings s;
@@ -57,6 +87,7 @@ LinkSettings LinkSettings::fromParams(const ParamSet& p, const QString& port) {
   s.heartbeat_period_ms = ms(p.get("link.heartbeat_period"));
   s.robot_command_timeout_ms = ms(p.get("link.robot_command_timeout"));
   s.state_period_ms = ms(p.get("link.state_period"));
+  s.limits = StateLimits::fromParams(p);
   return s;
 }
 
@@ -66,13 +97,21 @@ SerialLink::SerialLink(QObject* parent) : QObject(parent) {
   qRegisterMetaType<LinkStats>();
   qRegisterMetaType<LinkState>();
   watchdog_.setSingleShot(true);
+  heartbeat_timer_.setSingleShot(true);
+  idle_timer_.setSingleShot(true);
   stats_timer_.setSingleShot(true);
+  // The line's timing must not drift by the 5 % a coarse timer may: the robot's watchdog is
+  // 250 ms and ours 500 ms.
+  watchdog_.setTimerType(Qt::PreciseTimer);
+  heartbeat_timer_.setTimerType(Qt::PreciseTimer);
+  idle_timer_.setTimerType(Qt::PreciseTimer);
   connect(&port_, &QSerialPort::errorOccurred, this, &SerialLink::onPortError);
   connect(&port_, &QSerialPort::readyRead, this, &SerialLink::onReadyRead);
   connect(&port_, &QSerialPort::bytesWritten, this, &SerialLink::pump);
   connect(&retry_timer_, &QTimer::timeout, this, &SerialLink::onRetryTimer);
   connect(&watchdog_, &QTimer::timeout, this, &SerialLink::onWatchdog);
   connect(&heartbeat_timer_, &QTimer::timeout, this, &SerialLink::onHeartbeatTimer);
+  connect(&idle_timer_, &QTimer::timeout, this, &SerialLink::onIdleTimer);
   connect(&stats_timer_, &QTimer::timeout, this, &SerialLink::publishStats);
 }
 
@@ -98,6 +137,8 @@ QString SerialLink::stateName(LinkState s) {
       return tr("lost");
     case LinkState::Reconnecting:
       return tr("reconnecting");
+    case LinkState::Refused:
+      return tr("refused");
   }
   return tr("unknown");
 }
@@ -113,9 +154,15 @@ void SerialLink::open(const LinkSettings& settings) {
   settings_ = settings;
   settings_.queue_length = std::max(1, settings_.queue_length);
   retry_timer_.setInterval(std::max(10, settings_.reconnect_interval_ms));
-  heartbeat_timer_.setInterval(std::max(5, settings_.heartbeat_period_ms / 2));
+  heartbeat_timer_.setInterval(std::max(5, settings_.heartbeat_period_ms));
+  idle_timer_.setInterval(std::max(5, settings_.robot_command_timeout_ms));
   watchdog_.setInterval(std::max(10, settings_.watchdog_timeout_ms));
   was_streaming_ = false;
+  nonce_ = 0;
+  while (nonce_ == 0) nonce_ = QRandomGenerator::system()->generate();
+  identity_.reset();
+  foreign_reported_ = false;
+  last_state_.reset();
   {
     QMutexLocker lock(&snapshot_mutex_);
     snapshot_.hello.reset();
@@ -129,11 +176,18 @@ void SerialLink::close() {
   retry_timer_.stop();
   watchdog_.stop();
   heartbeat_timer_.stop();
+  idle_timer_.stop();
   if (port_.isOpen()) {
-    // Best effort, without waiting: the robot's own watchdog stops it anyway.
+    // The last frame the robot gets from us is a Stop, on the wire before the port closes
+    // (bounded wait: a line that cannot take 14 bytes in 100 ms is gone anyway, and the robot's
+    // own watchdog stops it then).
     const auto stop = encodeFrame(StopCommand{last_command_seq_}, tx_seq_++);
     port_.write(reinterpret_cast<const char*>(stop.data()), qint64(stop.size()));
+    ++stats_.frames_sent;
+    stats_.bytes_sent += stop.size();
     port_.flush();
+    while (port_.bytesToWrite() > 0 && port_.waitForBytesWritten(100)) {
+    }
   }
   closePort();
   if (state_ != LinkState::Closed) setState(LinkState::Closed);
@@ -163,17 +217,49 @@ void SerialLink::tryOpen() {
   beginHandshake();
 }
 
+QString SerialLink::portErrorText(QSerialPort::SerialPortError error) {
+  switch (error) {
+    case QSerialPort::NoError:
+      return {};
+    case QSerialPort::DeviceNotFoundError:
+      return tr("no such device");
+    case QSerialPort::PermissionError:
+      return tr(
+          "permission denied (another program has it open, or you are not in the "
+          "dialout group)");
+    case QSerialPort::OpenError:
+      return tr("already open");
+    case QSerialPort::ResourceError:
+      return tr("the device went away (unplugged, or the robot closed the line)");
+    case QSerialPort::WriteError:
+      return tr("cannot write to the device");
+    case QSerialPort::ReadError:
+      return tr("cannot read from the device");
+    case QSerialPort::UnsupportedOperationError:
+      return tr("the device does not support these settings");
+    case QSerialPort::TimeoutError:
+      return tr("timed out");
+    case QSerialPort::NotOpenError:
+      return tr("not open");
+    case QSerialPort::UnknownError:
+      break;
+  }
+  return tr("unknown error");
+}
+
 void SerialLink::onPortError(QSerialPort::SerialPortError error) {
   if (error == QSerialPort::NoError || error == QSerialPort::TimeoutError) return;
-  const QString message = tr("%1: %2").arg(settings_.port, port_.errorString());
+  const QString message =
+      tr("%1: %2 (%3)").arg(settings_.port, portErrorText(error), port_.errorString());
   if (message != last_port_error_) {  // once per kind of failure, not once per retry
     last_port_error_ = message;
     qCWarning(lcLink) << "port error" << error << message;
     emit portError(message);
   }
-  if (state_ == LinkState::Closed) return;
+  if (state_ == LinkState::Closed || state_ == LinkState::Refused) return;
   watchdog_.stop();
   heartbeat_timer_.stop();
+  idle_timer_.stop();
   closePort();
   setState(LinkState::Reconnecting);
   retry_timer_.start();
@@ -183,12 +269,18 @@ void SerialLink::beginHandshake() {
   setState(LinkState::Handshaking);
   watchdog_.stop();
   heartbeat_timer_.stop();
+  idle_timer_.stop();
   unanswered_hellos_ = 0;
   queue_.clear();
+  last_state_.reset();  // nothing of an earlier session is believed in the next
+  {
+    QMutexLocker lock(&snapshot_mutex_);
+    snapshot_.robot.reset();
+  }
   const char flush = 0;  // ends any half-received frame at the robot
   port_.write(&flush, 1);
   ++stats_.bytes_sent;
-  enqueue(helloFor(settings_));
+  enqueue(helloFor(settings_, nonce_));
   retry_timer_.start();
 }
 
@@ -197,10 +289,21 @@ void SerialLink::enterStreaming() {
   unanswered_hellos_ = 0;
   was_streaming_ = true;
   idle_stop_sent_ = true;  // the robot is at rest after Hello
-  since_velocity_.start();
+  idle_timer_.stop();
   watchdog_.start();
   heartbeat_timer_.start();
   setState(LinkState::Streaming);
+}
+
+void SerialLink::refuse(const QString& reason) {
+  qCWarning(lcLink) << "refused:" << reason;
+  retry_timer_.stop();
+  watchdog_.stop();
+  heartbeat_timer_.stop();
+  idle_timer_.stop();
+  sendStop(last_command_seq_);
+  setState(LinkState::Refused);
+  emit sessionRefused(reason);
 }
 
 void SerialLink::onRetryTimer() {
@@ -219,7 +322,7 @@ void SerialLink::onRetryTimer() {
         tryOpen();
       } else if (std::none_of(queue_.begin(), queue_.end(),
                               [](const Message& m) { return std::holds_alternative<Hello>(m); })) {
-        enqueue(helloFor(settings_));
+        enqueue(helloFor(settings_, nonce_));
       }
       break;
     default:
@@ -231,6 +334,7 @@ void SerialLink::onWatchdog() {
   if (state_ != LinkState::Streaming) return;
   qCWarning(lcLink) << "no robot state for" << settings_.watchdog_timeout_ms << "ms: lost";
   heartbeat_timer_.stop();
+  idle_timer_.stop();
   sendStop(last_command_seq_);  // in case only the robot's transmit side failed
   unanswered_hellos_ = 0;
   setState(LinkState::Lost);
@@ -238,16 +342,13 @@ void SerialLink::onWatchdog() {
 }
 
 void SerialLink::onHeartbeatTimer() {
-  if (state_ != LinkState::Streaming) return;
-  if (!idle_stop_sent_ && since_velocity_.elapsed() >= settings_.robot_command_timeout_ms) {
-    // The engine stopped commanding: stop the robot rather than keep its last velocity alive.
-    sendStop(last_command_seq_);
-    return;
-  }
-  if (queue_.empty() && since_tx_.isValid() &&
-      since_tx_.elapsed() >= settings_.heartbeat_period_ms) {
-    enqueue(Heartbeat{});
-  }
+  // Nothing was sent for a heartbeat period (the timer restarts with every frame sent).
+  if (state_ == LinkState::Streaming && queue_.empty()) enqueue(Heartbeat{});
+}
+
+void SerialLink::onIdleTimer() {
+  // The engine stopped commanding: stop the robot rather than keep its last velocity alive.
+  if (state_ == LinkState::Streaming && !idle_stop_sent_) sendStop(last_command_seq_);
 }
 
 void SerialLink::onReadyRead() {
@@ -255,7 +356,16 @@ void SerialLink::onReadyRead() {
   const std::uint64_t errors_before = decoder_.stats().errors();
   decoder_.feed(
       std::span(reinterpret_cast<const std::uint8_t*>(data.constData()), std::size_t(data.size())),
-      [this](const Frame& f) { handleFrame(f); });
+      [this](const Frame& f) { handleFrame(f); },
+      [this](std::uint8_t version) {
+        if (foreign_reported_) return;  // once per open(): a v1 robot says so every frame
+        foreign_reported_ = true;
+        emit errorReceived(int(ErrorCode::UnsupportedVersion),
+                           tr("the robot speaks protocol v%1, this host v%2: update the robot's "
+                              "firmware (docs/protocol.md)")
+                               .arg(version)
+                               .arg(kProtocolVersion));
+      });
   const std::uint64_t bad = decoder_.stats().errors() - errors_before;
   if (bad > 0 && tracing()) emit trafficLine(tr("RX %n bad frame(s) skipped", "", int(bad)));
   scheduleStats();
@@ -277,35 +387,13 @@ void SerialLink::handleFrame(const Frame& f) {
     last_rx_seq_ = f.seq;  // first frame, or a HelloAck (a rebooted robot restarts its count)
   }
 
+  if (state_ == LinkState::Refused) return;  // until the operator opens the link again
   if (const auto* ack = std::get_if<HelloAck>(&f.message)) {
-    if (ack->protocol_version != kProtocolVersion) {
-      emit errorReceived(int(ErrorCode::UnsupportedVersion),
-                         tr("robot speaks protocol v%1, this host v%2")
-                             .arg(ack->protocol_version)
-                             .arg(kProtocolVersion));
-      return;
-    }
-    {
-      QMutexLocker lock(&snapshot_mutex_);
-      snapshot_.hello = *ack;
-    }
-    emit helloReceived(*ack);
-    if (state_ == LinkState::Handshaking || state_ == LinkState::Lost) enterStreaming();
+    acceptHello(*ack);
     return;
   }
   if (const auto* st = std::get_if<RobotState>(&f.message)) {
-    if (state_ == LinkState::Lost) {
-      enterStreaming();  // the robot is back and its session survived
-    } else if (state_ != LinkState::Streaming) {
-      return;  // a state of an earlier session, before our HelloAck
-    }
-    watchdog_.start();
-    {
-      QMutexLocker lock(&snapshot_mutex_);
-      snapshot_.robot = *st;
-      snapshot_.robot_state_received_ns = nowNs();
-    }
-    emit stateReceived(*st);
+    acceptState(*st);
     return;
   }
   if (const auto* err = std::get_if<ErrorMessage>(&f.message)) {
@@ -320,14 +408,131 @@ void SerialLink::handleFrame(const Frame& f) {
   // Host -> robot messages coming back: an echoing line or a loopback. Ignored.
 }
 
+void SerialLink::acceptHello(const HelloAck& ack) {
+  if (state_ != LinkState::Handshaking && state_ != LinkState::Lost) return;  // a repeated answer
+  if (ack.nonce != nonce_) {
+    // Not an answer to our Hello: a session of another host, or a stale answer on a reused
+    // device. Not believed.
+    ++stats_.refused_acks;
+    scheduleStats();
+    return;
+  }
+  const std::pair<std::string, std::uint32_t> identity{std::string(ack.firmwareName()),
+                                                       ack.robot_id};
+  if (identity_ && *identity_ != identity) {
+    refuse(tr("another robot answered on %1: \"%2\" #%3, where \"%4\" #%5 was driven; "
+              "connect again to accept it")
+               .arg(settings_.port, printable(identity.first))
+               .arg(identity.second)
+               .arg(printable(identity_->first))
+               .arg(identity_->second));
+    return;
+  }
+  if (3 * int(ack.state_period_ms) > settings_.watchdog_timeout_ms) {
+    refuse(tr("the robot sends its state every %1 ms; this host needs one at least every %2 ms "
+              "(a third of link.watchdog_timeout, %3 ms) to watch the robot")
+               .arg(ack.state_period_ms)
+               .arg(settings_.watchdog_timeout_ms / 3)
+               .arg(settings_.watchdog_timeout_ms));
+    return;
+  }
+  const bool first = !identity_;
+  identity_ = identity;
+  ranges_ = ack.range_sensors;
+  last_state_.reset();
+  {
+    QMutexLocker lock(&snapshot_mutex_);
+    snapshot_.hello = ack;
+    snapshot_.robot.reset();
+  }
+  emit helloReceived(ack, first);
+  enterStreaming();
+}
+
+void SerialLink::acceptState(const RobotState& st) {
+  // A State counts only within a session we opened (after our HelloAck); one of an earlier
+  // session, before the HelloAck, is ignored. While Lost the session may have survived.
+  if (state_ != LinkState::Streaming && state_ != LinkState::Lost) return;
+  if (!snapshot().hello) return;
+  const qint64 now = nowNs();
+  const double host_dt = last_state_ ? double(now - last_state_ns_) * 1e-9 : 0.0;
+  const QString wrong =
+      implausible(st, last_state_ ? &*last_state_ : nullptr, host_dt, settings_.limits, ranges_);
+  if (!wrong.isEmpty()) {
+    // Never believed, and the robot is stopped: what it says of itself is not to be trusted.
+    ++stats_.refused_states;
+    scheduleStats();
+    sendStop(last_command_seq_);
+    emit stateRefused(wrong);
+    return;
+  }
+  if (state_ == LinkState::Lost) enterStreaming();  // the robot is back and its session survived
+  watchdog_.start();
+  last_state_ = st;
+  last_state_ns_ = now;
+  {
+    QMutexLocker lock(&snapshot_mutex_);
+    snapshot_.robot = st;
+    snapshot_.robot_state_received_ns = now;
+  }
+  emit stateReceived(st);
+}
+
+QString SerialLink::implausible(const RobotState& s, const RobotState* previous, double host_dt,
+                                const StateLimits& limits, int ranges) {
+  auto outside = [](const char* field, double v, double lo, double hi) {
+    return tr("%1 = %2 rad, outside %3..%4").arg(QLatin1String(field), num(v), num(lo), num(hi));
+  };
+  if (!std::isfinite(s.theta1) || s.theta1 < limits.theta1_min || s.theta1 > limits.theta1_max)
+    return outside("theta1", s.theta1, limits.theta1_min, limits.theta1_max);
+  if (!std::isfinite(s.theta2) || s.theta2 < limits.theta2_min || s.theta2 > limits.theta2_max)
+    return outside("theta2", s.theta2, limits.theta2_min, limits.theta2_max);
+  if (int(s.range_count) != ranges)
+    return tr("%1 range readings where HelloAck announced %2").arg(s.range_count).arg(ranges);
+  for (std::size_t i = 0; i < s.range_count; ++i) {
+    if (!std::isfinite(s.ranges[i]) || s.ranges[i] < 0)
+      return tr("range[%1] = %2 m").arg(i).arg(num(s.ranges[i]));
+  }
+  if (!previous) return {};  // the first State of a session is the baseline of the next ones
+  const std::uint32_t dt_us = s.time_us - previous->time_us;  // modulo 2^32: the clock wraps
+  if (dt_us >= 0x80000000u)
+    return tr("time_us = %1 went back from %2").arg(s.time_us).arg(previous->time_us);
+  // The robot's clock says how long the wheels had, but no longer than we waited (plus the
+  // line's jitter): a clock that jumps ahead does not excuse a jump of the counts. 50 ms more
+  // for a robot that reads its encoders and its clock at slightly different moments.
+  const double dt = std::min(double(dt_us) * 1e-6, host_dt + 0.25) + 0.05;
+  const double allowed = limits.wheel_counts_per_s * dt + 2;
+  const std::int32_t left[2] = {s.left_ticks, s.right_ticks};
+  const std::int32_t before[2] = {previous->left_ticks, previous->right_ticks};
+  for (int w = 0; w < 2; ++w) {
+    const auto jump = std::int32_t(std::uint32_t(left[w]) - std::uint32_t(before[w]));  // wraps
+    if (std::abs(double(jump)) > allowed) {
+      return tr("%1 jumped by %2 counts in %3 ms (at most %4 are plausible)")
+          .arg(QLatin1String(w == 0 ? "left_ticks" : "right_ticks"))
+          .arg(jump)
+          .arg(num(dt * 1000))
+          .arg(num(std::floor(allowed)));
+    }
+  }
+  return {};
+}
+
 bool SerialLink::sendVelocity(const Command& u, std::uint32_t seq) {
   if (state_ != LinkState::Streaming) return false;
   if (!u.allFinite()) {
     sendStop(seq);
     return false;
   }
+  // No motion on stale or missing state: a velocity needs a plausible State of this session
+  // younger than the link watchdog.
+  if (!last_state_ || nowNs() - last_state_ns_ > qint64(settings_.watchdog_timeout_ms) * 1000000) {
+    ++stats_.held_commands;
+    if (!idle_stop_sent_) sendStop(seq);
+    scheduleStats();
+    return false;
+  }
   last_command_seq_ = seq;
-  since_velocity_.start();
+  idle_timer_.start();
   idle_stop_sent_ = false;
   enqueue(VelocityCommand{seq, float(u[0]), float(u[1]), float(u[2]), float(u[3])});
   return true;
@@ -344,6 +549,7 @@ bool SerialLink::sendStop(std::uint32_t seq) {
   if (!port_.isOpen()) return false;
   last_command_seq_ = seq;
   idle_stop_sent_ = true;
+  idle_timer_.stop();
   // Queued velocities would restart the motion after the stop: they go.
   const auto before = queue_.size();
   std::erase_if(queue_, [](const Message& m) {
@@ -392,12 +598,30 @@ void SerialLink::pump() {
     }
     ++stats_.frames_sent;
     stats_.bytes_sent += n;
-    since_tx_.start();
+    heartbeat_timer_.start();  // the next heartbeat is due a period after this frame
+    noteTx();
     if (tracing()) {
       emit trafficLine(QStringLiteral("TX ") +
                        QString::fromStdString(describe(Frame{kProtocolVersion, seq, m})));
     }
   }
+}
+
+void SerialLink::noteTx() {
+  const qint64 now = nowNs();
+  if (state_ == LinkState::Streaming && last_tx_ns_ > 0) {
+    const qint64 gap_us = (now - last_tx_ns_) / 1000;
+    stats_.tx_gap_max_us = std::max<quint64>(stats_.tx_gap_max_us, quint64(gap_us));
+    QMutexLocker lock(&snapshot_mutex_);
+    if (gap_histogram_.empty()) gap_histogram_.assign(kGapBins, 0);
+    ++gap_histogram_[std::size_t(std::min<qint64>(gap_us / 1000, kGapBins - 1))];
+  }
+  last_tx_ns_ = state_ == LinkState::Streaming ? now : 0;
+}
+
+std::vector<quint64> SerialLink::txGapHistogram() const {
+  QMutexLocker lock(&snapshot_mutex_);
+  return gap_histogram_.empty() ? std::vector<quint64>(kGapBins, 0) : gap_histogram_;
 }
 
 void SerialLink::setState(LinkState s) {

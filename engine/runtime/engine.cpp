@@ -100,6 +100,7 @@ void Engine::hold(const QString& reason) {
       [this, reason] {
         if (robot_) robot_->stop();
         emit engineEvent(time_, "safety", tr("held: %1").arg(reason));
+        emit held(reason);
       },
       Qt::QueuedConnection);
 }
@@ -194,6 +195,12 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
   if (robot_) {
     connect(robot_.get(), &Robot::problem, this,
             [this](const QString& m) { emit engineEvent(time_, "robot", m); });
+    connect(robot_.get(), &Robot::holdRequested, this, &Engine::hold);
+    connect(robot_.get(), &Robot::estopRequested, this, [this](const QString& why) {
+      estop_.store(true);
+      if (robot_) robot_->stop();
+      emit engineEvent(time_, "safety", why);
+    });
     const bool has_line = robot_uri_.startsWith("serial:");
     connect(robot_.get(), &Robot::linkStateChanged, this, [this, has_line](const QString& state) {
       if (has_line && state != link_state_)
@@ -234,18 +241,23 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
 
 void Engine::start() {
   if (!arbiter_) return;
-  {
+  const QString fault = robot_ ? robot_->blockingFault() : QString();
+  if (fault.isEmpty()) {
     std::lock_guard lock(hold_mutex_);
     held_.clear();
+  } else {
+    hold(tr("cannot start: %1").arg(fault));
   }
   running_ = true;
   if (!grabber_ || pace_ == Pace::Fast) timer_.start();
 }
 
 void Engine::pause() {
+  const bool was_running = running_;
   running_ = false;
   timer_.stop();
   if (robot_) robot_->stop();
+  if (was_running) emit stopped();
 }
 
 void Engine::stopRun() {
@@ -299,6 +311,7 @@ long Engine::runFor(double seconds) {
     deadline.setSingleShot(true);
     connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
     connect(this, &Engine::finished, &loop, &QEventLoop::quit);
+    connect(this, &Engine::stopped, &loop, &QEventLoop::quit);
     deadline.start(int(seconds * 1000));
     start();
     loop.exec();
@@ -310,6 +323,8 @@ long Engine::runFor(double seconds) {
   while (running_ && time_ < seconds - 1e-9 && last_outcome_ == Outcome::Running) {
     if (!tick()) break;
     ++n;
+    // Signals (a stop, a termination request) reach a run that is faster than real time too.
+    QCoreApplication::processEvents();
   }
   if (robot_) robot_->stop();
   return n;
@@ -413,6 +428,12 @@ bool Engine::tick() {
   }
   SafetyInputs safety;
   safety.estop = estop_.load();
+  if (auto_resume_.load() && robot_ && fb.link_ok && robot_->blockingFault().isEmpty() &&
+      !safety.estop) {
+    std::lock_guard lock(hold_mutex_);
+    if (!held_.isEmpty()) emit engineEvent(time_, "safety", tr("resumed (--auto-resume)"));
+    held_.clear();
+  }
   const QString held = heldReason();
   safety.held = !held.isEmpty();
   safety.frame_missing = !have_frame;

@@ -81,6 +81,9 @@ class Engine : public QObject {
   // a link loss, a new robot session, an e-stop release or a fault nothing resumes by itself.
   void hold(const QString& reason);
   QString heldReason() const;
+  // Headless runs only (visgrasp-cli run --auto-resume): a hold ends by itself once the link
+  // streams fresh states and the robot reports no blocking fault.
+  void setAutoResume(bool on) { auto_resume_.store(on); }
   // The newest snapshot (nullptr before the first tick).
   SnapshotPtr latest() const;
   ParamSet params() const;
@@ -113,6 +116,8 @@ class Engine : public QObject {
   void engineEvent(double time, const QString& kind, const QString& text);
   void failed(const QString& message);
   void finished(const QString& outcome);
+  void held(const QString& reason);  // the robot is held (why): see hold()
+  void stopped();                    // pause(), stopRun() or close(): no more ticks
 
  private:
   bool tick();
@@ -125,6 +130,7 @@ class Engine : public QObject {
   ParamSet params_;                   // engine thread
   std::string depth_mode_ = "width";  // params_'s sim.depth, read once per change (engine thread)
   std::atomic<bool> estop_{false};
+  std::atomic<bool> auto_resume_{false};
   mutable std::mutex hold_mutex_;
   QString held_;  // guarded by hold_mutex_
   mutable std::atomic<bool> snapshot_taken_{true};

@@ -31,10 +31,17 @@ class Robot : public QObject {
   virtual QString describe() const = 0;
   // Statistics of the line to the robot (all zero for a robot without one).
   virtual robot::LinkStats linkStats() const { return {}; }
+  // A fault the robot reports that forbids motion until it clears (empty: none).
+  virtual QString blockingFault() const { return {}; }
 
  signals:
   void linkStateChanged(const QString& state);
   void problem(const QString& message);
+  // The robot stopped, or cannot be trusted to move, for a reason the operator must see before
+  // it moves again: the engine holds it at rest until the operator's Start.
+  void holdRequested(const QString& reason);
+  // The robot's own E-stop: the engine latches its E-stop.
+  void estopRequested(const QString& reason);
 };
 
 // The in-process simulated robot: the simulator's world driven directly.

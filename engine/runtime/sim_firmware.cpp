@@ -13,6 +13,7 @@ SimFirmware::SimFirmware(const WorldConfig& world, const robot::EndpointSettings
   connect(&endpoint_, &RobotEndpoint::velocityApplied, this,
           [this](const robot::VelocityCommand& u) {
             applied_ = Command(u.v, u.w, u.dtheta1, u.dtheta2);
+            if (hardware_faults_ & robot::kFaultEstop) applied_.setZero();
             world_.command(applied_);
           });
   connect(&endpoint_, &RobotEndpoint::motorsStopped, this,
@@ -26,6 +27,14 @@ SimFirmware::SimFirmware(const WorldConfig& world, const robot::EndpointSettings
           });
   physics_.setTimerType(Qt::PreciseTimer);
   connect(&physics_, &QTimer::timeout, this, &SimFirmware::step);
+}
+
+void SimFirmware::setHardwareFaults(std::uint16_t faults) {
+  hardware_faults_ = faults;
+  if (faults & robot::kFaultEstop) {
+    applied_.setZero();
+    world_.command(applied_);
+  }
 }
 
 void SimFirmware::start() {
@@ -42,7 +51,7 @@ void SimFirmware::step() {
   st.right_ticks = std::int32_t(s.wheel_counts[1]);
   st.theta1 = float(s.arm.theta1);
   st.theta2 = float(s.arm.theta2);
-  st.faults = s.joint_fault ? robot::kFaultJointLimit : 0;
+  st.faults = (s.joint_fault ? robot::kFaultJointLimit : 0) | hardware_faults_;
   switch (s.gripper) {
     case GripperState::Open:
       st.gripper = robot::GripperState::Open;

@@ -21,6 +21,9 @@ class SimFirmware : public QObject {
   void start();
   // Stops sending after this much robot time (0: never), the "goes silent" fault.
   void setSilentAfter(double seconds) { silent_after_ = seconds; }
+  // Fault bits of the robot's hardware (robot::kFaultEstop...), in every State until cleared;
+  // while kFaultEstop is set the motors do not move, whatever is commanded (the robot's button).
+  void setHardwareFaults(std::uint16_t faults);
 
   robot::RobotEndpoint& endpoint() { return endpoint_; }
   const World& world() const { return world_; }
@@ -35,6 +38,7 @@ class SimFirmware : public QObject {
   QTimer physics_;
   Command applied_ = Command::Zero();
   double silent_after_ = 0;
+  std::uint16_t hardware_faults_ = 0;
 };
 
 }  // namespace visgrasp

@@ -24,6 +24,7 @@ QString stateColour(robot::LinkState s) {
     case robot::LinkState::Reconnecting:
       return "#c98a00";
     case robot::LinkState::Lost:
+    case robot::LinkState::Refused:
       return "#d0342c";
     case robot::LinkState::Closed:
       break;

@@ -36,8 +36,8 @@ class EngineSerialTest : public ::testing::Test {
                      [this](double, const QString& kind, const QString& text) {
                        events_ << kind + ": " + text;
                      });
-    ASSERT_TRUE(
-        engine_.open(QString::fromStdString("sim:" + kScenario), "serial:" + path, Pace::Fast))
+    robot_uri_ = "serial:" + path;
+    ASSERT_TRUE(engine_.open(QString::fromStdString("sim:" + kScenario), robot_uri_, Pace::Fast))
         << failures_.join("; ").toStdString();
   }
   // Runs the engine (real time: a robot keeps its own clock) until it reports an outcome.
@@ -55,7 +55,7 @@ class EngineSerialTest : public ::testing::Test {
   Engine engine_;
   std::unique_ptr<SimFirmware> firmware_;
   QStringList failures_, events_;
-  QString outcome_;
+  QString outcome_, robot_uri_;
 };
 
 TEST_F(EngineSerialTest, GraspClosedOverTheSerialLink) {
@@ -125,7 +125,7 @@ TEST_F(EngineSerialTest, GraspSurvivesTenPercentCorruptFramesEachWayAndCountsEve
   EXPECT_LE(ep.stats().rx.errors(), 2 * ep.stats().rx_corrupted);
 }
 
-TEST_F(EngineSerialTest, SilentRobotIsReportedLostAndStoppedThenResumes) {
+TEST_F(EngineSerialTest, SilentRobotIsReportedLostAndStoppedAndHeldUntilStart) {
   open();
   engine_.start();
   // Moving towards the target, commanded over the line.
@@ -144,15 +144,75 @@ TEST_F(EngineSerialTest, SilentRobotIsReportedLostAndStoppedThenResumes) {
       3000));
   EXPECT_TRUE(events_.filter("robot link lost").size() > 0) << events_.join(" | ").toStdString();
   EXPECT_TRUE(outcome_.isEmpty());
-  // The robot speaks again: the link streams and the approach goes on.
+  // The robot speaks again (issue 14): the link streams, but nothing resumes by itself.
   firmware_->endpoint().setSilent(false);
   ASSERT_TRUE(waitFor(
       [&] {
         const SnapshotPtr s = engine_.latest();
-        return s->link_state == "streaming" && s->record.behavior != Behavior::Safety &&
+        return s->link_state == "streaming" && s->held == "link restored: press Start to resume";
+      },
+      5000))
+      << engine_.latest()->held.toStdString();
+  const long streaming_since = engine_.latest()->tick;
+  ASSERT_TRUE(waitFor([&] { return engine_.latest()->tick > streaming_since + 30; }, 5000));
+  EXPECT_EQ(engine_.latest()->record.u, Command::Zero());
+  EXPECT_EQ(firmware_->applied(), Command::Zero());
+  EXPECT_TRUE(events_.filter("held: link restored: press Start to resume").size() == 1)
+      << events_.join(" | ").toStdString();
+  // The operator's Start: the approach goes on.
+  engine_.start();
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const SnapshotPtr s = engine_.latest();
+        return s->held.isEmpty() && s->record.behavior != Behavior::Safety &&
                firmware_->applied().norm() > 0;
       },
       5000));
+  engine_.pause();
+}
+
+TEST_F(EngineSerialTest, ThreeRunsInARowOnOneRobotAllGrasp) {
+#ifndef NDEBUG
+  GTEST_SKIP() << "a real-time grasp needs an optimised build (RelWithDebInfo or Release)";
+#endif
+  open();  // one robot-sim for all three runs; the engine (a new host each time) reopens
+  for (int run = 0; run < 3; ++run) {
+    if (run > 0) {
+      outcome_.clear();
+      ASSERT_TRUE(engine_.open(QString::fromStdString("sim:" + kScenario), robot_uri_, Pace::Fast));
+    }
+    runToOutcome(60000);
+    EXPECT_EQ(outcome_, "grasped") << "run " << run << ": " << events_.join(" | ").toStdString();
+    engine_.close();
+  }
+}
+
+TEST_F(EngineSerialTest, TheRobotsOwnEstopLatchesTheHostsEstop) {
+  open();
+  engine_.start();
+  ASSERT_TRUE(waitFor([&] { return firmware_->applied().norm() > 0 && engine_.latest(); }, 10000));
+  firmware_->setHardwareFaults(robot::kFaultEstop);  // the robot's red button
+  ASSERT_TRUE(waitFor([&] { return engine_.emergencyStopped(); }, 3000));
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return engine_.latest()->estop && engine_.latest()->record.u == Command::Zero() &&
+               firmware_->applied() == Command::Zero();
+      },
+      3000));
+  EXPECT_TRUE(events_.filter("robot E-stop pressed").size() == 1)
+      << events_.join(" | ").toStdString();
+  // Releasing the host's e-stop while the robot's is pressed moves nothing; Start is refused.
+  engine_.clearEmergencyStop();
+  engine_.start();
+  const long t0 = engine_.latest()->tick;
+  ASSERT_TRUE(waitFor([&] { return engine_.latest()->tick > t0 + 15; }, 5000));
+  EXPECT_EQ(engine_.latest()->held, "cannot start: the robot's E-stop is pressed");
+  EXPECT_EQ(firmware_->applied(), Command::Zero());
+  // Released at the robot: the operator's Start moves it again.
+  firmware_->setHardwareFaults(0);
+  ASSERT_TRUE(waitFor([&] { return engine_.robot()->blockingFault().isEmpty(); }, 3000));
+  engine_.start();
+  ASSERT_TRUE(waitFor([&] { return firmware_->applied().norm() > 0; }, 5000));
   engine_.pause();
 }
 

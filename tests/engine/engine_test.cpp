@@ -79,9 +79,20 @@ TEST_F(EngineTest, EmergencyStopCommandsZeroAtOnceAndLatches) {
   EXPECT_TRUE(engine_.latest()->estop);
   ASSERT_TRUE(engine_.tickOnce());
   EXPECT_EQ(engine_.latest()->record.u, Command::Zero());
+  // Released, the robot stays at rest until the operator's Start (issue 14).
   engine_.clearEmergencyStop();
+  for (int i = 0; i < 5; ++i) {
+    ASSERT_TRUE(engine_.tickOnce());
+    EXPECT_EQ(engine_.latest()->record.u, Command::Zero());
+    EXPECT_EQ(engine_.latest()->record.behavior, Behavior::Safety);
+    EXPECT_FALSE(engine_.latest()->estop);
+    EXPECT_EQ(engine_.latest()->held, "emergency stop released: press Start to resume");
+  }
+  engine_.start();
   ASSERT_TRUE(engine_.tickOnce());
   EXPECT_NE(engine_.latest()->record.behavior, Behavior::Safety);
+  EXPECT_TRUE(engine_.latest()->held.isEmpty());
+  EXPECT_GT(engine_.latest()->record.u.norm(), 0.0);
 }
 
 TEST_F(EngineTest, AReplayReproducesTheRecordedFeatures) {

@@ -38,6 +38,15 @@ class LinkTest : public ::testing::Test {
     ASSERT_TRUE(robot->attachFd(pty->master(), false));
   }
   void openHost() { host.open(settings); }
+  // Streaming with a State of this session in hand: what a moving command needs.
+  bool waitStreaming(int timeout_ms = 5000) {
+    return visgrasp::test::waitFor(
+        [&] {
+          return host.state() == visgrasp::robot::LinkState::Streaming &&
+                 host.snapshot().robot.has_value();
+        },
+        timeout_ms);
+  }
 
   visgrasp::test::PtyLink link;
   std::unique_ptr<visgrasp::test::Pty> pty;

@@ -79,7 +79,7 @@ TEST_F(LinkTest, HandshakeReachesStreaming) {
 
 TEST_F(LinkTest, VelocityCommandsArriveWithTheirSequence) {
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
+  ASSERT_TRUE(waitStreaming());
   std::vector<VelocityCommand> applied;
   QObject::connect(robot.get(), &RobotEndpoint::velocityApplied,
                    [&](const VelocityCommand& u) { applied.push_back(u); });
@@ -121,7 +121,7 @@ TEST_F(LinkTest, VelocityCommandsArriveWithTheirSequence) {
 
 TEST_F(LinkTest, GripperCommandsArrive) {
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
+  ASSERT_TRUE(waitStreaming());
   std::vector<std::pair<GripperAction, std::uint32_t>> got;
   QObject::connect(robot.get(), &RobotEndpoint::gripperCommanded,
                    [&](GripperAction a, std::uint32_t seq) { got.emplace_back(a, seq); });
@@ -134,7 +134,7 @@ TEST_F(LinkTest, GripperCommandsArrive) {
 
 TEST_F(LinkTest, HostStopsTheRobotWhenTheEngineStopsCommanding) {
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
+  ASSERT_TRUE(waitStreaming());
   std::vector<StopReason> stops;
   QElapsedTimer since_last;
   QObject::connect(robot.get(), &RobotEndpoint::motorsStopped,
@@ -157,7 +157,7 @@ TEST_F(LinkTest, HostStopsTheRobotWhenTheEngineStopsCommanding) {
 
 TEST_F(LinkTest, ReportsLostWhenTheRobotGoesSilentAndRecovers) {
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
+  ASSERT_TRUE(waitStreaming());
   QElapsedTimer silent;
   robot->setSilent(true);
   silent.start();
@@ -166,7 +166,7 @@ TEST_F(LinkTest, ReportsLostWhenTheRobotGoesSilentAndRecovers) {
   EXPECT_LT(silent.elapsed(), settings.watchdog_timeout_ms + 400);
   EXPECT_FALSE(host.sendVelocity(Command(0.1, 0, 0, 0), 5));  // no commands into the void
   robot->setSilent(false);
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 10000));
+  ASSERT_TRUE(waitStreaming(10000));
   EXPECT_TRUE(host.sendVelocity(Command(0.1, 0, 0, 0), 6));
 }
 
@@ -175,7 +175,7 @@ TEST_F(LinkTest, ReconnectsWhenThePortDisappearsAndComesBack) {
   QObject::connect(&host, &SerialLink::linkStateChanged,
                    [&](LinkState s, const QString&) { states.push_back(s); });
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
+  ASSERT_TRUE(waitStreaming());
 
   // Unplug: the robot side goes away and the pty with it.
   robot.reset();
@@ -190,8 +190,7 @@ TEST_F(LinkTest, ReconnectsWhenThePortDisappearsAndComesBack) {
   std::vector<VelocityCommand> applied;
   QObject::connect(robot.get(), &RobotEndpoint::velocityApplied,
                    [&](const VelocityCommand& u) { applied.push_back(u); });
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 10000))
-      << SerialLink::stateName(host.state()).toStdString();
+  ASSERT_TRUE(waitStreaming(10000)) << SerialLink::stateName(host.state()).toStdString();
   EXPECT_GE(host.stats().reconnects, 1u);
   ASSERT_TRUE(host.sendVelocity(Command(0.05, 0, 0, 0), 77));
   ASSERT_TRUE(waitFor([&] { return !applied.empty(); }, 5000));
@@ -207,7 +206,7 @@ TEST_F(LinkTest, RobotClosingAfterSomeSecondsIsARecoverableLoss) {
   robot_settings.faults.close_after_s = 0.3;
   makeRobot();
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
+  ASSERT_TRUE(waitStreaming());
   bool closed = false;
   QObject::connect(robot.get(), &RobotEndpoint::transportClosed, [&] { closed = true; });
   ASSERT_TRUE(waitFor([&] { return closed; }, 5000));
@@ -253,7 +252,7 @@ TEST_F(LinkTest, QueueDropsOldestVelocitiesAndStopJumpsIt) {
   settings.watchdog_timeout_ms = 10000;  // the robot stops reading; the link must not care
   settings.queue_length = 8;
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
+  ASSERT_TRUE(waitStreaming());
   robot->close();  // nobody reads the pty now; the host keeps its port open
   Pty::drainDiscard(pty->master());
 
@@ -302,7 +301,7 @@ TEST_F(LinkTest, QueueKeepsTheNewestVelocitiesWhenFull) {
   settings.watchdog_timeout_ms = 10000;
   settings.queue_length = 5;
   openHost();
-  ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Streaming; }, 5000));
+  ASSERT_TRUE(waitStreaming());
   robot->close();
   Pty::drainDiscard(pty->master());
   constexpr std::uint32_t kCount = 50;
@@ -371,6 +370,6 @@ TEST(SerialLink, SettingsComeFromTheLinkParameters) {
   EXPECT_EQ(s.flow_control, QSerialPort::HardwareControl);
   EXPECT_EQ(s.watchdog_timeout_ms, 300);
   EXPECT_EQ(s.robot_command_timeout_ms, 250);
-  EXPECT_EQ(s.heartbeat_period_ms, 100);
+  EXPECT_EQ(s.heartbeat_period_ms, 50);
   EXPECT_EQ(s.queue_length, 8);
 }
