@@ -1,4 +1,4 @@
-// visgrasp robot protocol v1: codec (see protocol.h and docs/protocol.md).
+// visgrasp robot protocol v2: codec (see protocol.h and docs/protocol.md).
 #include "robot/protocol.h"
 
 #include <algorithm>
@@ -60,11 +60,15 @@ struct Reader {
   float f32() { return std::bit_cast<float>(u32()); }
 };
 
+// Payload sizes (docs/protocol.md section 4).
+constexpr std::size_t kHelloSize = 8;
+constexpr std::size_t kHelloAckSize = 15 + kFirmwareNameSize;  // 31
 constexpr std::size_t kStateFixed = 28;  // RobotState payload without the ranges
 
 void writePayload(Writer& w, const Hello& m) {
   w.u16(m.command_timeout_ms);
   w.u16(m.state_period_ms);
+  w.u32(m.nonce);
 }
 void writePayload(Writer&, const Heartbeat&) {}
 void writePayload(Writer& w, const VelocityCommand& m) {
@@ -88,6 +92,8 @@ void writePayload(Writer& w, const HelloAck& m) {
   w.u16(m.command_timeout_ms);
   w.u16(m.state_period_ms);
   w.bytes(m.firmware.data(), m.firmware.size());
+  w.u32(m.nonce);
+  w.u32(m.robot_id);
 }
 void writePayload(Writer& w, const RobotState& m) {
   w.u32(m.time_us);
@@ -111,10 +117,11 @@ void writePayload(Writer& w, const ErrorMessage& m) {
 bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
   switch (type) {
     case MessageType::Hello: {
-      if (len != 4) return false;
+      if (len != kHelloSize) return false;
       Hello m;
       m.command_timeout_ms = r.u16();
       m.state_period_ms = r.u16();
+      m.nonce = r.u32();
       out = m;
       return true;
     }
@@ -137,9 +144,7 @@ bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
       if (len != 5) return false;
       GripperCommand m;
       m.seq = r.u32();
-      const std::uint8_t a = r.u8();
-      if (a > 1) return false;
-      m.action = static_cast<GripperAction>(a);
+      m.action = static_cast<GripperAction>(r.u8());  // any byte: the robot judges it
       out = m;
       return true;
     }
@@ -149,7 +154,7 @@ bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
       return true;
     }
     case MessageType::HelloAck: {
-      if (len != 7 + kFirmwareNameSize) return false;
+      if (len != kHelloAckSize) return false;
       HelloAck m;
       m.protocol_version = r.u8();
       m.capabilities = r.u8();
@@ -157,6 +162,8 @@ bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
       m.command_timeout_ms = r.u16();
       m.state_period_ms = r.u16();
       for (auto& c : m.firmware) c = static_cast<char>(r.u8());
+      m.nonce = r.u32();
+      m.robot_id = r.u32();
       out = m;
       return true;
     }
@@ -170,9 +177,7 @@ bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
       m.theta1 = r.f32();
       m.theta2 = r.f32();
       m.faults = r.u16();
-      const std::uint8_t g = r.u8();
-      if (g > 4) return false;
-      m.gripper = static_cast<GripperState>(g);
+      m.gripper = static_cast<GripperState>(r.u8());  // any byte: a newer robot's state
       m.range_count = r.u8();
       if (m.range_count > kMaxRangeSensors || len != kStateFixed + 4u * m.range_count) return false;
       for (std::size_t i = 0; i < m.range_count; ++i) m.ranges[i] = r.f32();
@@ -182,9 +187,7 @@ bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
     case MessageType::Error: {
       if (len < 1 || len > 1 + kMaxErrorText) return false;
       ErrorMessage m;
-      const std::uint8_t code = r.u8();
-      if (code < 1 || code > 7) return false;
-      m.code = static_cast<ErrorCode>(code);
+      m.code = static_cast<ErrorCode>(r.u8());  // any code: a newer peer's
       m.text_size = std::uint8_t(len - 1);
       for (std::size_t i = 0; i < m.text_size; ++i) m.text_data[i] = static_cast<char>(r.u8());
       out = m;
@@ -221,7 +224,7 @@ std::string printable(std::string_view s) {
   return out;
 }
 
-const char* gripperName(GripperState g) {
+std::string gripperName(GripperState g) {
   switch (g) {
     case GripperState::Open:
       return "open";
@@ -232,9 +235,19 @@ const char* gripperName(GripperState g) {
     case GripperState::Holding:
       return "holding";
     case GripperState::Unknown:
-      break;
+      return "unknown";
   }
-  return "unknown";
+  return fmt("unknown(%u)", unsigned(g));  // a value this version does not know
+}
+
+std::string actionName(GripperAction a) {
+  switch (a) {
+    case GripperAction::Open:
+      return "open";
+    case GripperAction::Close:
+      return "close";
+  }
+  return fmt("action=%u", unsigned(a));
 }
 
 }  // namespace
@@ -430,8 +443,8 @@ std::string describe(const Frame& f) {
   const std::string head = fmt("%s #%u", typeName(typeOf(f.message)), unsigned(f.seq));
   struct Visitor {
     std::string operator()(const Hello& m) const {
-      return fmt(" timeout=%ums period=%ums", unsigned(m.command_timeout_ms),
-                 unsigned(m.state_period_ms));
+      return fmt(" timeout=%ums period=%ums nonce=0x%08x", unsigned(m.command_timeout_ms),
+                 unsigned(m.state_period_ms), unsigned(m.nonce));
     }
     std::string operator()(const Heartbeat&) const { return {}; }
     std::string operator()(const VelocityCommand& m) const {
@@ -439,21 +452,20 @@ std::string describe(const Frame& f) {
                  double(m.w), double(m.dtheta1), double(m.dtheta2));
     }
     std::string operator()(const GripperCommand& m) const {
-      return fmt(" seq=%u %s", unsigned(m.seq),
-                 m.action == GripperAction::Close ? "close" : "open");
+      return fmt(" seq=%u %s", unsigned(m.seq), actionName(m.action).c_str());
     }
     std::string operator()(const StopCommand& m) const { return fmt(" seq=%u", unsigned(m.seq)); }
     std::string operator()(const HelloAck& m) const {
-      return fmt(" v%u caps=0x%02x ranges=%u timeout=%ums period=%ums fw=\"%s\"",
+      return fmt(" v%u caps=0x%02x ranges=%u timeout=%ums period=%ums fw=\"%s\" nonce=0x%08x id=%u",
                  unsigned(m.protocol_version), unsigned(m.capabilities), unsigned(m.range_sensors),
                  unsigned(m.command_timeout_ms), unsigned(m.state_period_ms),
-                 printable(m.firmwareName()).c_str());
+                 printable(m.firmwareName()).c_str(), unsigned(m.nonce), unsigned(m.robot_id));
     }
     std::string operator()(const RobotState& m) const {
       std::string s = fmt(" t=%uus cmd=%u ticks=%d/%d th1=%.4f th2=%.4f grip=%s faults=0x%04x",
                           unsigned(m.time_us), unsigned(m.last_command_seq), int(m.left_ticks),
                           int(m.right_ticks), double(m.theta1), double(m.theta2),
-                          gripperName(m.gripper), unsigned(m.faults));
+                          gripperName(m.gripper).c_str(), unsigned(m.faults));
       if (m.range_count > 0) s += " ranges=";
       for (std::size_t i = 0; i < m.range_count && i < kMaxRangeSensors; ++i) {
         s += fmt(i ? ",%.3f" : "%.3f", double(m.ranges[i]));

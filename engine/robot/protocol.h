@@ -1,5 +1,5 @@
 #pragma once
-// visgrasp robot protocol v1 (docs/protocol.md): CRC-32C, COBS framing, message layouts, an
+// visgrasp robot protocol v2 (docs/protocol.md): CRC-32C, COBS framing, message layouts, an
 // encoder and a streaming decoder. Plain C++20, no Qt, no allocation on the decode path, bounded
 // buffers: the same code can run on the robot's firmware.
 #include <array>
@@ -13,10 +13,10 @@
 
 namespace visgrasp::robot {
 
-inline constexpr std::uint8_t kProtocolVersion = 1;
+inline constexpr std::uint8_t kProtocolVersion = 2;
 inline constexpr std::size_t kHeaderSize = 4;   // version u8, type u8, seq u16
 inline constexpr std::size_t kCrcSize = 4;      // CRC-32C, little-endian
-inline constexpr std::size_t kMaxPayload = 72;  // largest payload of any v1 message
+inline constexpr std::size_t kMaxPayload = 72;  // bound on any payload (frozen framing)
 inline constexpr std::size_t kMaxRawFrame = kHeaderSize + kMaxPayload + kCrcSize;  // 80
 // COBS adds one byte per started 254-byte block; frames are shorter than one block.
 inline constexpr std::size_t kMaxEncodedFrame = kMaxRawFrame + 1;   // without the delimiter
@@ -52,10 +52,20 @@ enum Fault : std::uint16_t {
   kFaultInvalidCommand = 1u << 7,  // the last command was rejected (non-finite or out of range)
 };
 
-// Holding: closed on an object (the jaws stopped before closing fully).
-enum class GripperState : std::uint8_t { Open = 0, Closed = 1, Moving = 2, Unknown = 3, Holding = 4 };
+// Holding: closed on an object (the jaws stopped before closing fully). A decoded State keeps any
+// other byte as it came (a newer robot's state); receivers treat it as Unknown.
+enum class GripperState : std::uint8_t {
+  Open = 0,
+  Closed = 1,
+  Moving = 2,
+  Unknown = 3,
+  Holding = 4
+};
+// A decoded Gripper command keeps any other byte as it came; the robot rejects it
+// (Error(InvalidCommand)).
 enum class GripperAction : std::uint8_t { Open = 0, Close = 1 };
 
+// A decoded Error keeps a code outside 1..7 as it came (a newer peer's); show it as a number.
 enum class ErrorCode : std::uint8_t {
   BadFrame = 1,            // a frame failed its CRC or length check
   UnsupportedVersion = 2,  // header version byte not supported
@@ -101,7 +111,7 @@ struct HelloAck {
   std::uint16_t command_timeout_ms = 250;
   std::uint16_t state_period_ms = 20;
   std::array<char, kFirmwareNameSize> firmware{};  // ASCII, NUL-padded
-  std::uint32_t nonce = 0;     // the nonce of the Hello this answers
+  std::uint32_t nonce = 0;                         // the nonce of the Hello this answers
   std::uint32_t robot_id = 0;  // the robot's serial number (0: none); with firmware, its identity
   std::string_view firmwareName() const;
   void setFirmwareName(std::string_view name);
@@ -169,7 +179,7 @@ struct DecoderStats {
   std::uint64_t malformed = 0;     // bad COBS, shorter than header+CRC, wrong payload length
   std::uint64_t oversize = 0;      // more than kMaxEncodedFrame bytes without a delimiter
   std::uint64_t bad_version = 0;   // CRC fine, version byte not kProtocolVersion
-  std::uint64_t unknown_type = 0;  // CRC fine, type not known to v1 (ignored)
+  std::uint64_t unknown_type = 0;  // CRC fine, type not known to this version (ignored)
   std::uint64_t resyncs = 0;
   std::uint64_t bytes_skipped = 0;  // bytes of discarded frames (delimiters excluded)
   std::uint64_t errors() const {

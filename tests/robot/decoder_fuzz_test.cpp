@@ -26,14 +26,14 @@ Message randomMessage(std::mt19937_64& rng) {
   const auto u32 = [&] { return std::uint32_t(rng()); };
   switch (rng() % 8) {
     case 0:
-      return Hello{std::uint16_t(rng()), std::uint16_t(rng())};
+      return Hello{std::uint16_t(rng()), std::uint16_t(rng()), u32()};
     case 1:
       return Heartbeat{};
     case 2:
       return VelocityCommand{u32(), randomFloat(rng), randomFloat(rng), randomFloat(rng),
                              randomFloat(rng)};
     case 3:
-      return GripperCommand{u32(), rng() % 2 ? GripperAction::Close : GripperAction::Open};
+      return GripperCommand{u32(), GripperAction(rng() % 4)};  // 2, 3: judged by the robot
     case 4:
       return StopCommand{u32()};
     case 5: {
@@ -42,6 +42,8 @@ Message randomMessage(std::mt19937_64& rng) {
       a.range_sensors = std::uint8_t(rng() % 9);
       a.command_timeout_ms = std::uint16_t(rng());
       a.setFirmwareName(std::string(rng() % 17, char('a' + rng() % 26)));
+      a.nonce = u32();
+      a.robot_id = u32();
       return a;
     }
     case 6: {
@@ -53,14 +55,14 @@ Message randomMessage(std::mt19937_64& rng) {
       s.theta1 = randomFloat(rng);
       s.theta2 = randomFloat(rng);
       s.faults = std::uint16_t(rng());
-      s.gripper = GripperState(rng() % 4);
+      s.gripper = GripperState(rng() % 8);  // 5..7: a newer robot's, kept raw
       s.range_count = std::uint8_t(rng() % (kMaxRangeSensors + 1));
       for (std::size_t i = 0; i < s.range_count; ++i) s.ranges[i] = randomFloat(rng);
       return s;
     }
     default: {
       ErrorMessage e;
-      e.code = ErrorCode(1 + rng() % 7);
+      e.code = ErrorCode(rng() % 10);  // 0, 8, 9: a newer peer's, kept raw
       e.setText(std::string(rng() % 65, char('A' + rng() % 26)));
       return e;
     }

@@ -1,6 +1,6 @@
 // The example frames in docs/protocol.md are real: each ```hex block's raw bytes carry a valid
 // CRC-32C, its wire bytes are COBS(raw) + 0x00, the decoder accepts them and the decoded message
-// reads as the "decodes as:" line below the block. Every v1 message type appears (issue 6).
+// reads as the "decodes as:" line below the block. Every v2 message type appears (issue 6).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -75,7 +75,7 @@ std::vector<Example> examples(const std::string& doc) {
 TEST(ProtocolDoc, ExampleFramesDecodeAsDocumented) {
   const std::string doc = readDoc();
   ASSERT_FALSE(doc.empty());
-  EXPECT_NE(doc.find("visgrasp robot protocol v1"), std::string::npos);
+  EXPECT_NE(doc.find("visgrasp robot protocol v2"), std::string::npos);
   EXPECT_NE(doc.find("0xE3069283"), std::string::npos) << "the CRC check value is documented";
   const auto list = examples(doc);
   std::set<MessageType> seen;

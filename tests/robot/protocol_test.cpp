@@ -1,4 +1,4 @@
-// Codec of the visgrasp robot protocol v1: CRC vector, COBS vectors and round trips, message
+// Codec of the visgrasp robot protocol v2: CRC vector, COBS vectors and round trips, message
 // round trips, and the decoder's handling of damaged input (issue 6).
 #include <gtest/gtest.h>
 
@@ -123,7 +123,9 @@ TEST(Protocol, EveryMessageRoundTrips) {
   err.setText(std::string(100, 'x'));  // truncated to 64
   RobotState no_ranges = sampleState();
   no_ranges.range_count = 0;
-  const std::vector<Message> messages = {Hello{250, 20},
+  ack.nonce = 0xDEADBEEFu;
+  ack.robot_id = 0x01020304u;
+  const std::vector<Message> messages = {Hello{250, 20, 0xA1B2C3D4u},
                                          Heartbeat{},
                                          VelocityCommand{0xFFFFFFFFu, 0.3f, -1.0f, 0.8f, -1.0f},
                                          GripperCommand{5, GripperAction::Close},
@@ -207,13 +209,13 @@ TEST(Decoder, CountsEachClassOfBadFrame) {
     wire.push_back(0);
     return wire;
   };
-  decodeAll(d, framed({1, 0x7E, 0, 0}));
+  decodeAll(d, framed({kProtocolVersion, 0x7E, 0, 0}));
   EXPECT_EQ(d.stats().unknown_type, 1u);
-  decodeAll(d, framed({2, 0x02, 0, 0}));
+  decodeAll(d, framed({1, 0x02, 0, 0}));  // a v1 heartbeat
   EXPECT_EQ(d.stats().bad_version, 1u);
-  decodeAll(d, framed({1, 0x05, 0, 0, 1, 2}));  // Stop with 2 payload bytes instead of 4
+  decodeAll(d, framed({kProtocolVersion, 0x05, 0, 0, 1, 2}));  // Stop with 2 payload bytes
   EXPECT_EQ(d.stats().malformed, 2u);
-  decodeAll(d, framed({1, 0x04, 0, 0, 1, 0, 0, 0, 7}));  // gripper action 7
+  decodeAll(d, framed({kProtocolVersion, 0x01, 0, 0, 0xFA, 0, 0x14, 0}));  // a v1-sized Hello
   EXPECT_EQ(d.stats().malformed, 3u);
 
   EXPECT_EQ(d.stats().frames, 0u);
@@ -249,4 +251,61 @@ TEST(Protocol, DescribeNamesTypeAndFields) {
   e.code = ErrorCode::NotReady;
   e.setText("bad\nline");
   EXPECT_EQ(describe({1, 1, e}), "ERROR #1 code=5 \"bad?line\"");
+}
+
+// The v2 layouts (docs/protocol.md section 4): Hello 8 bytes with the nonce at offset 4, HelloAck
+// 31 bytes with the nonce at 23 and the robot id at 27, all little-endian.
+TEST(Protocol, V2HelloCarriesTheNonceAndHelloAckTheRobotsIdentity) {
+  std::array<std::uint8_t, kMaxRawFrame> raw{};
+  ASSERT_EQ(encodeRaw(Hello{250, 20, 0x04030201u}, 0, raw), kHeaderSize + 8 + kCrcSize);
+  EXPECT_EQ(raw[0], 2);
+  EXPECT_EQ((Bytes(raw.begin() + 4, raw.begin() + 12)), (Bytes{0xFA, 0, 0x14, 0, 1, 2, 3, 4}));
+  HelloAck ack;
+  ack.setFirmwareName("fw");
+  ack.nonce = 0x04030201u;
+  ack.robot_id = 0x0D0C0B0Au;
+  ASSERT_EQ(encodeRaw(ack, 0, raw), kHeaderSize + 31 + kCrcSize);
+  EXPECT_EQ(raw[kHeaderSize], 2);  // protocol_version
+  EXPECT_EQ((Bytes(raw.begin() + kHeaderSize + 23, raw.begin() + kHeaderSize + 31)),
+            (Bytes{1, 2, 3, 4, 0x0A, 0x0B, 0x0C, 0x0D}));
+}
+
+// A good-CRC frame of another version is counted and reported with its version byte; a frame
+// of this version is not.
+TEST(Decoder, ReportsAForeignVersionToTheReceiver) {
+  Bytes raw = {1, 0x02, 0, 0};  // a v1 heartbeat
+  const std::uint32_t crc = crc32c(raw);
+  for (int i = 0; i < 4; ++i) raw.push_back(std::uint8_t(crc >> (8 * i)));
+  Bytes wire = cobs(raw);
+  wire.push_back(0);
+  const Bytes ours = encodeFrame(Heartbeat{}, 0);
+  wire.insert(wire.end(), ours.begin(), ours.end());
+  Decoder d;
+  std::vector<int> foreign;
+  int frames = 0;
+  d.feed(
+      wire, [&](const Frame&) { ++frames; }, [&](std::uint8_t v) { foreign.push_back(v); });
+  EXPECT_EQ(foreign, std::vector<int>{1});
+  EXPECT_EQ(frames, 1);
+  EXPECT_EQ(d.stats().bad_version, 1u);
+}
+
+// Values a newer peer may send get through, raw: an Error code outside 1..7, a State's gripper
+// byte above 4, a Gripper action other than 0/1 (the robot judges it, not the decoder).
+TEST(Decoder, NewerPeersValuesGetThroughRaw) {
+  ErrorMessage e;
+  e.code = ErrorCode(9);
+  e.setText("from the future");
+  RobotState s = sampleState();
+  s.gripper = GripperState(7);
+  const GripperCommand g{3, GripperAction(5)};
+  for (const Message& m : std::vector<Message>{e, s, g}) {
+    Decoder d;
+    const auto frames = decodeAll(d, encodeFrame(m, 1));
+    ASSERT_EQ(frames.size(), 1u) << describe({kProtocolVersion, 1, m});
+    EXPECT_EQ(frames[0].message, m);
+  }
+  EXPECT_EQ(describe({kProtocolVersion, 1, e}), "ERROR #1 code=9 \"from the future\"");
+  EXPECT_NE(describe({kProtocolVersion, 1, s}).find("grip=unknown(7)"), std::string::npos);
+  EXPECT_EQ(describe({kProtocolVersion, 1, g}), "GRIPPER #1 seq=3 action=5");
 }
