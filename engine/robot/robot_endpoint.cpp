@@ -1,4 +1,4 @@
-// Robot end of protocol v1 (see robot_endpoint.h, docs/protocol.md section 3).
+// Robot end of protocol v2 (see robot_endpoint.h, docs/protocol.md section 3).
 #include "robot/robot_endpoint.h"
 
 #include <fcntl.h>
@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 namespace visgrasp::robot {
 
@@ -229,8 +230,13 @@ void RobotEndpoint::onBytes(std::span<const std::uint8_t> data) {
     }
     handleFrame(f);
   };
+  // A good frame of another protocol version: say why this robot will not talk.
+  auto foreign = [this](std::uint8_t) {
+    sendError(ErrorCode::UnsupportedVersion,
+              "this robot speaks protocol v" + std::to_string(kProtocolVersion));
+  };
   if (settings_.faults.rx_corrupt <= 0) {
-    decoder_.feed(data, deliver);
+    decoder_.feed(data, deliver, foreign);
     return;
   }
   // A line that damages frames on the way in: whole frames, one bit each, then decoded.
@@ -241,19 +247,14 @@ void RobotEndpoint::onBytes(std::span<const std::uint8_t> data) {
       ++stats_.rx_corrupted;
       rx_frame_[rng_() % (rx_frame_.size() - 1)] ^= std::uint8_t(1u << (rng_() % 8));
     }
-    decoder_.feed(rx_frame_, deliver);
+    decoder_.feed(rx_frame_, deliver, foreign);
     rx_frame_.clear();
     if (fd_ < 0 && !port_.isOpen()) return;  // closed while handling
   }
 }
 
 void RobotEndpoint::handleFrame(const Frame& f) {
-  auto notReady = [this] {
-    ErrorMessage e;
-    e.code = ErrorCode::NotReady;
-    e.setText("no session: send Hello first");
-    send(e);
-  };
+  auto notReady = [this] { sendError(ErrorCode::NotReady, "no session: send Hello first"); };
   if (const auto* hello = std::get_if<Hello>(&f.message)) {
     if (moving_) stopMotors(StopReason::NewSession);
     command_timeout_ms_ = hello->command_timeout_ms
@@ -271,6 +272,8 @@ void RobotEndpoint::handleFrame(const Frame& f) {
     ack.command_timeout_ms = command_timeout_ms_;
     ack.state_period_ms = state_period_ms_;
     ack.setFirmwareName(settings_.firmware);
+    ack.nonce = hello->nonce;
+    ack.robot_id = settings_.robot_id;
     send(ack);
     state_timer_.start(state_period_ms_);
     armWatchdog();
@@ -284,6 +287,7 @@ void RobotEndpoint::handleFrame(const Frame& f) {
   if (const auto* stop = std::get_if<StopCommand>(&f.message)) {
     if (session_) armWatchdog();
     last_command_seq_ = stop->seq;
+    invalid_fault_ = false;
     stopMotors(StopReason::StopCommand);
     return;
   }
@@ -292,13 +296,7 @@ void RobotEndpoint::handleFrame(const Frame& f) {
     armWatchdog();
     if (!std::isfinite(v->v) || !std::isfinite(v->w) || !std::isfinite(v->dtheta1) ||
         !std::isfinite(v->dtheta2)) {
-      invalid_fault_ = true;
-      stopMotors(StopReason::InvalidCommand);
-      ErrorMessage e;
-      e.code = ErrorCode::InvalidCommand;
-      e.setText("non-finite velocity: motors stopped");
-      send(e);
-      return;
+      return rejectCommand("non-finite velocity: motors stopped");
     }
     last_command_seq_ = v->seq;
     timeout_fault_ = invalid_fault_ = false;
@@ -309,7 +307,11 @@ void RobotEndpoint::handleFrame(const Frame& f) {
   if (const auto* g = std::get_if<GripperCommand>(&f.message)) {
     if (!session_) return notReady();
     armWatchdog();
+    if (g->action != GripperAction::Open && g->action != GripperAction::Close) {
+      return rejectCommand("unknown gripper action: motors stopped");
+    }
     last_command_seq_ = g->seq;
+    invalid_fault_ = false;
     emit gripperCommanded(g->action, g->seq);
     return;
   }
@@ -334,9 +336,19 @@ void RobotEndpoint::onWatchdog() {
   ++stats_.watchdog_stops;
   qCInfo(lcEndpoint) << "no command for" << command_timeout_ms_ << "ms: motors stopped";
   stopMotors(StopReason::Watchdog);
+  sendError(ErrorCode::CommandTimeout, "no command in time: motors stopped");
+}
+
+void RobotEndpoint::rejectCommand(std::string_view text) {
+  invalid_fault_ = true;
+  stopMotors(StopReason::InvalidCommand);
+  sendError(ErrorCode::InvalidCommand, text);
+}
+
+void RobotEndpoint::sendError(ErrorCode code, std::string_view text) {
   ErrorMessage e;
-  e.code = ErrorCode::CommandTimeout;
-  e.setText("no command in time: motors stopped");
+  e.code = code;
+  e.setText(text);
   send(e);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Robot end of protocol v1 (docs/protocol.md section 3) for tests and the robot simulator:
+// Robot end of protocol v2 (docs/protocol.md section 3) for tests and the robot simulator:
 // answers Hello, hands commands on as signals, streams State, runs the robot-side command
-// watchdog, and injects faults (seeded) on demand. Transport: a QSerialPort or a raw fd
+// watchdog, refuses other protocol versions with Error(UnsupportedVersion), and injects faults
+// (seeded) on demand. Transport: a QSerialPort or a raw fd
 // (e.g. a pty master). Lives in one thread like any QObject; call it from that thread.
 #include <QElapsedTimer>
 #include <QObject>
@@ -33,7 +34,8 @@ struct EndpointSettings {
   std::uint8_t range_sensors = 2;
   std::uint16_t default_command_timeout_ms = 250;
   std::uint16_t default_state_period_ms = 20;
-  std::string firmware = "visgrasp-endpoint";
+  std::string firmware = "visgrasp-endpoint";  // at most 16 bytes (HelloAck)
+  std::uint32_t robot_id = 0;                  // serial number in HelloAck, 0 = none
   FaultInjection faults;
 };
 
@@ -74,8 +76,14 @@ class RobotEndpoint : public QObject {
   std::uint16_t statePeriodMs() const { return state_period_ms_; }
   const EndpointStats& stats() const;
   std::uint32_t lastCommandSeq() const { return last_command_seq_; }
-  // The robot clock (s since the endpoint was made), the time_us of every State.
+  // The robot clock (s since the endpoint was made or restarted), the time_us of every State.
   double uptime() const { return double(clock_.nsecsElapsed()) * 1e-9; }
+  // As a robot switched on again: the clock restarts at 0 and no command was applied yet
+  // (last_command_seq 0). The session, if any, stays open.
+  void restartClock() {
+    clock_.start();
+    last_command_seq_ = 0;
+  }
 
  signals:
   void sessionOpened(const visgrasp::robot::Hello& requested);
@@ -94,6 +102,9 @@ class RobotEndpoint : public QObject {
   void sendState();
   void onWatchdog();
   void stopMotors(StopReason reason);
+  // Stops, sets INVALID_COMMAND and answers Error(InvalidCommand, text).
+  void rejectCommand(std::string_view text);
+  void sendError(ErrorCode code, std::string_view text);
   void armWatchdog() { watchdog_.start(command_timeout_ms_); }
   bool draw(double share);
 
@@ -102,7 +113,7 @@ class RobotEndpoint : public QObject {
   int fd_ = -1;
   bool own_fd_ = false;
   std::unique_ptr<QSocketNotifier> read_notifier_, write_notifier_;
-  QByteArray fd_pending_;  // bytes the fd did not take yet
+  QByteArray fd_pending_;               // bytes the fd did not take yet
   std::vector<std::uint8_t> rx_frame_;  // with rx_corrupt: the incoming frame so far
   QTimer state_timer_{this};
   QTimer watchdog_{this};

@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -116,6 +117,60 @@ class Pty {
  private:
   int master_ = -1, slave_ = -1;
   std::string slave_path_;
+};
+
+// The host's end of a serial device, driven by hand, frame by frame: fd is the pty's slave side
+// (non-blocking, raw), not owned.
+class RawHost {
+ public:
+  explicit RawHost(int fd) : fd_(fd) {}
+  void send(const robot::Message& m) {
+    ASSERT_TRUE(Pty::writeAll(fd_, robot::encodeFrame(m, seq_++)));
+    ++sent_;
+  }
+  void sendBytes(const std::vector<std::uint8_t>& b) { ASSERT_TRUE(Pty::writeAll(fd_, b)); }
+  void poll() {
+    Pty::drain(fd_, decoder_, [this](const robot::Frame& f) { received.push_back(f); });
+  }
+  // Waits for a frame not seen by an earlier wait that satisfies pred.
+  std::optional<robot::Frame> waitForFrame(const std::function<bool(const robot::Frame&)>& pred,
+                                           int timeout_ms) {
+    std::optional<robot::Frame> found;
+    waitFor(
+        [&] {
+          poll();
+          for (; checked_ < received.size(); ++checked_) {
+            if (pred(received[checked_])) {
+              found = received[checked_++];
+              return true;
+            }
+          }
+          return false;
+        },
+        timeout_ms);
+    return found;
+  }
+  // Waits for a received message of type T satisfying pred.
+  template <class T, class Pred>
+  std::optional<T> waitForMessage(Pred pred, int timeout_ms) {
+    const auto f = waitForFrame(
+        [&](const robot::Frame& fr) {
+          const auto* m = std::get_if<T>(&fr.message);
+          return m && pred(*m);
+        },
+        timeout_ms);
+    if (!f) return std::nullopt;
+    return std::get<T>(f->message);
+  }
+  std::uint64_t framesSent() const { return sent_; }
+  std::vector<robot::Frame> received;
+
+ private:
+  int fd_;
+  std::uint16_t seq_ = 0;
+  std::uint64_t sent_ = 0;
+  std::size_t checked_ = 0;
+  robot::Decoder decoder_;
 };
 
 // A stable device path for the host (like /dev/serial/by-id/...), re-pointed to each new pty.

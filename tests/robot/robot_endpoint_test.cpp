@@ -1,4 +1,4 @@
-// RobotEndpoint (the robot side of protocol v1) over a real pty, with the test playing the host
+// RobotEndpoint (the robot side of protocol v2) over a real pty, with the test playing the host
 // byte by byte on the slave side: session rules, the robot-side watchdog, fault injection.
 #include <gtest/gtest.h>
 
@@ -11,48 +11,11 @@
 
 using namespace visgrasp::robot;
 using visgrasp::test::Pty;
+using visgrasp::test::RawHost;
 using visgrasp::test::runFor;
 using visgrasp::test::waitFor;
 
 namespace {
-
-// The host's end of the pty, driven by hand.
-class RawHost {
- public:
-  explicit RawHost(const Pty& pty) : fd_(pty.slave()) {}
-  void send(const Message& m) { ASSERT_TRUE(Pty::writeAll(fd_, encodeFrame(m, seq_++))); }
-  void sendBytes(const std::vector<std::uint8_t>& b) { ASSERT_TRUE(Pty::writeAll(fd_, b)); }
-  void poll() {
-    Pty::drain(fd_, decoder_, [this](const Frame& f) { received.push_back(f); });
-  }
-  // Waits for a received message satisfying pred.
-  template <class T, class Pred>
-  std::optional<T> waitForMessage(Pred pred, int timeout_ms) {
-    std::optional<T> found;
-    waitFor(
-        [&] {
-          poll();
-          for (; checked_ < received.size(); ++checked_) {
-            const auto* m = std::get_if<T>(&received[checked_].message);
-            if (m && pred(*m)) {
-              found = *m;
-              ++checked_;
-              return true;
-            }
-          }
-          return false;
-        },
-        timeout_ms);
-    return found;
-  }
-  std::vector<Frame> received;
-
- private:
-  int fd_;
-  std::uint16_t seq_ = 0;
-  std::size_t checked_ = 0;
-  Decoder decoder_;
-};
 
 class EndpointTest : public ::testing::Test {
  protected:
@@ -86,8 +49,26 @@ class EndpointTest : public ::testing::Test {
     return ack.value_or(HelloAck{});
   }
 
+  // The first State the robot sends after it has handled every frame the host sent so far.
+  std::optional<RobotState> nextState() {
+    if (!waitFor([&] { return robot->stats().rx.frames >= host.framesSent(); }, 5000)) return {};
+    const std::uint64_t after = robot->stats().frames_sent;  // tx seq of the next frame
+    const auto f = host.waitForFrame(
+        [&](const Frame& fr) {
+          return std::holds_alternative<RobotState>(fr.message) && fr.seq >= after;
+        },
+        5000);
+    if (!f) return {};
+    return std::get<RobotState>(f->message);
+  }
+  std::uint16_t faultsNow() {
+    const auto s = nextState();
+    EXPECT_TRUE(s.has_value());
+    return s ? s->faults : 0xFFFF;
+  }
+
   Pty pty;
-  RawHost host{pty};
+  RawHost host{pty.slave()};
   EndpointSettings robot_settings;
   std::unique_ptr<RobotEndpoint> robot;
   std::vector<StopReason> stops;
@@ -225,4 +206,100 @@ TEST_F(EndpointTest, InjectedDropsAreSeededAndCounted) {
     expected += std::uniform_real_distribution<double>(0.0, 1.0)(rng) < 0.5;
   }
   EXPECT_EQ(s.dropped, expected);
+}
+
+// A good frame of protocol v1 (here a v1 Hello, 4 payload bytes) is answered with
+// Error(UnsupportedVersion) saying which version this robot speaks; no session opens.
+TEST_F(EndpointTest, ForeignVersionIsAnsweredWithUnsupportedVersion) {
+  start();
+  std::vector<std::uint8_t> raw = {1, 0x01, 0, 0, 0xFA, 0, 0x14, 0};
+  const std::uint32_t crc = crc32c(raw);
+  for (int i = 0; i < 4; ++i) raw.push_back(std::uint8_t(crc >> (8 * i)));
+  std::vector<std::uint8_t> wire(raw.size() + 2);
+  wire.resize(cobsEncode(raw, wire));
+  wire.push_back(0);
+  host.sendBytes(wire);
+  const auto err =
+      host.waitForMessage<ErrorMessage>([](const ErrorMessage&) { return true; }, 5000);
+  ASSERT_TRUE(err.has_value());
+  EXPECT_EQ(err->code, ErrorCode::UnsupportedVersion);
+  EXPECT_EQ(err->text(), "this robot speaks protocol v2");
+  EXPECT_FALSE(robot->sessionOpen());
+  EXPECT_EQ(robot->stats().rx.bad_version, 1u);
+}
+
+TEST_F(EndpointTest, HelloAckEchoesTheNonceAndGivesTheRobotsIdentity) {
+  robot_settings.robot_id = 4242;
+  start();
+  const HelloAck ack = handshake({250, 20, 0xC0FFEE01u});
+  EXPECT_EQ(ack.protocol_version, 2);
+  EXPECT_EQ(ack.nonce, 0xC0FFEE01u);
+  EXPECT_EQ(ack.robot_id, 4242u);
+  EXPECT_EQ(ack.firmwareName(), "ep-test");
+}
+
+// A Gripper action other than open/close is an invalid command: stop, INVALID_COMMAND,
+// Error(InvalidCommand); the gripper is not commanded and the command's seq not applied.
+TEST_F(EndpointTest, UnknownGripperActionIsRejectedAsAnInvalidCommand) {
+  start();
+  handshake();
+  int gripper_commands = 0;
+  QObject::connect(robot.get(), &RobotEndpoint::gripperCommanded,
+                   [&](GripperAction, std::uint32_t) { ++gripper_commands; });
+  host.send(VelocityCommand{1, 0.2f, 0, 0, 0});
+  host.send(GripperCommand{2, GripperAction(7)});
+  ASSERT_TRUE(waitFor([&] { return !stops.empty(); }, 5000));
+  EXPECT_EQ(stops[0], StopReason::InvalidCommand);
+  const auto err =
+      host.waitForMessage<ErrorMessage>([](const ErrorMessage&) { return true; }, 5000);
+  ASSERT_TRUE(err.has_value());
+  EXPECT_EQ(err->code, ErrorCode::InvalidCommand);
+  const auto s = nextState();
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->faults, kFaultInvalidCommand);
+  EXPECT_EQ(s->last_command_seq, 1u);
+  EXPECT_EQ(gripper_commands, 0);
+}
+
+// docs/protocol.md section 3: a Hello starts a clean session (motors stopped, watchdog re-armed,
+// COMMAND_TIMEOUT and INVALID_COMMAND cleared); COMMAND_TIMEOUT clears with the next accepted
+// Velocity, INVALID_COMMAND with the next accepted command; a Heartbeat clears neither; the
+// watchdog sends Error(CommandTimeout) only when the last applied Velocity was non-zero.
+TEST_F(EndpointTest, FaultBitsClearAsDocumented) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  start();
+  handshake({500, 10});
+  host.send(VelocityCommand{1, 0.2f, 0, 0, 0});
+  ASSERT_TRUE(waitFor([&] { return applied.size() == 1; }, 5000));
+  handshake({500, 10});  // a Hello stops a moving robot
+  ASSERT_EQ(stops.size(), 1u);
+  EXPECT_EQ(stops[0], StopReason::NewSession);
+
+  // Idle: the watchdog sets COMMAND_TIMEOUT, and says nothing (the robot was not moving).
+  const std::size_t seen = host.received.size();
+  ASSERT_TRUE(host.waitForMessage<RobotState>(
+      [](const RobotState& s) { return (s.faults & kFaultCommandTimeout) != 0; }, 5000));
+  for (std::size_t i = seen; i < host.received.size(); ++i)
+    EXPECT_FALSE(std::holds_alternative<ErrorMessage>(host.received[i].message));
+  EXPECT_EQ(robot->stats().watchdog_stops, 0u);
+
+  host.send(VelocityCommand{2, kInf, 0, 0, 0});
+  EXPECT_EQ(faultsNow(), kFaultCommandTimeout | kFaultInvalidCommand);
+  host.send(Heartbeat{});
+  EXPECT_EQ(faultsNow(), kFaultCommandTimeout | kFaultInvalidCommand);
+  host.send(StopCommand{3});
+  EXPECT_EQ(faultsNow(), kFaultCommandTimeout);
+  host.send(VelocityCommand{4, kInf, 0, 0, 0});
+  host.send(GripperCommand{5, GripperAction::Close});
+  EXPECT_EQ(faultsNow(), kFaultCommandTimeout);
+  host.send(VelocityCommand{6, 0, 0, 0, 0});
+  EXPECT_EQ(faultsNow(), 0);
+
+  // Both bits, then a Hello clears them.
+  ASSERT_TRUE(host.waitForMessage<RobotState>(
+      [](const RobotState& s) { return (s.faults & kFaultCommandTimeout) != 0; }, 5000));
+  host.send(VelocityCommand{7, kInf, 0, 0, 0});
+  EXPECT_EQ(faultsNow(), kFaultCommandTimeout | kFaultInvalidCommand);
+  host.send(Hello{500, 10, 1});
+  EXPECT_EQ(faultsNow(), 0);
 }
