@@ -1,9 +1,16 @@
 // visgrasp-cli robot-sim: the simulator's robot as firmware would be, behind a real serial device
 // (a pseudo-terminal or a given port), speaking docs/protocol.md, watchdog included.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <QCoreApplication>
 #include <QFile>
+#include <QSocketNotifier>
 #include <QTextStream>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 
 #include "cli_common.h"
 #include "command.h"
@@ -12,6 +19,28 @@
 
 namespace visgrasp::cli {
 namespace {
+
+// SIGINT, SIGTERM and SIGHUP end robot-sim cleanly: the handler only writes the signal's number
+// into a pipe (the self-pipe trick), and the event loop reads it and shuts down.
+int g_signal_pipe[2] = {-1, -1};
+
+void onSignal(int sig) {
+  const int saved = errno;
+  const unsigned char b = static_cast<unsigned char>(sig);
+  [[maybe_unused]] const ssize_t n = ::write(g_signal_pipe[1], &b, 1);
+  errno = saved;
+}
+
+// Installs the handlers; false if the pipe cannot be made.
+bool catchExitSignals() {
+  if (::pipe2(g_signal_pipe, O_CLOEXEC | O_NONBLOCK) != 0) return false;
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
+  return true;
+}
 
 int runRobotSim(const QStringList& args) {
   const QString name = "robot-sim";
@@ -32,6 +61,9 @@ int runRobotSim(const QStringList& args) {
   parser.addOption({"silent-after", "Go silent after S seconds.", "S", "0"});
   parser.addOption({"close-after", "Close the port after S seconds.", "S", "0"});
   parser.addOption({"seed", "Seed of the fault injection.", "N", "1"});
+  parser.addOption({"keep-world",
+                    "Keep the world and the robot clock when a new host says Hello (by default "
+                    "a new host gets the scenario's start and a clock from 0)."});
   int code = 0;
   if (!parseArgs(parser, name, args, code)) return code;
   auto share = [&](const char* opt, double& out) {
@@ -63,7 +95,14 @@ int runRobotSim(const QStringList& args) {
   char arg0[] = "visgrasp-cli";
   char* argv[] = {arg0, nullptr};
   QCoreApplication app(argc, argv);
+  if (!catchExitSignals()) {
+    QTextStream(stderr) << "visgrasp-cli robot-sim: "
+                        << QCoreApplication::translate("visgrasp::cli", "cannot catch signals")
+                        << "\n";
+    return 1;
+  }
   SimFirmware firmware(sc.world, settings);
+  firmware.setKeepWorld(parser.isSet("keep-world"));
   robot::RobotEndpoint& endpoint = firmware.endpoint();
   QString error, path;
   if (parser.isSet("port")) {
@@ -76,8 +115,9 @@ int runRobotSim(const QStringList& args) {
     QTextStream(stderr) << "visgrasp-cli robot-sim: " << error << "\n";
     return 1;
   }
-  if (parser.isSet("link")) {
-    const QString link = parser.value("link"), tmp = link + ".tmp";
+  const QString link = parser.value("link");
+  if (!link.isEmpty()) {
+    const QString tmp = link + ".tmp";
     QFile::remove(tmp);
     if (!QFile::link(path, tmp) || ::rename(tmp.toLocal8Bit(), link.toLocal8Bit()) != 0) {
       QTextStream(stderr) << "visgrasp-cli robot-sim: cannot make the link " << link << "\n";
@@ -89,9 +129,25 @@ int runRobotSim(const QStringList& args) {
   out.flush();
   QObject::connect(&endpoint, &robot::RobotEndpoint::transportClosed, &app,
                    &QCoreApplication::quit);
+  QSocketNotifier signals_in(g_signal_pipe[0], QSocketNotifier::Read);
+  QObject::connect(&signals_in, &QSocketNotifier::activated, &app, [&] {
+    unsigned char sig = 0;
+    if (::read(g_signal_pipe[0], &sig, 1) != 1) return;
+    QTextStream(stderr) << "visgrasp-cli robot-sim: "
+                        << QCoreApplication::translate("visgrasp::cli",
+                                                       "%1: motors stopped, port closed")
+                               .arg(QString::fromLocal8Bit(::strsignal(sig)))
+                        << "\n";
+    endpoint.close();  // stops the motors, closes the pty; transportClosed quits the loop
+    app.quit();
+  });
   firmware.setSilentAfter(silent_after);
   firmware.start();
-  return app.exec();
+  const int result = app.exec();
+  endpoint.close();
+  // The link goes with the pty it names (unless another robot-sim re-pointed it meanwhile).
+  if (!link.isEmpty() && QFile::symLinkTarget(link) == path) QFile::remove(link);
+  return result;
 }
 
 const Registrar reg("robot-sim", "The simulated robot behind a serial port or a pty", runRobotSim);

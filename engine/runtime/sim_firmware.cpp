@@ -24,6 +24,7 @@ SimFirmware::SimFirmware(const WorldConfig& world, const robot::EndpointSettings
           [this](robot::GripperAction a, std::uint32_t) {
             world_.gripper(a == robot::GripperAction::Close);
           });
+  connect(&endpoint_, &RobotEndpoint::sessionOpened, this, &SimFirmware::onHello);
   physics_.setTimerType(Qt::PreciseTimer);
   connect(&physics_, &QTimer::timeout, this, &SimFirmware::step);
 }
@@ -31,6 +32,17 @@ SimFirmware::SimFirmware(const WorldConfig& world, const robot::EndpointSettings
 void SimFirmware::start() {
   step();
   physics_.start(int(kStep * 1000));
+}
+
+void SimFirmware::onHello(const robot::Hello& hello) {
+  const bool new_host = session_nonce_ != hello.nonce;
+  session_nonce_ = hello.nonce;
+  if (!new_host || keep_world_) return;
+  // The endpoint stopped the motors already; the gripper opens with the new world.
+  world_ = World(WorldConfig(world_.config()));
+  applied_.setZero();
+  endpoint_.restartClock();
+  step();  // the next State reports the start
 }
 
 void SimFirmware::step() {

@@ -4,6 +4,7 @@
 // every State (docs/protocol.md). Behind `visgrasp-cli robot-sim` and the engine's tests over ptys.
 #include <QObject>
 #include <QTimer>
+#include <optional>
 
 #include "robot/robot_endpoint.h"
 #include "sim/world.h"
@@ -21,6 +22,11 @@ class SimFirmware : public QObject {
   void start();
   // Stops sending after this much robot time (0: never), the "goes silent" fault.
   void setSilentAfter(double seconds) { silent_after_ = seconds; }
+  // A Hello from a new host (its nonce differs from the previous session's, or the first Hello)
+  // puts the world back at the scenario's start and restarts the robot clock at 0, as a robot
+  // switched on again; a Hello with the same nonce (the host re-handshaking) keeps both. With
+  // keep = true the world and the clock always carry over.
+  void setKeepWorld(bool keep) { keep_world_ = keep; }
 
   robot::RobotEndpoint& endpoint() { return endpoint_; }
   const World& world() const { return world_; }
@@ -29,12 +35,15 @@ class SimFirmware : public QObject {
 
  private:
   void step();
+  void onHello(const robot::Hello& hello);
 
   robot::RobotEndpoint endpoint_;
   World world_;
   QTimer physics_;
   Command applied_ = Command::Zero();
   double silent_after_ = 0;
+  bool keep_world_ = false;
+  std::optional<std::uint32_t> session_nonce_;  // of the last Hello
 };
 
 }  // namespace visgrasp
