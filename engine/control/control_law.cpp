@@ -138,13 +138,6 @@ Eigen::Vector4d dampedSolve(const Eigen::JacobiSVD<M>& svd, const V& b, double r
 
 }  // namespace
 
-double saturateCommand(Command& u, const Eigen::Vector4d& limits) {
-  double worst = 1.0;
-  for (int i = 0; i < 4; ++i) worst = std::max(worst, std::abs(u[i]) / limits[i]);
-  if (worst > 1.0) u /= worst;
-  return 1.0 / worst;
-}
-
 bool clipJointBounds(Command& u, const ArmState& arm, const RobotModel& m, double dt) {
   bool clipped = false;
   auto clip = [&](double& rate, double angle, double lo, double hi) {
@@ -248,8 +241,7 @@ ControlOutput IbvsController::step(const ControlInput& in) {
     u -= u0_ * std::exp(-config_.gains.smooth_start * (in.time - t0_));
   }
 
-  const Eigen::Vector4d limits{robot_.v_max, robot_.w_max, robot_.dtheta1_max, robot_.dtheta2_max};
-  out.saturation = saturateCommand(u, limits);
+  out.saturation = saturateCommand(u, speedLimits(robot_));
   if (out.saturation < 1.0) flag(ControlStatus::Saturated);
   if (clipJointBounds(u, in.arm, robot_, in.dt)) flag(ControlStatus::JointAtBound);
   if (!u.allFinite()) return stop(ControlStatus::InvalidInput);

@@ -47,40 +47,40 @@ struct LawConfig {
   Law law = Law::Augmented;
   JacobianModel model = JacobianModel::Exact;
   GainConfig gains;
-  double damping_max = 0.001;     // largest damping, relative to the largest singular value
-  double damping_sigma = 0.001;   // damping starts when sigma_min / sigma_max falls below this
-  double tilt_weight = 1.0;       // weight of the tilt row (augmented law)
-  double cond_slow = 1e6;         // thesis law: slow down above this condition number
-  double cond_stop = 1e9;         // thesis law: stop above this condition number
+  double damping_max = 0.001;    // largest damping, relative to the largest singular value
+  double damping_sigma = 0.001;  // damping starts when sigma_min / sigma_max falls below this
+  double tilt_weight = 1.0;      // weight of the tilt row (augmented law)
+  double cond_slow = 1e6;        // thesis law: slow down above this condition number
+  double cond_stop = 1e9;        // thesis law: stop above this condition number
 
   // Reads "<prefix>.law", "<prefix>.k_v", ... (prefix "far" or "near") and "control.model".
   static LawConfig fromParams(const ParamSet& p, const std::string& prefix);
 };
 
 struct ControlInput {
-  Eigen::Vector4d features;   // [u1 v1 u2 v2] top-left, bottom-right; pixels from the top-left pixel
-  Eigen::Vector4d desired;    // the same for the goal
-  Eigen::Vector2d depths;     // z1, z2 (m)
-  ArmState arm;               // measured joint angles
+  Eigen::Vector4d features;  // [u1 v1 u2 v2] top-left, bottom-right; pixels from the top-left pixel
+  Eigen::Vector4d desired;   // the same for the goal
+  Eigen::Vector2d depths;    // z1, z2 (m)
+  ArmState arm;              // measured joint angles
   double tilt_desired = 0.0;  // camera tilt recorded with the desired features (rad)
   // Image motion not caused by the robot (a moving target), px/s: compensated as
   // u = K J^+ e - J^+ feedforward (ViSP's eye-in-hand tracking term).
   Eigen::Vector4d feedforward = Eigen::Vector4d::Zero();
-  double time = 0.0;          // s, for the smooth start
-  double dt = 1.0 / 30.0;     // s, the control period (for joint bounds)
+  double time = 0.0;       // s, for the smooth start
+  double dt = 1.0 / 30.0;  // s, the control period (for joint bounds)
 };
 
 struct ControlOutput {
   Command u = Command::Zero();
   ControlStatus status = ControlStatus::Ok;
   unsigned flags = 0;
-  double cond = 0.0;          // condition number of the matrix the law inverts
-  double damping = 0.0;       // absolute damping used (px per unit command); 0 when none
-  double gain_factor = 1.0;   // adaptive factor applied
-  double slow_factor = 1.0;   // thesis law's slow-down factor
-  double saturation = 1.0;    // scale applied to keep speed limits (1 = none)
+  double cond = 0.0;         // condition number of the matrix the law inverts
+  double damping = 0.0;      // absolute damping used (px per unit command); 0 when none
+  double gain_factor = 1.0;  // adaptive factor applied
+  double slow_factor = 1.0;  // thesis law's slow-down factor
+  double saturation = 1.0;   // scale applied to keep speed limits (1 = none)
   Eigen::Vector4d error = Eigen::Vector4d::Zero();  // f_d - f, px
-  double error_norm1 = 0.0;   // ||f_d - f||_1, px
+  double error_norm1 = 0.0;                         // ||f_d - f||_1, px
   Eigen::Matrix4d J = Eigen::Matrix4d::Zero();
 
   bool has(ControlStatus s) const { return flags & (1u << unsigned(s)); }
@@ -107,10 +107,6 @@ class IbvsController {
   double t0_ = 0.0;
   Command u0_ = Command::Zero();
 };
-
-// Scales all axes by the worst ratio |u_i| / limit_i when above 1 (direction kept); returns the
-// scale applied (1 when within limits).
-double saturateCommand(Command& u, const Eigen::Vector4d& limits);
 
 // Clips joint rates so that neither joint moves further past its bound within dt.
 // Returns true when a rate was clipped.

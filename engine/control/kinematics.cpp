@@ -1,5 +1,6 @@
 #include "control/kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace visgrasp {
@@ -20,7 +21,7 @@ Pose cameraInBase(const RobotModel& m, const ArmState& arm) {
   Pose p;
   p.t << 0.0, m.L3 * c12 - m.L2 * s12 - m.L1 * s1, reach;
   // (2.18) with theta_B = 0.
-  p.R << cx, 0, sx,            //
+  p.R << cx, 0, sx,              //
       s12 * sx, c12, -s12 * cx,  //
       -c12 * sx, s12, c12 * cx;
   return p;
@@ -59,7 +60,7 @@ Matrix64 robotJacobian(const RobotModel& m, const ArmState& arm) {
   const double b2 = m.L3 * c12 - m.L2 * s12;
   Matrix64 J;
   // columns: v_B, w_B, dtheta1, dtheta2 (2.25)
-  J << 0, a, 0, 0,  //
+  J << 0, a, 0, 0,    //
       0, 0, -a, -a2,  //
       1, 0, b, b2,    //
       0, 0, 1, 1,     //
@@ -124,6 +125,17 @@ Eigen::Vector4d centerFeatures(const Eigen::Vector4d& f, const CameraModel& cam)
 
 Eigen::Vector4d uncenterFeatures(const Eigen::Vector4d& f, const CameraModel& cam) {
   return {f[0] + cam.cx, f[1] + cam.cy, f[2] + cam.cx, f[3] + cam.cy};
+}
+
+Eigen::Vector4d speedLimits(const RobotModel& m) {
+  return {m.v_max, m.w_max, m.dtheta1_max, m.dtheta2_max};
+}
+
+double saturateCommand(Command& u, const Eigen::Vector4d& limits) {
+  double worst = 1.0;
+  for (int i = 0; i < 4; ++i) worst = std::max(worst, std::abs(u[i]) / limits[i]);
+  if (worst > 1.0) u /= worst;
+  return 1.0 / worst;
 }
 
 }  // namespace visgrasp

@@ -44,6 +44,14 @@ struct ArmState {
 // Control vector u = [v_B, w_B, dtheta1, dtheta2] (m/s, rad/s, rad/s, rad/s).
 using Command = Eigen::Vector4d;
 
+// The robot's speed limits in the order of Command: (v_max, w_max, dtheta1_max, dtheta2_max).
+Eigen::Vector4d speedLimits(const RobotModel& m);
+// Saturation by the worst ratio (as ViSP's vpRobot::saturateVelocities): when some |u_i| exceeds
+// limits_i, scales the whole command by min_i limits_i / |u_i|, so its direction is kept. Returns
+// the scale applied (1 when within limits). The one saturation of a command: the control law's,
+// the simulated robot's (World) and so robot-sim's (docs/protocol.md section 3, rule 4).
+double saturateCommand(Command& u, const Eigen::Vector4d& limits);
+
 // bMc: camera pose in the base frame, (2.16)-(2.18) with theta_B = 0.
 Pose cameraInBase(const RobotModel& m, const ArmState& arm);
 // wMb: base pose in the world (rotation about y by the heading).

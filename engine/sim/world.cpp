@@ -113,22 +113,22 @@ Eigen::Vector3d World::jawCenter() const {
 void World::step(double dt) {
   const RobotModel& m = config_.robot;
   if (dt > 0) {
-    // Base: the command within speed limits, reached within acceleration limits, then held
-    // constant over the step, so the unicycle arc is exact.
-    const double v_cmd = std::clamp(command_[0], -m.v_max, m.v_max);
-    const double w_cmd = std::clamp(command_[1], -m.w_max, m.w_max);
-    truth_.v = slew(truth_.v, v_cmd, m.v_accel_max * dt);
-    truth_.w = slew(truth_.w, w_cmd, m.w_accel_max * dt);
+    // The command within the speed limits, scaled as a whole by its worst ratio (direction
+    // kept, as the robot's firmware must: docs/protocol.md section 3, rule 4).
+    Command u = command_;
+    saturateCommand(u, speedLimits(m));
+    // Base: reached within acceleration limits, then held constant over the step, so the
+    // unicycle arc is exact.
+    truth_.v = slew(truth_.v, u[0], m.v_accel_max * dt);
+    truth_.w = slew(truth_.w, u[1], m.w_accel_max * dt);
     truth_.base = integrateUnicycle(truth_.base, truth_.v, truth_.w, dt);
     // Wheels (positive w turns the forward axis z towards x: the left wheel runs faster).
     truth_.wheel_left += (truth_.v + 0.5 * m.wheel_base * truth_.w) / m.wheel_radius * dt;
     truth_.wheel_right += (truth_.v - 0.5 * m.wheel_base * truth_.w) / m.wheel_radius * dt;
 
-    // Joints: velocity servos with a first-order lag (exact discretisation), speed limits,
-    // hard stops a little beyond the software bounds.
-    auto joint = [&](double& angle, double& rate, double cmd, double rate_max, double lo,
-                     double hi) {
-      cmd = std::clamp(cmd, -rate_max, rate_max);
+    // Joints: velocity servos with a first-order lag (exact discretisation), hard stops a little
+    // beyond the software bounds.
+    auto joint = [&](double& angle, double& rate, double cmd, double lo, double hi) {
       const double tau = m.joint_time_constant;
       if (tau > 0) {
         const double a = std::exp(-dt / tau);
@@ -144,10 +144,8 @@ void World::step(double dt) {
         sensors_.joint_fault = true;
       }
     };
-    joint(truth_.arm.theta1, truth_.dtheta1, command_[2], m.dtheta1_max, m.theta1_min,
-          m.theta1_max);
-    joint(truth_.arm.theta2, truth_.dtheta2, command_[3], m.dtheta2_max, m.theta2_min,
-          m.theta2_max);
+    joint(truth_.arm.theta1, truth_.dtheta1, u[2], m.theta1_min, m.theta1_max);
+    joint(truth_.arm.theta2, truth_.dtheta2, u[3], m.theta2_min, m.theta2_max);
 
     // Gripper: moves at 1 / gripper_time per second; catches the can at the end of closing.
     const double rate = m.gripper_time > 0 ? dt / m.gripper_time : 1.0;

@@ -19,7 +19,8 @@ TEST(Unicycle, ArcMatchesTheClosedFormCircle) {
   // Constant v and w: a circle of radius v/w about the centre left of the start heading.
   const double v = 0.2, w = 0.5;
   BasePose p{0.3, -0.2, 0.4};
-  const Eigen::Vector2d centre(p.x + v / w * std::cos(p.heading), p.z - v / w * std::sin(p.heading));
+  const Eigen::Vector2d centre(p.x + v / w * std::cos(p.heading),
+                               p.z - v / w * std::sin(p.heading));
   BasePose q = p;
   for (int i = 0; i < 1000; ++i) q = integrateUnicycle(q, v, w, 0.0123);
   const double t = 1000 * 0.0123;
@@ -57,20 +58,40 @@ TEST(World, BaseRespectsSpeedAndAccelerationLimits) {
     v_prev = w.truth().v;
     w_prev = w.truth().w;
   }
+  // Saturated by the worst ratio (v: 10 / v_max): w keeps its share of the command.
   EXPECT_NEAR(w.truth().v, m.v_max, 1e-12);
-  EXPECT_NEAR(w.truth().w, -m.w_max, 1e-12);
+  EXPECT_NEAR(w.truth().w, -m.v_max, 1e-12);
+}
+
+// A command beyond the limits is scaled as a whole by its worst ratio, so the robot moves in the
+// commanded direction (a curve of the commanded radius, joints in the commanded proportion);
+// clipping each axis on its own would drive another curve.
+TEST(World, ACommandBeyondTheLimitsKeepsItsDirection) {
+  WorldConfig c = config();
+  c.robot.v_accel_max = c.robot.w_accel_max = 1e9;  // speeds reached within one step
+  c.robot.joint_time_constant = 0;
+  World w(c);
+  const Command u(1.2, 0.5, -0.4, 0.3);  // v is 4x its limit, w half of its own
+  w.command(u);
+  w.step(0.01);
+  const Command got(w.truth().v, w.truth().w, w.truth().dtheta1, w.truth().dtheta2);
+  const double scale = c.robot.v_max / u[0];
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(got[i], u[i] * scale, 1e-12) << "axis " << i;
+  EXPECT_NEAR(got[0], c.robot.v_max, 1e-12);
+  EXPECT_NEAR(got[0] / got[1], u[0] / u[1], 1e-9);  // the radius of the commanded curve
 }
 
 TEST(World, JointsFollowAFirstOrderLagWithinTheirSpeedLimit) {
   WorldConfig c = config();
   c.robot.joint_time_constant = 0.1;
   World w(c);
-  w.command(Command(0, 0, 0.2, -5.0));  // theta2 asks beyond its limit
-  w.step(0.1);                          // one time constant
-  EXPECT_NEAR(w.truth().dtheta1, 0.2 * (1 - std::exp(-1.0)), 1e-12);
+  // theta2 asks 5x its limit: the whole command is scaled by 1/5 (direction kept).
+  w.command(Command(0, 0, 0.2, -5.0 * c.robot.dtheta2_max));
+  w.step(0.1);  // one time constant
+  EXPECT_NEAR(w.truth().dtheta1, 0.04 * (1 - std::exp(-1.0)), 1e-12);
   EXPECT_NEAR(w.truth().dtheta2, -c.robot.dtheta2_max * (1 - std::exp(-1.0)), 1e-12);
   // Angle is the exact integral of the lagged rate: cmd * (t - tau (1 - e^{-t/tau})).
-  EXPECT_NEAR(w.truth().arm.theta1, 0.2 * (0.1 - 0.1 * (1 - std::exp(-1.0))), 1e-12);
+  EXPECT_NEAR(w.truth().arm.theta1, 0.04 * (0.1 - 0.1 * (1 - std::exp(-1.0))), 1e-12);
 }
 
 TEST(World, EncodersQuantiseAndOdometryFollowsTheWheels) {
