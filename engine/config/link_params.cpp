@@ -6,7 +6,7 @@ namespace visgrasp {
 std::vector<ParamDef> linkParams() {
   return {
       integer("link.baud", "baud", 115200, 1200, 4000000,
-              "Serial line speed; 8 data bits, robot protocol v1 (docs/protocol.md)"),
+              "Serial line speed; 8 data bits, robot protocol v2 (docs/protocol.md)"),
       choice("link.parity", {"none", "even", "odd"}, 0, "Serial parity"),
       choice("link.stop_bits", {"one", "two"}, 0, "Serial stop bits"),
       choice("link.flow_control", {"none", "hardware", "software"}, 0,
