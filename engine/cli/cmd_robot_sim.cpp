@@ -139,7 +139,6 @@ int runRobotSim(const QStringList& args) {
                                .arg(QString::fromLocal8Bit(::strsignal(sig)))
                         << "\n";
     endpoint.close();  // stops the motors, closes the pty; transportClosed quits the loop
-    app.quit();
   });
   firmware.setSilentAfter(silent_after);
   firmware.start();
