@@ -17,11 +17,16 @@ double slew(double current, double target, double max_step) {
 
 const char* gripperStateName(GripperState s) {
   switch (s) {
-    case GripperState::Open: return "open";
-    case GripperState::Closing: return "closing";
-    case GripperState::Closed: return "closed";
-    case GripperState::Holding: return "holding";
-    case GripperState::Opening: return "opening";
+    case GripperState::Open:
+      return "open";
+    case GripperState::Closing:
+      return "closing";
+    case GripperState::Closed:
+      return "closed";
+    case GripperState::Holding:
+      return "holding";
+    case GripperState::Opening:
+      return "opening";
   }
   return "?";
 }
@@ -54,7 +59,9 @@ void World::command(const Command& u) {
   command_ = u.allFinite() ? u : Command::Zero();
 }
 
-void World::gripper(bool close) { close_ = close; }
+void World::gripper(bool close) {
+  close_ = close;
+}
 
 TargetPlacement World::targetAt(double t) const {
   TargetPlacement p = config_.target_start;
@@ -187,10 +194,14 @@ void World::step(double dt) {
   const double dpsi = (dl - dr) / m.wheel_base;
   sensors_.odometry = integrateUnicycle(sensors_.odometry, 0.5 * (dl + dr), dpsi, 1.0);
 
-  if (holding_) sensors_.gripper = GripperState::Holding;
-  else if (gripper_progress_ <= 0.0) sensors_.gripper = GripperState::Open;
-  else if (gripper_progress_ >= 1.0) sensors_.gripper = GripperState::Closed;
-  else sensors_.gripper = close_ ? GripperState::Closing : GripperState::Opening;
+  if (holding_)
+    sensors_.gripper = GripperState::Holding;
+  else if (gripper_progress_ <= 0.0)
+    sensors_.gripper = GripperState::Open;
+  else if (gripper_progress_ >= 1.0)
+    sensors_.gripper = GripperState::Closed;
+  else
+    sensors_.gripper = close_ ? GripperState::Closing : GripperState::Opening;
 }
 
 }  // namespace visgrasp
