@@ -358,7 +358,7 @@ void SerialLink::onReadyRead() {
       std::span(reinterpret_cast<const std::uint8_t*>(data.constData()), std::size_t(data.size())),
       [this](const Frame& f) { handleFrame(f); },
       [this](std::uint8_t version) {
-        if (foreign_reported_) return;  // once per open(): a v1 robot says so every frame
+        if (foreign_reported_) return;  // once per open(): a robot of another version says so every frame
         foreign_reported_ = true;
         emit errorReceived(int(ErrorCode::UnsupportedVersion),
                            tr("the robot speaks protocol v%1, this host v%2: update the robot's "
@@ -376,7 +376,7 @@ void SerialLink::handleFrame(const Frame& f) {
   const bool is_ack = std::holds_alternative<HelloAck>(f.message);
   if (last_rx_seq_ && !is_ack) {
     const std::uint16_t ahead = std::uint16_t(f.seq - *last_rx_seq_);
-    if (ahead == 0 || ahead > 0x8000) {
+    if (ahead == 0 || ahead >= 0x8000) {
       ++stats_.rx_out_of_order;  // late (delayed, reordered) or repeated: older than we have
       if (std::holds_alternative<RobotState>(f.message)) return;  // never go back in time
     } else {

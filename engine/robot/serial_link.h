@@ -1,5 +1,5 @@
 #pragma once
-// Host end of the robot serial link (protocol v1, docs/protocol.md): owns the port, handshakes,
+// Host end of the robot serial link (protocol v2, docs/protocol.md): owns the port, handshakes,
 // streams commands at the control rate through a bounded queue, watches the robot's state
 // stream, and reconnects by itself when the port or the robot comes back.
 //
