@@ -2,7 +2,6 @@
 
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QLabel>
 #include <QMessageBox>
@@ -10,6 +9,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "app/dialogs.h"
 #include "vision/detector.h"
 
 namespace visgrasp::app {
@@ -57,14 +57,14 @@ CalibrationDialog::CalibrationDialog(std::function<SnapshotPtr()> latest,
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   connect(apply_, &QPushButton::clicked, this, [this] { emit apply(calibrated()); });
   connect(save_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save camera file"), "camera.yaml",
-                                                      tr("YAML (*.yaml *.yml)"));
-    if (path.isEmpty()) return;
-    try {
-      calibrated().saveFile(path.toStdString(), {"camera."});
-    } catch (const std::exception& e) {
-      QMessageBox::warning(this, windowTitle(), QString::fromStdString(e.what()));
-    }
+    askPath(this, PathKind::SaveFile, tr("Save camera file"), "camera.yaml",
+            tr("YAML (*.yaml *.yml)"), [this](const QString& path) {
+              try {
+                calibrated().saveFile(path.toStdString(), {"camera."});
+              } catch (const std::exception& e) {
+                tell(this, QMessageBox::Warning, windowTitle(), QString::fromStdString(e.what()));
+              }
+            });
   });
 }
 

@@ -9,6 +9,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -16,7 +17,6 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
-#include <QShortcut>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -27,6 +27,7 @@
 
 #include "app/calibration_dialog.h"
 #include "app/desired_panel.h"
+#include "app/dialogs.h"
 #include "app/plots_panel.h"
 #include "app/profile.h"
 #include "app/replay_bar.h"
@@ -64,6 +65,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   redraw_timer_.setSingleShot(true);
   redraw_timer_.setInterval(kRedrawMs);
   connect(&redraw_timer_, &QTimer::timeout, this, &MainWindow::redraw);
+  qApp->installEventFilter(this);  // Esc: the emergency stop, from anywhere (eventFilter)
 
   // Central area: the video (with the message line and the replay bar) beside the plots.
   auto* splitter = new QSplitter(Qt::Horizontal, this);
@@ -222,23 +224,9 @@ void MainWindow::buildDocks() {
     resizeDocks({tuning_dock, desired_dock}, {height() - 420, 330}, Qt::Vertical);
   });
 
-  connect(load, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load tuning profile"),
-                                                      QSettings().value("profile/last").toString(),
-                                                      tr("Profiles (*.yaml *.yml)"));
-    QString error;
-    if (!path.isEmpty() && !loadProfile(path, &error)) showMessage(error, true);
-  });
-  connect(save, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Save tuning profile"),
-        QSettings()
-            .value("profile/last", QDir::home().filePath("visgrasp-profile.yaml"))
-            .toString(),
-        tr("Profiles (*.yaml *.yml)"));
-    QString error;
-    if (!path.isEmpty() && !saveProfile(path, &error)) showMessage(error, true);
-  });
+  // The buttons do what the File menu's actions do (built next).
+  connect(load, &QPushButton::clicked, this, [this] { load_profile_action_->trigger(); });
+  connect(save, &QPushButton::clicked, this, [this] { save_profile_action_->trigger(); });
 }
 
 void MainWindow::buildActions() {
@@ -272,14 +260,12 @@ void MainWindow::buildActions() {
         startRecording(dir);
         return;
       }
-      dir = QFileDialog::getSaveFileName(this, tr("Record into folder"), dir, QString(), nullptr,
-                                         QFileDialog::ShowDirsOnly);
-      if (dir.isEmpty()) {
+      QFileDialog* d = askPath(this, PathKind::NewFolder, tr("Record into folder"), dir, {},
+                               [this](const QString& chosen) { startRecording(chosen); });
+      connect(d, &QDialog::rejected, this, [this] {
         QSignalBlocker b(record_action_);
         record_action_->setChecked(false);
-        return;
-      }
-      startRecording(dir);
+      });
     } else {
       stopRecording();
     }
@@ -291,14 +277,11 @@ void MainWindow::buildActions() {
   step_back_action_->setShortcut(QKeySequence(Qt::Key_Left));
   connect(step_back_action_, &QAction::triggered, replay_, &ReplayBar::stepBack);
 
-  // E-stop: an application-wide Esc that calls the engine directly (thread-safe), so it works
-  // whichever widget or dialog has the focus and however busy the GUI thread's queue is.
+  // E-stop: Esc anywhere in the application is seen by eventFilter (installed on qApp), which
+  // calls the engine directly (thread-safe), whatever widget, dialog or popup has the keyboard.
   estop_action_ = new QAction(tr("EMERGENCY STOP"), this);
   estop_action_->setToolTip(tr("Emergency stop (Esc): zero velocity at once, latched"));
   connect(estop_action_, &QAction::triggered, this, &MainWindow::emergencyStop);
-  auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
-  esc->setContext(Qt::ApplicationShortcut);
-  connect(esc, &QShortcut::activated, this, &MainWindow::emergencyStop);
   clear_estop_action_ = new QAction(tr("Release emergency stop"), this);
   clear_estop_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
   connect(clear_estop_action_, &QAction::triggered, this, &MainWindow::clearEmergencyStop);
@@ -308,22 +291,22 @@ void MainWindow::buildActions() {
   save_profile_action_->setShortcut(QKeySequence::Save);
   export_plots_action_ = new QAction(tr("Export all plots…"), this);
   connect(export_plots_action_, &QAction::triggered, this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export plots"));
-    QString error;
-    if (!dir.isEmpty() && !plots_->exportAll(dir, &error)) showMessage(error, true);
+    askPath(this, PathKind::Folder, tr("Export plots"), {}, {}, [this](const QString& dir) {
+      QString error;
+      if (!plots_->exportAll(dir, &error)) showMessage(error, true);
+    });
   });
   calibrate_action_ = new QAction(tr("Camera calibration…"), this);
   connect(calibrate_action_, &QAction::triggered, this, [this] {
     auto* d = new CalibrationDialog([this] { return engine()->latest(); },
                                     [this] { return engine()->params(); }, this);
-    d->setAttribute(Qt::WA_DeleteOnClose);
     connect(d, &CalibrationDialog::apply, this, [this](const ParamSet& p) {
       tuning_->setAll(p);
       log(tr("calibration"), tr("camera lx = %1 px, ly = %2 px applied")
                                  .arg(p.get("camera.lx"), 0, 'f', 2)
                                  .arg(p.get("camera.ly"), 0, 'f', 2));
     });
-    d->show();
+    showNonModal(d);
   });
   quit_action_ = new QAction(tr("&Quit"), this);
   quit_action_->setShortcut(QKeySequence::Quit);
@@ -348,18 +331,24 @@ void MainWindow::buildActions() {
             [this, layer = layer](bool on) { video_->setLayerVisible(layer, on); });
     layer_actions_ << a;
   }
-  // Profiles from the menu use the same dialogs as the buttons.
+  // Profiles (the menu and the tuning dock's buttons).
   connect(load_profile_action_, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load tuning profile"), {},
-                                                      tr("Profiles (*.yaml *.yml)"));
-    QString error;
-    if (!path.isEmpty() && !loadProfile(path, &error)) showMessage(error, true);
+    askPath(this, PathKind::OpenFile, tr("Load tuning profile"),
+            QSettings().value("profile/last").toString(), tr("Profiles (*.yaml *.yml)"),
+            [this](const QString& path) {
+              QString error;
+              if (!loadProfile(path, &error)) showMessage(error, true);
+            });
   });
   connect(save_profile_action_, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save tuning profile"), {},
-                                                      tr("Profiles (*.yaml *.yml)"));
-    QString error;
-    if (!path.isEmpty() && !saveProfile(path, &error)) showMessage(error, true);
+    askPath(this, PathKind::SaveFile, tr("Save tuning profile"),
+            QSettings()
+                .value("profile/last", QDir::home().filePath("visgrasp-profile.yaml"))
+                .toString(),
+            tr("Profiles (*.yaml *.yml)"), [this](const QString& path) {
+              QString error;
+              if (!saveProfile(path, &error)) showMessage(error, true);
+            });
   });
   addActions({start_action_, pause_action_, stop_action_, step_fwd_action_, step_back_action_,
               clear_estop_action_});
@@ -414,20 +403,20 @@ void MainWindow::buildMenus() {
   tools->addAction(calibrate_action_);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("Keyboard shortcuts"), this, [this] {
-    QMessageBox::information(this, tr("Keyboard shortcuts"),
-                             tr("Esc\temergency stop (anywhere in the application)\n"
-                                "Ctrl+Shift+E\trelease the emergency stop\n"
-                                "Space\tpause / resume (replay: play / pause)\n"
-                                "Ctrl+R\tstart\n"
-                                "Left / Right\tprevious / next frame of a replay\n"
-                                "Ctrl+O\tsource and robot\n"
-                                "Ctrl+S\tsave the tuning profile"));
+    tell(this, QMessageBox::Information, tr("Keyboard shortcuts"),
+         tr("Esc\temergency stop (anywhere in the application)\n"
+            "Ctrl+Shift+E\trelease the emergency stop\n"
+            "Space\tpause / resume (replay: play / pause)\n"
+            "Ctrl+R\tstart\n"
+            "Left / Right\tprevious / next frame of a replay\n"
+            "Ctrl+O\tsource and robot\n"
+            "Ctrl+S\tsave the tuning profile"));
   });
   help->addAction(tr("About visgrasp"), this, [this] {
-    QMessageBox::about(this, tr("About visgrasp"),
-                       tr("<b>visgrasp %1</b><br>Vision-guided grasping for a mobile manipulator "
-                          "(image-based visual servoing).")
-                           .arg(QStringLiteral(VISGRASP_VERSION)));
+    tell(this, QMessageBox::Information, tr("About visgrasp"),
+         tr("<b>visgrasp %1</b><br>Vision-guided grasping for a mobile manipulator "
+            "(image-based visual servoing).")
+             .arg(QStringLiteral(VISGRASP_VERSION)));
   });
 }
 
@@ -565,6 +554,17 @@ void MainWindow::redraw() {
   emit snapshotShown(s->tick);
 }
 
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  // A key event reaches the application's filters once per widget it propagates through, and
+  // Esc comes as ShortcutOverride then KeyPress: the first one stops, the others find the stop
+  // latched. The event goes on: a dialog or a menu may close too.
+  if (event->type() == QEvent::KeyPress || event->type() == QEvent::ShortcutOverride) {
+    const auto* key = static_cast<QKeyEvent*>(event);
+    if (key->key() == Qt::Key_Escape && !engine()->emergencyStopped()) emergencyStop();
+  }
+  return QMainWindow::eventFilter(watched, event);
+}
+
 void MainWindow::emergencyStop() {
   engine()->emergencyStop();  // thread-safe: reaches the robot without waiting for the queue
   if (serial_->state() == robot::LinkState::Streaming) serial_->link().sendStop(0);
@@ -644,18 +644,19 @@ bool MainWindow::loadProfile(const QString& path, QString* error) {
 // ---- dialogs, messages ----
 
 void MainWindow::chooseSource() {
-  SourceDialog dialog(this);
-  dialog.setSourceUri(host_.source());
-  dialog.setRobotUri(host_.robot());
-  if (dialog.exec() != QDialog::Accepted) return;
-  openSource(dialog.sourceUri(), dialog.robotUri(), !isRun(dialog.sourceUri()));
+  auto* d = new SourceDialog(this);
+  d->setSourceUri(host_.source());
+  d->setRobotUri(host_.robot());
+  connect(d, &QDialog::accepted, this,
+          [this, d] { openSource(d->sourceUri(), d->robotUri(), !isRun(d->sourceUri())); });
+  showNonModal(d);
 }
 
 void MainWindow::chooseRun() {
-  const QString dir =
-      QFileDialog::getExistingDirectory(this, tr("Open recorded run"), defaultRunParent());
-  if (dir.isEmpty()) return;
-  openSource(QStringLiteral("run:") + dir, QStringLiteral("none"), false);
+  askPath(this, PathKind::Folder, tr("Open recorded run"), defaultRunParent(), {},
+          [this](const QString& dir) {
+            openSource(QStringLiteral("run:") + dir, QStringLiteral("none"), false);
+          });
 }
 
 void MainWindow::log(const QString& kind, const QString& text) {

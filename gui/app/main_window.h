@@ -79,6 +79,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;  // Esc, application-wide
 
  private:
   void buildActions();

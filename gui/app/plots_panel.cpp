@@ -3,16 +3,17 @@
 #include <QAbstractAxis>
 #include <QDir>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLegend>
 #include <QMenu>
-#include <QMessageBox>
+#include <QPointer>
+#include <QScrollArea>
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "app/dialogs.h"
 #include "plot/run_figures.h"
 
 namespace visgrasp::app {
@@ -96,10 +97,10 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   }
   menu->addSeparator();
   menu->addAction(tr("All plots into a folder…"), this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export plots"));
-    if (dir.isEmpty()) return;
-    QString error;
-    if (!exportAll(dir, &error)) QMessageBox::warning(this, tr("Export plots"), error);
+    askPath(this, PathKind::Folder, tr("Export plots"), {}, {}, [this](const QString& dir) {
+      QString error;
+      if (!exportAll(dir, &error)) tell(this, QMessageBox::Warning, tr("Export plots"), error);
+    });
   });
   layout->addLayout(grid, 1);
 
@@ -175,12 +176,13 @@ plot::TickChart* PlotsPanel::chart(plot::ChartKind kind) const {
 void PlotsPanel::exportOne(plot::TickChart* chart) {
   flush();
   const QString name = QString::fromLatin1(plot::chartKindName(chart->kind())) + ".png";
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Export plot"), name, tr("PNG images (*.png)"));
-  if (path.isEmpty()) return;
-  QString error;
-  if (!plot::saveChartPng(chart, path, kExportSize, &error))
-    QMessageBox::warning(this, tr("Export plot"), error);
+  QPointer<plot::TickChart> target(chart);
+  askPath(this, PathKind::SaveFile, tr("Export plot"), name, tr("PNG images (*.png)"),
+          [this, target](const QString& path) {
+            QString error;
+            if (target && !plot::saveChartPng(target, path, kExportSize, &error))
+              tell(this, QMessageBox::Warning, tr("Export plot"), error);
+          });
 }
 
 bool PlotsPanel::exportAll(const QString& dir, QString* error) {

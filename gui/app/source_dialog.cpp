@@ -3,7 +3,6 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -14,6 +13,7 @@
 #include <QStackedWidget>
 #include <QVBoxLayout>
 
+#include "app/dialogs.h"
 #include "robot/serial_link.h"
 
 namespace visgrasp::app {
@@ -59,9 +59,9 @@ SourceDialog::SourceDialog(QWidget* parent) : QDialog(parent) {
   auto* browse = new QPushButton(tr("Browse…"));
   sim_row->addWidget(browse);
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(
-        this, tr("Scenario"), resourceDir() + "/scenarios", tr("Scenarios (*.yaml *.yml)"));
-    if (!f.isEmpty()) scenario_->setCurrentText(f);
+    askPath(this, PathKind::OpenFile, tr("Scenario"), resourceDir() + "/scenarios",
+            tr("Scenarios (*.yaml *.yml)"),
+            [this](const QString& f) { scenario_->setCurrentText(f); });
   });
   pages_->addWidget(sim_page);
   camera_ = new QSpinBox(this);
@@ -115,9 +115,9 @@ QWidget* SourceDialog::pathRow(QLineEdit** edit, bool folder, const QString& fil
   h->addWidget(browse);
   QLineEdit* e = *edit;
   connect(browse, &QPushButton::clicked, this, [this, e, folder, filter] {
-    const QString f = folder ? QFileDialog::getExistingDirectory(this, tr("Folder"), e->text())
-                             : QFileDialog::getOpenFileName(this, tr("File"), e->text(), filter);
-    if (!f.isEmpty()) e->setText(f);
+    askPath(this, folder ? PathKind::Folder : PathKind::OpenFile,
+            folder ? tr("Folder") : tr("File"), e->text(), filter,
+            [e](const QString& f) { e->setText(f); });
   });
   return w;
 }

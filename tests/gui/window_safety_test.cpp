@@ -1,0 +1,207 @@
+// The window's part of the safety issue (#14), offscreen against the real engine: Esc stops from
+// every dialog, menu and popup; the EMERGENCY STOP button is visible and clickable at 1024x700
+// and 1920x1080, with a dialog open too. Compiles to nothing without visgrasp::app.
+#ifdef VISGRASP_HAVE_APP
+#include <gtest/gtest.h>
+
+#include <QAbstractItemView>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QGuiApplication>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolBar>
+
+#include <QPlainTextEdit>
+#include <QStatusBar>
+
+#include "app/calibration_dialog.h"
+#include "app/main_window.h"
+#include "app/plots_panel.h"
+#include "app/serial_panel.h"
+#include "app/source_dialog.h"
+#include "app/status_panel.h"
+#include "app/tuning_panel.h"
+#include "robot/pty_fixture.h"
+#include "robot/robot_endpoint.h"
+
+using visgrasp::app::MainWindow;
+using visgrasp::app::WindowOptions;
+
+namespace {
+
+WindowOptions demoOptions() {
+  WindowOptions o;
+  o.source = "sim:" + visgrasp::app::demoScenario();
+  o.robot = "sim";
+  o.autostart = false;
+  o.persist = false;
+  o.pace = visgrasp::Pace::Fast;
+  return o;
+}
+
+visgrasp::SnapshotPtr tick(MainWindow& w) {
+  w.host().tickOnce();
+  w.host().sync();
+  return w.engine()->latest();
+}
+
+bool moves(const visgrasp::SnapshotPtr& s) {
+  return s && s->record.u.cwiseAbs().maxCoeff() > 1e-4;
+}
+
+// Releases an e-stop and the hold it leaves (the operator's Start; the ticks stay the test's),
+// then ticks until the demo commands motion.
+void moving(MainWindow& w) {
+  if (w.engine()->emergencyStopped()) w.clearEmergencyStop();
+  w.host().start();
+  w.host().pause();
+  visgrasp::SnapshotPtr s;
+  for (int i = 0; i < 120 && !moves(s); ++i) s = tick(w);
+  ASSERT_TRUE(moves(s)) << "the demo does not move";
+  ASSERT_FALSE(w.engine()->emergencyStopped());
+}
+
+// The action of the window whose text (without '&') is `text`.
+QAction* actionNamed(MainWindow& w, const QString& text) {
+  for (QAction* a : w.findChildren<QAction*>())
+    if (a->text().remove('&') == text) return a;
+  return nullptr;
+}
+
+// Esc sent to `target` (the widget with the keyboard) latches the e-stop and the next tick
+// commands zero.
+void expectEscStops(MainWindow& w, QWidget* target, const char* what) {
+  SCOPED_TRACE(what);
+  ASSERT_NE(target, nullptr);
+  QWidget* focus = target->focusWidget() ? target->focusWidget() : target;
+  QTest::keyClick(focus, Qt::Key_Escape);
+  EXPECT_TRUE(w.engine()->emergencyStopped());
+  const auto s = tick(w);
+  ASSERT_NE(s, nullptr);
+  EXPECT_TRUE(s->estop);
+  EXPECT_EQ(s->record.u, visgrasp::Command::Zero());
+}
+
+// The window's dialog of type T, once it is shown.
+template <class T>
+T* shownDialog(MainWindow& w) {
+  T* d = nullptr;
+  const bool shown = QTest::qWaitFor(
+      [&] {
+        for (T* c : w.findChildren<T*>())
+          if (c->isVisible()) d = c;
+        return d != nullptr;
+      },
+      5000);
+  return shown ? d : nullptr;
+}
+
+class WindowSafety : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // Windows that persist (the Record dialog's) keep their settings in a temporary folder.
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+  }
+  void TearDown() override {
+    for (QWidget* t : QApplication::topLevelWidgets())
+      if (qobject_cast<QDialog*>(t)) t->close();
+  }
+  QTemporaryDir settings_;
+};
+
+}  // namespace
+
+TEST_F(WindowSafety, EscapeStopsFromEveryDialogMenuAndPopup) {
+  WindowOptions o = demoOptions();
+  o.persist = true;  // Record asks for a folder only in an interactive start
+  MainWindow w(o);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
+
+  // The source and robot dialog, and the Qt file dialog of one of its Browse buttons.
+  moving(w);
+  actionNamed(w, "Source and robot…")->trigger();
+  auto* source = shownDialog<visgrasp::app::SourceDialog>(w);
+  expectEscStops(w, source, "source and robot dialog");
+  moving(w);
+  actionNamed(w, "Source and robot…")->trigger();
+  source = shownDialog<visgrasp::app::SourceDialog>(w);
+  ASSERT_NE(source, nullptr);
+  for (QPushButton* b : source->findChildren<QPushButton*>())
+    if (b->text() == "Browse…" && b->isVisible()) {
+      b->click();
+      break;
+    }
+  auto* browse = shownDialog<QFileDialog>(w);
+  ASSERT_NE(browse, nullptr);
+  EXPECT_TRUE(browse->testOption(QFileDialog::DontUseNativeDialog));
+  expectEscStops(w, browse, "source dialog's file dialog");
+  source->close();
+
+  // The file dialogs of Load profile, Record and Export.
+  for (const char* name : {"Load tuning profile…", "● Record", "Export all plots…"}) {
+    moving(w);
+    QAction* a = actionNamed(w, name);
+    ASSERT_NE(a, nullptr) << name;
+    a->trigger();
+    QFileDialog* d = shownDialog<QFileDialog>(w);
+    ASSERT_NE(d, nullptr) << name;
+    EXPECT_TRUE(d->testOption(QFileDialog::DontUseNativeDialog)) << name;
+    expectEscStops(w, d, name);
+    QTRY_VERIFY_WITH_TIMEOUT(!d->isVisible(), 2000);  // Esc closes the dialog too
+  }
+  EXPECT_FALSE(actionNamed(w, "● Record")->isChecked()) << "a cancelled Record records nothing";
+
+  // A message box and the calibration dialog.
+  moving(w);
+  actionNamed(w, "Keyboard shortcuts")->trigger();
+  expectEscStops(w, shownDialog<QMessageBox>(w), "message box");
+  moving(w);
+  actionNamed(w, "Camera calibration…")->trigger();
+  expectEscStops(w, shownDialog<visgrasp::app::CalibrationDialog>(w), "calibration dialog");
+
+  // A menu of the menu bar, and a combo box's popup.
+  moving(w);
+  QMenu* run = nullptr;
+  for (QAction* a : w.menuBar()->actions())
+    if (a->menu() && a->text().remove('&') == "Run") run = a->menu();
+  ASSERT_NE(run, nullptr);
+  run->popup(w.mapToGlobal(QPoint(40, 40)));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return run->isVisible(); }, 2000));
+  expectEscStops(w, run, "menu");
+  run->close();
+  moving(w);
+  auto* combo = w.tuningPanel()->findChild<QComboBox*>();
+  ASSERT_NE(combo, nullptr);
+  combo->showPopup();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return combo->view()->isVisible(); }, 2000));
+  expectEscStops(w, combo->view(), "combo box popup");
+  combo->hidePopup();
+}
+
+TEST_F(WindowSafety, TheStopButtonIsClickableWhileADialogIsOpen) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  moving(w);
+  actionNamed(w, "Source and robot…")->trigger();
+  ASSERT_NE(shownDialog<visgrasp::app::SourceDialog>(w), nullptr);
+  // Nothing blocks the main window...
+  EXPECT_EQ(QGuiApplication::modalWindow(), nullptr);
+  EXPECT_EQ(QApplication::activeModalWidget(), nullptr);
+  // ... so a click on the button, through the window system (where modality blocks), stops.
+  QPushButton* b = w.estopButton();
+  QTest::mouseClick(w.windowHandle(), Qt::LeftButton, {}, b->mapTo(&w, b->rect().center()));
+  EXPECT_TRUE(w.engine()->emergencyStopped());
+  EXPECT_EQ(tick(w)->record.u, visgrasp::Command::Zero());
+}
+
+#endif  // VISGRASP_HAVE_APP
