@@ -15,6 +15,7 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
@@ -44,6 +45,9 @@ namespace {
 
 constexpr int kRedrawMs = 30;  // batches redraws: at most ~33 a second, whatever the tick rate
 
+// What a window frame (title bar, borders) may add around the window, at most.
+constexpr QSize kFrameAllowance(16, 48);
+
 QString defaultRunParent() {
   return QDir::home().filePath("visgrasp-runs");
 }
@@ -53,6 +57,10 @@ bool isRun(const QString& uri) {
 }
 
 }  // namespace
+
+QSize initialWindowSize(const QSize& available) {
+  return QSize(1600, 1000).boundedTo(available - kFrameAllowance);
+}
 
 MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
     : QMainWindow(parent), options_(options) {
@@ -153,8 +161,12 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
     if (!host_.robot().startsWith("serial:")) status_->setLinkState(name);
   });
 
-  resize(1600, 1000);
+  // Within the screen's available area (a restored geometry too: restoreGeometry clamps it).
+  const QRect available = screen()->availableGeometry();
+  resize(initialWindowSize(available.size()));
+  move(available.topLeft());
   if (options_.persist) restoreSettings();
+  estop_bar_->setVisible(true);  // whatever a restored layout says
   QString source = options_.source, robot = options_.robot;
   if (options_.persist && source.isEmpty()) {
     QSettings st;
@@ -421,6 +433,14 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::buildToolBar() {
+  // The E-stop has a toolbar of its own, first in the row: a toolbar keeps its first item out of
+  // its overflow menu, so the button is always on screen, however narrow the window. It cannot
+  // be moved, floated or hidden.
+  estop_bar_ = addToolBar(tr("Emergency stop"));
+  estop_bar_->setObjectName("toolbar_estop");
+  estop_bar_->setMovable(false);
+  estop_bar_->setFloatable(false);
+  estop_bar_->toggleViewAction()->setVisible(false);
   QToolBar* tb = addToolBar(tr("Run"));
   tb->setObjectName("toolbar_run");
   tb->setMovable(false);
@@ -447,7 +467,7 @@ void MainWindow::buildToolBar() {
   source_label_ = new QLabel(tb);
   source_label_->setContentsMargins(8, 0, 12, 0);
   tb->addWidget(source_label_);
-  estop_button_ = new QPushButton(tr("EMERGENCY STOP  (Esc)"), tb);
+  estop_button_ = new QPushButton(tr("EMERGENCY STOP  (Esc)"), estop_bar_);
   estop_button_->setObjectName("estop");
   estop_button_->setToolTip(estop_action_->toolTip());
   estop_button_->setFocusPolicy(Qt::NoFocus);
@@ -458,7 +478,7 @@ void MainWindow::buildToolBar() {
       "QPushButton#estop:hover { background: #e8322b; }"
       "QPushButton#estop:pressed { background: #9e140f; }");
   connect(estop_button_, &QPushButton::clicked, this, &MainWindow::emergencyStop);
-  tb->addWidget(estop_button_);
+  estop_bar_->addWidget(estop_button_);
 }
 
 // ---- engine ----

@@ -13,6 +13,7 @@ class QLabel;
 class QPlainTextEdit;
 class QPushButton;
 class QDockWidget;
+class QToolBar;
 
 namespace visgrasp::plot {
 class VideoView;
@@ -35,6 +36,10 @@ struct WindowOptions {
   Pace pace = Pace::RealTime;
 };
 
+// The window's first size on a screen with `available` room: 1600x1000, or less to fit, frame
+// included.
+QSize initialWindowSize(const QSize& available);
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -54,6 +59,7 @@ class MainWindow : public QMainWindow {
   ReplayBar* replayBar() const { return replay_; }
   StatusPanel* statusPanel() const { return status_; }
   QPushButton* estopButton() const { return estop_button_; }
+  QToolBar* estopBar() const { return estop_bar_; }
   QAction* estopAction() const { return estop_action_; }
 
   // Opens a source and robot (URIs as for Engine::open); a run: source opens the replay bar.
@@ -117,6 +123,7 @@ class MainWindow : public QMainWindow {
   QLabel* message_ = nullptr;
   QLabel* source_label_ = nullptr;
   QPushButton* estop_button_ = nullptr;
+  QToolBar* estop_bar_ = nullptr;
   QList<QDockWidget*> docks_;
 
   QAction *start_action_ = nullptr, *pause_action_ = nullptr, *stop_action_ = nullptr,

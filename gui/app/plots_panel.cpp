@@ -62,7 +62,14 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   bar->addWidget(exp);
   layout->addLayout(bar);
 
-  auto* grid = new QGridLayout;
+  // The charts scroll when the panel is shorter than their minimum (a 1024x700 window).
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  auto* charts = new QWidget(scroll);
+  scroll->setWidget(charts);
+  auto* grid = new QGridLayout(charts);
   grid->setContentsMargins(0, 0, 0, 0);
   grid->setSpacing(0);
   // Features and path (image and floor plane) on top, the time series below.
@@ -87,7 +94,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
       t.setPointSizeF(7.5);
       axis->setTitleFont(t);
     }
-    auto* view = new plot::TickChartView(chart, this);
+    auto* view = new plot::TickChartView(chart, charts);
     view->setMinimumSize(240, 170);
     grid->addWidget(view, i / 2, i % 2);
     charts_.push_back(chart);
@@ -102,7 +109,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
       if (!exportAll(dir, &error)) tell(this, QMessageBox::Warning, tr("Export plots"), error);
     });
   });
-  layout->addLayout(grid, 1);
+  layout->addWidget(scroll, 1);
 
   connect(pause_, &QToolButton::toggled, this, &PlotsPanel::setPaused);
   connect(follow, &QToolButton::clicked, this, [this] {

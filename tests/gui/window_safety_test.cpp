@@ -204,4 +204,36 @@ TEST_F(WindowSafety, TheStopButtonIsClickableWhileADialogIsOpen) {
   EXPECT_EQ(tick(w)->record.u, visgrasp::Command::Zero());
 }
 
+TEST_F(WindowSafety, TheStopButtonIsOnScreenAt1024x700And1920x1080) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  const QSize min = w.minimumSizeHint();
+  EXPECT_LE(min.width(), 1024);
+  EXPECT_LE(min.height(), 700);
+  for (const QSize size : {QSize(1024, 700), QSize(1920, 1080)}) {
+    SCOPED_TRACE(QStringLiteral("%1x%2").arg(size.width()).arg(size.height()).toStdString());
+    w.resize(size);
+    QTRY_COMPARE_WITH_TIMEOUT(w.size(), size, 2000);  // a larger minimum size would refuse it
+    QCoreApplication::processEvents();                // the toolbars' layouts
+    QPushButton* b = w.estopButton();
+    EXPECT_TRUE(b->isVisible());
+    EXPECT_EQ(b->window(), &w) << "in a popup (the toolbar's overflow menu)";
+    EXPECT_EQ(b->parentWidget(), w.estopBar());
+    EXPECT_FALSE(b->visibleRegion().isEmpty());
+    const QRect r(b->mapTo(&w, QPoint(0, 0)), b->size());
+    EXPECT_TRUE(w.rect().contains(r));
+    EXPECT_GE(b->width(), b->minimumWidth());
+    // The status bar (link, recording, E-STOP) is inside the window too.
+    QStatusBar* bar = w.statusBar();
+    EXPECT_TRUE(bar->isVisible());
+    EXPECT_TRUE(w.rect().contains(QRect(bar->mapTo(&w, QPoint(0, 0)), bar->size())));
+  }
+  // The first size fits the screen's available area, frame included.
+  EXPECT_EQ(visgrasp::app::initialWindowSize(QSize(1920, 1080)), QSize(1600, 1000));
+  const QSize small = visgrasp::app::initialWindowSize(QSize(1280, 720));
+  EXPECT_LE(small.width(), 1280 - 16);
+  EXPECT_LE(small.height(), 720 - 48);
+}
+
 #endif  // VISGRASP_HAVE_APP
