@@ -31,3 +31,8 @@ visgrasp_add_test_dir(runtime_tests runtime visgrasp::runtime)
 visgrasp_add_test_dir(engine_tests engine visgrasp::runtime)
 visgrasp_add_test_dir(cli_tests cli visgrasp::runtime)
 visgrasp_add_test_dir(gui_tests gui visgrasp::plot visgrasp::app Qt6::Test)
+if(TARGET gui_tests AND TARGET visgrasp)
+  # window_signals_test.cpp runs the real window binary.
+  target_compile_definitions(gui_tests PRIVATE VISGRASP_GUI_PATH="$<TARGET_FILE:visgrasp>")
+  add_dependencies(gui_tests visgrasp)
+endif()

@@ -10,9 +10,11 @@
 #include <QTimer>
 #include <QTranslator>
 #include <cstdio>
+#include <cstring>
 
 #include "app/engine_host.h"
 #include "app/main_window.h"
+#include "app/signal_watcher.h"
 #include "app/source_dialog.h"
 #include "app/translation.h"
 
@@ -72,8 +74,9 @@ int main(int argc, char** argv) {
                                     "No window: run the engine alone (with "
                                     "--quit-after and --print-rate, for comparison).");
   const QCommandLineOption print_rate("print-rate", "Print the engine's tick rate at exit.");
+  const QCommandLineOption record("record", "Record the run into DIR from the start.", "DIR");
   parser.addOptions(
-      {screenshot, quit_after, scenario, source, robot, lang, pace, headless, print_rate});
+      {screenshot, quit_after, scenario, source, robot, lang, pace, headless, print_rate, record});
   parser.process(app);
 
   const bool shot = parser.isSet(screenshot);
@@ -107,6 +110,7 @@ int main(int argc, char** argv) {
   options.pace = p == "fast" ? visgrasp::Pace::Fast : visgrasp::Pace::RealTime;
   // Scripted runs (screenshots, measurements) neither read nor change the user's settings.
   options.persist = !scripted;
+  options.record = parser.value(record);
 
   double seconds = 0;
   if (parser.isSet(quit_after)) {
@@ -118,10 +122,21 @@ int main(int argc, char** argv) {
     }
   }
   RateMeter meter;
+  // SIGINT, SIGTERM, SIGHUP: the robot is stopped (e-stop now; the engine's close at exit
+  // writes a last Stop to the robot), the recording is closed, then the application quits.
+  visgrasp::app::SignalWatcher signal_watcher;
+  auto onSignal = [](visgrasp::app::EngineHost& host, int sig) {
+    std::fprintf(stderr, "visgrasp: %s: stopping the robot and quitting\n", strsignal(sig));
+    host.engine()->emergencyStop();
+    host.stopRecording();
+    QApplication::quit();
+  };
 
   if (parser.isSet(headless)) {
     // The same engine thread and snapshot traffic, without a window (the tick-rate baseline).
     visgrasp::app::EngineHost host;
+    QObject::connect(&signal_watcher, &visgrasp::app::SignalWatcher::caught, &app,
+                     [&](int sig) { onSignal(host, sig); });
     QObject::connect(
         host.engine(), &visgrasp::Engine::snapshotReady, &app,
         [&] { meter.see(host.engine()->latest()); }, Qt::QueuedConnection);
@@ -131,6 +146,7 @@ int main(int argc, char** argv) {
         Qt::QueuedConnection);
     host.open(options.source.isEmpty() ? "sim:" + visgrasp::app::demoScenario() : options.source,
               options.robot.isEmpty() ? "sim" : options.robot, options.pace, true);
+    if (!options.record.isEmpty()) host.startRecording(options.record);
     QTimer::singleShot(int((seconds > 0 ? seconds : 10) * 1000), &app, &QApplication::quit);
     const int rc = app.exec();
     if (parser.isSet(print_rate)) meter.print("headless");
@@ -138,6 +154,8 @@ int main(int argc, char** argv) {
   }
 
   visgrasp::app::MainWindow window(options);
+  QObject::connect(&signal_watcher, &visgrasp::app::SignalWatcher::caught, &window,
+                   [&](int sig) { onSignal(window.host(), sig); });
   QObject::connect(
       window.engine(), &visgrasp::Engine::snapshotReady, &app,
       [&] { meter.see(window.shownSnapshot()); }, Qt::QueuedConnection);

@@ -26,6 +26,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <utility>
+
 #include "app/calibration_dialog.h"
 #include "app/desired_panel.h"
 #include "app/dialogs.h"
@@ -530,6 +532,7 @@ void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) 
     st.setValue("source/uri", source);
     st.setValue("robot/uri", robot);
   }
+  if (!options_.record.isEmpty()) startRecording(std::exchange(options_.record, QString()));
   if (isRun(source)) host_.tickOnce();  // show the first frame of a replay
   updateActions();
 }

@@ -33,6 +33,7 @@ struct WindowOptions {
   QString robot;          // robot URI; empty: the last one used, else "sim"
   bool autostart = true;  // open and start at once (a run: source opens paused)
   bool persist = true;    // read and write QSettings (layout, source, robot, serial)
+  QString record;         // not empty: record into this folder once the source is open
   Pace pace = Pace::RealTime;
 };
 
