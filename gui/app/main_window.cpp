@@ -124,6 +124,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
                               : kind == "source"  ? tr("source")
                                                   : kind;
         log(label, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
+        last_event_ = text;  // an outcome's reason is the event just before it
       },
       Qt::QueuedConnection);
   connect(
@@ -134,12 +135,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
       },
       Qt::QueuedConnection);
   connect(
-      e, &Engine::finished, this,
-      [this](const QString& outcome) {
-        log(tr("run"), tr("finished: %1").arg(outcome));
-        showMessage(tr("Run finished: %1").arg(outcome), false);
-        updateActions();
-      },
+      e, &Engine::finished, this, [this](const QString& outcome) { showOutcome(outcome); },
       Qt::QueuedConnection);
   connect(&host_, &EngineHost::opened, this, &MainWindow::onOpened);
   connect(&host_, &EngineHost::recordingChanged, this, [this](bool on, const QString& dir) {
@@ -508,6 +504,8 @@ void MainWindow::openSource(const QString& source, const QString& requested_robo
     if (!replay_->load(source.mid(4), &error)) showMessage(error, true);
   }
   message_->setVisible(false);
+  status_->setOutcome({}, false);
+  last_event_.clear();
   host_.open(source, robot, options_.pace, start && !isRun(source));
   source_label_->setText(describeSource());
   log(tr("open"), tr("%1 with robot %2").arg(source, robot));
@@ -680,6 +678,24 @@ void MainWindow::chooseRun() {
           [this](const QString& dir) {
             openSource(QStringLiteral("run:") + dir, QStringLiteral("none"), false);
           });
+}
+
+bool isFailure(const QString& outcome) {
+  // The arbiter's outcomes other than success; "source ended" (a replay's end) is neither.
+  return outcome == "missed" || outcome == "gripper_timeout" || outcome == "target_lost" ||
+         outcome == "stopped";
+}
+
+void MainWindow::showOutcome(const QString& outcome) {
+  const QString name =
+      QCoreApplication::translate("visgrasp::events", outcome.toLatin1().constData());
+  const bool failed = isFailure(outcome);
+  const QString text =
+      failed ? tr("Run failed: %1 (%2)").arg(name, last_event_) : tr("Run finished: %1").arg(name);
+  log(tr("run"), text);
+  showMessage(text, failed);
+  status_->setOutcome(text, failed);
+  updateActions();
 }
 
 void MainWindow::log(const QString& kind, const QString& text) {

@@ -37,6 +37,9 @@ struct WindowOptions {
   Pace pace = Pace::RealTime;
 };
 
+// Whether an outcome of Engine::finished ("grasped", "missed", ...) is a failure.
+bool isFailure(const QString& outcome);
+
 // The window's first size on a screen with `available` room: 1600x1000, or less to fit, frame
 // included.
 QSize initialWindowSize(const QSize& available);
@@ -62,6 +65,7 @@ class MainWindow : public QMainWindow {
   QPushButton* estopButton() const { return estop_button_; }
   QToolBar* estopBar() const { return estop_bar_; }
   QAction* estopAction() const { return estop_action_; }
+  QLabel* messageLine() const { return message_; }
 
   // Opens a source and robot (URIs as for Engine::open); a run: source opens the replay bar.
   void openSource(const QString& source, const QString& robot, bool start);
@@ -96,6 +100,7 @@ class MainWindow : public QMainWindow {
   void onSnapshotReady();
   void onOpened(bool ok, const QString& source, const QString& robot);
   void log(const QString& kind, const QString& text);
+  void showOutcome(const QString& outcome);  // Engine::finished: green success, red failure
   void showMessage(const QString& text, bool error);
   void chooseSource();
   void chooseRun();
@@ -112,6 +117,7 @@ class MainWindow : public QMainWindow {
   bool target_set_ = false;
   bool restored_state_ = false;
   QTimer redraw_timer_;
+  QString last_event_;  // the engine's last event text: the reason of an outcome
 
   plot::VideoView* video_ = nullptr;
   ReplayBar* replay_ = nullptr;

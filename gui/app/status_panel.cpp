@@ -26,6 +26,8 @@ LatencyStats latencyStats(const std::deque<double>& samples) {
 
 StatusPanel::StatusPanel(QStatusBar* bar) : QObject(bar), bar_(bar) {
   behavior_ = make(tr("Active behaviour and control status"));
+  outcome_ = make(tr("How the run ended"));
+  outcome_->setVisible(false);
   fps_ = make(tr("Camera frame rate (frames dropped so far)"));
   tick_ = make(tr("Engine tick rate"));
   latency_label_ = make(tr("Frame capture to command sent: median and 95th percentile over the "
@@ -36,6 +38,7 @@ StatusPanel::StatusPanel(QStatusBar* bar) : QObject(bar), bar_(bar) {
   rec_ = make(tr("Recording"));
   estop_ = make(tr("Emergency stop"));
   bar_->addWidget(behavior_, 1);
+  bar_->addWidget(outcome_);
   for (QLabel* l : {fps_, tick_, latency_label_, cond_, link_, rec_, estop_})
     bar_->addPermanentWidget(l);
   setRecording(false, {});
@@ -94,6 +97,12 @@ void StatusPanel::setLinkState(const QString& text) {
   const bool good = text.contains(QStringLiteral("stream")) || text == tr("streaming") ||
                     text.contains(QStringLiteral("sim"));
   link_->setText(tr("robot: <b style=\"color:%1\">%2</b>").arg(good ? "#2e9d41" : "#808080", text));
+}
+
+void StatusPanel::setOutcome(const QString& text, bool failed) {
+  outcome_->setText(QStringLiteral("<b style=\"color:#ffffff;background:%1\">&nbsp;%2&nbsp;</b>")
+                        .arg(failed ? "#d0342c" : "#2e9d41", text.toHtmlEscaped()));
+  outcome_->setVisible(!text.isEmpty());
 }
 
 double StatusPanel::tickRate() const {

@@ -34,8 +34,11 @@ class StatusPanel : public QObject {
   void show(const EngineSnapshot& s);
   void setLinkState(const QString& text);  // link panel state when not in a run
   void setRecording(bool on, const QString& dir);
+  // A run's outcome (Engine::finished): red when it failed, green otherwise; empty: none.
+  void setOutcome(const QString& text, bool failed);
   const std::deque<double>& latencies() const { return latency_; }
   QString linkText() const;
+  QLabel* outcomeLabel() const { return outcome_; }
   // Ticks per second and source frames per second (ticks + dropped frames) over the last two
   // seconds of wall time, measured here (0 until two snapshots were seen).
   double tickRate() const;
@@ -45,7 +48,7 @@ class StatusPanel : public QObject {
   QLabel* make(const QString& tip);
 
   QStatusBar* bar_;
-  QLabel *behavior_, *fps_, *tick_, *latency_label_, *cond_, *link_, *rec_, *estop_;
+  QLabel *behavior_, *outcome_, *fps_, *tick_, *latency_label_, *cond_, *link_, *rec_, *estop_;
   std::deque<double> latency_;
   // (wall time s, tick, frames dropped) of the snapshots of the last two seconds: the rates.
   struct Seen {

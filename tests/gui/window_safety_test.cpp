@@ -236,4 +236,35 @@ TEST_F(WindowSafety, TheStopButtonIsOnScreenAt1024x700And1920x1080) {
   EXPECT_LE(small.height(), 720 - 48);
 }
 
+TEST_F(WindowSafety, AFailedOutcomeIsRedWithItsReasonAndAGraspGreen) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
+  // The engine's signals as a run ends: the reason's event, then the outcome.
+  auto finish = [&](const QString& reason, const QString& outcome) {
+    emit w.engine()->engineEvent(3.0, "grasp", reason);
+    emit w.engine()->finished(outcome);
+    return QTest::qWaitFor([&] { return w.messageLine()->text().contains(outcome); }, 5000);
+  };
+  // The message line's background: red for a failure, green for a success.
+  auto background = [&] { return w.messageLine()->grab().toImage().pixelColor(1, 1); };
+
+  for (const QString outcome : {"missed", "gripper_timeout", "target_lost", "stopped"}) {
+    SCOPED_TRACE(outcome.toStdString());
+    ASSERT_TRUE(finish("the reason of " + outcome, outcome));
+    EXPECT_TRUE(w.messageLine()->isVisible());
+    EXPECT_TRUE(w.messageLine()->text().contains("the reason of " + outcome));
+    const QColor c = background();
+    EXPECT_GT(c.red(), c.green() + 10) << c.name().toStdString();
+    QLabel* status = w.statusPanel()->outcomeLabel();
+    EXPECT_TRUE(status->isVisible());
+    EXPECT_TRUE(status->text().contains(outcome));
+    EXPECT_TRUE(status->text().contains("#d0342c")) << status->text().toStdString();
+  }
+  ASSERT_TRUE(finish("gripper closed on the target: grasped", "grasped"));
+  const QColor c = background();
+  EXPECT_GT(c.green(), c.red() + 10) << c.name().toStdString();
+  EXPECT_TRUE(w.statusPanel()->outcomeLabel()->text().contains("#2e9d41"));
+}
+
 #endif  // VISGRASP_HAVE_APP
