@@ -100,7 +100,30 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   splitter->setStretchFactor(0, 1);
   splitter->setStretchFactor(1, 1);
   splitter->setSizes({560, 720});
-  setCentralWidget(splitter);
+  // The banner over the central area: the robot link lost, the robot held until Start.
+  auto* central = new QWidget(this);
+  auto* cv = new QVBoxLayout(central);
+  cv->setContentsMargins(0, 0, 0, 0);
+  cv->setSpacing(0);
+  banner_ = new QWidget(central);
+  banner_->setObjectName("banner");
+  banner_->setAttribute(Qt::WA_StyledBackground);
+  banner_->setStyleSheet(
+      "QWidget#banner { background: #d0201a; }"
+      "QWidget#banner QLabel { color: white; font-weight: bold; "
+      "font-size: 14px; }");
+  auto* bh = new QHBoxLayout(banner_);
+  bh->setContentsMargins(12, 6, 12, 6);
+  banner_text_ = new QLabel(banner_);
+  banner_text_->setWordWrap(true);
+  banner_start_ = new QPushButton(tr("Start"), banner_);
+  banner_start_->setToolTip(tr("The operator's Start: the robot moves again"));
+  bh->addWidget(banner_text_, 1);
+  bh->addWidget(banner_start_);
+  banner_->setVisible(false);
+  cv->addWidget(banner_);
+  cv->addWidget(splitter, 1);
+  setCentralWidget(central);
 
   status_ = new StatusPanel(statusBar());
   buildDocks();
@@ -155,9 +178,8 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
     log(tr("desired"), tr("desired features sent to the engine"));
   });
   connect(desired_, &DesiredPanel::message, this, &MainWindow::showMessage);
-  connect(serial_, &SerialPanel::linkStateChanged, this, [this](const QString& name) {
-    if (!host_.robot().startsWith("serial:")) status_->setLinkState(name);
-  });
+  connect(serial_, &SerialPanel::linkStateChanged, this, &MainWindow::showLink);
+  connect(banner_start_, &QPushButton::clicked, this, &MainWindow::startRun);
 
   // Within the screen's available area (a restored geometry too: restoreGeometry clamps it).
   const QRect available = screen()->availableGeometry();
@@ -504,6 +526,7 @@ void MainWindow::openSource(const QString& source, const QString& requested_robo
     if (!replay_->load(source.mid(4), &error)) showMessage(error, true);
   }
   message_->setVisible(false);
+  banner_->setVisible(false);
   status_->setOutcome({}, false);
   last_event_.clear();
   host_.open(source, robot, options_.pace, start && !isRun(source));
@@ -521,10 +544,7 @@ void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) 
   tuning_->setBaseline(p);
   serial_->setParams(p);
   plots_->setImageSize(QSize(p.getInt("camera.width"), p.getInt("camera.height")));
-  if (robot == "sim")
-    status_->setLinkState(tr("simulated"));
-  else if (robot == "none")
-    status_->setLinkState(tr("no robot"));
+  showLink();
   if (options_.persist) {
     QSettings st;
     st.setValue("source/uri", source);
@@ -571,6 +591,8 @@ void MainWindow::redraw() {
   o.detected_id = s->detection.id;
   video_->setOverlay(o);
   status_->show(*s);
+  showLink();
+  showBanner(*s);
   updateActions();
   emit snapshotShown(s->tick);
 }
@@ -584,6 +606,44 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     if (key->key() == Qt::Key_Escape && !engine()->emergencyStopped()) emergencyStop();
   }
   return QMainWindow::eventFilter(watched, event);
+}
+
+// One source of truth for the robot link, shown by the status bar and the serial panel: the
+// run's serial robot (the engine's link, from the snapshot), else the panel's own link when it
+// is open, else the run's simulated robot or none.
+void MainWindow::showLink() {
+  const QString robot = host_.robot();
+  if (robot.startsWith("serial:")) {
+    const auto state =
+        linkStateFromName(latest_ ? latest_->link_state : QString()).value_or(runLinkState());
+    serial_->setRunLink(robot.mid(7), state);
+  } else {
+    serial_->setRunLink({}, robot::LinkState::Closed);
+  }
+  const robot::LinkState shown = serial_->shownState();
+  if (robot.startsWith("serial:") || shown != robot::LinkState::Closed)
+    status_->setLink(robot::SerialLink::stateName(shown), linkStateColour(shown));
+  else if (robot == "sim")
+    status_->setLink(tr("simulated"), linkStateColour(robot::LinkState::Streaming));
+  else
+    status_->setLink(tr("no robot"), linkStateColour(robot::LinkState::Closed));
+}
+
+robot::LinkState MainWindow::runLinkState() const {
+  // Before the engine's first snapshot: opening while the source opens, closed if it failed.
+  return host_.isOpen() ? robot::LinkState::Opening : robot::LinkState::Closed;
+}
+
+void MainWindow::showBanner(const EngineSnapshot& s) {
+  QStringList lines;
+  const auto link = linkStateFromName(s.link_state);
+  if (host_.robot().startsWith("serial:") && link &&
+      (*link == robot::LinkState::Lost || *link == robot::LinkState::Reconnecting))
+    lines << tr("Robot link lost: the robot is stopped.");
+  if (!s.held.isEmpty()) lines << tr("Held: %1").arg(s.held);
+  banner_text_->setText(lines.join('\n'));
+  banner_start_->setVisible(!s.held.isEmpty());
+  banner_->setVisible(!lines.isEmpty());
 }
 
 void MainWindow::emergencyStop() {

@@ -66,6 +66,8 @@ class MainWindow : public QMainWindow {
   QToolBar* estopBar() const { return estop_bar_; }
   QAction* estopAction() const { return estop_action_; }
   QLabel* messageLine() const { return message_; }
+  QWidget* banner() const { return banner_; }
+  QLabel* bannerText() const { return banner_text_; }
 
   // Opens a source and robot (URIs as for Engine::open); a run: source opens the replay bar.
   void openSource(const QString& source, const QString& robot, bool start);
@@ -101,6 +103,9 @@ class MainWindow : public QMainWindow {
   void onOpened(bool ok, const QString& source, const QString& robot);
   void log(const QString& kind, const QString& text);
   void showOutcome(const QString& outcome);  // Engine::finished: green success, red failure
+  void showLink();                           // the status bar's and the serial panel's link
+  robot::LinkState runLinkState() const;     // the run's link before a snapshot says it
+  void showBanner(const EngineSnapshot& s);  // link lost, held
   void showMessage(const QString& text, bool error);
   void chooseSource();
   void chooseRun();
@@ -128,6 +133,9 @@ class MainWindow : public QMainWindow {
   StatusPanel* status_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QLabel* message_ = nullptr;
+  QWidget* banner_ = nullptr;  // link lost, held: over the central area
+  QLabel* banner_text_ = nullptr;
+  QPushButton* banner_start_ = nullptr;
   QLabel* source_label_ = nullptr;
   QPushButton* estop_button_ = nullptr;
   QToolBar* estop_bar_ = nullptr;

@@ -14,8 +14,7 @@
 
 namespace visgrasp::app {
 
-namespace {
-QString stateColour(robot::LinkState s) {
+QString linkStateColour(robot::LinkState s) {
   switch (s) {
     case robot::LinkState::Streaming:
       return "#2e9d41";
@@ -30,7 +29,43 @@ QString stateColour(robot::LinkState s) {
   }
   return "#707070";
 }
-}  // namespace
+
+std::optional<robot::LinkState> linkStateFromName(const QString& name) {
+  using S = robot::LinkState;
+  for (S s : {S::Closed, S::Opening, S::Handshaking, S::Streaming, S::Lost, S::Reconnecting})
+    if (robot::SerialLink::stateName(s) == name) return s;
+  return std::nullopt;
+}
+
+QString portErrorText(QSerialPort::SerialPortError error) {
+  switch (error) {
+    case QSerialPort::NoError:
+      return {};
+    case QSerialPort::DeviceNotFoundError:
+      return SerialPanel::tr("no such device");
+    case QSerialPort::PermissionError:
+      return SerialPanel::tr(
+          "permission denied (another program has the port, or you are not "
+          "in the dialout group)");
+    case QSerialPort::OpenError:
+      return SerialPanel::tr("the port is already open");
+    case QSerialPort::ResourceError:
+      return SerialPanel::tr("the device went away (unplugged or switched off)");
+    case QSerialPort::WriteError:
+      return SerialPanel::tr("cannot write to the device");
+    case QSerialPort::ReadError:
+      return SerialPanel::tr("reading from the device failed (it may have gone away)");
+    case QSerialPort::UnsupportedOperationError:
+      return SerialPanel::tr("the device does not support these line settings");
+    case QSerialPort::TimeoutError:
+      return SerialPanel::tr("the device did not answer in time");
+    case QSerialPort::NotOpenError:
+      return SerialPanel::tr("the port is not open");
+    case QSerialPort::UnknownError:
+      break;
+  }
+  return SerialPanel::tr("unknown error");
+}
 
 SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QHBoxLayout(this);
@@ -76,11 +111,16 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
   connect_->setCheckable(true);
   left->addWidget(connect_);
   state_ = new QLabel(this);
+  error_ = new QLabel(this);
+  error_->setWordWrap(true);
+  error_->setStyleSheet("color: #d0342c;");
+  error_->setVisible(false);
   robot_ = new QLabel(this);
   robot_->setWordWrap(true);
   stats_ = new QLabel(this);
   stats_->setTextFormat(Qt::RichText);
   left->addWidget(state_);
+  left->addWidget(error_);
   left->addWidget(robot_);
   left->addWidget(stats_);
   left->addStretch(1);
@@ -117,7 +157,8 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(&link_, &robot::SerialLink::linkStateChanged, this,
           [this](robot::LinkState s, const QString& name) {
-            showState(s, name);
+            if (s == robot::LinkState::Streaming) error_->setVisible(false);
+            showState();
             emit linkStateChanged(name, s);
           });
   connect(&link_, &robot::SerialLink::statsChanged, this, &SerialPanel::showStats);
@@ -129,8 +170,18 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
             .arg(h.range_sensors)
             .arg(h.state_period_ms));
   });
-  connect(&link_, &robot::SerialLink::portError, this,
-          [this](const QString& m) { traffic_->appendPlainText(tr("port error: %1").arg(m)); });
+  // The link's message is Qt's (e.g. "Inappropriate ioctl for device"): the panel says what
+  // happened from the port's error code, with the raw text after it. The link emits portError
+  // from its errorOccurred slot, so the port still holds the code.
+  connect(&link_, &robot::SerialLink::portError, this, [this](const QString& m) {
+    const auto* port = link_.findChild<QSerialPort*>();
+    const QString text =
+        tr("port error: %1 (%2)")
+            .arg(portErrorText(port ? port->error() : QSerialPort::UnknownError), m);
+    error_->setText(text);
+    error_->setVisible(true);
+    traffic_->appendPlainText(text);
+  });
   connect(&link_, &robot::SerialLink::errorReceived, this, [this](int code, const QString& t) {
     traffic_->appendPlainText(tr("robot error %1: %2").arg(code).arg(t));
   });
@@ -138,7 +189,7 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
     if (monitor_->isChecked()) traffic_->appendPlainText(line);
   });
   refreshPorts();
-  showState(robot::LinkState::Closed, robot::SerialLink::stateName(robot::LinkState::Closed));
+  showState();
   showStats({});
 }
 
@@ -186,6 +237,7 @@ robot::LinkSettings SerialPanel::settings(const ParamSet& params) const {
 }
 
 void SerialPanel::connectLink() {
+  error_->setVisible(false);
   if (port().isEmpty() || baud() <= 0) {
     traffic_->appendPlainText(tr("Connect: choose a port and a baud rate first"));
     QSignalBlocker b(connect_);
@@ -210,8 +262,33 @@ int SerialPanel::trafficLines() const {
   return traffic_->document()->blockCount();
 }
 
-void SerialPanel::showState(robot::LinkState s, const QString& name) {
-  state_->setText(tr("Link: <b style=\"color:%1\">%2</b>").arg(stateColour(s), name));
+void SerialPanel::setRunLink(const QString& port, robot::LinkState state) {
+  if (port == run_port_ && state == run_state_) return;
+  run_port_ = port;
+  run_state_ = state;
+  showState();
+}
+
+robot::LinkState SerialPanel::shownState() const {
+  return link_.state() == robot::LinkState::Closed && !run_port_.isEmpty() ? run_state_
+                                                                           : link_.state();
+}
+
+void SerialPanel::showState() {
+  const robot::LinkState s = shownState();
+  const QString name = robot::SerialLink::stateName(s);
+  const bool run = link_.state() == robot::LinkState::Closed && !run_port_.isEmpty();
+  state_->setText(run ? tr("Link (the run's robot on %1): <b style=\"color:%2\">%3</b>")
+                            .arg(run_port_.toHtmlEscaped(), linkStateColour(s), name)
+                      : tr("Link: <b style=\"color:%1\">%2</b>").arg(linkStateColour(s), name));
+}
+
+QString SerialPanel::stateText() const {
+  return state_->text();
+}
+
+QString SerialPanel::errorText() const {
+  return error_->isHidden() ? QString() : error_->text();
 }
 
 void SerialPanel::showStats(const robot::LinkStats& s) {

@@ -3,6 +3,7 @@
 // and statistics, and the decoded traffic monitor. It drives its own SerialLink (GUI thread) to
 // check a robot's link; when a run starts on that port the panel hands the port to the engine.
 #include <QWidget>
+#include <optional>
 
 #include "robot/serial_link.h"
 
@@ -13,6 +14,13 @@ class QPushButton;
 class QCheckBox;
 
 namespace visgrasp::app {
+
+// A link state's colour (green streaming, amber on the way, red lost, grey closed).
+QString linkStateColour(robot::LinkState s);
+// A link state from its name (SerialLink::stateName, as snapshots carry it).
+std::optional<robot::LinkState> linkStateFromName(const QString& name);
+// What a serial port error means, in the operator's words (translated).
+QString portErrorText(QSerialPort::SerialPortError error);
 
 class SerialPanel : public QWidget {
   Q_OBJECT
@@ -36,6 +44,12 @@ class SerialPanel : public QWidget {
   robot::LinkState state() const { return link_.state(); }
   // Number of lines in the traffic monitor (tests).
   int trafficLines() const;
+  // The state shown: the panel's own link, or (when that is closed) the run's link on `port`
+  // (empty port: the run has no serial robot).
+  void setRunLink(const QString& port, robot::LinkState state);
+  robot::LinkState shownState() const;
+  QString stateText() const;  // the link line, as shown
+  QString errorText() const;  // the last port error, as shown (empty: none since connecting)
 
   // Persisted: last port, baud.
   void saveSettings() const;
@@ -48,7 +62,7 @@ class SerialPanel : public QWidget {
   void linkStateChanged(const QString& name, visgrasp::robot::LinkState state);
 
  private:
-  void showState(robot::LinkState s, const QString& name);
+  void showState();
   void showStats(const robot::LinkStats& s);
 
   robot::SerialLink link_;
@@ -60,6 +74,9 @@ class SerialPanel : public QWidget {
   QComboBox* flow_ = nullptr;
   QPushButton* connect_ = nullptr;
   QLabel* state_ = nullptr;
+  QLabel* error_ = nullptr;
+  QString run_port_;  // the run's serial robot (empty: none)
+  robot::LinkState run_state_ = robot::LinkState::Closed;
   QLabel* robot_ = nullptr;
   QLabel* stats_ = nullptr;
   QPlainTextEdit* traffic_ = nullptr;

@@ -42,7 +42,7 @@ StatusPanel::StatusPanel(QStatusBar* bar) : QObject(bar), bar_(bar) {
   for (QLabel* l : {fps_, tick_, latency_label_, cond_, link_, rec_, estop_})
     bar_->addPermanentWidget(l);
   setRecording(false, {});
-  setLinkState(tr("no robot"));
+  setLink(tr("no robot"), "#808080");
 }
 
 QLabel* StatusPanel::make(const QString& tip) {
@@ -78,7 +78,6 @@ void StatusPanel::show(const EngineSnapshot& s) {
   const LatencyStats l = latencyStats(latency_);
   latency_label_->setText(tr("latency %1 / %2 ms").arg(l.median, 0, 'f', 1).arg(l.p95, 0, 'f', 1));
   cond_->setText(std::isfinite(r.cond) ? tr("cond %1").arg(r.cond, 0, 'g', 3) : tr("cond –"));
-  if (!s.link_state.isEmpty()) setLinkState(s.link_state);
   if (const auto& l = s.link_stats; l.frames_sent > 0)
     link_->setToolTip(tr("Robot line: %1 frames sent, %2 received, %3 bad, %4 dropped, "
                          "%5 reconnects")
@@ -93,10 +92,8 @@ void StatusPanel::show(const EngineSnapshot& s) {
                       : QString());
 }
 
-void StatusPanel::setLinkState(const QString& text) {
-  const bool good = text.contains(QStringLiteral("stream")) || text == tr("streaming") ||
-                    text.contains(QStringLiteral("sim"));
-  link_->setText(tr("robot: <b style=\"color:%1\">%2</b>").arg(good ? "#2e9d41" : "#808080", text));
+void StatusPanel::setLink(const QString& text, const QString& colour) {
+  link_->setText(tr("robot: <b style=\"color:%1\">%2</b>").arg(colour, text.toHtmlEscaped()));
 }
 
 void StatusPanel::setOutcome(const QString& text, bool failed) {

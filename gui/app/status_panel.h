@@ -32,7 +32,8 @@ class StatusPanel : public QObject {
   void addSample(const EngineSnapshot& s);
   // Redraws the labels from the newest snapshot.
   void show(const EngineSnapshot& s);
-  void setLinkState(const QString& text);  // link panel state when not in a run
+  // The robot link as the window decides it (MainWindow::showLink), in its colour.
+  void setLink(const QString& text, const QString& colour);
   void setRecording(bool on, const QString& dir);
   // A run's outcome (Engine::finished): red when it failed, green otherwise; empty: none.
   void setOutcome(const QString& text, bool failed);

@@ -52,6 +52,16 @@ visgrasp::SnapshotPtr tick(MainWindow& w) {
   return w.engine()->latest();
 }
 
+// One tick, then the window shows it (its redraw run now).
+visgrasp::SnapshotPtr shownTick(MainWindow& w) {
+  const auto s = tick(w);
+  if (!s || !QTest::qWaitFor(
+                [&] { return w.shownSnapshot() && w.shownSnapshot()->tick >= s->tick; }, 5000))
+    return nullptr;
+  w.redraw();
+  return s;
+}
+
 bool moves(const visgrasp::SnapshotPtr& s) {
   return s && s->record.u.cwiseAbs().maxCoeff() > 1e-4;
 }
@@ -265,6 +275,102 @@ TEST_F(WindowSafety, AFailedOutcomeIsRedWithItsReasonAndAGraspGreen) {
   const QColor c = background();
   EXPECT_GT(c.green(), c.red() + 10) << c.name().toStdString();
   EXPECT_TRUE(w.statusPanel()->outcomeLabel()->text().contains("#2e9d41"));
+}
+
+TEST_F(WindowSafety, AHoldShowsItsReasonInTheBannerWithStartUntilTheOperatorStarts) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
+  ASSERT_NE(shownTick(w), nullptr);
+  EXPECT_FALSE(w.banner()->isVisible());
+  const QString reason = "link restored: press Start to resume";
+  w.engine()->hold(reason);
+  const auto s = shownTick(w);
+  ASSERT_NE(s, nullptr);
+  EXPECT_EQ(s->record.u, visgrasp::Command::Zero());
+  EXPECT_TRUE(w.banner()->isVisible());
+  EXPECT_TRUE(w.bannerText()->text().contains(reason)) << w.bannerText()->text().toStdString();
+  auto* start = w.banner()->findChild<QPushButton*>();
+  ASSERT_NE(start, nullptr);
+  ASSERT_TRUE(start->isVisible());
+  QTest::mouseClick(start, Qt::LeftButton);
+  w.host().sync();
+  EXPECT_TRUE(w.engine()->heldReason().isEmpty());
+  w.host().pause();
+  ASSERT_NE(shownTick(w), nullptr);
+  EXPECT_FALSE(w.banner()->isVisible());
+}
+
+TEST_F(WindowSafety, ALostRobotLinkShowsTheBannerAndTheSameStateInPanelAndStatusBar) {
+  visgrasp::test::Pty pty;
+  ASSERT_FALSE(pty.slavePath().empty());
+  visgrasp::robot::RobotEndpoint robot;
+  ASSERT_TRUE(robot.attachFd(pty.master(), false));
+  WindowOptions o = demoOptions();
+  o.robot = "serial:" + QString::fromStdString(pty.slavePath());
+  MainWindow w(o);
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
+  using visgrasp::robot::LinkState;
+  using visgrasp::robot::SerialLink;
+  auto linkIs = [&](std::initializer_list<LinkState> states) {
+    const auto s = shownTick(w);
+    for (LinkState st : states)
+      if (s && s->link_state == SerialLink::stateName(st)) return true;
+    return false;
+  };
+  ASSERT_TRUE(QTest::qWaitFor([&] { return linkIs({LinkState::Streaming}); }, 10000));
+  EXPECT_FALSE(w.banner()->isVisible());
+  const QString streaming = SerialLink::stateName(LinkState::Streaming);
+  EXPECT_TRUE(w.statusPanel()->linkText().contains(streaming));
+  EXPECT_TRUE(w.serialPanel()->stateText().contains(streaming));
+
+  robot.close();
+  pty.closeAll();  // the device goes away
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        return linkIs({LinkState::Lost, LinkState::Reconnecting});
+      },
+      10000));
+  EXPECT_TRUE(w.banner()->isVisible());
+  EXPECT_TRUE(w.bannerText()->text().contains("Robot link lost: the robot is stopped."));
+  const QString now = w.shownSnapshot()->link_state;
+  EXPECT_TRUE(w.statusPanel()->linkText().contains(now))
+      << w.statusPanel()->linkText().toStdString();
+  EXPECT_TRUE(w.serialPanel()->stateText().contains(now))
+      << w.serialPanel()->stateText().toStdString();
+  EXPECT_EQ(w.shownSnapshot()->record.u, visgrasp::Command::Zero());
+}
+
+TEST(SerialPanelErrors, APortErrorIsSaidInTheOperatorsWords) {
+  // A device that went away (a pty whose robot side closed).
+  visgrasp::test::Pty pty;
+  ASSERT_FALSE(pty.slavePath().empty());
+  visgrasp::robot::RobotEndpoint robot;
+  ASSERT_TRUE(robot.attachFd(pty.master(), false));
+  visgrasp::app::SerialPanel panel;
+  panel.setPort(QString::fromStdString(pty.slavePath()));
+  panel.connectLink();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return panel.state() == visgrasp::robot::LinkState::Streaming; }, 5000));
+  EXPECT_TRUE(panel.errorText().isEmpty());
+  robot.close();
+  pty.closeAll();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel.errorText().isEmpty(); }, 5000));
+  // In the operator's words (the port reports a resource or a read error), Qt's text after it.
+  const QString said = panel.errorText();
+  EXPECT_TRUE(said.contains(visgrasp::app::portErrorText(QSerialPort::ResourceError)) ||
+              said.contains(visgrasp::app::portErrorText(QSerialPort::ReadError)))
+      << said.toStdString();
+  EXPECT_TRUE(said.contains("(" + QString::fromStdString(pty.slavePath()) + ": "))
+      << said.toStdString();
+  panel.disconnectLink();
+  // A device that does not exist.
+  panel.setPort("/dev/visgrasp-no-such-tty");
+  panel.connectLink();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel.errorText().isEmpty(); }, 5000));
+  EXPECT_TRUE(panel.errorText().contains("no such device")) << panel.errorText().toStdString();
+  panel.disconnectLink();
 }
 
 #endif  // VISGRASP_HAVE_APP
