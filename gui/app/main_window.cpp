@@ -146,6 +146,10 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
                               : kind == "link"    ? tr("link")
                               : kind == "source"  ? tr("source")
                                                   : kind;
+        // The engine reports an e-stop at once and its behaviour layer again at the next tick:
+        // a safety event repeating the last one is not logged twice.
+        if (kind == "safety" && text == last_safety_) return;
+        if (kind == "safety") last_safety_ = text;
         log(label, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
         last_event_ = text;  // an outcome's reason is the event just before it
       },
@@ -529,6 +533,7 @@ void MainWindow::openSource(const QString& source, const QString& requested_robo
   banner_->setVisible(false);
   status_->setOutcome({}, false);
   last_event_.clear();
+  last_safety_.clear();
   host_.open(source, robot, options_.pace, start && !isRun(source));
   source_label_->setText(describeSource());
   log(tr("open"), tr("%1 with robot %2").arg(source, robot));
@@ -650,7 +655,7 @@ void MainWindow::emergencyStop() {
   engine()->emergencyStop();  // thread-safe: reaches the robot without waiting for the queue
   if (serial_->state() == robot::LinkState::Streaming) serial_->link().sendStop(0);
   estop_button_->setText(tr("E-STOPPED — Ctrl+Shift+E to release"));
-  log(tr("safety"), tr("EMERGENCY STOP"));
+  // The log gets the engine's own safety event (once), not a second entry from here.
   showMessage(tr("Emergency stop: the robot is stopped. Release with Run ▸ Release emergency "
                  "stop (Ctrl+Shift+E)."),
               true);
@@ -660,8 +665,7 @@ void MainWindow::emergencyStop() {
 void MainWindow::clearEmergencyStop() {
   engine()->clearEmergencyStop();
   estop_button_->setText(tr("EMERGENCY STOP  (Esc)"));
-  log(tr("safety"), tr("emergency stop released"));
-  message_->setVisible(false);
+  message_->setVisible(false);  // the engine logs the release and holds: the banner says so
   updateActions();
 }
 

@@ -66,6 +66,7 @@ class MainWindow : public QMainWindow {
   QToolBar* estopBar() const { return estop_bar_; }
   QAction* estopAction() const { return estop_action_; }
   QLabel* messageLine() const { return message_; }
+  QPlainTextEdit* eventLog() const { return log_; }
   QWidget* banner() const { return banner_; }
   QLabel* bannerText() const { return banner_text_; }
 
@@ -122,7 +123,8 @@ class MainWindow : public QMainWindow {
   bool target_set_ = false;
   bool restored_state_ = false;
   QTimer redraw_timer_;
-  QString last_event_;  // the engine's last event text: the reason of an outcome
+  QString last_event_;   // the engine's last event text: the reason of an outcome
+  QString last_safety_;  // the last safety event logged
 
   plot::VideoView* video_ = nullptr;
   ReplayBar* replay_ = nullptr;

@@ -373,4 +373,26 @@ TEST(SerialPanelErrors, APortErrorIsSaidInTheOperatorsWords) {
   panel.disconnectLink();
 }
 
+TEST_F(WindowSafety, TheEmergencyStopIsLoggedOnce) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
+  moving(w);
+  // The log's safety entries about the e-stop (a behaviour switch may name it as its reason).
+  auto entries = [&] {
+    int n = 0;
+    for (const QString& line : w.eventLog()->toPlainText().split('\n'))
+      n += line.contains("  safety  ") && line.contains("emergency stop", Qt::CaseInsensitive);
+    return n;
+  };
+  ASSERT_EQ(entries(), 0);
+  QTest::keyClick(&w, Qt::Key_Escape);
+  ASSERT_TRUE(w.engine()->emergencyStopped());
+  w.host().sync();  // the engine has handled the stop and emitted its event
+  ASSERT_TRUE(QTest::qWaitFor([&] { return entries() >= 1; }, 5000));
+  tick(w);
+  QCoreApplication::processEvents();
+  EXPECT_EQ(entries(), 1) << w.eventLog()->toPlainText().toStdString();
+}
+
 #endif  // VISGRASP_HAVE_APP
