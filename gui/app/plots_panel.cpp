@@ -10,6 +10,7 @@
 #include <QMenu>
 #include <QPointer>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -109,6 +110,9 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
       if (!exportAll(dir, &error)) tell(this, QMessageBox::Warning, tr("Export plots"), error);
     });
   });
+  // As wide as the charts' minimum: they scroll up and down, never cut at the side.
+  scroll->setMinimumWidth(charts->minimumSizeHint().width() +
+                          scroll->verticalScrollBar()->sizeHint().width());
   layout->addWidget(scroll, 1);
 
   connect(pause_, &QToolButton::toggled, this, &PlotsPanel::setPaused);
