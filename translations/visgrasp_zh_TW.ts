@@ -78,6 +78,14 @@
       <source>no robot</source>
       <translation>無機器人</translation>
     </message>
+    <message>
+      <source>emergency stop released: press Start to resume</source>
+      <translation>緊急停止已解除：按「開始」以繼續</translation>
+    </message>
+    <message>
+      <source>held: %1</source>
+      <translation>保持靜止：%1</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::SerialRobot</name>
@@ -224,10 +232,6 @@
     <message>
       <source>run</source>
       <translation>執行</translation>
-    </message>
-    <message>
-      <source>finished: %1</source>
-      <translation>結束：%1</translation>
     </message>
     <message>
       <source>Run finished: %1</source>
@@ -514,10 +518,6 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>緊急停止：機器人已停止。請用 執行 ▸ 解除緊急停止（Ctrl+Shift+E）解除。</translation>
     </message>
     <message>
-      <source>emergency stop released</source>
-      <translation>緊急停止已解除</translation>
-    </message>
-    <message>
       <source>profile</source>
       <translation>設定檔</translation>
     </message>
@@ -580,6 +580,26 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>target lost</source>
       <translation>目標遺失</translation>
+    </message>
+    <message>
+      <source>The operator's Start: the robot moves again</source>
+      <translation>操作員的「開始」：機器人再次移動</translation>
+    </message>
+    <message>
+      <source>Emergency stop</source>
+      <translation>緊急停止</translation>
+    </message>
+    <message>
+      <source>Robot link lost: the robot is stopped.</source>
+      <translation>機器人連線中斷：機器人已停止。</translation>
+    </message>
+    <message>
+      <source>Held: %1</source>
+      <translation>保持靜止：%1</translation>
+    </message>
+    <message>
+      <source>Run failed: %1 (%2)</source>
+      <translation>執行失敗：%1（%2）</translation>
     </message>
   </context>
   <context>
@@ -751,10 +771,6 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>機器人：%1，協定 v%2，%3 個測距感測器，每 %4 毫秒回報狀態</translation>
     </message>
     <message>
-      <source>port error: %1</source>
-      <translation>序列埠錯誤：%1</translation>
-    </message>
-    <message>
       <source>robot error %1: %2</source>
       <translation>機器人錯誤 %1：%2</translation>
     </message>
@@ -773,6 +789,54 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;sent&lt;/td&gt;&lt;td align=right&gt;%1 frames&lt;/td&gt;&lt;td align=right&gt;%2 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;received&lt;/td&gt;&lt;td align=right&gt;%3 frames&lt;/td&gt;&lt;td align=right&gt;%4 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;CRC errors&lt;/td&gt;&lt;td align=right&gt;%5&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;resyncs&lt;/td&gt;&lt;td align=right&gt;%6&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;dropped&lt;/td&gt;&lt;td align=right&gt;%7&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;sequence gaps&lt;/td&gt;&lt;td align=right&gt;%8&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;reconnects&lt;/td&gt;&lt;td align=right&gt;%9&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
       <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;已傳送&lt;/td&gt;&lt;td align=right&gt;%1 訊框&lt;/td&gt;&lt;td align=right&gt;%2 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;已接收&lt;/td&gt;&lt;td align=right&gt;%3 訊框&lt;/td&gt;&lt;td align=right&gt;%4 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;CRC 錯誤&lt;/td&gt;&lt;td align=right&gt;%5&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;重新同步&lt;/td&gt;&lt;td align=right&gt;%6&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;丟棄&lt;/td&gt;&lt;td align=right&gt;%7&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;序號缺漏&lt;/td&gt;&lt;td align=right&gt;%8&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;重新連線&lt;/td&gt;&lt;td align=right&gt;%9&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+    </message>
+    <message>
+      <source>no such device</source>
+      <translation>沒有此裝置</translation>
+    </message>
+    <message>
+      <source>permission denied (another program has the port, or you are not in the dialout group)</source>
+      <translation>權限不足（其他程式正在使用此連接埠，或您不在 dialout 群組中）</translation>
+    </message>
+    <message>
+      <source>the port is already open</source>
+      <translation>連接埠已開啟</translation>
+    </message>
+    <message>
+      <source>the device went away (unplugged or switched off)</source>
+      <translation>裝置已消失（被拔除或關閉電源）</translation>
+    </message>
+    <message>
+      <source>cannot write to the device</source>
+      <translation>無法寫入裝置</translation>
+    </message>
+    <message>
+      <source>reading from the device failed (it may have gone away)</source>
+      <translation>讀取裝置失敗（裝置可能已消失）</translation>
+    </message>
+    <message>
+      <source>the device does not support these line settings</source>
+      <translation>裝置不支援這些線路設定</translation>
+    </message>
+    <message>
+      <source>the device did not answer in time</source>
+      <translation>裝置未及時回應</translation>
+    </message>
+    <message>
+      <source>the port is not open</source>
+      <translation>連接埠未開啟</translation>
+    </message>
+    <message>
+      <source>unknown error</source>
+      <translation>未知錯誤</translation>
+    </message>
+    <message>
+      <source>port error: %1 (%2)</source>
+      <translation>連接埠錯誤：%1（%2）</translation>
+    </message>
+    <message>
+      <source>Link (the run's robot on %1): &lt;b style="color:%2"&gt;%3&lt;/b&gt;</source>
+      <translation>連線（執行中的機器人，位於 %1）：&lt;b style="color:%2"&gt;%3&lt;/b&gt;</translation>
     </message>
   </context>
   <context>
@@ -949,10 +1013,6 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>&lt;b style="color:#ffffff;background:#d0342c"&gt;&amp;nbsp;緊急停止&amp;nbsp;&lt;/b&gt;</translation>
     </message>
     <message>
-      <source>streaming</source>
-      <translation>串流中</translation>
-    </message>
-    <message>
       <source>robot: &lt;b style="color:%1"&gt;%2&lt;/b&gt;</source>
       <translation>機器人：&lt;b style="color:%1"&gt;%2&lt;/b&gt;</translation>
     </message>
@@ -971,6 +1031,10 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>Robot line: %1 frames sent, %2 received, %3 bad, %4 dropped, %5 reconnects</source>
       <translation>機器人線路：已送出 %1 個訊框，收到 %2 個，錯誤 %3 個，丟棄 %4 個，重新連線 %5 次</translation>
+    </message>
+    <message>
+      <source>How the run ended</source>
+      <translation>執行的結束方式</translation>
     </message>
   </context>
   <context>
@@ -1157,6 +1221,10 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>done</source>
       <translation>完成</translation>
+    </message>
+    <message>
+      <source>held until Start</source>
+      <translation>保持靜止直到按下「開始」</translation>
     </message>
   </context>
   <context>
