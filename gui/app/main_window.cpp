@@ -9,14 +9,15 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
-#include <QShortcut>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -25,8 +26,11 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <utility>
+
 #include "app/calibration_dialog.h"
 #include "app/desired_panel.h"
+#include "app/dialogs.h"
 #include "app/plots_panel.h"
 #include "app/profile.h"
 #include "app/replay_bar.h"
@@ -43,6 +47,9 @@ namespace {
 
 constexpr int kRedrawMs = 30;  // batches redraws: at most ~33 a second, whatever the tick rate
 
+// What a window frame (title bar, borders) may add around the window, at most.
+constexpr QSize kFrameAllowance(16, 48);
+
 QString defaultRunParent() {
   return QDir::home().filePath("visgrasp-runs");
 }
@@ -52,6 +59,10 @@ bool isRun(const QString& uri) {
 }
 
 }  // namespace
+
+QSize initialWindowSize(const QSize& available) {
+  return QSize(1600, 1000).boundedTo(available - kFrameAllowance);
+}
 
 MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
     : QMainWindow(parent), options_(options) {
@@ -64,6 +75,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   redraw_timer_.setSingleShot(true);
   redraw_timer_.setInterval(kRedrawMs);
   connect(&redraw_timer_, &QTimer::timeout, this, &MainWindow::redraw);
+  qApp->installEventFilter(this);  // Esc: the emergency stop, from anywhere (eventFilter)
 
   // Central area: the video (with the message line and the replay bar) beside the plots.
   auto* splitter = new QSplitter(Qt::Horizontal, this);
@@ -88,7 +100,30 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   splitter->setStretchFactor(0, 1);
   splitter->setStretchFactor(1, 1);
   splitter->setSizes({560, 720});
-  setCentralWidget(splitter);
+  // The banner over the central area: the robot link lost, the robot held until Start.
+  auto* central = new QWidget(this);
+  auto* cv = new QVBoxLayout(central);
+  cv->setContentsMargins(0, 0, 0, 0);
+  cv->setSpacing(0);
+  banner_ = new QWidget(central);
+  banner_->setObjectName("banner");
+  banner_->setAttribute(Qt::WA_StyledBackground);
+  banner_->setStyleSheet(
+      "QWidget#banner { background: #d0201a; }"
+      "QWidget#banner QLabel { color: white; font-weight: bold; "
+      "font-size: 14px; }");
+  auto* bh = new QHBoxLayout(banner_);
+  bh->setContentsMargins(12, 6, 12, 6);
+  banner_text_ = new QLabel(banner_);
+  banner_text_->setWordWrap(true);
+  banner_start_ = new QPushButton(tr("Start"), banner_);
+  banner_start_->setToolTip(tr("The operator's Start: the robot moves again"));
+  bh->addWidget(banner_text_, 1);
+  bh->addWidget(banner_start_);
+  banner_->setVisible(false);
+  cv->addWidget(banner_);
+  cv->addWidget(splitter, 1);
+  setCentralWidget(central);
 
   status_ = new StatusPanel(statusBar());
   buildDocks();
@@ -111,7 +146,12 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
                               : kind == "link"    ? tr("link")
                               : kind == "source"  ? tr("source")
                                                   : kind;
+        // The engine reports an e-stop at once and its behaviour layer again at the next tick:
+        // a safety event repeating the last one is not logged twice.
+        if (kind == "safety" && text == last_safety_) return;
+        if (kind == "safety") last_safety_ = text;
         log(label, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
+        last_event_ = text;  // an outcome's reason is the event just before it
       },
       Qt::QueuedConnection);
   connect(
@@ -122,12 +162,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
       },
       Qt::QueuedConnection);
   connect(
-      e, &Engine::finished, this,
-      [this](const QString& outcome) {
-        log(tr("run"), tr("finished: %1").arg(outcome));
-        showMessage(tr("Run finished: %1").arg(outcome), false);
-        updateActions();
-      },
+      e, &Engine::finished, this, [this](const QString& outcome) { showOutcome(outcome); },
       Qt::QueuedConnection);
   connect(&host_, &EngineHost::opened, this, &MainWindow::onOpened);
   connect(&host_, &EngineHost::recordingChanged, this, [this](bool on, const QString& dir) {
@@ -147,12 +182,15 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
     log(tr("desired"), tr("desired features sent to the engine"));
   });
   connect(desired_, &DesiredPanel::message, this, &MainWindow::showMessage);
-  connect(serial_, &SerialPanel::linkStateChanged, this, [this](const QString& name) {
-    if (!host_.robot().startsWith("serial:")) status_->setLinkState(name);
-  });
+  connect(serial_, &SerialPanel::linkStateChanged, this, &MainWindow::showLink);
+  connect(banner_start_, &QPushButton::clicked, this, &MainWindow::startRun);
 
-  resize(1600, 1000);
+  // Within the screen's available area (a restored geometry too: restoreGeometry clamps it).
+  const QRect available = screen()->availableGeometry();
+  resize(initialWindowSize(available.size()));
+  move(available.topLeft());
   if (options_.persist) restoreSettings();
+  estop_bar_->setVisible(true);  // whatever a restored layout says
   QString source = options_.source, robot = options_.robot;
   if (options_.persist && source.isEmpty()) {
     QSettings st;
@@ -222,23 +260,9 @@ void MainWindow::buildDocks() {
     resizeDocks({tuning_dock, desired_dock}, {height() - 420, 330}, Qt::Vertical);
   });
 
-  connect(load, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load tuning profile"),
-                                                      QSettings().value("profile/last").toString(),
-                                                      tr("Profiles (*.yaml *.yml)"));
-    QString error;
-    if (!path.isEmpty() && !loadProfile(path, &error)) showMessage(error, true);
-  });
-  connect(save, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(
-        this, tr("Save tuning profile"),
-        QSettings()
-            .value("profile/last", QDir::home().filePath("visgrasp-profile.yaml"))
-            .toString(),
-        tr("Profiles (*.yaml *.yml)"));
-    QString error;
-    if (!path.isEmpty() && !saveProfile(path, &error)) showMessage(error, true);
-  });
+  // The buttons do what the File menu's actions do (built next).
+  connect(load, &QPushButton::clicked, this, [this] { load_profile_action_->trigger(); });
+  connect(save, &QPushButton::clicked, this, [this] { save_profile_action_->trigger(); });
 }
 
 void MainWindow::buildActions() {
@@ -272,14 +296,12 @@ void MainWindow::buildActions() {
         startRecording(dir);
         return;
       }
-      dir = QFileDialog::getSaveFileName(this, tr("Record into folder"), dir, QString(), nullptr,
-                                         QFileDialog::ShowDirsOnly);
-      if (dir.isEmpty()) {
+      QFileDialog* d = askPath(this, PathKind::NewFolder, tr("Record into folder"), dir, {},
+                               [this](const QString& chosen) { startRecording(chosen); });
+      connect(d, &QDialog::rejected, this, [this] {
         QSignalBlocker b(record_action_);
         record_action_->setChecked(false);
-        return;
-      }
-      startRecording(dir);
+      });
     } else {
       stopRecording();
     }
@@ -291,14 +313,11 @@ void MainWindow::buildActions() {
   step_back_action_->setShortcut(QKeySequence(Qt::Key_Left));
   connect(step_back_action_, &QAction::triggered, replay_, &ReplayBar::stepBack);
 
-  // E-stop: an application-wide Esc that calls the engine directly (thread-safe), so it works
-  // whichever widget or dialog has the focus and however busy the GUI thread's queue is.
+  // E-stop: Esc anywhere in the application is seen by eventFilter (installed on qApp), which
+  // calls the engine directly (thread-safe), whatever widget, dialog or popup has the keyboard.
   estop_action_ = new QAction(tr("EMERGENCY STOP"), this);
   estop_action_->setToolTip(tr("Emergency stop (Esc): zero velocity at once, latched"));
   connect(estop_action_, &QAction::triggered, this, &MainWindow::emergencyStop);
-  auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
-  esc->setContext(Qt::ApplicationShortcut);
-  connect(esc, &QShortcut::activated, this, &MainWindow::emergencyStop);
   clear_estop_action_ = new QAction(tr("Release emergency stop"), this);
   clear_estop_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
   connect(clear_estop_action_, &QAction::triggered, this, &MainWindow::clearEmergencyStop);
@@ -308,22 +327,22 @@ void MainWindow::buildActions() {
   save_profile_action_->setShortcut(QKeySequence::Save);
   export_plots_action_ = new QAction(tr("Export all plots…"), this);
   connect(export_plots_action_, &QAction::triggered, this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export plots"));
-    QString error;
-    if (!dir.isEmpty() && !plots_->exportAll(dir, &error)) showMessage(error, true);
+    askPath(this, PathKind::Folder, tr("Export plots"), {}, {}, [this](const QString& dir) {
+      QString error;
+      if (!plots_->exportAll(dir, &error)) showMessage(error, true);
+    });
   });
   calibrate_action_ = new QAction(tr("Camera calibration…"), this);
   connect(calibrate_action_, &QAction::triggered, this, [this] {
     auto* d = new CalibrationDialog([this] { return engine()->latest(); },
                                     [this] { return engine()->params(); }, this);
-    d->setAttribute(Qt::WA_DeleteOnClose);
     connect(d, &CalibrationDialog::apply, this, [this](const ParamSet& p) {
       tuning_->setAll(p);
       log(tr("calibration"), tr("camera lx = %1 px, ly = %2 px applied")
                                  .arg(p.get("camera.lx"), 0, 'f', 2)
                                  .arg(p.get("camera.ly"), 0, 'f', 2));
     });
-    d->show();
+    showNonModal(d);
   });
   quit_action_ = new QAction(tr("&Quit"), this);
   quit_action_->setShortcut(QKeySequence::Quit);
@@ -348,18 +367,24 @@ void MainWindow::buildActions() {
             [this, layer = layer](bool on) { video_->setLayerVisible(layer, on); });
     layer_actions_ << a;
   }
-  // Profiles from the menu use the same dialogs as the buttons.
+  // Profiles (the menu and the tuning dock's buttons).
   connect(load_profile_action_, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load tuning profile"), {},
-                                                      tr("Profiles (*.yaml *.yml)"));
-    QString error;
-    if (!path.isEmpty() && !loadProfile(path, &error)) showMessage(error, true);
+    askPath(this, PathKind::OpenFile, tr("Load tuning profile"),
+            QSettings().value("profile/last").toString(), tr("Profiles (*.yaml *.yml)"),
+            [this](const QString& path) {
+              QString error;
+              if (!loadProfile(path, &error)) showMessage(error, true);
+            });
   });
   connect(save_profile_action_, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save tuning profile"), {},
-                                                      tr("Profiles (*.yaml *.yml)"));
-    QString error;
-    if (!path.isEmpty() && !saveProfile(path, &error)) showMessage(error, true);
+    askPath(this, PathKind::SaveFile, tr("Save tuning profile"),
+            QSettings()
+                .value("profile/last", QDir::home().filePath("visgrasp-profile.yaml"))
+                .toString(),
+            tr("Profiles (*.yaml *.yml)"), [this](const QString& path) {
+              QString error;
+              if (!saveProfile(path, &error)) showMessage(error, true);
+            });
   });
   addActions({start_action_, pause_action_, stop_action_, step_fwd_action_, step_back_action_,
               clear_estop_action_});
@@ -414,24 +439,32 @@ void MainWindow::buildMenus() {
   tools->addAction(calibrate_action_);
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("Keyboard shortcuts"), this, [this] {
-    QMessageBox::information(this, tr("Keyboard shortcuts"),
-                             tr("Esc\temergency stop (anywhere in the application)\n"
-                                "Ctrl+Shift+E\trelease the emergency stop\n"
-                                "Space\tpause / resume (replay: play / pause)\n"
-                                "Ctrl+R\tstart\n"
-                                "Left / Right\tprevious / next frame of a replay\n"
-                                "Ctrl+O\tsource and robot\n"
-                                "Ctrl+S\tsave the tuning profile"));
+    tell(this, QMessageBox::Information, tr("Keyboard shortcuts"),
+         tr("Esc\temergency stop (anywhere in the application)\n"
+            "Ctrl+Shift+E\trelease the emergency stop\n"
+            "Space\tpause / resume (replay: play / pause)\n"
+            "Ctrl+R\tstart\n"
+            "Left / Right\tprevious / next frame of a replay\n"
+            "Ctrl+O\tsource and robot\n"
+            "Ctrl+S\tsave the tuning profile"));
   });
   help->addAction(tr("About visgrasp"), this, [this] {
-    QMessageBox::about(this, tr("About visgrasp"),
-                       tr("<b>visgrasp %1</b><br>Vision-guided grasping for a mobile manipulator "
-                          "(image-based visual servoing).")
-                           .arg(QStringLiteral(VISGRASP_VERSION)));
+    tell(this, QMessageBox::Information, tr("About visgrasp"),
+         tr("<b>visgrasp %1</b><br>Vision-guided grasping for a mobile manipulator "
+            "(image-based visual servoing).")
+             .arg(QStringLiteral(VISGRASP_VERSION)));
   });
 }
 
 void MainWindow::buildToolBar() {
+  // The E-stop has a toolbar of its own, first in the row: a toolbar keeps its first item out of
+  // its overflow menu, so the button is always on screen, however narrow the window. It cannot
+  // be moved, floated or hidden.
+  estop_bar_ = addToolBar(tr("Emergency stop"));
+  estop_bar_->setObjectName("toolbar_estop");
+  estop_bar_->setMovable(false);
+  estop_bar_->setFloatable(false);
+  estop_bar_->toggleViewAction()->setVisible(false);
   QToolBar* tb = addToolBar(tr("Run"));
   tb->setObjectName("toolbar_run");
   tb->setMovable(false);
@@ -458,7 +491,7 @@ void MainWindow::buildToolBar() {
   source_label_ = new QLabel(tb);
   source_label_->setContentsMargins(8, 0, 12, 0);
   tb->addWidget(source_label_);
-  estop_button_ = new QPushButton(tr("EMERGENCY STOP  (Esc)"), tb);
+  estop_button_ = new QPushButton(tr("EMERGENCY STOP  (Esc)"), estop_bar_);
   estop_button_->setObjectName("estop");
   estop_button_->setToolTip(estop_action_->toolTip());
   estop_button_->setFocusPolicy(Qt::NoFocus);
@@ -469,7 +502,7 @@ void MainWindow::buildToolBar() {
       "QPushButton#estop:hover { background: #e8322b; }"
       "QPushButton#estop:pressed { background: #9e140f; }");
   connect(estop_button_, &QPushButton::clicked, this, &MainWindow::emergencyStop);
-  tb->addWidget(estop_button_);
+  estop_bar_->addWidget(estop_button_);
 }
 
 // ---- engine ----
@@ -497,6 +530,10 @@ void MainWindow::openSource(const QString& source, const QString& requested_robo
     if (!replay_->load(source.mid(4), &error)) showMessage(error, true);
   }
   message_->setVisible(false);
+  banner_->setVisible(false);
+  status_->setOutcome({}, false);
+  last_event_.clear();
+  last_safety_.clear();
   host_.open(source, robot, options_.pace, start && !isRun(source));
   source_label_->setText(describeSource());
   log(tr("open"), tr("%1 with robot %2").arg(source, robot));
@@ -512,15 +549,13 @@ void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) 
   tuning_->setBaseline(p);
   serial_->setParams(p);
   plots_->setImageSize(QSize(p.getInt("camera.width"), p.getInt("camera.height")));
-  if (robot == "sim")
-    status_->setLinkState(tr("simulated"));
-  else if (robot == "none")
-    status_->setLinkState(tr("no robot"));
+  showLink();
   if (options_.persist) {
     QSettings st;
     st.setValue("source/uri", source);
     st.setValue("robot/uri", robot);
   }
+  if (!options_.record.isEmpty()) startRecording(std::exchange(options_.record, QString()));
   if (isRun(source)) host_.tickOnce();  // show the first frame of a replay
   updateActions();
 }
@@ -561,15 +596,66 @@ void MainWindow::redraw() {
   o.detected_id = s->detection.id;
   video_->setOverlay(o);
   status_->show(*s);
+  showLink();
+  showBanner(*s);
   updateActions();
   emit snapshotShown(s->tick);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  // A key event reaches the application's filters once per widget it propagates through, and
+  // Esc comes as ShortcutOverride then KeyPress: the first one stops, the others find the stop
+  // latched. The event goes on: a dialog or a menu may close too.
+  if (event->type() == QEvent::KeyPress || event->type() == QEvent::ShortcutOverride) {
+    const auto* key = static_cast<QKeyEvent*>(event);
+    if (key->key() == Qt::Key_Escape && !engine()->emergencyStopped()) emergencyStop();
+  }
+  return QMainWindow::eventFilter(watched, event);
+}
+
+// One source of truth for the robot link, shown by the status bar and the serial panel: the
+// run's serial robot (the engine's link, from the snapshot), else the panel's own link when it
+// is open, else the run's simulated robot or none.
+void MainWindow::showLink() {
+  const QString robot = host_.robot();
+  if (robot.startsWith("serial:")) {
+    const auto state =
+        linkStateFromName(latest_ ? latest_->link_state : QString()).value_or(runLinkState());
+    serial_->setRunLink(robot.mid(7), state);
+  } else {
+    serial_->setRunLink({}, robot::LinkState::Closed);
+  }
+  const robot::LinkState shown = serial_->shownState();
+  if (robot.startsWith("serial:") || shown != robot::LinkState::Closed)
+    status_->setLink(robot::SerialLink::stateName(shown), linkStateColour(shown));
+  else if (robot == "sim")
+    status_->setLink(tr("simulated"), linkStateColour(robot::LinkState::Streaming));
+  else
+    status_->setLink(tr("no robot"), linkStateColour(robot::LinkState::Closed));
+}
+
+robot::LinkState MainWindow::runLinkState() const {
+  // Before the engine's first snapshot: opening while the source opens, closed if it failed.
+  return host_.isOpen() ? robot::LinkState::Opening : robot::LinkState::Closed;
+}
+
+void MainWindow::showBanner(const EngineSnapshot& s) {
+  QStringList lines;
+  const auto link = linkStateFromName(s.link_state);
+  if (host_.robot().startsWith("serial:") && link &&
+      (*link == robot::LinkState::Lost || *link == robot::LinkState::Reconnecting))
+    lines << tr("Robot link lost: the robot is stopped.");
+  if (!s.held.isEmpty()) lines << tr("Held: %1").arg(s.held);
+  banner_text_->setText(lines.join('\n'));
+  banner_start_->setVisible(!s.held.isEmpty());
+  banner_->setVisible(!lines.isEmpty());
 }
 
 void MainWindow::emergencyStop() {
   engine()->emergencyStop();  // thread-safe: reaches the robot without waiting for the queue
   if (serial_->state() == robot::LinkState::Streaming) serial_->link().sendStop(0);
   estop_button_->setText(tr("E-STOPPED — Ctrl+Shift+E to release"));
-  log(tr("safety"), tr("EMERGENCY STOP"));
+  // The log gets the engine's own safety event (once), not a second entry from here.
   showMessage(tr("Emergency stop: the robot is stopped. Release with Run ▸ Release emergency "
                  "stop (Ctrl+Shift+E)."),
               true);
@@ -579,8 +665,7 @@ void MainWindow::emergencyStop() {
 void MainWindow::clearEmergencyStop() {
   engine()->clearEmergencyStop();
   estop_button_->setText(tr("EMERGENCY STOP  (Esc)"));
-  log(tr("safety"), tr("emergency stop released"));
-  message_->setVisible(false);
+  message_->setVisible(false);  // the engine logs the release and holds: the banner says so
   updateActions();
 }
 
@@ -644,18 +729,37 @@ bool MainWindow::loadProfile(const QString& path, QString* error) {
 // ---- dialogs, messages ----
 
 void MainWindow::chooseSource() {
-  SourceDialog dialog(this);
-  dialog.setSourceUri(host_.source());
-  dialog.setRobotUri(host_.robot());
-  if (dialog.exec() != QDialog::Accepted) return;
-  openSource(dialog.sourceUri(), dialog.robotUri(), !isRun(dialog.sourceUri()));
+  auto* d = new SourceDialog(this);
+  d->setSourceUri(host_.source());
+  d->setRobotUri(host_.robot());
+  connect(d, &QDialog::accepted, this,
+          [this, d] { openSource(d->sourceUri(), d->robotUri(), !isRun(d->sourceUri())); });
+  showNonModal(d);
 }
 
 void MainWindow::chooseRun() {
-  const QString dir =
-      QFileDialog::getExistingDirectory(this, tr("Open recorded run"), defaultRunParent());
-  if (dir.isEmpty()) return;
-  openSource(QStringLiteral("run:") + dir, QStringLiteral("none"), false);
+  askPath(this, PathKind::Folder, tr("Open recorded run"), defaultRunParent(), {},
+          [this](const QString& dir) {
+            openSource(QStringLiteral("run:") + dir, QStringLiteral("none"), false);
+          });
+}
+
+bool isFailure(const QString& outcome) {
+  // The arbiter's outcomes other than success; "source ended" (a replay's end) is neither.
+  return outcome == "missed" || outcome == "gripper_timeout" || outcome == "target_lost" ||
+         outcome == "stopped";
+}
+
+void MainWindow::showOutcome(const QString& outcome) {
+  const QString name =
+      QCoreApplication::translate("visgrasp::events", outcome.toLatin1().constData());
+  const bool failed = isFailure(outcome);
+  const QString text =
+      failed ? tr("Run failed: %1 (%2)").arg(name, last_event_) : tr("Run finished: %1").arg(name);
+  log(tr("run"), text);
+  showMessage(text, failed);
+  status_->setOutcome(text, failed);
+  updateActions();
 }
 
 void MainWindow::log(const QString& kind, const QString& text) {

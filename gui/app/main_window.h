@@ -13,6 +13,7 @@ class QLabel;
 class QPlainTextEdit;
 class QPushButton;
 class QDockWidget;
+class QToolBar;
 
 namespace visgrasp::plot {
 class VideoView;
@@ -32,8 +33,16 @@ struct WindowOptions {
   QString robot;          // robot URI; empty: the last one used, else "sim"
   bool autostart = true;  // open and start at once (a run: source opens paused)
   bool persist = true;    // read and write QSettings (layout, source, robot, serial)
+  QString record;         // not empty: record into this folder once the source is open
   Pace pace = Pace::RealTime;
 };
+
+// Whether an outcome of Engine::finished ("grasped", "missed", ...) is a failure.
+bool isFailure(const QString& outcome);
+
+// The window's first size on a screen with `available` room: 1600x1000, or less to fit, frame
+// included.
+QSize initialWindowSize(const QSize& available);
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -54,7 +63,12 @@ class MainWindow : public QMainWindow {
   ReplayBar* replayBar() const { return replay_; }
   StatusPanel* statusPanel() const { return status_; }
   QPushButton* estopButton() const { return estop_button_; }
+  QToolBar* estopBar() const { return estop_bar_; }
   QAction* estopAction() const { return estop_action_; }
+  QLabel* messageLine() const { return message_; }
+  QPlainTextEdit* eventLog() const { return log_; }
+  QWidget* banner() const { return banner_; }
+  QLabel* bannerText() const { return banner_text_; }
 
   // Opens a source and robot (URIs as for Engine::open); a run: source opens the replay bar.
   void openSource(const QString& source, const QString& robot, bool start);
@@ -79,6 +93,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;  // Esc, application-wide
 
  private:
   void buildActions();
@@ -88,6 +103,10 @@ class MainWindow : public QMainWindow {
   void onSnapshotReady();
   void onOpened(bool ok, const QString& source, const QString& robot);
   void log(const QString& kind, const QString& text);
+  void showOutcome(const QString& outcome);  // Engine::finished: green success, red failure
+  void showLink();                           // the status bar's and the serial panel's link
+  robot::LinkState runLinkState() const;     // the run's link before a snapshot says it
+  void showBanner(const EngineSnapshot& s);  // link lost, held
   void showMessage(const QString& text, bool error);
   void chooseSource();
   void chooseRun();
@@ -104,6 +123,8 @@ class MainWindow : public QMainWindow {
   bool target_set_ = false;
   bool restored_state_ = false;
   QTimer redraw_timer_;
+  QString last_event_;   // the engine's last event text: the reason of an outcome
+  QString last_safety_;  // the last safety event logged
 
   plot::VideoView* video_ = nullptr;
   ReplayBar* replay_ = nullptr;
@@ -114,8 +135,12 @@ class MainWindow : public QMainWindow {
   StatusPanel* status_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QLabel* message_ = nullptr;
+  QWidget* banner_ = nullptr;  // link lost, held: over the central area
+  QLabel* banner_text_ = nullptr;
+  QPushButton* banner_start_ = nullptr;
   QLabel* source_label_ = nullptr;
   QPushButton* estop_button_ = nullptr;
+  QToolBar* estop_bar_ = nullptr;
   QList<QDockWidget*> docks_;
 
   QAction *start_action_ = nullptr, *pause_action_ = nullptr, *stop_action_ = nullptr,

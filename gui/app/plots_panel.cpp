@@ -3,16 +3,18 @@
 #include <QAbstractAxis>
 #include <QDir>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLegend>
 #include <QMenu>
-#include <QMessageBox>
+#include <QPointer>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "app/dialogs.h"
 #include "plot/run_figures.h"
 
 namespace visgrasp::app {
@@ -61,7 +63,14 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   bar->addWidget(exp);
   layout->addLayout(bar);
 
-  auto* grid = new QGridLayout;
+  // The charts scroll when the panel is shorter than their minimum (a 1024x700 window).
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  auto* charts = new QWidget(scroll);
+  scroll->setWidget(charts);
+  auto* grid = new QGridLayout(charts);
   grid->setContentsMargins(0, 0, 0, 0);
   grid->setSpacing(0);
   // Features and path (image and floor plane) on top, the time series below.
@@ -86,7 +95,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
       t.setPointSizeF(7.5);
       axis->setTitleFont(t);
     }
-    auto* view = new plot::TickChartView(chart, this);
+    auto* view = new plot::TickChartView(chart, charts);
     view->setMinimumSize(240, 170);
     grid->addWidget(view, i / 2, i % 2);
     charts_.push_back(chart);
@@ -96,12 +105,15 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   }
   menu->addSeparator();
   menu->addAction(tr("All plots into a folder…"), this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export plots"));
-    if (dir.isEmpty()) return;
-    QString error;
-    if (!exportAll(dir, &error)) QMessageBox::warning(this, tr("Export plots"), error);
+    askPath(this, PathKind::Folder, tr("Export plots"), {}, {}, [this](const QString& dir) {
+      QString error;
+      if (!exportAll(dir, &error)) tell(this, QMessageBox::Warning, tr("Export plots"), error);
+    });
   });
-  layout->addLayout(grid, 1);
+  // As wide as the charts' minimum: they scroll up and down, never cut at the side.
+  scroll->setMinimumWidth(charts->minimumSizeHint().width() +
+                          scroll->verticalScrollBar()->sizeHint().width());
+  layout->addWidget(scroll, 1);
 
   connect(pause_, &QToolButton::toggled, this, &PlotsPanel::setPaused);
   connect(follow, &QToolButton::clicked, this, [this] {
@@ -175,12 +187,13 @@ plot::TickChart* PlotsPanel::chart(plot::ChartKind kind) const {
 void PlotsPanel::exportOne(plot::TickChart* chart) {
   flush();
   const QString name = QString::fromLatin1(plot::chartKindName(chart->kind())) + ".png";
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Export plot"), name, tr("PNG images (*.png)"));
-  if (path.isEmpty()) return;
-  QString error;
-  if (!plot::saveChartPng(chart, path, kExportSize, &error))
-    QMessageBox::warning(this, tr("Export plot"), error);
+  QPointer<plot::TickChart> target(chart);
+  askPath(this, PathKind::SaveFile, tr("Export plot"), name, tr("PNG images (*.png)"),
+          [this, target](const QString& path) {
+            QString error;
+            if (target && !plot::saveChartPng(target, path, kExportSize, &error))
+              tell(this, QMessageBox::Warning, tr("Export plot"), error);
+          });
 }
 
 bool PlotsPanel::exportAll(const QString& dir, QString* error) {
