@@ -14,9 +14,9 @@
 
 #include "app/engine_host.h"
 #include "app/main_window.h"
-#include "app/signal_watcher.h"
 #include "app/source_dialog.h"
 #include "app/translation.h"
+#include "runtime/termination.h"
 
 namespace {
 
@@ -124,9 +124,10 @@ int main(int argc, char** argv) {
   RateMeter meter;
   // SIGINT, SIGTERM, SIGHUP: the robot is stopped (e-stop now; the engine's close at exit
   // writes a last Stop to the robot), the recording is closed, then the application quits.
-  visgrasp::app::SignalWatcher signal_watcher;
+  visgrasp::runtime::TerminationSignals signal_watcher;
   auto onSignal = [](visgrasp::app::EngineHost& host, int sig) {
-    std::fprintf(stderr, "visgrasp: %s: stopping the robot and quitting\n", strsignal(sig));
+    std::fprintf(stderr, "visgrasp: %s: stopping the robot and quitting\n",
+                 visgrasp::runtime::TerminationSignals::name(sig));
     host.engine()->emergencyStop();
     host.stopRecording();
     QApplication::quit();
@@ -135,7 +136,7 @@ int main(int argc, char** argv) {
   if (parser.isSet(headless)) {
     // The same engine thread and snapshot traffic, without a window (the tick-rate baseline).
     visgrasp::app::EngineHost host;
-    QObject::connect(&signal_watcher, &visgrasp::app::SignalWatcher::caught, &app,
+    QObject::connect(&signal_watcher, &visgrasp::runtime::TerminationSignals::received, &app,
                      [&](int sig) { onSignal(host, sig); });
     QObject::connect(
         host.engine(), &visgrasp::Engine::snapshotReady, &app,
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
   }
 
   visgrasp::app::MainWindow window(options);
-  QObject::connect(&signal_watcher, &visgrasp::app::SignalWatcher::caught, &window,
+  QObject::connect(&signal_watcher, &visgrasp::runtime::TerminationSignals::received, &window,
                    [&](int sig) { onSignal(window.host(), sig); });
   QObject::connect(
       window.engine(), &visgrasp::Engine::snapshotReady, &app,

@@ -33,39 +33,10 @@ QString linkStateColour(robot::LinkState s) {
 
 std::optional<robot::LinkState> linkStateFromName(const QString& name) {
   using S = robot::LinkState;
-  for (S s : {S::Closed, S::Opening, S::Handshaking, S::Streaming, S::Lost, S::Reconnecting})
+  for (S s :
+       {S::Closed, S::Opening, S::Handshaking, S::Streaming, S::Lost, S::Reconnecting, S::Refused})
     if (robot::SerialLink::stateName(s) == name) return s;
   return std::nullopt;
-}
-
-QString portErrorText(QSerialPort::SerialPortError error) {
-  switch (error) {
-    case QSerialPort::NoError:
-      return {};
-    case QSerialPort::DeviceNotFoundError:
-      return SerialPanel::tr("no such device");
-    case QSerialPort::PermissionError:
-      return SerialPanel::tr(
-          "permission denied (another program has the port, or you are not "
-          "in the dialout group)");
-    case QSerialPort::OpenError:
-      return SerialPanel::tr("the port is already open");
-    case QSerialPort::ResourceError:
-      return SerialPanel::tr("the device went away (unplugged or switched off)");
-    case QSerialPort::WriteError:
-      return SerialPanel::tr("cannot write to the device");
-    case QSerialPort::ReadError:
-      return SerialPanel::tr("reading from the device failed (it may have gone away)");
-    case QSerialPort::UnsupportedOperationError:
-      return SerialPanel::tr("the device does not support these line settings");
-    case QSerialPort::TimeoutError:
-      return SerialPanel::tr("the device did not answer in time");
-    case QSerialPort::NotOpenError:
-      return SerialPanel::tr("the port is not open");
-    case QSerialPort::UnknownError:
-      break;
-  }
-  return SerialPanel::tr("unknown error");
 }
 
 SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
@@ -171,14 +142,10 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
             .arg(h.range_sensors)
             .arg(h.state_period_ms));
   });
-  // The link's message is Qt's (e.g. "Inappropriate ioctl for device"): the panel says what
-  // happened from the port's error code, with the raw text after it. The link emits portError
-  // from its errorOccurred slot, so the port still holds the code.
+  // The link says what happened in the operator's words (SerialLink::portErrorText), Qt's text
+  // after it.
   connect(&link_, &robot::SerialLink::portError, this, [this](const QString& m) {
-    const auto* port = link_.findChild<QSerialPort*>();
-    const QString text =
-        tr("port error: %1 (%2)")
-            .arg(portErrorText(port ? port->error() : QSerialPort::UnknownError), m);
+    const QString text = tr("port error: %1").arg(m);
     error_->setText(text);
     error_->setVisible(true);
     traffic_->appendPlainText(text);

@@ -19,8 +19,6 @@ namespace visgrasp::app {
 QString linkStateColour(robot::LinkState s);
 // A link state from its name (SerialLink::stateName, as snapshots carry it).
 std::optional<robot::LinkState> linkStateFromName(const QString& name);
-// What a serial port error means, in the operator's words (translated).
-QString portErrorText(QSerialPort::SerialPortError error);
 
 class SerialPanel : public QWidget {
   Q_OBJECT

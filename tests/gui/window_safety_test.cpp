@@ -359,11 +359,11 @@ TEST(SerialPanelErrors, APortErrorIsSaidInTheOperatorsWords) {
   ASSERT_TRUE(QTest::qWaitFor([&] { return !panel.errorText().isEmpty(); }, 5000));
   // In the operator's words (the port reports a resource or a read error), Qt's text after it.
   const QString said = panel.errorText();
-  EXPECT_TRUE(said.contains(visgrasp::app::portErrorText(QSerialPort::ResourceError)) ||
-              said.contains(visgrasp::app::portErrorText(QSerialPort::ReadError)))
+  EXPECT_TRUE(
+      said.contains(visgrasp::robot::SerialLink::portErrorText(QSerialPort::ResourceError)) ||
+      said.contains(visgrasp::robot::SerialLink::portErrorText(QSerialPort::ReadError)))
       << said.toStdString();
-  EXPECT_TRUE(said.contains("(" + QString::fromStdString(pty.slavePath()) + ": "))
-      << said.toStdString();
+  EXPECT_TRUE(said.contains(QString::fromStdString(pty.slavePath()) + ": ")) << said.toStdString();
   panel.disconnectLink();
   // A device that does not exist.
   panel.setPort("/dev/visgrasp-no-such-tty");

@@ -338,21 +338,28 @@ TEST(LinkThread, TheLineKeepsItsTimingWhileTheCommandingThreadIsBlocked) {
   std::this_thread::sleep_for(std::chrono::milliseconds(600));
   sampling.store(false);
   sampler.join();
-  std::lock_guard lock(m);
-  EXPECT_EQ(applied, 1);
-  ASSERT_FALSE(stops.empty());
-  EXPECT_EQ(stops[0], StopReason::StopCommand);  // the host's idle stop, not the robot's watchdog
-  ASSERT_GE(arrivals.size(), 8u);
-  qint64 largest = 0;
-  for (std::size_t i = 1; i < arrivals.size(); ++i)
-    largest = std::max(largest, arrivals[i] - arrivals[i - 1]);
-  EXPECT_LT(largest, 100'000'000) << "largest gap " << largest / 1e6 << " ms";
-  QMetaObject::invokeMethod(
-      host, [host] { delete host; }, Qt::BlockingQueuedConnection);
-  QMetaObject::invokeMethod(
-      robot, [robot] { delete robot; }, Qt::BlockingQueuedConnection);
+  // Everything the robot saw, then the threads down, then the checks (an early return would
+  // leave them running; the endpoint's close reports its stop through the lambdas above).
+  std::vector<qint64> seen;
+  std::vector<StopReason> stopped;
+  int commands = 0;
+  {
+    std::lock_guard lock(m);
+    seen = arrivals;
+    stopped = stops;
+    commands = applied;
+  }
+  QMetaObject::invokeMethod(host, [host] { delete host; }, Qt::BlockingQueuedConnection);
+  QMetaObject::invokeMethod(robot, [robot] { delete robot; }, Qt::BlockingQueuedConnection);
   link_thread.quit();
   link_thread.wait();
   robot_thread.quit();
   robot_thread.wait();
+  EXPECT_EQ(commands, 1);
+  ASSERT_FALSE(stopped.empty());
+  EXPECT_EQ(stopped[0], StopReason::StopCommand);  // the host's idle stop, not the robot's watchdog
+  ASSERT_GE(seen.size(), 8u);
+  qint64 largest = 0;
+  for (std::size_t i = 1; i < seen.size(); ++i) largest = std::max(largest, seen[i] - seen[i - 1]);
+  EXPECT_LT(largest, 100'000'000) << "largest gap " << largest / 1e6 << " ms";
 }
