@@ -27,6 +27,10 @@ QJsonValue features(const vision::Features& f) {
   QJsonObject o{{"tl", point(f.tl)}, {"br", point(f.br)}};
   if (f.has_tr) o["tr"] = point(f.tr);
   if (f.has_bl) o["bl"] = point(f.bl);
+  QJsonObject raw{{"tl", point(f.raw_tl)}, {"br", point(f.raw_br)}};
+  if (f.has_tr) raw["tr"] = point(f.raw_tr);
+  if (f.has_bl) raw["bl"] = point(f.raw_bl);
+  o["raw"] = raw;  // the same corners in the image as given (before undistortion)
   o["id"] = f.id;
   o["depths_m"] = QJsonArray{f.depth_tl, f.depth_br};
   o["confidence"] = f.confidence;

@@ -4,7 +4,6 @@
 
 namespace visgrasp {
 
-
 // Defaults: a small lab robot (the thesis gives no dimensions; see docs/parameters.md).
 std::vector<ParamDef> robotParams() {
   return {
@@ -15,8 +14,8 @@ std::vector<ParamDef> robotParams() {
       angle("robot.theta_x", 0.0, -15, 15, "Camera mounting yaw error about its Y axis"),
       real("robot.shoulder_height", "m", 0.45, 0.05, 2.0, "Shoulder axis height above the floor",
            "cm", 100),
-      real("robot.wheel_base", "m", 0.40, 0.05, 2.0, "Distance between the two drive wheels",
-           "cm", 100),
+      real("robot.wheel_base", "m", 0.40, 0.05, 2.0, "Distance between the two drive wheels", "cm",
+           100),
       real("robot.wheel_radius", "m", 0.075, 0.01, 0.5, "Drive wheel radius", "cm", 100),
       angle("robot.theta1_min", -30, -90, 0, "Shoulder joint lower bound (thesis: -30 deg)"),
       angle("robot.theta1_max", 30, 0, 90, "Shoulder joint upper bound (thesis: +30 deg)"),
@@ -50,6 +49,12 @@ std::vector<ParamDef> cameraParams() {
       real("camera.cy", "px", 239.5, 0, 10000, "Principal point, row (from the top-left pixel)"),
       integer("camera.width", "px", 640, 16, 8192, "Image width"),
       integer("camera.height", "px", 480, 16, 8192, "Image height"),
+      // Lens distortion, OpenCV's model (0: a pinhole camera); optional in a camera file.
+      real("camera.k1", "", 0, -5, 5, "Radial distortion k1 (OpenCV model)"),
+      real("camera.k2", "", 0, -50, 50, "Radial distortion k2 (OpenCV model)"),
+      real("camera.p1", "", 0, -1, 1, "Tangential distortion p1 (OpenCV model)"),
+      real("camera.p2", "", 0, -1, 1, "Tangential distortion p2 (OpenCV model)"),
+      real("camera.k3", "", 0, -500, 500, "Radial distortion k3 (OpenCV model)"),
   };
 }
 

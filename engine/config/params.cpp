@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <cmath>
-#include <opencv2/core.hpp>
+#include <cstdio>
 #include <fstream>
+#include <opencv2/core.hpp>
 
 #include "config/param_tables.h"
 
@@ -186,9 +186,18 @@ bool startsWith(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;
 }
 
+// Keys a file may leave out even when their family is required: the lens distortion (absent:
+// a pinhole camera, as every camera file before the distortion model).
+bool isOptionalKey(const std::string& name) {
+  for (const char* k : {"camera.k1", "camera.k2", "camera.p1", "camera.p2", "camera.k3"})
+    if (name == k) return true;
+  return false;
+}
+
 }  // namespace
 
-void ParamSet::loadFile(const std::string& path, const std::vector<std::string>& required_prefixes) {
+void ParamSet::loadFile(const std::string& path,
+                        const std::vector<std::string>& required_prefixes) {
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_AUTO))
@@ -218,13 +227,35 @@ void ParamSet::loadFile(const std::string& path, const std::vector<std::string>&
       opencv_calibration = true;
     }
   }
+  // Their distortion_coefficients (k1 k2 p1 p2 [k3 ...]): OpenCV's lens model, up to k3 (the
+  // rational and thin-prism terms are not supported: refused unless zero).
   for (auto& [name, node] : leaves) {
-    if (name == "camera_matrix") continue;
+    if (!opencv_calibration || name != "distortion_coefficients") continue;
+    cv::Mat d;
+    node >> d;
+    if (d.total() < 4 || (d.rows != 1 && d.cols != 1))
+      throw ConfigError(path + ": distortion_coefficients must be a vector of 4 or more values");
+    d = d.reshape(1, 1);
+    d.convertTo(d, CV_64F);
+    for (int i = 5; i < d.cols; ++i)
+      if (d.at<double>(0, i) != 0)
+        throw ConfigError(path + ": distortion_coefficients: only k1 k2 p1 p2 k3 are supported");
+    const char* keys[5] = {"camera.k1", "camera.k2", "camera.p1", "camera.p2", "camera.k3"};
+    for (int i = 0; i < std::min(5, d.cols); ++i) {
+      next.set(keys[i], d.at<double>(0, i), path);
+      seen.push_back(keys[i]);
+    }
+  }
+  for (auto& [name, node] : leaves) {
+    if (name == "camera_matrix" || name == "distortion_coefficients") continue;
     if (opencv_calibration) {
       // Keys OpenCV's calibration writes that we do not use are accepted and ignored.
-      if (name == "image_width") name = "camera.width";
-      else if (name == "image_height") name = "camera.height";
-      else if (!startsWith(name, "camera.")) continue;
+      if (name == "image_width")
+        name = "camera.width";
+      else if (name == "image_height")
+        name = "camera.height";
+      else if (!startsWith(name, "camera."))
+        continue;
     }
     const ParamDef* def = findParam(name);
     if (!def) {
@@ -249,6 +280,7 @@ void ParamSet::loadFile(const std::string& path, const std::vector<std::string>&
     seen.push_back(name);
   }
   for (const auto& def : paramTable()) {
+    if (isOptionalKey(def.name)) continue;
     for (const auto& prefix : required_prefixes) {
       if (startsWith(def.name, prefix) &&
           std::find(seen.begin(), seen.end(), def.name) == seen.end())
@@ -284,9 +316,15 @@ void ParamSet::saveFile(const std::string& path, const std::vector<std::string>&
     const double v = values_.at(def.name);
     out << indent << parts.back() << ": ";
     switch (def.type) {
-      case ParamType::Choice: out << def.choices.at(size_t(v)); break;
-      case ParamType::Bool: out << (v != 0.0 ? "true" : "false"); break;
-      default: out << formatNumber(v); break;
+      case ParamType::Choice:
+        out << def.choices.at(size_t(v));
+        break;
+      case ParamType::Bool:
+        out << (v != 0.0 ? "true" : "false");
+        break;
+      default:
+        out << formatNumber(v);
+        break;
     }
     out << "\n";
   }

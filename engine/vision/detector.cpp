@@ -119,6 +119,8 @@ DetectorConfig DetectorConfig::fromParams(const ParamSet& p) {
       p.getChoice("vision.depth_model") == "thesis" ? DepthModel::Thesis : DepthModel::Cylinder;
   c.target_id = p.getInt("vision.target_id");
   c.camera = CameraModel::fromParams(p);
+  c.lens = {p.get("camera.k1"), p.get("camera.k2"), p.get("camera.p1"), p.get("camera.p2"),
+            p.get("camera.k3")};
   return c;
 }
 
@@ -160,6 +162,41 @@ bool calibrateFromView(const Features& far, const TargetSpec& spec, double axis_
   *lx = z * du / W;                     // (3.4)
   *ly = z * dv / spec.patternHeight();  // (3.5)
   return true;
+}
+
+cv::Point2d distortPoint(const CameraModel& cam, const Lens& lens, cv::Point2d ideal) {
+  const double x = (ideal.x - cam.cx) / cam.lx, y = (ideal.y - cam.cy) / cam.ly;
+  const double r2 = x * x + y * y;
+  const double radial = 1 + r2 * (lens.k1 + r2 * (lens.k2 + r2 * lens.k3));
+  const double xd = x * radial + 2 * lens.p1 * x * y + lens.p2 * (r2 + 2 * x * x);
+  const double yd = y * radial + lens.p1 * (r2 + 2 * y * y) + 2 * lens.p2 * x * y;
+  return {cam.cx + cam.lx * xd, cam.cy + cam.ly * yd};
+}
+
+cv::Point2d undistortPoint(const CameraModel& cam, const Lens& lens, cv::Point2d raw) {
+  if (lens.none()) return raw;
+  // Fixed-point iteration of the forward model (as cv::undistortPoints, but to convergence).
+  const double xd = (raw.x - cam.cx) / cam.lx, yd = (raw.y - cam.cy) / cam.ly;
+  double x = xd, y = yd;
+  for (int i = 0; i < 50; ++i) {
+    const double r2 = x * x + y * y;
+    const double radial = 1 + r2 * (lens.k1 + r2 * (lens.k2 + r2 * lens.k3));
+    const double dx = 2 * lens.p1 * x * y + lens.p2 * (r2 + 2 * x * x);
+    const double dy = lens.p1 * (r2 + 2 * y * y) + 2 * lens.p2 * x * y;
+    const double nx = (xd - dx) / radial, ny = (yd - dy) / radial;
+    const bool done = std::abs(nx - x) + std::abs(ny - y) < 1e-12;
+    x = nx, y = ny;
+    if (done) break;
+  }
+  return {cam.cx + cam.lx * x, cam.cy + cam.ly * y};
+}
+
+cv::Point2d Detector::ideal(cv::Point2d raw) const {
+  return undistortPoint(cam_, cfg_.lens, raw);
+}
+
+cv::Point2d Detector::rawOf(cv::Point2d ideal) const {
+  return cfg_.lens.none() ? ideal : distortPoint(cam_, cfg_.lens, ideal);
 }
 
 double Detector::threshAt(int x, int y) const {
@@ -459,6 +496,7 @@ struct Cluster {
   int left = -1, right = -1;
   int count = 0;
   int last_k = 0;
+  std::vector<int> members;  // indices of its hits, left to right
 };
 
 constexpr int kMaxGap = 4;  // scanned columns a cluster may skip (stripe edges, noise)
@@ -484,7 +522,7 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
       }
     }
     if (joined < 0) {
-      clusters.push_back(Cluster{h, h, -1, -1, 0, hit.k});
+      clusters.push_back(Cluster{h, h, -1, -1, 0, hit.k, {}});
       joined = static_cast<int>(clusters.size()) - 1;
       active.push_back(joined);
     }
@@ -494,6 +532,7 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
     c.last = h;
     c.last_k = hit.k;
     c.count++;
+    c.members.push_back(h);
     std::erase_if(active, [&](int a) { return clusters[a].last_k < hit.k - kMaxGap; });
   }
   return clusters;
@@ -549,9 +588,11 @@ bool fitCurve(const std::vector<std::array<double, 3>>& pts, bool three, double 
 
 }  // namespace
 
-void Detector::setFound(const Box& box, Features& f) {
+void Detector::setFound(const Box& box, Features& f) const {
   f.found = true;
   f.tl = box.tl, f.br = box.br, f.tr = box.tr, f.bl = box.bl;
+  f.raw_tl = rawOf(box.tl), f.raw_br = rawOf(box.br), f.raw_tr = rawOf(box.tr);
+  f.raw_bl = rawOf(box.bl);
   f.has_tr = box.has_tr, f.has_bl = box.has_bl;
 }
 
@@ -588,27 +629,35 @@ int Detector::refineBox(Box& box) const {
       const double outl = 0.5 * (p[best + 3 * dir] + p[best + 4 * dir]);
       if (std::abs(in - outl) < cfg_.min_contrast) continue;
       const double off = edgeOffset(p + best - dir, dir, in, outl);
-      const cv::Point2d q(best - dir + dir * off, y);
+      const cv::Point2d q = ideal({best - dir + dir * off, double(y)});
       (in < outl ? dark : light).push_back(q);
     }
     if (dark.size() >= 4) return fitLine(dark, a, b);
     dark.insert(dark.end(), light.begin(), light.end());
     return fitLine(dark, a, b);
   };
-  double aL = box.uL, bL = 0, aR = box.uR, bR = 0;
-  if (!silhouette(box.rowsL, box.uL, -1, &aL, &bL)) aL = box.uL, bL = 0;
-  if (!silhouette(box.rowsR, box.uR, +1, &aR, &bR)) aR = box.uR, bR = 0;
+  // The silhouette lines u = a + b v, in the ideal (undistorted) image, where the can's sides
+  // are straight; the measurements are taken in the raw image.
+  const double mid_v = 0.5 * (box.topL + box.botR);
+  const double uL0 = ideal({box.uL, mid_v}).x, uR0 = ideal({box.uR, mid_v}).x;
+  double aL = uL0, bL = 0, aR = uR0, bR = 0;
+  if (!silhouette(box.rowsL, box.uL, -1, &aL, &bL)) aL = uL0, bL = 0;
+  if (!silhouette(box.rowsR, box.uR, +1, &aR, &bR)) aR = uR0, bR = 0;
   // Horizontal edge near a side: tracked in every column from the seed (x0, v0) -- a point on
   // it -- inwards to 0.6 of the half width and outwards to the silhouette, predicting each
   // column's row from the last two (the edge steepens toward the silhouette, where the ellipse
   // touches it); in each column the edge lies between the black level (black_off rows from it)
   // and the white level (white_off rows); fitted with the ellipse
   // v = v_t + s sqrt(delta (2 half - delta)) (+ k delta for its tilt); v_t is the corner's row.
+  // The tracking runs in the raw image, the fit in the ideal one.
   auto edge = [&](int x0, double v0, bool top, int side, int black_off, int white_off, double* vt) {
-    const double uS = side < 0 ? aL + bL * v0 : aR + bR * v0;
-    const double half = 0.5 * ((aR + bR * v0) - (aL + bL * v0));
-    if (!(half > 2)) return false;
-    std::vector<std::array<double, 3>> pts;
+    const double vi = ideal({double(x0), v0}).y;  // the seed's row in the ideal image
+    const double uSi = side < 0 ? aL + bL * vi : aR + bR * vi;
+    const double halfi = 0.5 * ((aR + bR * vi) - (aL + bL * vi));
+    const double uS = rawOf({uSi, vi}).x;
+    const double half = 0.5 * (rawOf({aR + bR * vi, vi}).x - rawOf({aL + bL * vi, vi}).x);
+    if (!(half > 2) || !(halfi > 2)) return false;
+    std::vector<cv::Point2d> raw_pts;
     // The sub-pixel edge row in column x near the prediction vp (NaN if none).
     auto measure = [&](int x, double vp, double reach_px) {
       int best = -1;
@@ -649,11 +698,16 @@ int Detector::refineBox(Box& box) const {
         misses = 0;
         if (x != x0) slope = std::clamp(ve - v, -20.0, 20.0);
         v = ve;
-        if (delta >= 1.0)
-          pts.push_back({std::sqrt(std::max(0.0, delta * (2 * half - delta))), delta, ve});
+        if (delta >= 1.0) raw_pts.push_back({double(x), ve});
       }
     }
-    if (pts.size() < 3) return false;
+    if (raw_pts.size() < 3) return false;
+    std::vector<std::array<double, 3>> pts;
+    for (const cv::Point2d& q : raw_pts) {
+      const cv::Point2d p = ideal(q);
+      const double d = (p.x - uSi) * -side;
+      pts.push_back({std::sqrt(std::max(0.0, d * (2 * halfi - d))), d, p.y});
+    }
     double c[3];
     if (!fitCurve(pts, pts.size() >= 8, c)) return false;
     *vt = c[0];
@@ -856,11 +910,11 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
   Features f;
   // A corner that could not be refined keeps its template position (all four when none was).
   const int refined = cfg_.subpixel ? refineBox(box) : 0;
-  if (!(refined & 1)) box.tl = {double(tls[bi].x), double(tls[bi].y)};
-  if (!(refined & 2)) box.br = {double(brs[bj].x), double(brs[bj].y)};
+  if (!(refined & 1)) box.tl = ideal({double(tls[bi].x), double(tls[bi].y)});
+  if (!(refined & 2)) box.br = ideal({double(brs[bj].x), double(brs[bj].y)});
   if (!refined) {
-    box.tr = {double(brs[bj].x), double(Rt.edges[0])};
-    box.bl = {double(tls[bi].x), double(Lr.edges[5] - 1)};
+    box.tr = ideal({double(brs[bj].x), double(Rt.edges[0])});
+    box.bl = ideal({double(tls[bi].x), double(Lr.edges[5] - 1)});
     box.has_tr = box.has_bl = true;
   }
   setFound(box, f);
@@ -912,13 +966,49 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     reach(Stage::Corners);
     out.candidates.push_back({Candidate::NearTopLeft, {double(uL), double(vT)}, -1});
     out.candidates.push_back({Candidate::NearBottomRight, {double(uR), double(vB)}, -1});
-    // Three horizontal codes (up, centre, down) between the corners (3.3.2 step 1).
+    // Three codes (up, centre, down) between the corners (3.3.2 step 1), each along the bar's
+    // curved rows: at a fixed fraction of the bar's height in every column, from the column
+    // hits' own top and bottom (interpolated between scanned columns; up close the bar's edges
+    // curve by more than a short bar's margin, and a straight row then leaves the stripes).
+    // The fractions lie inside the stripes of every family member (their margins at most
+    // 30 % of V3).
     std::vector<Run> codes[3];
-    const double fr[3] = {0.35, 0.5, 0.65};
+    const double fr[3] = {0.4, 0.5, 0.6};
     const int trim = std::max(1, w / 10);
+    rowTop_.assign(w, vT);
+    rowBot_.assign(w, vB);
+    {
+      int prev = -1;  // last column (offset from uL) with both edges seen
+      for (int q : cl.members) {
+        const ColumnHit& c = hits[q];
+        const int i = c.x - uL;
+        if (c.cut_top || c.cut_bottom || i < 0 || i >= w) continue;
+        rowTop_[i] = c.edges[0];
+        rowBot_[i] = c.edges[1] - 1;
+        if (prev < 0)
+          for (int j = 0; j < i; ++j) rowTop_[j] = rowTop_[i], rowBot_[j] = rowBot_[i];
+        else
+          for (int j = prev + 1; j < i; ++j) {
+            const double a = double(j - prev) / (i - prev);
+            rowTop_[j] =
+                static_cast<int>(std::lround(rowTop_[prev] + a * (rowTop_[i] - rowTop_[prev])));
+            rowBot_[j] =
+                static_cast<int>(std::lround(rowBot_[prev] + a * (rowBot_[i] - rowBot_[prev])));
+          }
+        prev = i;
+      }
+      for (int j = std::max(0, prev + 1); prev >= 0 && j < w; ++j)
+        rowTop_[j] = rowTop_[prev], rowBot_[j] = rowBot_[prev];
+    }
     for (int c = 0; c < 3; ++c) {
-      const int y = vT + static_cast<int>(std::lround(fr[c] * (h - 1)));
-      runLengths(bin_.ptr<unsigned char>(y) + uL, w, 1, uL, runs_);
+      samples_.resize(w);
+      for (int i = 0; i < w; ++i) {
+        const int y = std::clamp(
+            static_cast<int>(std::lround(rowTop_[i] + fr[c] * (rowBot_[i] - rowTop_[i]))), 0,
+            H - 1);
+        samples_[i] = bin_.at<unsigned char>(y, uL + i);
+      }
+      runLengths(samples_.data(), w, 1, uL, runs_);
       codes[c] = stripeRuns(runs_, uL + trim, uR - trim);
     }
     const double tol = std::max(2.0, cfg_.near_code_tolerance * w);
@@ -927,9 +1017,13 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
       continue;
     reach(Stage::Codes);
     // Stripe count -> ID; the stripes must be regular.
+    // (Positions along the centre row, in the ideal image: the angles are a pinhole's.)
+    const double yc = vT + std::lround(0.5 * (h - 1));
+    auto idealU = [&](double u) { return ideal({u, yc}).x; };
     std::vector<double> centres;
-    for (const Run& s : codes[1]) centres.push_back(s.start + 0.5 * (s.length - 1));
-    const double n_est = estimateStripeCount(centres, uL - 0.5, uR + 0.5, cam_.lx, cam_.cx);
+    for (const Run& s : codes[1]) centres.push_back(idealU(s.start + 0.5 * (s.length - 1)));
+    const double n_est =
+        estimateStripeCount(centres, idealU(uL - 0.5), idealU(uR + 0.5), cam_.lx, cam_.cx);
     int fi = -1;
     double nerr = cfg_.stripe_count_tolerance;
     for (int i = 0; i < static_cast<int>(fam.targets.size()); ++i) {
@@ -1026,10 +1120,10 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   const cv::Point2d tl0 = box.tl, br0 = box.br, tr0 = box.tr, bl0 = box.bl;
   // A corner that could not be refined keeps its template position (all four when none was).
   const int refined = cfg_.subpixel ? refineBox(box) : 0;
-  if (!(refined & 1)) box.tl = tl0;
-  if (!(refined & 2)) box.br = br0;
+  if (!(refined & 1)) box.tl = ideal(tl0);
+  if (!(refined & 2)) box.br = ideal(br0);
   if (!refined) {
-    box.tr = tr0, box.bl = bl0;
+    box.tr = ideal(tr0), box.bl = ideal(bl0);
     box.has_tr = box.has_bl = true;
   }
   Features f;
@@ -1042,7 +1136,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
 
 void Detector::toInput(Features& f) const {
   if (!f.found) return;
-  for (cv::Point2d* p : {&f.tl, &f.br, &f.tr, &f.bl}) {
+  for (cv::Point2d* p : {&f.tl, &f.br, &f.tr, &f.bl, &f.raw_tl, &f.raw_br, &f.raw_tr, &f.raw_bl}) {
     p->x = (p->x + 0.5) * scale_ - 0.5;
     p->y = (p->y + 0.5) * scale_ - 0.5;
   }

@@ -19,6 +19,12 @@ enum class Mode { Full, Thesis };            // 640x480 as given, or the thesis'
 enum class Threshold { Adaptive, Global };   // tile min/max threshold, or one Otsu threshold
 enum class DepthModel { Cylinder, Thesis };  // exact silhouette geometry, or x' = x d / d' (3.2)
 
+// Lens distortion, OpenCV's model (camera.k1 k2 p1 p2 k3); all zero: a pinhole camera.
+struct Lens {
+  double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
+  bool none() const { return k1 == 0 && k2 == 0 && p1 == 0 && p2 == 0 && k3 == 0; }
+};
+
 // Every threshold of the detector (declared in vision_params.cpp as "vision.*").
 struct DetectorConfig {
   Mode mode = Mode::Full;
@@ -48,16 +54,20 @@ struct DetectorConfig {
   int target_id = -1;  // the ID to servo to; -1 accepts any ID of the family
   TargetFamily family = defaultTargetFamily();
   CameraModel camera;  // lx, cx for depth and the near ID; at the input resolution
+  Lens lens;           // the camera's lens distortion (camera.k1 ...)
 
   // Reads the "vision.*" parameters and the camera model from a ParamSet.
   static DetectorConfig fromParams(const ParamSet& p);
 };
 
 // Four corners of a box on the cylinder (pixel coordinates of the input image, origin at the
-// top-left pixel's centre) and their depths (camera z, m).
+// top-left pixel's centre) and their depths (camera z, m). tl, br, tr, bl are undistorted
+// (pinhole) pixels, what the control law uses; raw_* are the same corners in the image as given
+// (equal to them without lens distortion).
 struct Features {
   bool found = false;
   cv::Point2d tl, br, tr, bl;
+  cv::Point2d raw_tl, raw_br, raw_tr, raw_bl;
   bool has_tr = false, has_bl = false;
   int id = -1;                        // target ID
   double depth_tl = 0, depth_br = 0;  // per-point depth, m (top row, bottom row)
@@ -136,7 +146,7 @@ class Detector {
     std::vector<int> rowsL, rowsR;                  // rows where the silhouettes can be measured
     // Rows from the top (bottom) edge where the same column shows the black and the white level.
     int top_black = 1, top_white = -2, bot_black = -2, bot_white = 1;
-    cv::Point2d tl, tr, bl, br;
+    cv::Point2d tl, tr, bl, br;  // ideal (undistorted) once refined
     bool has_tr = false, has_bl = false;
   };
   void binarise(const cv::Mat& g);
@@ -146,8 +156,11 @@ class Detector {
   // Refines the box's corners; returns which of tl (bit 0) and br (bit 1) it could place (the
   // others keep the silhouette line at their approximate row).
   int refineBox(Box& box) const;
-  // f found, with the box's corners.
-  static void setFound(const Box& box, Features& f);
+  // f found, with the box's corners (ideal) and their raw positions.
+  void setFound(const Box& box, Features& f) const;
+  // A point of the processed image (raw) in the ideal pinhole image, and back.
+  cv::Point2d ideal(cv::Point2d raw) const;
+  cv::Point2d rawOf(cv::Point2d ideal) const;
   // The silhouette at column x0 (dir -1 left, +1 right) is one straight side; the middle band
   // is read at mid_margin of its height (its solid margin, clear of the stripes).
   bool straightSide(const int* edges, int nbands, int x0, int dir, double mid_margin) const;
@@ -168,7 +181,14 @@ class Detector {
   std::vector<std::array<double, 6>> code_expect_;  // per family member: far code ratios
   std::vector<unsigned char> cmin_, cmax_, trow_;
   std::vector<ColumnHit> far_hits_, near_hits_;
+  std::vector<int> rowTop_, rowBot_;    // near: the bar's top and bottom row per column
+  std::vector<unsigned char> samples_;  // near: one code's binary samples
 };
+
+// OpenCV's lens model on pixel coordinates (origin at the top-left pixel's centre): the raw
+// image position of an ideal (pinhole) one, and the inverse (iterated to convergence).
+cv::Point2d distortPoint(const CameraModel& cam, const Lens& lens, cv::Point2d ideal);
+cv::Point2d undistortPoint(const CameraModel& cam, const Lens& lens, cv::Point2d raw);
 
 // Convenience: one-shot detection with a temporary Detector.
 Detection detect(const cv::Mat& grey8, const DetectorConfig& config);

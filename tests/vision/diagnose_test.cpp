@@ -118,9 +118,12 @@ TEST(DISABLED_Diagnose, Files) {
     cv::Mat g = cv::imread(f, cv::IMREAD_GRAYSCALE);
     if (g.cols > 640) cv::resize(g, g, cv::Size(640, 640 * g.rows / g.cols), 0, 0, cv::INTER_AREA);
     const vision::Detection d = det.detect(g);
-    std::printf("%s: far %d (%.1f,%.1f)-(%.1f,%.1f) near %d (%.1f,%.1f)-(%.1f,%.1f) id %d\n",
-                f.c_str(), d.far.found, d.far.tl.x, d.far.tl.y, d.far.br.x, d.far.br.y,
-                d.near.found, d.near.tl.x, d.near.tl.y, d.near.br.x, d.near.br.y, d.id);
+    std::printf(
+        "%s: far %d (%.1f,%.1f)-(%.1f,%.1f) stage %d near %d (%.1f,%.1f)-(%.1f,%.1f) stage %d "
+        "id %d\n",
+        f.c_str(), d.far.found, d.far.tl.x, d.far.tl.y, d.far.br.x, d.far.br.y,
+        static_cast<int>(d.far_stage), d.near.found, d.near.tl.x, d.near.tl.y, d.near.br.x,
+        d.near.br.y, static_cast<int>(d.near_stage), d.id);
     if (const char* dir = std::getenv("VISDIAG_DIR")) {
       cv::Mat c, b;
       cv::cvtColor(g, c, cv::COLOR_GRAY2BGR);
