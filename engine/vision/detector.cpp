@@ -214,6 +214,20 @@ void Detector::binarise(const cv::Mat& g) {
     thr_.at<short>(0, 0) = static_cast<short>(t);
     return;
   }
+  // The contrast a tile neighbourhood needs to count as an edge: vision.min_contrast, or 8 x
+  // the image's noise when that is more (with 4-6 grey levels of noise, flat black between two
+  // stripes spans min_contrast and binarised into speckles). Noise: from the median absolute
+  // difference of neighbouring pixels (every 4th row), robust to the edges.
+  int hist[256] = {};
+  int samples = 0;
+  for (int y = 0; y < H; y += 4) {
+    const unsigned char* p = g.ptr<unsigned char>(y);
+    for (int x = 0; x + 1 < W; ++x) ++hist[std::abs(p[x + 1] - p[x])];
+    samples += W - 1;
+  }
+  int med = 0;
+  for (int acc = 0; med < 255 && (acc += hist[med]) * 2 < samples;) ++med;
+  const int min_contrast = std::max(cfg_.min_contrast, 8 * med);
   const int T = tile_;
   const int tw = (W + T - 1) / T, th = (H + T - 1) / T;
   tmin_.create(th, tw, CV_8UC1);
@@ -274,8 +288,7 @@ void Detector::binarise(const cv::Mat& g) {
       short t = -1;
       for (int lv = 0; lv < 3 && t < 0; ++lv) {
         const int a = lo[lv][tx], b = hi[lv][tx];
-        if (b - a >= cfg_.min_contrast && a * 256 <= ratio256 * b)
-          t = static_cast<short>((a + b) / 2);
+        if (b - a >= min_contrast && a * 256 <= ratio256 * b) t = static_cast<short>((a + b) / 2);
       }
       row[tx] = t;
       valid += t >= 0;
@@ -318,7 +331,7 @@ void Detector::binarise(const cv::Mat& g) {
       unsigned char v = static_cast<unsigned char>(std::clamp<int>(t[tx], 0, 255));
       // A tile without an edge of its own is one colour (no noise speckle where a flat
       // background lies at the neighbourhood's threshold).
-      if (mx0[tx] - mn0[tx] < cfg_.min_contrast) v = (mn0[tx] + mx0[tx]) / 2 > t[tx] ? 0 : 255;
+      if (mx0[tx] - mn0[tx] < min_contrast) v = (mn0[tx] + mx0[tx]) / 2 > t[tx] ? 0 : 255;
       std::fill(trow.begin() + tx * T, trow.begin() + std::min(W, tx * T + T), v);
     }
     for (int y = ty * T; y < std::min(H, ty * T + T); ++y) {
@@ -480,6 +493,7 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         h.error = err;
         h.cut_top = top_cut;
         h.cut_bottom = bottom_cut;
+        h.solid_mid = span == 5;
         far_hits.push_back(h);
       }
     }
@@ -747,12 +761,18 @@ bool Detector::aspectPossible(const int* edges_l, int xl, const int* edges_r, in
 
 bool Detector::straightSide(const int* edges, int nbands, int x0, int dir,
                             double mid_margin) const {
-  // Each band ends at the silhouette (all at one column, the can's side is a vertical line) or
-  // goes on past it (when the background has the band's grey level); at least two must end.
-  // Read on the grey image: a background that binarises like the band still differs in grey.
+  // Each band ends at the silhouette (the can's side is a straight line, slanted by the camera's
+  // roll and pitch) or goes on past it (when the background has the band's grey level); at
+  // least two must end on one line. Read on the grey image: a background that binarises like
+  // the band still differs in grey.
   const cv::Mat& g = grey_;
-  const int W = g.cols, reach = std::max(1, cfg_.scan_step) + 4;
+  const int W = g.cols;
   if (x0 - dir < 0 || x0 - dir >= W) return false;
+  const double height = edges[nbands] - edges[0];
+  // How far out a band's end is looked for: a step and 4 px, and 12 % of the height more (a
+  // slanted side puts some bands' ends past the outermost column that reads every band, and
+  // on a shaded limb that column can stop short).
+  const int reach = std::max(1, cfg_.scan_step) + 4 + static_cast<int>(std::lround(0.12 * height));
   // Each band is read in its middle row, but the middle band (V3, striped) in its top margin.
   // (A band whose row is off the image -- an end inferred past the border -- fails the side.)
   int rows[8];
@@ -772,22 +792,31 @@ bool Detector::straightSide(const int* edges, int nbands, int x0, int dir,
   }
   const double contrast = white / (nbands / 2) - black / (nbands - nbands / 2);
   if (!(contrast >= cfg_.min_contrast)) return false;
-  double lo = 1e9, hi = -1e9;
-  int ended = 0;
+  int n = 0, er[8], ex[8];  // the bands that end: row, column
   for (int b = 0; b < nbands; ++b) {
     const unsigned char* row = g.ptr<unsigned char>(rows[b]);
     for (int s = 1; s <= reach; ++s) {
       const int x = x0 + dir * s;
       if (x < 0 || x >= W) break;
       if (std::abs(row[x] - level[b]) > cfg_.side_step * contrast) {
-        lo = std::min(lo, double(x)), hi = std::max(hi, double(x));
-        ++ended;
+        er[n] = rows[b], ex[n++] = x;
         break;
       }
     }
   }
-  const double height = edges[nbands] - edges[0];
-  return ended >= 2 && hi - lo <= 2 + 0.08 * height;
+  // The line through two ends (slope at most 0.15) that the most ends fit; one end may be off
+  // it (a background edge a band ran on into).
+  const double tol = 2 + 0.02 * height;
+  int best = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double slope = double(ex[j] - ex[i]) / (er[j] - er[i]);
+      if (!(std::abs(slope) <= 0.15)) continue;
+      int fit = 0;
+      for (int k = 0; k < n; ++k) fit += std::abs(ex[i] + slope * (er[k] - er[i]) - ex[k]) <= tol;
+      best = std::max(best, fit);
+    }
+  return best >= 2 && best >= n - 1;
 }
 
 void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
@@ -809,6 +838,12 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     const ColumnHit& R = hits[cl.right];
     const int fam = L.family_index;
     if (cl.count * 2 < (R.k - L.k + 1)) continue;  // most columns across the can read the code
+    // V3 is black between its stripes (65 % of their period): some columns read it solid. (Bands
+    // that look like V1..V5 with V3 split by a full-width white band read as striped in every
+    // column.)
+    int solid = 0;
+    for (int q : cl.members) solid += hits[q].solid_mid;
+    if (solid * 5 < cl.count) continue;
     if (!aspectPossible(L.edges, L.x, R.edges, R.x, 5, cfg_.family.targets[fam].aspect(),
                         cfg_.aspect_tolerance))
       continue;

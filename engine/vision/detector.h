@@ -135,6 +135,7 @@ class Detector {
     int family_index = -1;
     double error = 0;
     bool cut_top = false, cut_bottom = false;  // runs off the image there (edge inferred)
+    bool solid_mid = false;  // far: V3 read as one black run (between two stripes)
     int top() const { return edges[0]; }
   };
 
