@@ -124,6 +124,9 @@ TEST(DISABLED_Diagnose, Files) {
         f.c_str(), d.far.found, d.far.tl.x, d.far.tl.y, d.far.br.x, d.far.br.y,
         static_cast<int>(d.far_stage), d.near.found, d.near.tl.x, d.near.tl.y, d.near.br.x,
         d.near.br.y, static_cast<int>(d.near_stage), d.id);
+    for (const vision::Candidate& c : d.candidates)
+      std::printf("  candidate kind %d (%.0f,%.0f) id %d\n", static_cast<int>(c.kind), c.p.x, c.p.y,
+                  c.id);
     if (const char* dir = std::getenv("VISDIAG_DIR")) {
       cv::Mat c, b;
       cv::cvtColor(g, c, cv::COLOR_GRAY2BGR);

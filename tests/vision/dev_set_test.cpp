@@ -1,0 +1,199 @@
+// The detector on images from outside the project: a committed subset (tests/data/vision_dev) of
+// an independent renderer's set (POV-Ray: real photographs as floor and wall, a shaded print on
+// an aluminium can, noise, JPEG, blur, uneven light, highlights, lens distortion k1 = -0.2) scored
+// against its ground truth as docs/vision.md describes, and real photos without the target
+// (tests/data/real_negatives, from Debian's visp-images-data).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "config/params.h"
+#include "vision/detector.h"
+
+namespace visgrasp {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kDev = fs::path(VISGRASP_TEST_DATA_DIR) / "vision_dev";
+
+vision::DetectorConfig configFor(const std::string& camera_file) {
+  ParamSet p;
+  p.loadFile((kDev / camera_file).string(), {"camera."});
+  return vision::DetectorConfig::fromParams(p);
+}
+
+cv::Point2d point(const cv::FileNode& n) {
+  return {static_cast<double>(n[0]), static_cast<double>(n[1])};
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(std::lround(q * (v.size() - 1)))];
+}
+
+// The figures reached on the subset (docs/vision.md), with a tolerance: one image fewer, errors
+// 25 % higher.
+constexpr int kFarDetected = 15, kNearDetected = 5;
+constexpr double kMedianError = 1.6, kP90Error = 8.7;
+
+struct Score {
+  int n = 0, detected = 0;
+  std::vector<double> err;  // TL and BR of the detected boxes, px
+};
+
+TEST(DevSet, DetectsTheTargetAgainstGroundTruth) {
+  cv::FileStorage fs((kDev / "truth.json").string(), cv::FileStorage::READ);
+  ASSERT_TRUE(fs.isOpened());
+  std::map<std::string, vision::Detector> detectors;
+  Score far, near, raw;
+  int wrong_id = 0, negatives = 0, false_pos = 0, off_can = 0;
+  for (const cv::FileNode& r : fs["images"]) {
+    const std::string file = r["file"], kind = r["kind"], camera = r["camera_file"];
+    const int tid = r["tid"];
+    if (!detectors.count(camera)) detectors.emplace(camera, vision::Detector(configFor(camera)));
+    const cv::Mat g = cv::imread((kDev / file).string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(g.empty()) << file;
+    const vision::Detection d = detectors.at(camera).detect(g);
+    if (static_cast<int>(r["positive"]) == 0) {
+      ++negatives;
+      false_pos += d.far.found || d.near.found;
+      continue;
+    }
+    for (const vision::Features* f : {&d.far, &d.near}) wrong_id += f->found && f->id != tid;
+    // On the can: the midpoint of TL and BR inside the true far corners' bounding box, grown by
+    // 10 % of its height (as the outside set's scorer).
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (const char* c : {"tl", "tr", "bl", "br"}) {
+      const cv::Point2d p = point(r["far"][c]["px"]);
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+      y1 = std::max(y1, p.y);
+    }
+    const double grow = 0.1 * (y1 - y0);
+    auto onCan = [&](const vision::Features& f) {
+      const cv::Point2d m = 0.5 * (f.raw_tl + f.raw_br);
+      return m.x >= x0 - grow && m.x <= x1 + grow && m.y >= y0 - grow && m.y <= y1 + grow;
+    };
+    for (const vision::Features* f : {&d.far, &d.near}) off_can += f->found && !onCan(*f);
+    const vision::Features& f = kind == "far" ? d.far : d.near;
+    Score& s = kind == "far" ? far : near;
+    ++s.n;
+    if (!f.found || f.id != tid || !onCan(f)) {
+      std::printf("  missed: %s\n", file.c_str());
+      continue;
+    }
+    ++s.detected;
+    // The reported corners are undistorted pinhole pixels (truth "ideal"), the raw ones where
+    // they are in the image (truth "px"); both are the same without lens distortion.
+    const cv::FileNode t = r[kind];
+    s.err.push_back(cv::norm(f.tl - point(t["tl"]["ideal"])));
+    s.err.push_back(cv::norm(f.br - point(t["br"]["ideal"])));
+    raw.err.push_back(cv::norm(f.raw_tl - point(t["tl"]["px"])));
+    raw.err.push_back(cv::norm(f.raw_br - point(t["br"]["px"])));
+  }
+  std::vector<double> all = far.err;
+  all.insert(all.end(), near.err.begin(), near.err.end());
+  std::printf(
+      "outside set subset: far %d/%d, near %d/%d, corner error median %.2f px p90 %.2f px "
+      "(raw median %.2f px p90 %.2f px), wrong IDs %d, off-can boxes %d, "
+      "false positives %d/%d\n",
+      far.detected, far.n, near.detected, near.n, quantile(all, 0.5), quantile(all, 0.9),
+      quantile(raw.err, 0.5), quantile(raw.err, 0.9), wrong_id, off_can, false_pos, negatives);
+  ASSERT_GE(far.n, 15);
+  ASSERT_GE(near.n, 10);
+  ASSERT_GE(negatives, 4);
+  EXPECT_GE(far.detected, kFarDetected);
+  EXPECT_GE(near.detected, kNearDetected);
+  EXPECT_LE(quantile(all, 0.5), kMedianError);
+  EXPECT_LE(quantile(all, 0.9), kP90Error);
+  EXPECT_EQ(wrong_id, 0);
+  EXPECT_EQ(off_can, 0);
+  EXPECT_EQ(false_pos, 0);
+}
+
+// An OpenCV calibration file's distortion_coefficients reach the detector: on the set's lens
+// distortion images (k1 = -0.2) the reported corners are the undistorted (pinhole) ones and the
+// raw ones where the corners are in the image; without the coefficients the reported corners
+// are the raw ones, off the pinhole truth by the distortion.
+TEST(DevSet, LensDistortionFromAnOpenCVCalibrationFile) {
+  const vision::DetectorConfig with = configFor("camera_dist_opencv.yaml");
+  EXPECT_DOUBLE_EQ(with.lens.k1, -0.2);
+  EXPECT_TRUE(configFor("camera.yaml").lens.none());
+  vision::Detector lens(with), pinhole(configFor("camera.yaml"));
+  cv::FileStorage fs((kDev / "truth.json").string(), cv::FileStorage::READ);
+  std::vector<double> err_lens, err_raw, err_pinhole;
+  double moved = 0;  // the largest change of a reported corner that the coefficients make
+  for (const cv::FileNode& r : fs["images"]) {
+    if (static_cast<std::string>(r["condition"]) != "distortion") continue;
+    const std::string kind = r["kind"];
+    const cv::Mat g =
+        cv::imread((kDev / static_cast<std::string>(r["file"])).string(), cv::IMREAD_GRAYSCALE);
+    const vision::Detection a = lens.detect(g), b = pinhole.detect(g);
+    const vision::Features& fa = kind == "far" ? a.far : a.near;
+    const vision::Features& fb = kind == "far" ? b.far : b.near;
+    const cv::FileNode t = r[kind];
+    ASSERT_TRUE(fa.found) << static_cast<std::string>(r["file"]);
+    err_lens.push_back(cv::norm(fa.tl - point(t["tl"]["ideal"])));
+    err_lens.push_back(cv::norm(fa.br - point(t["br"]["ideal"])));
+    err_raw.push_back(cv::norm(fa.raw_tl - point(t["tl"]["px"])));
+    err_raw.push_back(cv::norm(fa.raw_br - point(t["br"]["px"])));
+    if (fb.found) {
+      EXPECT_EQ(fb.tl, fb.raw_tl);
+      moved = std::max({moved, cv::norm(fa.tl - fb.tl), cv::norm(fa.br - fb.br)});
+      err_pinhole.push_back(cv::norm(fb.tl - point(t["tl"]["ideal"])));
+      err_pinhole.push_back(cv::norm(fb.br - point(t["br"]["ideal"])));
+    }
+  }
+  ASSERT_GE(err_lens.size(), 4u);
+  std::printf(
+      "distortion images: undistorted corners median %.2f px max %.2f px, raw median %.2f "
+      "px; without the coefficients median %.2f px; corners moved up to %.1f px\n",
+      quantile(err_lens, 0.5), quantile(err_lens, 1), quantile(err_raw, 0.5),
+      quantile(err_pinhole, 0.5), moved);
+  // (The subset's figures, 0.36 px and 1.3 px, with a tolerance.)
+  EXPECT_LE(quantile(err_lens, 0.5), 0.45);
+  EXPECT_LE(quantile(err_lens, 1), 1.6);
+  EXPECT_LE(quantile(err_raw, 0.5), 0.45);
+  EXPECT_LT(quantile(err_lens, 0.5), quantile(err_pinhole, 0.5));
+  EXPECT_GT(moved, 1.0);
+}
+
+// A camera file with a key that is not declared is refused, distortion or not.
+TEST(DevSet, CameraFileWithAnUnknownKeyIsRefused) {
+  const fs::path f = fs::temp_directory_path() / "visgrasp_camera_unknown_key.yaml";
+  {
+    std::FILE* o = std::fopen(f.string().c_str(), "w");
+    std::fputs(
+        "%YAML:1.0\n---\ncamera:\n  lx: 580\n  ly: 596\n  cx: 319.5\n  cy: 239.5\n"
+        "  width: 640\n  height: 480\n  k1: -0.2\n  k4: 0.1\n",
+        o);
+    std::fclose(o);
+  }
+  ParamSet p;
+  EXPECT_THROW(p.loadFile(f.string(), {"camera."}), ConfigError);
+  fs::remove(f);
+}
+
+// Real photos without the target (a few of Debian's visp-images-data: an AprilTag, a calibration
+// grid, a textured scene, a painting): no detection.
+TEST(DevSet, NoDetectionOnRealPhotos) {
+  const fs::path dir = fs::path(VISGRASP_TEST_DATA_DIR) / "real_negatives";
+  vision::Detector det;
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const cv::Mat g = cv::imread(e.path().string(), cv::IMREAD_GRAYSCALE);
+    if (g.empty()) continue;
+    ++n;
+    const vision::Detection d = det.detect(g);
+    EXPECT_FALSE(d.far.found || d.near.found) << e.path();
+  }
+  EXPECT_GE(n, 4);
+}
+
+}  // namespace
+}  // namespace visgrasp
