@@ -267,8 +267,11 @@ void Detector::binarise(const cv::Mat& g) {
     }
   }
   // Threshold per tile = (min + max) / 2 over the smallest neighbourhood (3x3, 7x7, 15x15
-  // tiles) that holds both a real black and a real white (min <= ratio * max): shading that
-  // varies across a wide white band then does not split it.
+  // tiles) that holds both a real black and a real white (min <= ratio * max, and twice the
+  // contrast a tile needs for an edge of its own): shading that varies across a wide white band
+  // then does not split it, and the noise of a wide black area (the gap between two stripes up
+  // close, where the sRGB curve amplifies the noise of the darks) does not set a threshold
+  // inside the black that turns its flat tiles white.
   cv::Mat* mn = lvl_min_;
   cv::Mat* mx = lvl_max_;
   cv::erode(tmin_, mn[0], cv::Mat());
@@ -288,7 +291,8 @@ void Detector::binarise(const cv::Mat& g) {
       short t = -1;
       for (int lv = 0; lv < 3 && t < 0; ++lv) {
         const int a = lo[lv][tx], b = hi[lv][tx];
-        if (b - a >= min_contrast && a * 256 <= ratio256 * b) t = static_cast<short>((a + b) / 2);
+        if (b - a >= 2 * min_contrast && a * 256 <= ratio256 * b)
+          t = static_cast<short>((a + b) / 2);
       }
       row[tx] = t;
       valid += t >= 0;
