@@ -20,4 +20,6 @@ if(TARGET vision_bench)
   find_package(OpenCV 4 REQUIRED COMPONENTS aruco)
   target_include_directories(vision_bench SYSTEM PRIVATE ${APRILTAG_INCLUDE_DIR})
   target_link_libraries(vision_bench PRIVATE ${APRILTAG_LIBRARY} opencv_aruco)
+  target_compile_definitions(vision_bench PRIVATE
+    VISGRASP_DEV_IMAGES="${PROJECT_SOURCE_DIR}/tests/data/vision_dev/img")
 endif()

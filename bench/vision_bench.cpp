@@ -4,7 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
 #include <opencv2/aruco.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
@@ -53,6 +57,36 @@ void BM_VisgraspDetector(benchmark::State& state) {
   state.counters["found"] = found;
 }
 BENCHMARK(BM_VisgraspDetector)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+// The committed images of the outside set (an independent renderer's frames, tests/data/
+// vision_dev/img: every condition and distance, the negatives too), one frame per iteration in
+// turn; the median and 99th percentile of the per-frame times are the counters.
+void BM_VisgraspDetectorOutsideSet(benchmark::State& state) {
+  static const std::vector<cv::Mat> frames = [] {
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(VISGRASP_DEV_IMAGES))
+      files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    std::vector<cv::Mat> out;
+    for (const auto& f : files) out.push_back(cv::imread(f.string(), cv::IMREAD_GRAYSCALE));
+    return out;
+  }();
+  if (frames.empty()) return state.SkipWithError("no images in " VISGRASP_DEV_IMAGES);
+  vision::Detector det;
+  std::vector<double> us;
+  size_t i = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(det.detect(frames[i++ % frames.size()]));
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(us.begin(), us.end());
+  state.counters["frames"] = static_cast<double>(frames.size());
+  state.counters["median_us"] = us[us.size() / 2];
+  state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+}
+BENCHMARK(BM_VisgraspDetectorOutsideSet)->Unit(benchmark::kMicrosecond);
 
 void BM_VisgraspDetectorThesisMode(benchmark::State& state) {
   const cv::Mat& img = frame(static_cast<int>(state.range(0)));
