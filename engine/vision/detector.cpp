@@ -1013,7 +1013,9 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     // 30 % of V3).
     std::vector<Run> codes[3];
     const double fr[3] = {0.4, 0.5, 0.6};
-    const int trim = std::max(1, w / 10);
+    // (Trimmed by w/25 at each end: the limb's mixed pixels; a stripe touching the trimmed span
+    // is dropped. A tenth dropped the outer stripes of an 8-stripe can up close, leaving one.)
+    const int trim = std::max(1, w / 25);
     rowTop_.assign(w, vT);
     rowBot_.assign(w, vB);
     {
