@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli_fixture.h"
@@ -55,6 +56,29 @@ TEST(DetectCli, OneJsonObjectPerFrameWithTheContractFields) {
   EXPECT_TRUE(o.contains("near"));
   EXPECT_GT(o["time_us"].toDouble(), 0.0);
   EXPECT_EQ(QJsonDocument::fromJson(lines[1]).object()["frame"].toInt(), 1);
+}
+
+// An OpenCV calibration file's distortion coefficients change the output: on a lens distortion
+// image of the outside set the corners (tl, br: undistorted) move, and "raw" keeps where they
+// are in the image (equal to tl, br without the coefficients).
+TEST(DetectCli, DistortionCoefficientsOfAnOpenCVFileReachTheCorners) {
+  const QString data = QString(VISGRASP_TEST_DATA_DIR) + "/vision_dev/";
+  const QString image = data + "img/far_dist_b2_d00__distortion.png";
+  auto far = [&](const QString& camera) {
+    const auto r = test::runCli({"detect", "--camera", data + camera, image});
+    EXPECT_EQ(r.exit_code, 0) << r.err.toStdString();
+    return QJsonDocument::fromJson(r.out.trimmed()).object()["far"].toObject();
+  };
+  const QJsonObject lens = far("camera_dist_opencv.yaml"), pinhole = far("camera.yaml");
+  ASSERT_TRUE(lens.contains("raw"));
+  ASSERT_TRUE(pinhole.contains("raw"));
+  EXPECT_EQ(pinhole["tl"], pinhole["raw"].toObject()["tl"]);
+  const QJsonArray tl = lens["tl"].toArray(), raw = lens["raw"].toObject()["tl"].toArray();
+  const QJsonArray tl0 = pinhole["tl"].toArray();
+  EXPECT_GT(std::hypot(tl[0].toDouble() - raw[0].toDouble(), tl[1].toDouble() - raw[1].toDouble()),
+            0.5);
+  EXPECT_NEAR(raw[0].toDouble(), tl0[0].toDouble(), 1.0);
+  EXPECT_NEAR(raw[1].toDouble(), tl0[1].toDouble(), 1.0);
 }
 
 TEST(DetectCli, UnreadableInputsAreReportedAndSkipped) {
