@@ -139,12 +139,39 @@ PairDepth silhouetteDepth(double uL, double uR, double R, double lx, double cx, 
     d.axis = d.left + R;
     return d;
   }
-  const double thL = std::atan((uL - cx) / lx), thR = std::atan((uR - cx) / lx);
+  CameraModel cam;
+  cam.lx = cam.ly = lx;
+  cam.cx = cx, cam.cy = 0;
+  return silhouetteDepth({uL, 0}, {uR, 0}, R, cam, 0, 0);  // on the row through the centre
+}
+
+PairDepth silhouetteDepth(cv::Point2d left, cv::Point2d right, double R, const CameraModel& cam,
+                          double pitch, double roll) {
+  PairDepth d;
+  if (!(right.x > left.x) || !(cam.lx > 0) || !(cam.ly > 0) || !(R > 0)) return d;
+  // The levelled frame (the can's axis along its y): w = Rx(pitch) Rz(-roll) r, camera x right,
+  // y down, z forward.
+  const double cp = std::cos(pitch), sp = std::sin(pitch), cr = std::cos(roll), sr = std::sin(roll);
+  const double M[3][3] = {{cr, sr, 0}, {-cp * sr, cp * cr, -sp}, {-sp * sr, sp * cr, cp}};
+  double w[2][3];
+  for (int i = 0; i < 2; ++i) {
+    const cv::Point2d& p = i ? right : left;
+    const double r[3] = {(p.x - cam.cx) / cam.lx, (p.y - cam.cy) / cam.ly, 1};
+    for (int k = 0; k < 3; ++k) w[i][k] = M[k][0] * r[0] + M[k][1] * r[1] + M[k][2] * r[2];
+  }
+  // Horizontal angles of the two tangent planes, the axis's horizontal distance d, the tangent
+  // points' horizontal range; each point on its ray at that range, and its camera z.
+  const double thL = std::atan2(w[0][0], w[0][2]), thR = std::atan2(w[1][0], w[1][2]);
   const double half = 0.5 * (thR - thL);
+  if (!(half > 0)) return d;
   d.axis = R / std::sin(half);
   const double range = std::sqrt(std::max(0.0, d.axis * d.axis - R * R));
-  d.left = range * std::cos(thL);
-  d.right = range * std::cos(thR);
+  double z[2];
+  for (int i = 0; i < 2; ++i) {
+    const double s = range / std::hypot(w[i][0], w[i][2]);
+    z[i] = s * (M[0][2] * w[i][0] + M[1][2] * w[i][1] + M[2][2] * w[i][2]);
+  }
+  d.left = z[0], d.right = z[1];
   return d;
 }
 
@@ -1186,12 +1213,18 @@ void Detector::toInput(Features& f) const {
   CameraModel cam = cfg_.camera;
   if (cam.width > 0 && cam.width != static_cast<int>(std::lround(grey_.cols * scale_))) {
     const double k = grey_.cols * scale_ / cam.width;
-    cam.lx *= k;
+    cam.lx *= k, cam.ly *= k;
     cam.cx = (cam.cx + 0.5) * k - 0.5;
+    cam.cy = (cam.cy + 0.5) * k - 0.5;
   }
   // Per-point depth (thesis 3.4 / its simulation 2): the top pair gives TL's, the bottom BR's.
-  const PairDepth top = silhouetteDepth(f.tl.x, f.tr.x, R, cam.lx, cam.cx, cfg_.depth_model);
-  const PairDepth bot = silhouetteDepth(f.bl.x, f.br.x, R, cam.lx, cam.cx, cfg_.depth_model);
+  const bool thesis = cfg_.depth_model == DepthModel::Thesis;
+  const PairDepth top =
+      thesis ? silhouetteDepth(f.tl.x, f.tr.x, R, cam.lx, cam.cx, DepthModel::Thesis)
+             : silhouetteDepth(f.tl, f.tr, R, cam, cfg_.camera_pitch, cfg_.camera_roll);
+  const PairDepth bot =
+      thesis ? silhouetteDepth(f.bl.x, f.br.x, R, cam.lx, cam.cx, DepthModel::Thesis)
+             : silhouetteDepth(f.bl, f.br, R, cam, cfg_.camera_pitch, cfg_.camera_roll);
   f.depth_tl = top.left;
   f.depth_br = bot.right;
   if (cfg_.depth_model == DepthModel::Thesis) {

@@ -55,6 +55,10 @@ struct DetectorConfig {
   TargetFamily family = defaultTargetFamily();
   CameraModel camera;  // lx, cx for depth and the near ID; at the input resolution
   Lens lens;           // the camera's lens distortion (camera.k1 ...)
+  // The camera's tilt against the can's (vertical) axis, for the cylinder depth model: pitch
+  // (rad, positive looks up) and roll (rad, about the optical axis), from the arm's encoders
+  // where known (0: level, the depth then uses horizontal angles only).
+  double camera_pitch = 0, camera_roll = 0;
 
   // Reads the "vision.*" parameters and the camera model from a ParamSet.
   static DetectorConfig fromParams(const ParamSet& p);
@@ -202,6 +206,12 @@ struct PairDepth {
   double left = 0, right = 0, axis = 0;  // m
 };
 PairDepth silhouetteDepth(double uL, double uR, double R, double lx, double cx, DepthModel model);
+// The cylinder model with the camera's tilt: the rays through the silhouette points (undistorted
+// pixels, u and v) are levelled with its pitch and roll (w = Rx(pitch) Rz(-roll) r; camera x
+// right, y down, z forward) so that the can's axis is vertical, as the model assumes; the depths
+// are the camera z of the tangent points. Level, on the centre row, it is the model above.
+PairDepth silhouetteDepth(cv::Point2d left, cv::Point2d right, double R, const CameraModel& cam,
+                          double pitch, double roll);
 
 // Camera calibration from one view at a known distance (3.4, 3.5): lx = z (u2-u1)/W and
 // ly = z (v2-v1)/H, with W, H the target's true width and height between the far corners and z

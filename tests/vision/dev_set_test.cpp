@@ -163,6 +163,57 @@ TEST(DevSet, LensDistortionFromAnOpenCVCalibrationFile) {
   EXPECT_GT(moved, 1.0);
 }
 
+// Depth with the camera's tilt (pitch -15..15 deg, roll -4..4 deg in the set): on the truth's own
+// corners the tilt-aware cylinder model gives the true depth (camera z of TL and BR), the
+// horizontal-angle model is off; on the detected boxes the tilt does not make it worse.
+TEST(DevSet, DepthAccountsForCameraTilt) {
+  cv::FileStorage fs((kDev / "truth.json").string(), cv::FileStorage::READ);
+  const vision::DetectorConfig base = configFor("camera.yaml");
+  std::vector<double> exact, level, det_tilt, det_level;
+  for (const cv::FileNode& r : fs["images"]) {
+    if (static_cast<int>(r["positive"]) == 0) continue;
+    const double pitch = static_cast<double>(r["pitch"]) * CV_PI / 180;
+    const double roll = static_cast<double>(r["roll"]) * CV_PI / 180;
+    const std::string kind = r["kind"], camera = r["camera_file"];
+    for (const std::string box : {"far", "near"}) {
+      const cv::FileNode t = r[box];
+      if (static_cast<int>(t["in_view"]) == 0) continue;
+      const double truth = t["depth"];
+      for (const double tilt : {1.0, 0.0}) {
+        const vision::PairDepth top =
+            vision::silhouetteDepth(point(t["tl"]["ideal"]), point(t["tr"]["ideal"]), 0.035,
+                                    base.camera, tilt * pitch, tilt * roll);
+        const vision::PairDepth bot =
+            vision::silhouetteDepth(point(t["bl"]["ideal"]), point(t["br"]["ideal"]), 0.035,
+                                    base.camera, tilt * pitch, tilt * roll);
+        (tilt ? exact : level).push_back(100 * std::abs(0.5 * (top.left + bot.right) / truth - 1));
+      }
+    }
+    vision::DetectorConfig cfg = configFor(camera);
+    const cv::Mat g =
+        cv::imread((kDev / static_cast<std::string>(r["file"])).string(), cv::IMREAD_GRAYSCALE);
+    const double truth = r[kind]["depth"];
+    for (const double tilt : {1.0, 0.0}) {
+      cfg.camera_pitch = tilt * pitch, cfg.camera_roll = tilt * roll;
+      const vision::Detection d = vision::detect(g, cfg);
+      const vision::Features& f = kind == "far" ? d.far : d.near;
+      if (f.found && f.id == static_cast<int>(r["tid"]))
+        (tilt ? det_tilt : det_level).push_back(100 * std::abs(f.depth / truth - 1));
+    }
+  }
+  std::printf(
+      "depth error on the true corners: tilt-aware median %.3f %% max %.3f %%, level "
+      "median %.3f %% max %.3f %%; detected: tilt-aware median %.2f %% max %.2f %%, "
+      "level median %.2f %% max %.2f %%\n",
+      quantile(exact, 0.5), quantile(exact, 1), quantile(level, 0.5), quantile(level, 1),
+      quantile(det_tilt, 0.5), quantile(det_tilt, 1), quantile(det_level, 0.5),
+      quantile(det_level, 1));
+  EXPECT_LE(quantile(exact, 1), 0.01);
+  EXPECT_GT(quantile(level, 1), 0.3);
+  ASSERT_EQ(det_tilt.size(), det_level.size());
+  EXPECT_LE(quantile(det_tilt, 0.5), quantile(det_level, 0.5) + 0.05);
+}
+
 // A camera file with a key that is not declared is refused, distortion or not.
 TEST(DevSet, CameraFileWithAnUnknownKeyIsRefused) {
   const fs::path f = fs::temp_directory_path() / "visgrasp_camera_unknown_key.yaml";
