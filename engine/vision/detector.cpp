@@ -535,7 +535,7 @@ namespace {
 
 // Clusters of hits in neighbouring columns with matching edges (one per target candidate).
 struct Cluster {
-  int first = -1, last = -1;  // indices of the leftmost and rightmost hits
+  int last = -1;  // index of the rightmost hit so far
   // The leftmost hit with a seen top (its top-left corner is searched) and the rightmost with a
   // seen bottom (for the bottom-right corner); -1: none.
   int left = -1, right = -1;
@@ -567,7 +567,7 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
       }
     }
     if (joined < 0) {
-      clusters.push_back(Cluster{h, h, -1, -1, 0, hit.k, {}});
+      clusters.push_back(Cluster{h, -1, -1, 0, hit.k, {}});
       joined = static_cast<int>(clusters.size()) - 1;
       active.push_back(joined);
     }
@@ -1105,7 +1105,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     // measured from that column's own bar edges (the edges curve up close).
     const int margin = static_cast<int>(std::floor(h * s.stripe_margin / s.bands[2]));
     int checked = 0, black = 0;
-    for (int q = cl.first; q <= cl.last; ++q) {
+    for (int q : cl.members) {
       const ColumnHit& c = hits[q];
       if (c.k < L.k || c.k > R.k || c.x < uL + trim || c.x > uR - trim) continue;
       if (std::abs(c.edges[0] - vT) > h / 3 || std::abs(c.edges[1] - 1 - vB) > h / 3) continue;
@@ -1127,7 +1127,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     // the bottom margin within a quarter of the way from the middle's black to white.
     {
       const ColumnHit* mid = nullptr;
-      for (int q = cl.first; q <= cl.last; ++q)
+      for (int q : cl.members)
         if (!mid || std::abs(hits[q].x - (uL + uR) / 2) < std::abs(mid->x - (uL + uR) / 2))
           mid = &hits[q];
       const int mm = std::max(1, margin / 2);

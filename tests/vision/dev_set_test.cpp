@@ -37,10 +37,10 @@ double quantile(std::vector<double> v, double q) {
   return v[static_cast<size_t>(std::lround(q * (v.size() - 1)))];
 }
 
-// The figures reached on the subset (far 18/18, near 7/12, corner error median 1.26 px, p90
-// 7.70 px; docs/vision.md), with a tolerance: one image fewer, errors 25 % higher.
-constexpr int kFarDetected = 17, kNearDetected = 6;
-constexpr double kMedianError = 1.6, kP90Error = 9.6;
+// The figures reached on the subset (far 18/18, near 9/12, corner error median 0.96 px, p90
+// 6.92 px; docs/vision.md), with a tolerance: one image fewer, errors 25 % higher.
+constexpr int kFarDetected = 17, kNearDetected = 8;
+constexpr double kMedianError = 1.2, kP90Error = 8.7;
 
 struct Score {
   int n = 0, detected = 0;
