@@ -119,6 +119,8 @@ DetectorConfig DetectorConfig::fromParams(const ParamSet& p) {
       p.getChoice("vision.depth_model") == "thesis" ? DepthModel::Thesis : DepthModel::Cylinder;
   c.target_id = p.getInt("vision.target_id");
   c.camera = CameraModel::fromParams(p);
+  c.lens = {p.get("camera.k1"), p.get("camera.k2"), p.get("camera.p1"), p.get("camera.p2"),
+            p.get("camera.k3")};
   return c;
 }
 
@@ -137,12 +139,39 @@ PairDepth silhouetteDepth(double uL, double uR, double R, double lx, double cx, 
     d.axis = d.left + R;
     return d;
   }
-  const double thL = std::atan((uL - cx) / lx), thR = std::atan((uR - cx) / lx);
+  CameraModel cam;
+  cam.lx = cam.ly = lx;
+  cam.cx = cx, cam.cy = 0;
+  return silhouetteDepth({uL, 0}, {uR, 0}, R, cam, 0, 0);  // on the row through the centre
+}
+
+PairDepth silhouetteDepth(cv::Point2d left, cv::Point2d right, double R, const CameraModel& cam,
+                          double pitch, double roll) {
+  PairDepth d;
+  if (!(right.x > left.x) || !(cam.lx > 0) || !(cam.ly > 0) || !(R > 0)) return d;
+  // The levelled frame (the can's axis along its y): w = Rx(pitch) Rz(-roll) r, camera x right,
+  // y down, z forward.
+  const double cp = std::cos(pitch), sp = std::sin(pitch), cr = std::cos(roll), sr = std::sin(roll);
+  const double M[3][3] = {{cr, sr, 0}, {-cp * sr, cp * cr, -sp}, {-sp * sr, sp * cr, cp}};
+  double w[2][3];
+  for (int i = 0; i < 2; ++i) {
+    const cv::Point2d& p = i ? right : left;
+    const double r[3] = {(p.x - cam.cx) / cam.lx, (p.y - cam.cy) / cam.ly, 1};
+    for (int k = 0; k < 3; ++k) w[i][k] = M[k][0] * r[0] + M[k][1] * r[1] + M[k][2] * r[2];
+  }
+  // Horizontal angles of the two tangent planes, the axis's horizontal distance d, the tangent
+  // points' horizontal range; each point on its ray at that range, and its camera z.
+  const double thL = std::atan2(w[0][0], w[0][2]), thR = std::atan2(w[1][0], w[1][2]);
   const double half = 0.5 * (thR - thL);
+  if (!(half > 0)) return d;
   d.axis = R / std::sin(half);
   const double range = std::sqrt(std::max(0.0, d.axis * d.axis - R * R));
-  d.left = range * std::cos(thL);
-  d.right = range * std::cos(thR);
+  double z[2];
+  for (int i = 0; i < 2; ++i) {
+    const double s = range / std::hypot(w[i][0], w[i][2]);
+    z[i] = s * (M[0][2] * w[i][0] + M[1][2] * w[i][1] + M[2][2] * w[i][2]);
+  }
+  d.left = z[0], d.right = z[1];
   return d;
 }
 
@@ -162,6 +191,41 @@ bool calibrateFromView(const Features& far, const TargetSpec& spec, double axis_
   return true;
 }
 
+cv::Point2d distortPoint(const CameraModel& cam, const Lens& lens, cv::Point2d ideal) {
+  const double x = (ideal.x - cam.cx) / cam.lx, y = (ideal.y - cam.cy) / cam.ly;
+  const double r2 = x * x + y * y;
+  const double radial = 1 + r2 * (lens.k1 + r2 * (lens.k2 + r2 * lens.k3));
+  const double xd = x * radial + 2 * lens.p1 * x * y + lens.p2 * (r2 + 2 * x * x);
+  const double yd = y * radial + lens.p1 * (r2 + 2 * y * y) + 2 * lens.p2 * x * y;
+  return {cam.cx + cam.lx * xd, cam.cy + cam.ly * yd};
+}
+
+cv::Point2d undistortPoint(const CameraModel& cam, const Lens& lens, cv::Point2d raw) {
+  if (lens.none()) return raw;
+  // Fixed-point iteration of the forward model (as cv::undistortPoints, but to convergence).
+  const double xd = (raw.x - cam.cx) / cam.lx, yd = (raw.y - cam.cy) / cam.ly;
+  double x = xd, y = yd;
+  for (int i = 0; i < 50; ++i) {
+    const double r2 = x * x + y * y;
+    const double radial = 1 + r2 * (lens.k1 + r2 * (lens.k2 + r2 * lens.k3));
+    const double dx = 2 * lens.p1 * x * y + lens.p2 * (r2 + 2 * x * x);
+    const double dy = lens.p1 * (r2 + 2 * y * y) + 2 * lens.p2 * x * y;
+    const double nx = (xd - dx) / radial, ny = (yd - dy) / radial;
+    const bool done = std::abs(nx - x) + std::abs(ny - y) < 1e-12;
+    x = nx, y = ny;
+    if (done) break;
+  }
+  return {cam.cx + cam.lx * x, cam.cy + cam.ly * y};
+}
+
+cv::Point2d Detector::ideal(cv::Point2d raw) const {
+  return undistortPoint(cam_, cfg_.lens, raw);
+}
+
+cv::Point2d Detector::rawOf(cv::Point2d ideal) const {
+  return cfg_.lens.none() ? ideal : distortPoint(cam_, cfg_.lens, ideal);
+}
+
 double Detector::threshAt(int x, int y) const {
   if (cfg_.threshold == Threshold::Global) return thr_.at<short>(0, 0);
   const int T = tile_;
@@ -177,6 +241,20 @@ void Detector::binarise(const cv::Mat& g) {
     thr_.at<short>(0, 0) = static_cast<short>(t);
     return;
   }
+  // The contrast a tile neighbourhood needs to count as an edge: vision.min_contrast, or 8 x
+  // the image's noise when that is more (with 4-6 grey levels of noise, flat black between two
+  // stripes spans min_contrast and binarised into speckles). Noise: from the median absolute
+  // difference of neighbouring pixels (every 4th row), robust to the edges.
+  int hist[256] = {};
+  int samples = 0;
+  for (int y = 0; y < H; y += 4) {
+    const unsigned char* p = g.ptr<unsigned char>(y);
+    for (int x = 0; x + 1 < W; ++x) ++hist[std::abs(p[x + 1] - p[x])];
+    samples += W - 1;
+  }
+  int med = 0;
+  for (int acc = 0; med < 255 && (acc += hist[med]) * 2 < samples;) ++med;
+  const int min_contrast = std::max(cfg_.min_contrast, 8 * med);
   const int T = tile_;
   const int tw = (W + T - 1) / T, th = (H + T - 1) / T;
   tmin_.create(th, tw, CV_8UC1);
@@ -216,8 +294,11 @@ void Detector::binarise(const cv::Mat& g) {
     }
   }
   // Threshold per tile = (min + max) / 2 over the smallest neighbourhood (3x3, 7x7, 15x15
-  // tiles) that holds both a real black and a real white (min <= ratio * max): shading that
-  // varies across a wide white band then does not split it.
+  // tiles) that holds both a real black and a real white (min <= ratio * max, and twice the
+  // contrast a tile needs for an edge of its own): shading that varies across a wide white band
+  // then does not split it, and the noise of a wide black area (the gap between two stripes up
+  // close, where the sRGB curve amplifies the noise of the darks) does not set a threshold
+  // inside the black that turns its flat tiles white.
   cv::Mat* mn = lvl_min_;
   cv::Mat* mx = lvl_max_;
   cv::erode(tmin_, mn[0], cv::Mat());
@@ -237,7 +318,7 @@ void Detector::binarise(const cv::Mat& g) {
       short t = -1;
       for (int lv = 0; lv < 3 && t < 0; ++lv) {
         const int a = lo[lv][tx], b = hi[lv][tx];
-        if (b - a >= cfg_.min_contrast && a * 256 <= ratio256 * b)
+        if (b - a >= 2 * min_contrast && a * 256 <= ratio256 * b)
           t = static_cast<short>((a + b) / 2);
       }
       row[tx] = t;
@@ -281,7 +362,7 @@ void Detector::binarise(const cv::Mat& g) {
       unsigned char v = static_cast<unsigned char>(std::clamp<int>(t[tx], 0, 255));
       // A tile without an edge of its own is one colour (no noise speckle where a flat
       // background lies at the neighbourhood's threshold).
-      if (mx0[tx] - mn0[tx] < cfg_.min_contrast) v = (mn0[tx] + mx0[tx]) / 2 > t[tx] ? 0 : 255;
+      if (mx0[tx] - mn0[tx] < min_contrast) v = (mn0[tx] + mx0[tx]) / 2 > t[tx] ? 0 : 255;
       std::fill(trow.begin() + tx * T, trow.begin() + std::min(W, tx * T + T), v);
     }
     for (int y = ty * T; y < std::min(H, ty * T + T); ++y) {
@@ -443,6 +524,7 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         h.error = err;
         h.cut_top = top_cut;
         h.cut_bottom = bottom_cut;
+        h.solid_mid = span == 5;
         far_hits.push_back(h);
       }
     }
@@ -453,12 +535,13 @@ namespace {
 
 // Clusters of hits in neighbouring columns with matching edges (one per target candidate).
 struct Cluster {
-  int first = -1, last = -1;  // indices of the leftmost and rightmost hits
+  int last = -1;  // index of the rightmost hit so far
   // The leftmost hit with a seen top (its top-left corner is searched) and the rightmost with a
   // seen bottom (for the bottom-right corner); -1: none.
   int left = -1, right = -1;
   int count = 0;
   int last_k = 0;
+  std::vector<int> members;  // indices of its hits, left to right
 };
 
 constexpr int kMaxGap = 4;  // scanned columns a cluster may skip (stripe edges, noise)
@@ -484,7 +567,7 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
       }
     }
     if (joined < 0) {
-      clusters.push_back(Cluster{h, h, -1, -1, 0, hit.k});
+      clusters.push_back(Cluster{h, -1, -1, 0, hit.k, {}});
       joined = static_cast<int>(clusters.size()) - 1;
       active.push_back(joined);
     }
@@ -494,6 +577,7 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
     c.last = h;
     c.last_k = hit.k;
     c.count++;
+    c.members.push_back(h);
     std::erase_if(active, [&](int a) { return clusters[a].last_k < hit.k - kMaxGap; });
   }
   return clusters;
@@ -549,9 +633,11 @@ bool fitCurve(const std::vector<std::array<double, 3>>& pts, bool three, double 
 
 }  // namespace
 
-void Detector::setFound(const Box& box, Features& f) {
+void Detector::setFound(const Box& box, Features& f) const {
   f.found = true;
   f.tl = box.tl, f.br = box.br, f.tr = box.tr, f.bl = box.bl;
+  f.raw_tl = rawOf(box.tl), f.raw_br = rawOf(box.br), f.raw_tr = rawOf(box.tr);
+  f.raw_bl = rawOf(box.bl);
   f.has_tr = box.has_tr, f.has_bl = box.has_bl;
 }
 
@@ -588,27 +674,35 @@ int Detector::refineBox(Box& box) const {
       const double outl = 0.5 * (p[best + 3 * dir] + p[best + 4 * dir]);
       if (std::abs(in - outl) < cfg_.min_contrast) continue;
       const double off = edgeOffset(p + best - dir, dir, in, outl);
-      const cv::Point2d q(best - dir + dir * off, y);
+      const cv::Point2d q = ideal({best - dir + dir * off, double(y)});
       (in < outl ? dark : light).push_back(q);
     }
     if (dark.size() >= 4) return fitLine(dark, a, b);
     dark.insert(dark.end(), light.begin(), light.end());
     return fitLine(dark, a, b);
   };
-  double aL = box.uL, bL = 0, aR = box.uR, bR = 0;
-  if (!silhouette(box.rowsL, box.uL, -1, &aL, &bL)) aL = box.uL, bL = 0;
-  if (!silhouette(box.rowsR, box.uR, +1, &aR, &bR)) aR = box.uR, bR = 0;
+  // The silhouette lines u = a + b v, in the ideal (undistorted) image, where the can's sides
+  // are straight; the measurements are taken in the raw image.
+  const double mid_v = 0.5 * (box.topL + box.botR);
+  const double uL0 = ideal({box.uL, mid_v}).x, uR0 = ideal({box.uR, mid_v}).x;
+  double aL = uL0, bL = 0, aR = uR0, bR = 0;
+  if (!silhouette(box.rowsL, box.uL, -1, &aL, &bL)) aL = uL0, bL = 0;
+  if (!silhouette(box.rowsR, box.uR, +1, &aR, &bR)) aR = uR0, bR = 0;
   // Horizontal edge near a side: tracked in every column from the seed (x0, v0) -- a point on
   // it -- inwards to 0.6 of the half width and outwards to the silhouette, predicting each
   // column's row from the last two (the edge steepens toward the silhouette, where the ellipse
   // touches it); in each column the edge lies between the black level (black_off rows from it)
   // and the white level (white_off rows); fitted with the ellipse
   // v = v_t + s sqrt(delta (2 half - delta)) (+ k delta for its tilt); v_t is the corner's row.
+  // The tracking runs in the raw image, the fit in the ideal one.
   auto edge = [&](int x0, double v0, bool top, int side, int black_off, int white_off, double* vt) {
-    const double uS = side < 0 ? aL + bL * v0 : aR + bR * v0;
-    const double half = 0.5 * ((aR + bR * v0) - (aL + bL * v0));
-    if (!(half > 2)) return false;
-    std::vector<std::array<double, 3>> pts;
+    const double vi = ideal({double(x0), v0}).y;  // the seed's row in the ideal image
+    const double uSi = side < 0 ? aL + bL * vi : aR + bR * vi;
+    const double halfi = 0.5 * ((aR + bR * vi) - (aL + bL * vi));
+    const double uS = rawOf({uSi, vi}).x;
+    const double half = 0.5 * (rawOf({aR + bR * vi, vi}).x - rawOf({aL + bL * vi, vi}).x);
+    if (!(half > 2) || !(halfi > 2)) return false;
+    std::vector<cv::Point2d> raw_pts;
     // The sub-pixel edge row in column x near the prediction vp (NaN if none).
     auto measure = [&](int x, double vp, double reach_px) {
       int best = -1;
@@ -649,11 +743,16 @@ int Detector::refineBox(Box& box) const {
         misses = 0;
         if (x != x0) slope = std::clamp(ve - v, -20.0, 20.0);
         v = ve;
-        if (delta >= 1.0)
-          pts.push_back({std::sqrt(std::max(0.0, delta * (2 * half - delta))), delta, ve});
+        if (delta >= 1.0) raw_pts.push_back({double(x), ve});
       }
     }
-    if (pts.size() < 3) return false;
+    if (raw_pts.size() < 3) return false;
+    std::vector<std::array<double, 3>> pts;
+    for (const cv::Point2d& q : raw_pts) {
+      const cv::Point2d p = ideal(q);
+      const double d = (p.x - uSi) * -side;
+      pts.push_back({std::sqrt(std::max(0.0, d * (2 * halfi - d))), d, p.y});
+    }
     double c[3];
     if (!fitCurve(pts, pts.size() >= 8, c)) return false;
     *vt = c[0];
@@ -693,12 +792,18 @@ bool Detector::aspectPossible(const int* edges_l, int xl, const int* edges_r, in
 
 bool Detector::straightSide(const int* edges, int nbands, int x0, int dir,
                             double mid_margin) const {
-  // Each band ends at the silhouette (all at one column, the can's side is a vertical line) or
-  // goes on past it (when the background has the band's grey level); at least two must end.
-  // Read on the grey image: a background that binarises like the band still differs in grey.
+  // Each band ends at the silhouette (the can's side is a straight line, slanted by the camera's
+  // roll and pitch) or goes on past it (when the background has the band's grey level); at
+  // least two must end on one line. Read on the grey image: a background that binarises like
+  // the band still differs in grey.
   const cv::Mat& g = grey_;
-  const int W = g.cols, reach = std::max(1, cfg_.scan_step) + 4;
+  const int W = g.cols;
   if (x0 - dir < 0 || x0 - dir >= W) return false;
+  const double height = edges[nbands] - edges[0];
+  // How far out a band's end is looked for: a step and 4 px, and 12 % of the height more (a
+  // slanted side puts some bands' ends past the outermost column that reads every band, and
+  // on a shaded limb that column can stop short).
+  const int reach = std::max(1, cfg_.scan_step) + 4 + static_cast<int>(std::lround(0.12 * height));
   // Each band is read in its middle row, but the middle band (V3, striped) in its top margin.
   // (A band whose row is off the image -- an end inferred past the border -- fails the side.)
   int rows[8];
@@ -718,22 +823,31 @@ bool Detector::straightSide(const int* edges, int nbands, int x0, int dir,
   }
   const double contrast = white / (nbands / 2) - black / (nbands - nbands / 2);
   if (!(contrast >= cfg_.min_contrast)) return false;
-  double lo = 1e9, hi = -1e9;
-  int ended = 0;
+  int n = 0, er[8], ex[8];  // the bands that end: row, column
   for (int b = 0; b < nbands; ++b) {
     const unsigned char* row = g.ptr<unsigned char>(rows[b]);
     for (int s = 1; s <= reach; ++s) {
       const int x = x0 + dir * s;
       if (x < 0 || x >= W) break;
       if (std::abs(row[x] - level[b]) > cfg_.side_step * contrast) {
-        lo = std::min(lo, double(x)), hi = std::max(hi, double(x));
-        ++ended;
+        er[n] = rows[b], ex[n++] = x;
         break;
       }
     }
   }
-  const double height = edges[nbands] - edges[0];
-  return ended >= 2 && hi - lo <= 2 + 0.08 * height;
+  // The line through two ends (slope at most 0.15) that the most ends fit; one end may be off
+  // it (a background edge a band ran on into).
+  const double tol = 2 + 0.02 * height;
+  int best = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const double slope = double(ex[j] - ex[i]) / (er[j] - er[i]);
+      if (!(std::abs(slope) <= 0.15)) continue;
+      int fit = 0;
+      for (int k = 0; k < n; ++k) fit += std::abs(ex[i] + slope * (er[k] - er[i]) - ex[k]) <= tol;
+      best = std::max(best, fit);
+    }
+  return best >= 2 && best >= n - 1;
 }
 
 void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
@@ -755,6 +869,12 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     const ColumnHit& R = hits[cl.right];
     const int fam = L.family_index;
     if (cl.count * 2 < (R.k - L.k + 1)) continue;  // most columns across the can read the code
+    // V3 is black between its stripes (65 % of their period): some columns read it solid. (Bands
+    // that look like V1..V5 with V3 split by a full-width white band read as striped in every
+    // column.)
+    int solid = 0;
+    for (int q : cl.members) solid += hits[q].solid_mid;
+    if (solid * 5 < cl.count) continue;
     if (!aspectPossible(L.edges, L.x, R.edges, R.x, 5, cfg_.family.targets[fam].aspect(),
                         cfg_.aspect_tolerance))
       continue;
@@ -856,11 +976,11 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
   Features f;
   // A corner that could not be refined keeps its template position (all four when none was).
   const int refined = cfg_.subpixel ? refineBox(box) : 0;
-  if (!(refined & 1)) box.tl = {double(tls[bi].x), double(tls[bi].y)};
-  if (!(refined & 2)) box.br = {double(brs[bj].x), double(brs[bj].y)};
+  if (!(refined & 1)) box.tl = ideal({double(tls[bi].x), double(tls[bi].y)});
+  if (!(refined & 2)) box.br = ideal({double(brs[bj].x), double(brs[bj].y)});
   if (!refined) {
-    box.tr = {double(brs[bj].x), double(Rt.edges[0])};
-    box.bl = {double(tls[bi].x), double(Lr.edges[5] - 1)};
+    box.tr = ideal({double(brs[bj].x), double(Rt.edges[0])});
+    box.bl = ideal({double(tls[bi].x), double(Lr.edges[5] - 1)});
     box.has_tr = box.has_bl = true;
   }
   setFound(box, f);
@@ -912,13 +1032,51 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     reach(Stage::Corners);
     out.candidates.push_back({Candidate::NearTopLeft, {double(uL), double(vT)}, -1});
     out.candidates.push_back({Candidate::NearBottomRight, {double(uR), double(vB)}, -1});
-    // Three horizontal codes (up, centre, down) between the corners (3.3.2 step 1).
+    // Three codes (up, centre, down) between the corners (3.3.2 step 1), each along the bar's
+    // curved rows: at a fixed fraction of the bar's height in every column, from the column
+    // hits' own top and bottom (interpolated between scanned columns; up close the bar's edges
+    // curve by more than a short bar's margin, and a straight row then leaves the stripes).
+    // The fractions lie inside the stripes of every family member (their margins at most
+    // 30 % of V3).
     std::vector<Run> codes[3];
-    const double fr[3] = {0.35, 0.5, 0.65};
-    const int trim = std::max(1, w / 10);
+    const double fr[3] = {0.4, 0.5, 0.6};
+    // (Trimmed by w/25 at each end: the limb's mixed pixels; a stripe touching the trimmed span
+    // is dropped. A tenth dropped the outer stripes of an 8-stripe can up close, leaving one.)
+    const int trim = std::max(1, w / 25);
+    rowTop_.assign(w, vT);
+    rowBot_.assign(w, vB);
+    {
+      int prev = -1;  // last column (offset from uL) with both edges seen
+      for (int q : cl.members) {
+        const ColumnHit& c = hits[q];
+        const int i = c.x - uL;
+        if (c.cut_top || c.cut_bottom || i < 0 || i >= w) continue;
+        rowTop_[i] = c.edges[0];
+        rowBot_[i] = c.edges[1] - 1;
+        if (prev < 0)
+          for (int j = 0; j < i; ++j) rowTop_[j] = rowTop_[i], rowBot_[j] = rowBot_[i];
+        else
+          for (int j = prev + 1; j < i; ++j) {
+            const double a = double(j - prev) / (i - prev);
+            rowTop_[j] =
+                static_cast<int>(std::lround(rowTop_[prev] + a * (rowTop_[i] - rowTop_[prev])));
+            rowBot_[j] =
+                static_cast<int>(std::lround(rowBot_[prev] + a * (rowBot_[i] - rowBot_[prev])));
+          }
+        prev = i;
+      }
+      for (int j = std::max(0, prev + 1); prev >= 0 && j < w; ++j)
+        rowTop_[j] = rowTop_[prev], rowBot_[j] = rowBot_[prev];
+    }
     for (int c = 0; c < 3; ++c) {
-      const int y = vT + static_cast<int>(std::lround(fr[c] * (h - 1)));
-      runLengths(bin_.ptr<unsigned char>(y) + uL, w, 1, uL, runs_);
+      samples_.resize(w);
+      for (int i = 0; i < w; ++i) {
+        const int y = std::clamp(
+            static_cast<int>(std::lround(rowTop_[i] + fr[c] * (rowBot_[i] - rowTop_[i]))), 0,
+            H - 1);
+        samples_[i] = bin_.at<unsigned char>(y, uL + i);
+      }
+      runLengths(samples_.data(), w, 1, uL, runs_);
       codes[c] = stripeRuns(runs_, uL + trim, uR - trim);
     }
     const double tol = std::max(2.0, cfg_.near_code_tolerance * w);
@@ -927,9 +1085,13 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
       continue;
     reach(Stage::Codes);
     // Stripe count -> ID; the stripes must be regular.
+    // (Positions along the centre row, in the ideal image: the angles are a pinhole's.)
+    const double yc = vT + std::lround(0.5 * (h - 1));
+    auto idealU = [&](double u) { return ideal({u, yc}).x; };
     std::vector<double> centres;
-    for (const Run& s : codes[1]) centres.push_back(s.start + 0.5 * (s.length - 1));
-    const double n_est = estimateStripeCount(centres, uL - 0.5, uR + 0.5, cam_.lx, cam_.cx);
+    for (const Run& s : codes[1]) centres.push_back(idealU(s.start + 0.5 * (s.length - 1)));
+    const double n_est =
+        estimateStripeCount(centres, idealU(uL - 0.5), idealU(uR + 0.5), cam_.lx, cam_.cx);
     int fi = -1;
     double nerr = cfg_.stripe_count_tolerance;
     for (int i = 0; i < static_cast<int>(fam.targets.size()); ++i) {
@@ -943,7 +1105,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     // measured from that column's own bar edges (the edges curve up close).
     const int margin = static_cast<int>(std::floor(h * s.stripe_margin / s.bands[2]));
     int checked = 0, black = 0;
-    for (int q = cl.first; q <= cl.last; ++q) {
+    for (int q : cl.members) {
       const ColumnHit& c = hits[q];
       if (c.k < L.k || c.k > R.k || c.x < uL + trim || c.x > uR - trim) continue;
       if (std::abs(c.edges[0] - vT) > h / 3 || std::abs(c.edges[1] - 1 - vB) > h / 3) continue;
@@ -965,7 +1127,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     // the bottom margin within a quarter of the way from the middle's black to white.
     {
       const ColumnHit* mid = nullptr;
-      for (int q = cl.first; q <= cl.last; ++q)
+      for (int q : cl.members)
         if (!mid || std::abs(hits[q].x - (uL + uR) / 2) < std::abs(mid->x - (uL + uR) / 2))
           mid = &hits[q];
       const int mm = std::max(1, margin / 2);
@@ -1026,10 +1188,10 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   const cv::Point2d tl0 = box.tl, br0 = box.br, tr0 = box.tr, bl0 = box.bl;
   // A corner that could not be refined keeps its template position (all four when none was).
   const int refined = cfg_.subpixel ? refineBox(box) : 0;
-  if (!(refined & 1)) box.tl = tl0;
-  if (!(refined & 2)) box.br = br0;
+  if (!(refined & 1)) box.tl = ideal(tl0);
+  if (!(refined & 2)) box.br = ideal(br0);
   if (!refined) {
-    box.tr = tr0, box.bl = bl0;
+    box.tr = ideal(tr0), box.bl = ideal(bl0);
     box.has_tr = box.has_bl = true;
   }
   Features f;
@@ -1042,7 +1204,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
 
 void Detector::toInput(Features& f) const {
   if (!f.found) return;
-  for (cv::Point2d* p : {&f.tl, &f.br, &f.tr, &f.bl}) {
+  for (cv::Point2d* p : {&f.tl, &f.br, &f.tr, &f.bl, &f.raw_tl, &f.raw_br, &f.raw_tr, &f.raw_bl}) {
     p->x = (p->x + 0.5) * scale_ - 0.5;
     p->y = (p->y + 0.5) * scale_ - 0.5;
   }
@@ -1051,12 +1213,18 @@ void Detector::toInput(Features& f) const {
   CameraModel cam = cfg_.camera;
   if (cam.width > 0 && cam.width != static_cast<int>(std::lround(grey_.cols * scale_))) {
     const double k = grey_.cols * scale_ / cam.width;
-    cam.lx *= k;
+    cam.lx *= k, cam.ly *= k;
     cam.cx = (cam.cx + 0.5) * k - 0.5;
+    cam.cy = (cam.cy + 0.5) * k - 0.5;
   }
   // Per-point depth (thesis 3.4 / its simulation 2): the top pair gives TL's, the bottom BR's.
-  const PairDepth top = silhouetteDepth(f.tl.x, f.tr.x, R, cam.lx, cam.cx, cfg_.depth_model);
-  const PairDepth bot = silhouetteDepth(f.bl.x, f.br.x, R, cam.lx, cam.cx, cfg_.depth_model);
+  const bool thesis = cfg_.depth_model == DepthModel::Thesis;
+  const PairDepth top =
+      thesis ? silhouetteDepth(f.tl.x, f.tr.x, R, cam.lx, cam.cx, DepthModel::Thesis)
+             : silhouetteDepth(f.tl, f.tr, R, cam, cfg_.camera_pitch, cfg_.camera_roll);
+  const PairDepth bot =
+      thesis ? silhouetteDepth(f.bl.x, f.br.x, R, cam.lx, cam.cx, DepthModel::Thesis)
+             : silhouetteDepth(f.bl, f.br, R, cam, cfg_.camera_pitch, cfg_.camera_roll);
   f.depth_tl = top.left;
   f.depth_br = bot.right;
   if (cfg_.depth_model == DepthModel::Thesis) {
