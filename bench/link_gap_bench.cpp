@@ -10,6 +10,7 @@
 #include <QElapsedTimer>
 #include <QThread>
 #include <atomic>
+#include <cstdio>
 #include <thread>
 #include <vector>
 
@@ -51,14 +52,17 @@ void BM_LinkGapsUnderLoad(benchmark::State& state) {
   int runs = 0, grasped = 0;
   std::uint64_t watchdog_stops = 0;
   for (auto _ : state) {
+    // The firmware is made in its thread, so its endpoint and physics timer live there too.
     QThread robot_thread;
-    auto* firmware = new SimFirmware(loadScenario(scenario).world, robot::EndpointSettings{});
-    firmware->moveToThread(&robot_thread);
     robot_thread.start();
+    SimFirmware* firmware = nullptr;
     QString path;
+    QObject in_robot_thread;
+    in_robot_thread.moveToThread(&robot_thread);
     QMetaObject::invokeMethod(
-        firmware,
+        &in_robot_thread,
         [&] {
+          firmware = new SimFirmware(loadScenario(scenario).world, robot::EndpointSettings{});
           firmware->endpoint().openPty(&path);
           firmware->start();
         },
@@ -84,6 +88,8 @@ void BM_LinkGapsUnderLoad(benchmark::State& state) {
       engine.runFor(std::min(40.0, seconds - wall.elapsed() * 1e-3 + 1));
       ++runs;
       grasped += outcome == "grasped";
+      if (!outcome.isEmpty() && outcome != "grasped")
+        std::fprintf(stderr, "run %d: %s\n", runs, qPrintable(outcome));
       const auto* serial = static_cast<const SerialRobot*>(engine.robot());
       const std::vector<quint64> h = serial->txGapHistogram();
       for (std::size_t i = 0; i < h.size(); ++i) histogram[i] += h[i], frames += h[i];
@@ -123,11 +129,11 @@ BENCHMARK(BM_LinkGapsUnderLoad)
 }  // namespace visgrasp
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
   // Without a filter, only the short variant: the 10-minute one is asked for by name.
   bool filtered = false;
   for (int i = 1; i < argc; ++i)
     filtered |= std::string(argv[i]).rfind("--benchmark_filter", 0) == 0;
+  benchmark::Initialize(&argc, argv);
   if (!filtered)
     benchmark::RunSpecifiedBenchmarks("LinkGaps/60/");
   else

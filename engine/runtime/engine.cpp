@@ -409,13 +409,6 @@ bool Engine::tick() {
     emit finished(tr("source ended"));
     return false;
   }
-  const auto t_detect = std::chrono::steady_clock::now();
-  if (have_frame) snap->detection = detector_->detect(snap->frame);
-  snap->detect_ms = msSince(t_detect);
-
-  const TargetTruth* truth = snap->truth ? &*snap->truth : nullptr;
-  Perception seen = perceptionFromDetection(snap->detection, depth_mode_, truth);
-  seen.frame_age = age;
   RobotFeedback fb;
   if (robot_) fb = robot_->feedback();
   if (auto* run = dynamic_cast<runtime::RunSource*>(source_.get()); run && !robot_) {
@@ -426,6 +419,14 @@ bool Engine::tick() {
       fb.odometry = rec[size_t(ticks_)].base;
     }
   }
+  const auto t_detect = std::chrono::steady_clock::now();
+  detector_->setCameraTilt(fb.arm.tilt(), 0.0);  // the encoders' camera pitch, for the depths
+  if (have_frame) snap->detection = detector_->detect(snap->frame);
+  snap->detect_ms = msSince(t_detect);
+
+  const TargetTruth* truth = snap->truth ? &*snap->truth : nullptr;
+  Perception seen = perceptionFromDetection(snap->detection, depth_mode_, truth);
+  seen.frame_age = age;
   SafetyInputs safety;
   safety.estop = estop_.load();
   if (auto_resume_.load() && robot_ && fb.link_ok && robot_->blockingFault().isEmpty() &&
@@ -453,6 +454,8 @@ bool Engine::tick() {
       snap->record.base = sim_robot->world().truth().base;
   }
   snap->desired = arbiter_->desired();
+  snap->camera = detector_->config().camera;
+  snap->lens = detector_->config().lens;
   snap->events = arbiter_->takeEvents();
   for (const auto& e : snap->events)
     emit engineEvent(e.time, QString::fromStdString(e.kind), eventText(e));

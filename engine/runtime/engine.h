@@ -40,6 +40,10 @@ struct EngineSnapshot {
   long tick = 0;
   cv::Mat frame;                // CV_8UC1, this tick's frame (shared, never written again)
   vision::Detection detection;  // with candidates, for display
+  // The camera this tick's features are in: features, desired features and depths are pinhole
+  // (undistorted) pixels; `lens` maps them to the frame's own pixels (vision::distortPoint).
+  CameraModel camera;
+  vision::Lens lens;
   TickRecord record;            // features, desired, depth, command, joints, behaviour...
   DesiredFeatures desired;
   std::optional<TargetTruth> truth;                   // simulation only

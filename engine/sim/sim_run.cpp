@@ -5,8 +5,8 @@
 #include <memory>
 #include <random>
 
-#include "sim/render.h"
 #include "behavior/tick_core.h"
+#include "sim/render.h"
 #include "vision/detector.h"
 
 namespace visgrasp {
@@ -14,7 +14,8 @@ namespace visgrasp {
 void measureOvershoot(const std::vector<TickRecord>& all, RunSummary& summary) {
   std::vector<const TickRecord*> ticks;
   for (const auto& t : all)
-    if (t.behavior == Behavior::ApproachFar || t.behavior == Behavior::ApproachNear) ticks.push_back(&t);
+    if (t.behavior == Behavior::ApproachFar || t.behavior == Behavior::ApproachNear)
+      ticks.push_back(&t);
   if (ticks.empty()) return;
   auto one = [&](auto angle) {
     const double start = angle(*ticks.front()), end = angle(*ticks.back());
@@ -39,13 +40,14 @@ Eigen::Vector2d boxDepths(const std::string& mode, const CornerSet& truth, const
                           double radius, const CameraModel& cam) {
   if (mode == "true") return truth.depths();
   if (mode == "points") {
-    const auto top = vision::silhouetteDepth(truth.tl.px.x(), truth.tr.px.x(), radius, cam.lx, cam.cx,
-                                             vision::DepthModel::Cylinder);
+    const auto top = vision::silhouetteDepth(truth.tl.px.x(), truth.tr.px.x(), radius, cam.lx,
+                                             cam.cx, vision::DepthModel::Cylinder);
     const auto bottom = vision::silhouetteDepth(truth.bl.px.x(), truth.br.px.x(), radius, cam.lx,
                                                 cam.cx, vision::DepthModel::Cylinder);
     return {top.left, bottom.right};
   }
-  const auto d = vision::silhouetteDepth(f[0], f[2], radius, cam.lx, cam.cx, vision::DepthModel::Thesis);
+  const auto d =
+      vision::silhouetteDepth(f[0], f[2], radius, cam.lx, cam.cx, vision::DepthModel::Thesis);
   return {d.left, d.left};
 }
 
@@ -110,6 +112,7 @@ RunResult runScenario(const Scenario& sc) {
       scene.placement = target;
       renderer->render(scene, cam, wMc, render_opt, rng, frame,
                        render_opt.blur_samples > 1 ? &previous_camera : nullptr);
+      detector->setCameraTilt(world.sensors().arm.tilt(), 0.0);  // the encoders' camera pitch
       seen = perceptionFromDetection(detector->detect(frame), depth_mode, &truth);
     } else {
       const IdealFeatures f = idealFeatures(truth, ideal, rng);
@@ -141,7 +144,8 @@ RunResult runScenario(const Scenario& sc) {
     if (d.behavior == Behavior::ApproachFar || d.behavior == Behavior::ApproachNear)
       ever_approached = true;
     if (std::isfinite(r.error_norm1)) sum.final_error_px = r.error_norm1;
-    if (d.behavior == Behavior::Grasp && std::isnan(sum.time_to_converge)) sum.time_to_converge = r.time;
+    if (d.behavior == Behavior::Grasp && std::isnan(sum.time_to_converge))
+      sum.time_to_converge = r.time;
     result.ticks.push_back(r);
 
     if (d.outcome != Outcome::Running) {

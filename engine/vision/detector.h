@@ -122,6 +122,12 @@ class Detector {
   explicit Detector(DetectorConfig config = {});
   const DetectorConfig& config() const { return cfg_; }
   void setConfig(const DetectorConfig& config) { cfg_ = config; }
+  // The camera's tilt for the next frames' depths (DetectorConfig::camera_pitch, camera_roll),
+  // from the arm's encoders.
+  void setCameraTilt(double pitch, double roll) {
+    cfg_.camera_pitch = pitch;
+    cfg_.camera_roll = roll;
+  }
 
   // Detects the target in an 8-bit grey image (CV_8UC1, at least 16x16). Never throws on bad
   // input: returns status BadInput and a message.

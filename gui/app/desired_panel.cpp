@@ -75,7 +75,16 @@ double DesiredPanel::currentTilt() const {
 
 void DesiredPanel::picked(QRectF rect, FeatureSet which) {
   DesiredFeatures d = desired_;
-  const Eigen::Vector4d f(rect.left(), rect.top(), rect.right(), rect.bottom());
+  Eigen::Vector4d f(rect.left(), rect.top(), rect.right(), rect.bottom());
+  if (snapshot_ && !snapshot_->lens.none()) {
+    // Picked on the frame's own pixels; the engine works in pinhole (undistorted) pixels.
+    for (int i : {0, 2}) {
+      const cv::Point2d p =
+          vision::undistortPoint(snapshot_->camera, snapshot_->lens, {f[i], f[i + 1]});
+      f[i] = p.x;
+      f[i + 1] = p.y;
+    }
+  }
   if (which == FeatureSet::Far) {
     d.far = f;
     d.far_tilt = currentTilt();

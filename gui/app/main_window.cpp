@@ -593,6 +593,17 @@ void MainWindow::redraw() {
   for (const auto& c : s->detection.candidates) o.candidates.emplace_back(c.p.x, c.p.y);
   o.desired_far = s->desired.far;
   o.desired_near = s->desired.near;
+  if (!s->lens.none()) {
+    // The features are pinhole pixels; the frame is what the lens made of them.
+    for (Eigen::Vector4d* f : {&o.far, &o.near, &o.desired_far, &o.desired_near}) {
+      if (!f->allFinite()) continue;
+      for (int i : {0, 2}) {
+        const cv::Point2d p = vision::distortPoint(s->camera, s->lens, {(*f)[i], (*f)[i + 1]});
+        (*f)[i] = p.x;
+        (*f)[i + 1] = p.y;
+      }
+    }
+  }
   o.detected_id = s->detection.id;
   video_->setOverlay(o);
   status_->show(*s);

@@ -22,6 +22,7 @@
 #include <QStatusBar>
 
 #include "app/calibration_dialog.h"
+#include "app/desired_panel.h"
 #include "app/main_window.h"
 #include "app/plots_panel.h"
 #include "app/serial_panel.h"
@@ -393,6 +394,39 @@ TEST_F(WindowSafety, TheEmergencyStopIsLoggedOnce) {
   tick(w);
   QCoreApplication::processEvents();
   EXPECT_EQ(entries(), 1) << w.eventLog()->toPlainText().toStdString();
+}
+
+// With lens distortion the engine's features are pinhole pixels: the overlay draws them where
+// the lens put them in the frame, and a pick on the frame becomes pinhole pixels again (#15).
+TEST_F(WindowSafety, OverlaysAndPicksGoThroughTheLensDistortion) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
+  visgrasp::ParamSet p = w.engine()->params();
+  p.set("camera.k1", -0.2);
+  w.engine()->setParams(p);
+  visgrasp::SnapshotPtr s;
+  for (int i = 0; i < 60 && !(s && s->record.far_found); ++i) s = shownTick(w);
+  ASSERT_TRUE(s && s->record.far_found);
+  ASSERT_EQ(s->lens.k1, -0.2);
+  const Eigen::Vector4d f = s->record.far;
+  const cv::Point2d tl = visgrasp::vision::distortPoint(s->camera, s->lens, {f[0], f[1]});
+  const Eigen::Vector4d drawn = w.videoView()->overlay().far;
+  EXPECT_NEAR(drawn[0], tl.x, 1e-9);
+  EXPECT_NEAR(drawn[1], tl.y, 1e-9);
+  EXPECT_GT(std::abs(drawn[0] - f[0]) + std::abs(drawn[1] - f[1]), 0.5);  // the lens moved it
+  // A rectangle picked on the frame: the engine receives its pinhole corners.
+  visgrasp::DesiredFeatures sent;
+  QObject::connect(w.desiredPanel(), &visgrasp::app::DesiredPanel::desiredEdited,
+                   [&](const visgrasp::DesiredFeatures& d) { sent = d; });
+  emit w.videoView()->desiredPicked(QRectF(QPointF(100, 80), QPointF(200, 300)),
+                                    visgrasp::plot::VideoView::FeatureSet::Far);
+  ASSERT_TRUE(sent.hasFar());
+  const cv::Point2d back =
+      visgrasp::vision::distortPoint(s->camera, s->lens, {sent.far[0], sent.far[1]});
+  EXPECT_NEAR(back.x, 100, 1e-3);
+  EXPECT_NEAR(back.y, 80, 1e-3);
+  EXPECT_GT(std::abs(sent.far[0] - 100), 0.5);
 }
 
 #endif  // VISGRASP_HAVE_APP
