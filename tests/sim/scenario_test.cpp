@@ -59,6 +59,41 @@ TEST(ThesisSimulations, DefaultLawCutsTheThesisArmOvershoot) {
   EXPECT_LT(def.max_overshoot, 0.25 * thesis.max_overshoot);
 }
 
+// The figures docs/simulator.md and README give for the thesis's simulations (ideal camera),
+// pinned: a change that moves them fails here until the docs move too (issue 16, item 5).
+struct DocumentedRun {
+  const char* scenario;
+  const char* law;
+  double overshoot_deg;  // largest arm overshoot, as docs/simulator.md's table gives it
+  double converge_s;     // time to converge
+};
+class DocumentedThesisFigures : public ::testing::TestWithParam<DocumentedRun> {};
+
+TEST_P(DocumentedThesisFigures, MatchTheDocs) {
+  Scenario sc = loadScenario(scenarioPath(GetParam().scenario));
+  sc.params.setFromText("far.law", GetParam().law, "test");
+  finalizeScenario(sc);
+  const RunSummary s = runScenario(sc).summary;
+  EXPECT_EQ(s.outcome, "reached");
+  EXPECT_NEAR(s.max_overshoot * 180 / M_PI, GetParam().overshoot_deg, 0.05);
+  EXPECT_NEAR(s.time_to_converge, GetParam().converge_s, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Docs, DocumentedThesisFigures,
+    ::testing::Values(DocumentedRun{"thesis-sim1", "thesis", 10.6, 16.2},
+                      DocumentedRun{"thesis-sim1", "dls", 0.7, 15.9},
+                      DocumentedRun{"thesis-sim1", "augmented", 0.0, 16.1},
+                      DocumentedRun{"thesis-sim2", "thesis", 7.6, 16.1},
+                      DocumentedRun{"thesis-sim2", "dls", 0.2, 15.9},
+                      DocumentedRun{"thesis-sim2", "augmented", 0.0, 16.1}),
+    [](const auto& info) {
+      std::string n = std::string(info.param.scenario) + "_" + info.param.law;
+      for (char& c : n)
+        if (c == '-') c = '_';
+      return n;
+    });
+
 TEST(ThesisSimulations, TrueDepthsReduceTheThesisOvershoot) {
   auto run = [](const char* name) {
     Scenario sc = loadScenario(scenarioPath(name));
