@@ -1,5 +1,8 @@
 // visgrasp-cli calibrate: camera lambda_x, lambda_y from one view of the target at a known
-// distance (thesis 3.4, 3.5), written as a camera file.
+// distance (thesis 3.4, 3.5), written as a camera file; or, with --board, the standard
+// calibration from views of a chessboard (docs/calibration.md), written as an OpenCV
+// calibration file.
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
@@ -7,10 +10,110 @@
 
 #include "cli_common.h"
 #include "command.h"
+#include "vision/board_calibration.h"
 #include "vision/detector.h"
 
 namespace visgrasp::cli {
 namespace {
+
+// --board: intrinsics and distortion from chessboard views (docs/calibration.md).
+int runBoardCalibration(const QCommandLineParser& parser, const QString& name) {
+  std::string why;
+  const auto board = vision::parseBoard(parser.value("board").toStdString(), &why);
+  if (!board) return usageError(name, QString::fromStdString(why));
+  const QStringList images = parser.positionalArguments();
+  if (images.isEmpty()) return usageError(name, "--board needs the IMAGES of the board");
+  if (!parser.isSet("out")) return usageError(name, "--out camera.yaml is required");
+  if (parser.isSet("image") || parser.isSet("distance"))
+    return usageError(name, "--image and --distance are the one-view method's, not --board's");
+  QTextStream out(stdout), err(stderr);
+  const bool json = parser.isSet("json");
+  std::vector<std::vector<cv::Point2f>> views;
+  QStringList used, no_board, skipped;
+  cv::Size size;
+  for (const QString& path : images) {
+    const cv::Mat grey = cv::imread(path.toStdString(), cv::IMREAD_GRAYSCALE);
+    if (grey.empty()) {
+      err << "visgrasp-cli calibrate: " << path << ": cannot read the image (skipped)\n";
+      skipped << path;
+      continue;
+    }
+    if (size.empty()) size = grey.size();
+    if (grey.size() != size) {
+      err << "visgrasp-cli calibrate: " << path << ": " << grey.cols << "x" << grey.rows
+          << ", not the first image's " << size.width << "x" << size.height << " (skipped)\n";
+      skipped << path;
+      continue;
+    }
+    auto corners = vision::findBoardCorners(grey, *board);
+    if (corners.empty()) {
+      err << "visgrasp-cli calibrate: " << path << ": no board found (skipped)\n";
+      no_board << path;
+      continue;
+    }
+    views.push_back(std::move(corners));
+    used << path;
+  }
+  const vision::BoardCalibration c = vision::calibrateFromBoard(views, *board, size);
+  if (!c.ok) {
+    err << "visgrasp-cli calibrate: " << QString::fromStdString(c.error) << "\n";
+    if (!no_board.isEmpty())
+      err << "visgrasp-cli calibrate: no board found in " << no_board.join(", ") << "\n";
+    return 1;
+  }
+  const QString file = parser.value("out");
+  if (!vision::writeOpenCvCalibration(file.toStdString(), c)) {
+    err << "visgrasp-cli calibrate: " << file << ": cannot write\n";
+    return 1;
+  }
+  const cv::Mat& k = c.camera_matrix;
+  const double* d = c.distortion.ptr<double>();
+  if (json) {
+    QJsonArray per_view;
+    for (int i = 0; i < used.size(); ++i)
+      per_view.append(QJsonObject{{"image", used[i]}, {"rms_px", c.view_rms[size_t(i)]}});
+    QJsonObject o{{"board", QString::fromStdString(board->text())},
+                  {"image_width", size.width},
+                  {"image_height", size.height},
+                  {"rms_px", c.rms},
+                  {"views", per_view},
+                  {"no_board", QJsonArray::fromStringList(no_board)},
+                  {"skipped", QJsonArray::fromStringList(skipped)},
+                  {"lx", k.at<double>(0, 0)},
+                  {"ly", k.at<double>(1, 1)},
+                  {"cx", k.at<double>(0, 2)},
+                  {"cy", k.at<double>(1, 2)},
+                  {"k1", d[0]},
+                  {"k2", d[1]},
+                  {"p1", d[2]},
+                  {"p2", d[3]},
+                  {"k3", d[4]},
+                  {"out", file}};
+    out << QJsonDocument(o).toJson(QJsonDocument::Compact) << "\n";
+    return 0;
+  }
+  out << "board " << QString::fromStdString(board->text()) << ", " << used.size() << " of "
+      << images.size() << " images used, " << size.width << "x" << size.height << "\n";
+  if (!no_board.isEmpty()) out << "no board found in: " << no_board.join(", ") << "\n";
+  if (!skipped.isEmpty()) out << "skipped: " << skipped.join(", ") << "\n";
+  out << "per-view reprojection error (RMS, px):\n";
+  for (int i = 0; i < used.size(); ++i)
+    out << QString("  %1  %2\n").arg(c.view_rms[size_t(i)], 6, 'f', 3).arg(used[i]);
+  out << QString("RMS reprojection error %1 px\n").arg(c.rms, 0, 'f', 3);
+  out << QString("lx %1  ly %2  cx %3  cy %4 px\n")
+             .arg(k.at<double>(0, 0), 0, 'f', 2)
+             .arg(k.at<double>(1, 1), 0, 'f', 2)
+             .arg(k.at<double>(0, 2), 0, 'f', 2)
+             .arg(k.at<double>(1, 2), 0, 'f', 2);
+  out << QString("k1 %1  k2 %2  p1 %3  p2 %4  k3 %5\n")
+             .arg(d[0], 0, 'f', 5)
+             .arg(d[1], 0, 'f', 5)
+             .arg(d[2], 0, 'f', 5)
+             .arg(d[3], 0, 'f', 5)
+             .arg(d[4], 0, 'f', 5);
+  out << "wrote " << file << "\n";
+  return 0;
+}
 
 int runCalibrate(const QStringList& args) {
   const QString name = "calibrate";
@@ -18,15 +121,26 @@ int runCalibrate(const QStringList& args) {
   parser.setApplicationDescription(
       "Calibrates lambda_x = z (u2-u1)/W and lambda_y = z (v2-v1)/H (thesis 3.4, 3.5) from one "
       "image of the target, camera level and facing it; --distance is the camera-to-axis "
-      "distance of the can (m). Writes camera.* as YAML.");
+      "distance of the can (m). Writes camera.* as YAML.\n"
+      "With --board chessboard:COLSxROWS:SIZEmm IMAGES...: the standard calibration (OpenCV's "
+      "calibrateCamera, k1 k2 p1 p2 k3) from at least 8 views of a printed chessboard that "
+      "together reach every cell of a 3x3 grid over the image; prints the RMS and per-view "
+      "reprojection errors and writes an OpenCV calibration file (docs/calibration.md).");
+  parser.addPositionalArgument("IMAGES", "With --board: the images of the board.", "[IMAGES...]");
   parser.addOption({"image", "Image of the target (far features visible).", "FILE"});
   parser.addOption({"distance", "Camera centre to the can's axis, m.", "M"});
   parser.addOption({"out", "Camera file to write.", "camera.yaml"});
   parser.addOption(
       {"target", "Target spec file (default: resources/targets/family.yaml).", "FILE"});
+  parser.addOption({"board",
+                    "Chessboard calibration: inner corners and square size, e.g. "
+                    "chessboard:9x6:25mm.",
+                    "SPEC"});
+  parser.addOption({"json", "With --board: print the result as one JSON object."});
   addModelOptions(parser);
   int code = 0;
   if (!parseArgs(parser, name, args, code)) return code;
+  if (parser.isSet("board")) return runBoardCalibration(parser, name);
   if (!parser.positionalArguments().isEmpty())
     return usageError(name, "unexpected argument '" + parser.positionalArguments().first() + "'");
   if (!parser.isSet("image")) return usageError(name, "--image FILE is required");
