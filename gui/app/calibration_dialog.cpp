@@ -1,11 +1,17 @@
 #include "app/calibration_dialog.h"
 
+#include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
+#include <QPainter>
 #include <QPushButton>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
 
@@ -14,11 +20,60 @@
 
 namespace visgrasp::app {
 
+// The image's 3x3 grid, the cells the views' corners reached filled, and every corner so far.
+class CoverageView : public QWidget {
+ public:
+  explicit CoverageView(QWidget* parent) : QWidget(parent) { setMinimumSize(240, 180); }
+  void set(const std::vector<std::vector<cv::Point2f>>* views, cv::Size size) {
+    views_ = views;
+    size_ = size;
+    update();
+  }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter p(this);
+    const double aspect = size_.empty() ? 4.0 / 3.0 : double(size_.width) / size_.height;
+    double w = width() - 1, h = w / aspect;
+    if (h > height() - 1) {
+      h = height() - 1;
+      w = h * aspect;
+    }
+    const QRectF r(0, 0, w, h);
+    p.fillRect(r, QColor(90, 90, 90));
+    if (views_ && !size_.empty()) {
+      const vision::Coverage c = vision::coverageOf(*views_, size_);
+      for (int i = 0; i < 9; ++i)
+        if (c.cells[size_t(i)])
+          p.fillRect(QRectF(w * (i % 3) / 3, h * (i / 3) / 3, w / 3, h / 3), QColor(46, 125, 50));
+      p.setPen(QColor(255, 235, 59));
+      for (const auto& v : *views_)
+        for (const cv::Point2f& q : v)
+          p.drawPoint(QPointF(q.x * w / size_.width, q.y * h / size_.height));
+    }
+    p.setPen(Qt::white);
+    for (int i = 1; i < 3; ++i) {
+      p.drawLine(QPointF(w * i / 3, 0), QPointF(w * i / 3, h));
+      p.drawLine(QPointF(0, h * i / 3), QPointF(w, h * i / 3));
+    }
+    p.drawRect(r);
+  }
+
+ private:
+  const std::vector<std::vector<cv::Point2f>>* views_ = nullptr;
+  cv::Size size_;
+};
+
 CalibrationDialog::CalibrationDialog(std::function<SnapshotPtr()> latest,
                                      std::function<ParamSet()> params, QWidget* parent)
     : QDialog(parent), latest_(std::move(latest)), params_(std::move(params)) {
   setWindowTitle(tr("Camera calibration and depth reference"));
-  auto* layout = new QVBoxLayout(this);
+  auto* outer = new QVBoxLayout(this);
+  tabs_ = new QTabWidget(this);
+  outer->addWidget(tabs_);
+  auto* one_view = new QWidget(this);
+  tabs_->addTab(one_view, tr("One view (thesis)"));
+  auto* layout = new QVBoxLayout(one_view);
   auto* steps = new QLabel(
       tr("<ol>"
          "<li>Stand the target upright in front of the camera, facing it, the camera level.</li>"
@@ -46,15 +101,98 @@ CalibrationDialog::CalibrationDialog(std::function<SnapshotPtr()> latest,
   result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   result_->setMinimumHeight(80);
   layout->addWidget(result_);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
-  apply_ = buttons->addButton(tr("Apply to engine"), QDialogButtonBox::ActionRole);
-  save_ = buttons->addButton(tr("Save camera file…"), QDialogButtonBox::ActionRole);
+  auto* actions = new QDialogButtonBox(this);
+  apply_ = actions->addButton(tr("Apply to engine"), QDialogButtonBox::ActionRole);
+  save_ = actions->addButton(tr("Save camera file…"), QDialogButtonBox::ActionRole);
   apply_->setEnabled(false);
   save_->setEnabled(false);
-  layout->addWidget(buttons);
+  layout->addWidget(actions);
+
+  // Board mode.
+  auto* board_page = new QWidget(this);
+  tabs_->addTab(board_page, tr("Chessboard"));
+  auto* bl = new QVBoxLayout(board_page);
+  auto* board_steps = new QLabel(
+      tr("<ol>"
+         "<li>Print a chessboard, glue it flat, and enter its inner corners and square size.</li>"
+         "<li>Hold it whole in view, near and far, tilted each way, and in every part of the "
+         "image: press <b>Add view</b>, or let the views be collected automatically while you "
+         "move it.</li>"
+         "<li>At least %1 views whose corners reach every cell of the grid below: the "
+         "calibration and its RMS reprojection error (under 0.5 px is good) follow each new "
+         "view.</li>"
+         "<li>Apply to the engine, or save an OpenCV calibration file.</li></ol>")
+          .arg(vision::kMinBoardViews),
+      this);
+  board_steps->setWordWrap(true);
+  bl->addWidget(board_steps);
+  auto* board_form = new QFormLayout;
+  cols_ = new QSpinBox(this);
+  cols_->setRange(3, 50);
+  cols_->setValue(9);
+  rows_ = new QSpinBox(this);
+  rows_->setRange(3, 50);
+  rows_->setValue(6);
+  square_ = new QDoubleSpinBox(this);
+  square_->setRange(1.0, 1000.0);
+  square_->setDecimals(1);
+  square_->setSuffix(tr(" mm"));
+  square_->setValue(25.0);
+  board_form->addRow(tr("Inner corners across"), cols_);
+  board_form->addRow(tr("Inner corners down"), rows_);
+  board_form->addRow(tr("Square size"), square_);
+  bl->addLayout(board_form);
+  auto* collect = new QHBoxLayout;
+  auto* add = new QPushButton(tr("Add view"), this);
+  auto_ = new QCheckBox(tr("Collect automatically"), this);
+  auto* clear = new QPushButton(tr("Clear views"), this);
+  collect->addWidget(add);
+  collect->addWidget(auto_);
+  collect->addStretch();
+  collect->addWidget(clear);
+  bl->addLayout(collect);
+  coverage_ = new CoverageView(this);
+  bl->addWidget(coverage_, 1);
+  board_status_ = new QLabel(this);
+  board_status_->setWordWrap(true);
+  board_status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  bl->addWidget(board_status_);
+  auto* board_actions = new QDialogButtonBox(this);
+  board_apply_ = board_actions->addButton(tr("Apply to engine"), QDialogButtonBox::ActionRole);
+  board_save_ =
+      board_actions->addButton(tr("Save calibration file…"), QDialogButtonBox::ActionRole);
+  bl->addWidget(board_actions);
+  auto_timer_ = new QTimer(this);
+  auto_timer_->setInterval(300);
+
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+  outer->addWidget(buttons);
 
   connect(capture, &QPushButton::clicked, this, &CalibrationDialog::capture);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  connect(add, &QPushButton::clicked, this, [this] { addView(); });
+  connect(clear, &QPushButton::clicked, this, &CalibrationDialog::clearViews);
+  connect(auto_, &QCheckBox::toggled, this, [this](bool on) {
+    if (on)
+      auto_timer_->start();
+    else
+      auto_timer_->stop();
+  });
+  connect(auto_timer_, &QTimer::timeout, this, [this] { addView(true); });
+  for (QSpinBox* b : {cols_, rows_})
+    connect(b, &QSpinBox::valueChanged, this, &CalibrationDialog::clearViews);
+  connect(square_, &QDoubleSpinBox::valueChanged, this, &CalibrationDialog::clearViews);
+  connect(board_apply_, &QPushButton::clicked, this, [this] {
+    try {
+      emit apply(boardCalibrated());
+    } catch (const ConfigError& e) {  // a value outside its parameter's range
+      tell(this, QMessageBox::Warning, windowTitle(), QString::fromStdString(e.what()));
+    }
+  });
+  connect(board_save_, &QPushButton::clicked, this, [this] {
+    askPath(this, PathKind::SaveFile, tr("Save calibration file"), "camera.yaml",
+            tr("YAML (*.yaml *.yml)"), [this](const QString& path) { saveBoardFile(path); });
+  });
   connect(apply_, &QPushButton::clicked, this, [this] { emit apply(calibrated()); });
   connect(save_, &QPushButton::clicked, this, [this] {
     askPath(this, PathKind::SaveFile, tr("Save camera file"), "camera.yaml",
@@ -66,6 +204,7 @@ CalibrationDialog::CalibrationDialog(std::function<SnapshotPtr()> latest,
               }
             });
   });
+  clearViews();
 }
 
 void CalibrationDialog::setDistance(double metres) {
@@ -116,6 +255,139 @@ ParamSet CalibrationDialog::calibrated() const {
     p.set("camera.ly", ly_, "calibration");
   }
   return p;
+}
+
+void CalibrationDialog::showBoardMode() {
+  tabs_->setCurrentIndex(1);
+}
+
+vision::ChessboardSpec CalibrationDialog::board() const {
+  return {cols_->value(), rows_->value(), square_->value() / 1e3};
+}
+
+void CalibrationDialog::setBoard(const vision::ChessboardSpec& b) {
+  cols_->setValue(b.cols);
+  rows_->setValue(b.rows);
+  square_->setValue(b.square * 1e3);
+  clearViews();
+}
+
+void CalibrationDialog::clearViews() {
+  views_.clear();
+  view_size_ = {};
+  recalibrate();
+}
+
+vision::Coverage CalibrationDialog::coverage() const {
+  return view_size_.empty() ? vision::Coverage{} : vision::coverageOf(views_, view_size_);
+}
+
+QString CalibrationDialog::boardStatus() const {
+  return board_status_->text();
+}
+
+bool CalibrationDialog::addView(bool only_new) {
+  const SnapshotPtr s = latest_();
+  auto fail = [&](const QString& why) {
+    if (!only_new) board_status_->setText(why);
+    return false;
+  };
+  if (!s || s->frame.empty()) return fail(tr("No frame yet: start the source first."));
+  const vision::ChessboardSpec b = board();
+  if (b.cols == b.rows)
+    return fail(
+        tr("The inner corners across and down must differ (the board's orientation "
+           "must be unambiguous)."));
+  const cv::Size size = s->frame.size();
+  if (!view_size_.empty() && size != view_size_)
+    return fail(tr("The frame is %1x%2, the views so far %3x%4: clear the views first.")
+                    .arg(size.width)
+                    .arg(size.height)
+                    .arg(view_size_.width)
+                    .arg(view_size_.height));
+  std::vector<cv::Point2f> corners = vision::findBoardCorners(s->frame, b);
+  if (corners.empty())
+    return fail(tr("No %1x%2 chessboard found in the current frame (the whole board must be "
+                   "in view).")
+                    .arg(b.cols)
+                    .arg(b.rows));
+  if (only_new) {
+    // A new view: the corners moved by 5 % of the image width on average from every view.
+    for (const auto& v : views_) {
+      double sum = 0;
+      for (size_t i = 0; i < v.size(); ++i) sum += cv::norm(v[i] - corners[i]);
+      if (sum / double(v.size()) < 0.05 * size.width) return false;
+    }
+  }
+  views_.push_back(std::move(corners));
+  view_size_ = size;
+  recalibrate();
+  return true;
+}
+
+void CalibrationDialog::recalibrate() {
+  board_result_ = {};
+  coverage_->set(&views_, view_size_);
+  const vision::Coverage c = coverage();
+  const int n = viewCount();
+  QString text = tr("%n view(s).", "", n);
+  if (n < vision::kMinBoardViews)
+    text += " " + tr("At least %1 are needed.").arg(vision::kMinBoardViews);
+  else if (c.reached() < 9)
+    text += " " + tr("Move the board into the grey cells too: the corners must reach every cell "
+                     "of the grid.");
+  else {
+    board_result_ = vision::calibrateFromBoard(views_, board(), view_size_);
+    if (board_result_.ok) {
+      const cv::Mat& k = board_result_.camera_matrix;
+      const double* d = board_result_.distortion.ptr<double>();
+      double worst = 0;
+      for (double e : board_result_.view_rms) worst = std::max(worst, e);
+      text += " " + tr("RMS reprojection error %1 px (worst view %2 px).")
+                        .arg(board_result_.rms, 0, 'f', 3)
+                        .arg(worst, 0, 'f', 3);
+      text += "\n" + tr("lx %1, ly %2, cx %3, cy %4 px; k1 %5, k2 %6, p1 %7, p2 %8, k3 %9")
+                         .arg(k.at<double>(0, 0), 0, 'f', 2)
+                         .arg(k.at<double>(1, 1), 0, 'f', 2)
+                         .arg(k.at<double>(0, 2), 0, 'f', 2)
+                         .arg(k.at<double>(1, 2), 0, 'f', 2)
+                         .arg(d[0], 0, 'f', 4)
+                         .arg(d[1], 0, 'f', 4)
+                         .arg(d[2], 0, 'f', 5)
+                         .arg(d[3], 0, 'f', 5)
+                         .arg(d[4], 0, 'f', 4);
+    } else {
+      text += " " + tr("The calibration failed on these views: clear them and start again.");
+    }
+  }
+  board_status_->setText(text);
+  board_apply_->setEnabled(board_result_.ok);
+  board_save_->setEnabled(board_result_.ok);
+}
+
+ParamSet CalibrationDialog::boardCalibrated() const {
+  ParamSet p = params_();
+  if (!board_result_.ok) return p;
+  const cv::Mat& k = board_result_.camera_matrix;
+  const double* d = board_result_.distortion.ptr<double>();
+  p.set("camera.lx", k.at<double>(0, 0), "calibration");
+  p.set("camera.ly", k.at<double>(1, 1), "calibration");
+  p.set("camera.cx", k.at<double>(0, 2), "calibration");
+  p.set("camera.cy", k.at<double>(1, 2), "calibration");
+  p.set("camera.width", view_size_.width, "calibration");
+  p.set("camera.height", view_size_.height, "calibration");
+  const char* keys[5] = {"camera.k1", "camera.k2", "camera.p1", "camera.p2", "camera.k3"};
+  for (int i = 0; i < 5; ++i) p.set(keys[i], d[i], "calibration");
+  return p;
+}
+
+bool CalibrationDialog::saveBoardFile(const QString& path) {
+  if (board_result_.ok && vision::writeOpenCvCalibration(path.toStdString(), board_result_))
+    return true;
+  tell(this, QMessageBox::Warning, windowTitle(),
+       board_result_.ok ? tr("%1: cannot write the file.").arg(path)
+                        : tr("No calibration yet: add views first."));
+  return false;
 }
 
 }  // namespace visgrasp::app

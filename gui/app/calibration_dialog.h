@@ -2,16 +2,27 @@
 // Guided camera calibration and depth reference from one view (thesis 3.4, 3.5): the target at a
 // known distance, capture, lx and ly from vision::calibrateFromView, the detected depth checked
 // against the distance, then apply to the engine or save a camera YAML ("camera." keys).
+// Board mode: the standard calibration (docs/calibration.md) from views of a chessboard
+// collected from the live source (by hand or automatically when the board has moved), with the
+// image's coverage and the running RMS reprojection error shown, then apply or save an OpenCV
+// calibration file.
 #include <QDialog>
 #include <functional>
 
 #include "runtime/engine.h"
+#include "vision/board_calibration.h"
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
+class QSpinBox;
+class QTabWidget;
+class QTimer;
 
 namespace visgrasp::app {
+
+class CoverageView;
 
 class CalibrationDialog : public QDialog {
   Q_OBJECT
@@ -29,6 +40,22 @@ class CalibrationDialog : public QDialog {
   ParamSet calibrated() const;
   void setDistance(double metres);
 
+  // Board mode. Adds the newest frame's board corners as a view (only_new: only when the board
+  // has moved since every view so far, what automatic collection does); false with the reason
+  // shown. Recalibrates once there are enough views covering the image.
+  bool addView(bool only_new = false);
+  void clearViews();
+  void setBoard(const vision::ChessboardSpec& board);
+  int viewCount() const { return int(views_.size()); }
+  vision::Coverage coverage() const;
+  const vision::BoardCalibration& boardCalibration() const { return board_result_; }
+  QString boardStatus() const;
+  // The parameters with the board calibration's camera.* (lx ly cx cy width height k1 ... k3).
+  ParamSet boardCalibrated() const;
+  // Writes the OpenCV calibration file; false (and a message) when there is none or on error.
+  bool saveBoardFile(const QString& path);
+  void showBoardMode();
+
  signals:
   void apply(const visgrasp::ParamSet& params);
 
@@ -40,6 +67,22 @@ class CalibrationDialog : public QDialog {
   QPushButton* apply_ = nullptr;
   QPushButton* save_ = nullptr;
   double lx_ = 0, ly_ = 0;
+
+  vision::ChessboardSpec board() const;
+  void recalibrate();
+  QTabWidget* tabs_ = nullptr;
+  QSpinBox* cols_ = nullptr;
+  QSpinBox* rows_ = nullptr;
+  QDoubleSpinBox* square_ = nullptr;
+  QCheckBox* auto_ = nullptr;
+  QTimer* auto_timer_ = nullptr;
+  CoverageView* coverage_ = nullptr;
+  QLabel* board_status_ = nullptr;
+  QPushButton* board_apply_ = nullptr;
+  QPushButton* board_save_ = nullptr;
+  std::vector<std::vector<cv::Point2f>> views_;
+  cv::Size view_size_;
+  vision::BoardCalibration board_result_;
 };
 
 }  // namespace visgrasp::app

@@ -1,89 +1,22 @@
-// visgrasp-cli calibrate --board: the standard chessboard calibration on views rendered here,
-// independently of the project's code (OpenCV's undistortPoints and a ray-plane intersection
-// only), with known intrinsics and distortion; the written file loads as a camera file.
+// visgrasp-cli calibrate --board: the standard chessboard calibration on views rendered
+// independently of the project's code (board_views.h) with known intrinsics and distortion; the
+// written file loads as a camera file.
 #include <gtest/gtest.h>
 
 #include <QDir>
 #include <QJsonArray>
 #include <cmath>
 #include <filesystem>
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <random>
 
+#include "board_views.h"
 #include "cli_fixture.h"
 #include "config/params.h"
 
 namespace visgrasp {
 namespace {
 
-constexpr double kFx = 600, kFy = 610, kCx = 320, kCy = 240, kK1 = -0.15, kK2 = 0.02;
-constexpr int kW = 640, kH = 480;
-constexpr int kCols = 9, kRows = 6;  // inner corners
-constexpr double kSquare = 0.025;    // m
-constexpr int kSub = 3;              // supersamples per pixel and axis
-
-// A board pose: the centre of its inner-corner grid projects (pinhole) to (u, v) at depth z,
-// the board tilted by (rx, ry, rz) degrees.
-struct Pose {
-  double u, v, z, rx, ry, rz;
-};
-
-// Renders views of the chessboard: for each output subsample, the ray it comes from (the pixel
-// undistorted with cv::undistortPoints to convergence), intersected with the board's plane; the
-// subsamples' grey levels averaged (anti-aliased, sharp corners).
-class BoardRenderer {
- public:
-  BoardRenderer() {
-    std::vector<cv::Point2d> px;
-    px.reserve(size_t(kW) * kH * kSub * kSub);
-    for (int y = 0; y < kH; ++y)
-      for (int x = 0; x < kW; ++x)
-        for (int j = 0; j < kSub; ++j)
-          for (int i = 0; i < kSub; ++i)
-            px.emplace_back(x + (i + 0.5) / kSub - 0.5, y + (j + 0.5) / kSub - 0.5);
-    const cv::Matx33d k(kFx, 0, kCx, 0, kFy, kCy, 0, 0, 1);
-    const cv::Matx<double, 1, 5> d(kK1, kK2, 0, 0, 0);
-    cv::undistortPoints(
-        px, rays_, k, d, cv::noArray(), cv::noArray(),
-        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-10));
-  }
-
-  cv::Mat render(const Pose& p) const {
-    cv::Matx33d r;
-    cv::Rodrigues(cv::Vec3d(p.rx, p.ry, p.rz) * (CV_PI / 180), r);
-    const cv::Vec3d centre(p.z * (p.u - kCx) / kFx, p.z * (p.v - kCy) / kFy, p.z);
-    const cv::Vec3d t =
-        centre - r * cv::Vec3d((kCols - 1) * kSquare / 2, (kRows - 1) * kSquare / 2, 0);
-    const cv::Vec3d n = r * cv::Vec3d(0, 0, 1), ex = r * cv::Vec3d(1, 0, 0),
-                    ey = r * cv::Vec3d(0, 1, 0);
-    cv::Mat img(kH, kW, CV_8U);
-    size_t s = 0;
-    for (int y = 0; y < kH; ++y)
-      for (int x = 0; x < kW; ++x) {
-        double sum = 0;
-        for (int q = 0; q < kSub * kSub; ++q, ++s) {
-          const cv::Vec3d ray(rays_[s].x, rays_[s].y, 1);
-          const double lambda = n.dot(t) / n.dot(ray);
-          const cv::Vec3d hit = lambda * ray - t;
-          sum += shade(hit.dot(ex), hit.dot(ey));
-        }
-        img.at<uchar>(y, x) = cv::saturate_cast<uchar>(sum / (kSub * kSub));
-      }
-    return img;
-  }
-
- private:
-  // Board coordinates (m, origin at the first inner corner): squares, a white margin, grey.
-  static double shade(double bx, double by) {
-    const double sx = bx / kSquare, sy = by / kSquare;
-    if (sx >= -1 && sx < kCols && sy >= -1 && sy < kRows)
-      return (int(std::floor(sx)) + int(std::floor(sy))) % 2 == 0 ? 230 : 25;
-    if (sx >= -2 && sx < kCols + 1 && sy >= -2 && sy < kRows + 1) return 230;
-    return 120;
-  }
-  std::vector<cv::Point2d> rays_;
-};
+using namespace test;  // kFx ..., Pose, BoardRenderer
 
 class CalibrateBoardCli : public testing::Test {
  protected:
@@ -94,17 +27,11 @@ class CalibrateBoardCli : public testing::Test {
     good_ = new QStringList;
     corner_ = new QStringList;
     const BoardRenderer r;
-    // 12 views over the whole image, tilted up to 30 deg each way.
-    const std::vector<Pose> good = {{170, 130, 0.60, 25, -20, 5},   {320, 130, 0.60, 30, 0, -8},
-                                    {470, 130, 0.60, 20, 25, 3},    {170, 240, 0.60, -5, -30, 10},
-                                    {320, 240, 0.50, 0, 0, 0},      {470, 240, 0.60, 5, 30, -5},
-                                    {170, 350, 0.60, -25, -20, 0},  {320, 350, 0.60, -30, 5, 6},
-                                    {470, 350, 0.60, -20, 25, -4},  {320, 240, 0.45, 20, 20, 15},
-                                    {320, 240, 0.55, -20, 25, -12}, {300, 220, 0.70, 10, -25, 30}};
+    const std::vector<test::Pose> good = coveringPoses();
     for (size_t i = 0; i < good.size(); ++i) *good_ << save(r.render(good[i]), "view", int(i));
     // 9 views all in the image's top-left cell (small, far).
     for (int i = 0; i < 9; ++i) {
-      const Pose p{100.0 + 8 * (i % 3),  80.0 + 6 * (i / 3),   1.1,
+      const test::Pose p{100.0 + 8 * (i % 3),  80.0 + 6 * (i / 3),   1.1,
                    20.0 * ((i % 3) - 1), 20.0 * ((i / 3) - 1), 3.0 * i};
       *corner_ << save(r.render(p), "corner", i);
     }
