@@ -167,6 +167,100 @@
       <source>&lt;table&gt;&lt;tr&gt;&lt;td&gt;lx&lt;/td&gt;&lt;td align=right&gt;&lt;b&gt;%1&lt;/b&gt; px&lt;/td&gt;&lt;td&gt;(now %2)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;ly&lt;/td&gt;&lt;td align=right&gt;&lt;b&gt;%3&lt;/b&gt; px&lt;/td&gt;&lt;td&gt;(now %4)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;detected depth&lt;/td&gt;&lt;td align=right&gt;%5 cm&lt;/td&gt;&lt;td&gt;(axis at %6 cm, target %7)&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
       <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;lx&lt;/td&gt;&lt;td align=right&gt;&lt;b&gt;%1&lt;/b&gt; px&lt;/td&gt;&lt;td&gt;（目前 %2）&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;ly&lt;/td&gt;&lt;td align=right&gt;&lt;b&gt;%3&lt;/b&gt; px&lt;/td&gt;&lt;td&gt;（目前 %4）&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;偵測深度&lt;/td&gt;&lt;td align=right&gt;%5 公分&lt;/td&gt;&lt;td&gt;（軸心在 %6 公分，目標物 %7）&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
     </message>
+    <message>
+      <source>One view (thesis)</source>
+      <translation>單一視圖（論文方法）</translation>
+    </message>
+    <message>
+      <source>Chessboard</source>
+      <translation>棋盤格</translation>
+    </message>
+    <message>
+      <source>&lt;ol&gt;&lt;li&gt;Print a chessboard, glue it flat, and enter its inner corners and square size.&lt;/li&gt;&lt;li&gt;Hold it whole in view, near and far, tilted each way, and in every part of the image: press &lt;b&gt;Add view&lt;/b&gt;, or let the views be collected automatically while you move it.&lt;/li&gt;&lt;li&gt;At least %1 views whose corners reach every cell of the grid below: the calibration and its RMS reprojection error (under 0.5 px is good) follow each new view.&lt;/li&gt;&lt;li&gt;Apply to the engine, or save an OpenCV calibration file.&lt;/li&gt;&lt;/ol&gt;</source>
+      <translation>&lt;ol&gt;&lt;li&gt;列印棋盤格並平貼在硬板上，輸入其內角點數與方格邊長。&lt;/li&gt;&lt;li&gt;讓整個棋盤在畫面中，近的、遠的、往各方向傾斜，並出現在影像的每個部位：按&lt;b&gt;加入視圖&lt;/b&gt;，或在移動棋盤時讓視圖自動收集。&lt;/li&gt;&lt;li&gt;至少 %1 個視圖，且角點涵蓋下方網格的每一格：每加入一個新視圖就會重新校正並顯示 RMS 重投影誤差（低於 0.5 px 為佳）。&lt;/li&gt;&lt;li&gt;套用到引擎，或儲存 OpenCV 校正檔。&lt;/li&gt;&lt;/ol&gt;</translation>
+    </message>
+    <message>
+      <source> mm</source>
+      <translation> mm</translation>
+    </message>
+    <message>
+      <source>Inner corners across</source>
+      <translation>橫向內角點數</translation>
+    </message>
+    <message>
+      <source>Inner corners down</source>
+      <translation>縱向內角點數</translation>
+    </message>
+    <message>
+      <source>Square size</source>
+      <translation>方格邊長</translation>
+    </message>
+    <message>
+      <source>Add view</source>
+      <translation>加入視圖</translation>
+    </message>
+    <message>
+      <source>Collect automatically</source>
+      <translation>自動收集</translation>
+    </message>
+    <message>
+      <source>Clear views</source>
+      <translation>清除視圖</translation>
+    </message>
+    <message>
+      <source>Save calibration file…</source>
+      <translation>儲存校正檔…</translation>
+    </message>
+    <message>
+      <source>Save calibration file</source>
+      <translation>儲存校正檔</translation>
+    </message>
+    <message>
+      <source>The inner corners across and down must differ (the board's orientation must be unambiguous).</source>
+      <translation>橫向與縱向內角點數必須不同（棋盤的方向才不會模稜兩可）。</translation>
+    </message>
+    <message>
+      <source>The frame is %1x%2, the views so far %3x%4: clear the views first.</source>
+      <translation>影格為 %1x%2，目前的視圖為 %3x%4：請先清除視圖。</translation>
+    </message>
+    <message>
+      <source>No %1x%2 chessboard found in the current frame (the whole board must be in view).</source>
+      <translation>目前影格中找不到 %1x%2 棋盤格（整個棋盤必須在畫面中）。</translation>
+    </message>
+    <message numerus="yes">
+      <source>%n view(s).</source>
+      <translation>
+        <numerusform>%n 個視圖。</numerusform>
+      </translation>
+    </message>
+    <message>
+      <source>At least %1 are needed.</source>
+      <translation>至少需要 %1 個。</translation>
+    </message>
+    <message>
+      <source>Move the board into the grey cells too: the corners must reach every cell of the grid.</source>
+      <translation>也請把棋盤移到灰色格子：角點必須涵蓋網格的每一格。</translation>
+    </message>
+    <message>
+      <source>RMS reprojection error %1 px (worst view %2 px).</source>
+      <translation>RMS 重投影誤差 %1 px（最差視圖 %2 px）。</translation>
+    </message>
+    <message>
+      <source>lx %1, ly %2, cx %3, cy %4 px; k1 %5, k2 %6, p1 %7, p2 %8, k3 %9</source>
+      <translation>lx %1、ly %2、cx %3、cy %4 px；k1 %5、k2 %6、p1 %7、p2 %8、k3 %9</translation>
+    </message>
+    <message>
+      <source>The calibration failed on these views: clear them and start again.</source>
+      <translation>這些視圖無法完成校正：請清除後重新開始。</translation>
+    </message>
+    <message>
+      <source>%1: cannot write the file.</source>
+      <translation>%1：無法寫入檔案。</translation>
+    </message>
+    <message>
+      <source>No calibration yet: add views first.</source>
+      <translation>尚未校正：請先加入視圖。</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::app::DesiredPanel</name>
