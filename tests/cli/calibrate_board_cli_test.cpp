@@ -32,7 +32,7 @@ class CalibrateBoardCli : public testing::Test {
     // 9 views all in the image's top-left cell (small, far).
     for (int i = 0; i < 9; ++i) {
       const test::Pose p{100.0 + 8 * (i % 3),  80.0 + 6 * (i / 3),   1.1,
-                   20.0 * ((i % 3) - 1), 20.0 * ((i / 3) - 1), 3.0 * i};
+                         20.0 * ((i % 3) - 1), 20.0 * ((i / 3) - 1), 3.0 * i};
       *corner_ << save(r.render(p), "corner", i);
     }
     blank_ = new QString(save(cv::Mat(kH, kW, CV_8U, cv::Scalar(120)), "blank", 0));
