@@ -1,0 +1,143 @@
+// visgrasp-cli calibrate --board: the standard chessboard calibration on views rendered
+// independently of the project's code (board_views.h) with known intrinsics and distortion; the
+// written file loads as a camera file.
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QJsonArray>
+#include <cmath>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "board_views.h"
+#include "cli_fixture.h"
+#include "config/params.h"
+
+namespace visgrasp {
+namespace {
+
+using namespace test;  // kFx ..., Pose, BoardRenderer
+
+class CalibrateBoardCli : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new QString(QString::fromStdString(testing::TempDir()) + "calib_board");
+    QDir(*dir_).removeRecursively();
+    QDir().mkpath(*dir_);
+    good_ = new QStringList;
+    corner_ = new QStringList;
+    const BoardRenderer r;
+    const std::vector<test::Pose> good = coveringPoses();
+    for (size_t i = 0; i < good.size(); ++i) *good_ << save(r.render(good[i]), "view", int(i));
+    // 9 views all in the image's top-left cell (small, far).
+    for (int i = 0; i < 9; ++i) {
+      const test::Pose p{100.0 + 8 * (i % 3),  80.0 + 6 * (i / 3),   1.1,
+                         20.0 * ((i % 3) - 1), 20.0 * ((i / 3) - 1), 3.0 * i};
+      *corner_ << save(r.render(p), "corner", i);
+    }
+    blank_ = new QString(save(cv::Mat(kH, kW, CV_8U, cv::Scalar(120)), "blank", 0));
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    delete good_;
+    delete corner_;
+    delete blank_;
+  }
+
+  static QString save(const cv::Mat& img, const char* stem, int i) {
+    const QString path = *dir_ + QString("/%1-%2.png").arg(stem).arg(i, 2, 10, QChar('0'));
+    EXPECT_TRUE(cv::imwrite(path.toStdString(), img));
+    return path;
+  }
+
+  static QString* dir_;
+  static QStringList* good_;
+  static QStringList* corner_;
+  static QString* blank_;
+};
+
+QString* CalibrateBoardCli::dir_ = nullptr;
+QStringList* CalibrateBoardCli::good_ = nullptr;
+QStringList* CalibrateBoardCli::corner_ = nullptr;
+QString* CalibrateBoardCli::blank_ = nullptr;
+
+const QString kBoard = "chessboard:9x6:25mm";
+
+// Recovers the intrinsics and distortion; the written file loads through the camera-file
+// loader; the image without a board is named.
+TEST_F(CalibrateBoardCli, RecoversIntrinsicsAndDistortionAndWritesALoadableFile) {
+  const QString out = *dir_ + "/camera.yaml";
+  const auto r = test::runCli(QStringList{"calibrate", "--board", kBoard, "--json", "--out", out} +
+                              *good_ + QStringList{*blank_});
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString() << r.out.toStdString();
+  const QJsonObject o = r.json();
+  std::printf(
+      "[ board calibration ] %d views: lx %.2f ly %.2f cx %.2f cy %.2f k1 %.4f k2 %.4f "
+      "p1 %.5f p2 %.5f k3 %.4f, RMS %.3f px\n",
+      int(o["views"].toArray().size()), o["lx"].toDouble(), o["ly"].toDouble(), o["cx"].toDouble(),
+      o["cy"].toDouble(), o["k1"].toDouble(), o["k2"].toDouble(), o["p1"].toDouble(),
+      o["p2"].toDouble(), o["k3"].toDouble(), o["rms_px"].toDouble());
+  EXPECT_EQ(o["views"].toArray().size(), good_->size());
+  EXPECT_EQ(o["no_board"].toArray(), QJsonArray{*blank_});
+  EXPECT_TRUE(r.err.contains(blank_->toUtf8())) << r.err.toStdString();
+  EXPECT_EQ(o["image_width"].toInt(), kW);
+  EXPECT_EQ(o["image_height"].toInt(), kH);
+  EXPECT_LT(o["rms_px"].toDouble(), 0.5);
+  for (const auto& v : o["views"].toArray()) EXPECT_LT(v.toObject()["rms_px"].toDouble(), 0.5);
+
+  // The file, through the project's camera-file loader.
+  ParamSet p;
+  ASSERT_NO_THROW(p.loadFile(out.toStdString(), {"camera."}));
+  EXPECT_NEAR(p.get("camera.lx"), kFx, 0.005 * kFx);
+  EXPECT_NEAR(p.get("camera.ly"), kFy, 0.005 * kFy);
+  EXPECT_NEAR(p.get("camera.cx"), kCx, 3.0);
+  EXPECT_NEAR(p.get("camera.cy"), kCy, 3.0);
+  EXPECT_NEAR(p.get("camera.k1"), kK1, 0.02);
+  EXPECT_NEAR(p.get("camera.k2"), kK2, 0.1);
+  EXPECT_NEAR(p.get("camera.p1"), 0.0, 0.003);
+  EXPECT_NEAR(p.get("camera.p2"), 0.0, 0.003);
+  EXPECT_EQ(p.getInt("camera.width"), kW);
+  EXPECT_EQ(p.getInt("camera.height"), kH);
+  EXPECT_DOUBLE_EQ(p.get("camera.lx"), o["lx"].toDouble());
+  EXPECT_DOUBLE_EQ(p.get("camera.k1"), o["k1"].toDouble());
+
+  // The text report: the RMS and each view's error, the image without a board.
+  const auto t = test::runCli(QStringList{"calibrate", "--board", kBoard, "--out", out} + *good_ +
+                              QStringList{*blank_});
+  ASSERT_EQ(t.exit_code, 0) << t.err.toStdString();
+  EXPECT_TRUE(t.out.contains("RMS reprojection error")) << t.out.toStdString();
+  EXPECT_TRUE(t.out.contains("no board found in: " + blank_->toUtf8())) << t.out.toStdString();
+  for (const QString& g : *good_) EXPECT_TRUE(t.out.contains(g.toUtf8())) << g.toStdString();
+}
+
+TEST_F(CalibrateBoardCli, TooFewViewsAreRefused) {
+  const QString out = *dir_ + "/few.yaml";
+  const auto r = test::runCli(QStringList{"calibrate", "--board", kBoard, "--out", out} +
+                              good_->mid(0, 5) + QStringList{*blank_});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(r.err.contains("5 usable view(s)")) << r.err.toStdString();
+  EXPECT_TRUE(r.err.contains("at least 8")) << r.err.toStdString();
+  EXPECT_TRUE(r.err.contains(blank_->toUtf8())) << r.err.toStdString();
+  EXPECT_FALSE(std::filesystem::exists(out.toStdString()));
+}
+
+TEST_F(CalibrateBoardCli, ViewsInOneCornerAreRefusedForCoverage) {
+  const QString out = *dir_ + "/corner.yaml";
+  const auto r = test::runCli(QStringList{"calibrate", "--board", kBoard, "--out", out} + *corner_);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_FALSE(r.err.contains("no board found")) << r.err.toStdString();  // all 9 are used
+  EXPECT_TRUE(r.err.contains("do not cover the image")) << r.err.toStdString();
+  EXPECT_TRUE(r.err.contains("bottom-right")) << r.err.toStdString();
+  EXPECT_FALSE(r.err.contains("top-left")) << r.err.toStdString();
+  EXPECT_FALSE(std::filesystem::exists(out.toStdString()));
+}
+
+TEST_F(CalibrateBoardCli, BadBoardSpecIsAUsageError) {
+  const auto r = test::runCli(
+      {"calibrate", "--board", "chessboard:9by6", "--out", "/tmp/x.yaml", good_->first()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.err.contains("chessboard:COLSxROWS:SIZEmm")) << r.err.toStdString();
+}
+
+}  // namespace
+}  // namespace visgrasp
