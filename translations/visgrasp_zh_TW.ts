@@ -86,6 +86,14 @@
       <source>held: %1</source>
       <translation>保持靜止：%1</translation>
     </message>
+    <message>
+      <source>cannot start: %1</source>
+      <translation>無法開始：%1</translation>
+    </message>
+    <message>
+      <source>resumed (--auto-resume)</source>
+      <translation>已自動繼續（--auto-resume）</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::SerialRobot</name>
@@ -96,6 +104,70 @@
     <message>
       <source>serial robot on %1</source>
       <translation>%1 上的序列埠機器人</translation>
+    </message>
+    <message>
+      <source>the robot's session restarted (a reboot or a new line): press Start to resume</source>
+      <translation>機器人的連線階段已重新開始（重新開機或新的線路）：按「開始」以繼續</translation>
+    </message>
+    <message>
+      <source>robot state refused: %1</source>
+      <translation>已拒絕機器人狀態：%1</translation>
+    </message>
+    <message>
+      <source>robot state refused (%1): press Start to resume</source>
+      <translation>已拒絕機器人狀態（%1）：按「開始」以繼續</translation>
+    </message>
+    <message>
+      <source>robot error %1 (unknown to this host): %2</source>
+      <translation>機器人錯誤 %1（本主機不認得）：%2</translation>
+    </message>
+    <message>
+      <source>the robot's E-stop is pressed</source>
+      <translation>機器人的緊急停止鈕已按下</translation>
+    </message>
+    <message>
+      <source>robot motor fault</source>
+      <translation>機器人馬達故障</translation>
+    </message>
+    <message>
+      <source>robot encoder fault</source>
+      <translation>機器人編碼器故障</translation>
+    </message>
+    <message>
+      <source>a joint is at its limit</source>
+      <translation>有關節已到極限</translation>
+    </message>
+    <message>
+      <source>the gripper did not reach its position</source>
+      <translation>夾爪未到達其位置</translation>
+    </message>
+    <message>
+      <source>link restored: press Start to resume</source>
+      <translation>連線已恢復：按「開始」以繼續</translation>
+    </message>
+    <message>
+      <source>robot link %1: the robot is stopped</source>
+      <translation>機器人連線%1：機器人已停止</translation>
+    </message>
+    <message>
+      <source>robot E-stop pressed</source>
+      <translation>機器人的緊急停止鈕被按下</translation>
+    </message>
+    <message>
+      <source>%1: press Start when it is cleared</source>
+      <translation>%1：排除後按「開始」</translation>
+    </message>
+    <message>
+      <source>the robot's watchdog stopped it (no command reached it for %1 ms): press Start to resume</source>
+      <translation>機器人的看門狗使其停止（%1 毫秒內未收到命令）：按「開始」以繼續</translation>
+    </message>
+    <message>
+      <source>the robot rejected a command: press Start to resume</source>
+      <translation>機器人拒絕了一個命令：按「開始」以繼續</translation>
+    </message>
+    <message>
+      <source>robot battery low</source>
+      <translation>機器人電池電量低</translation>
     </message>
   </context>
   <context>
@@ -169,7 +241,7 @@
     </message>
     <message>
       <source>One view (thesis)</source>
-      <translation>單一視圖（論文方法）</translation>
+      <translation>單一視角（論文）</translation>
     </message>
     <message>
       <source>Chessboard</source>
@@ -177,11 +249,11 @@
     </message>
     <message>
       <source>&lt;ol&gt;&lt;li&gt;Print a chessboard, glue it flat, and enter its inner corners and square size.&lt;/li&gt;&lt;li&gt;Hold it whole in view, near and far, tilted each way, and in every part of the image: press &lt;b&gt;Add view&lt;/b&gt;, or let the views be collected automatically while you move it.&lt;/li&gt;&lt;li&gt;At least %1 views whose corners reach every cell of the grid below: the calibration and its RMS reprojection error (under 0.5 px is good) follow each new view.&lt;/li&gt;&lt;li&gt;Apply to the engine, or save an OpenCV calibration file.&lt;/li&gt;&lt;/ol&gt;</source>
-      <translation>&lt;ol&gt;&lt;li&gt;列印棋盤格並平貼在硬板上，輸入其內角點數與方格邊長。&lt;/li&gt;&lt;li&gt;讓整個棋盤在畫面中，近的、遠的、往各方向傾斜，並出現在影像的每個部位：按&lt;b&gt;加入視圖&lt;/b&gt;，或在移動棋盤時讓視圖自動收集。&lt;/li&gt;&lt;li&gt;至少 %1 個視圖，且角點涵蓋下方網格的每一格：每加入一個新視圖就會重新校正並顯示 RMS 重投影誤差（低於 0.5 px 為佳）。&lt;/li&gt;&lt;li&gt;套用到引擎，或儲存 OpenCV 校正檔。&lt;/li&gt;&lt;/ol&gt;</translation>
+      <translation>&lt;ol&gt;&lt;li&gt;列印棋盤格，平整黏貼，並輸入其內角點數與方格大小。&lt;/li&gt;&lt;li&gt;讓整個棋盤格保持在視野中，遠近、各方向傾斜，並涵蓋影像各處：按&lt;b&gt;加入視角&lt;/b&gt;，或在移動時讓視角自動收集。&lt;/li&gt;&lt;li&gt;至少 %1 個視角，且其角點涵蓋下方格網的每一格：每加入一個視角就會更新校正及其 RMS 重投影誤差（低於 0.5 px 為佳）。&lt;/li&gt;&lt;li&gt;套用至引擎，或儲存 OpenCV 校正檔。&lt;/li&gt;&lt;/ol&gt;</translation>
     </message>
     <message>
       <source> mm</source>
-      <translation> mm</translation>
+      <translation> 公釐</translation>
     </message>
     <message>
       <source>Inner corners across</source>
@@ -193,11 +265,11 @@
     </message>
     <message>
       <source>Square size</source>
-      <translation>方格邊長</translation>
+      <translation>方格大小</translation>
     </message>
     <message>
       <source>Add view</source>
-      <translation>加入視圖</translation>
+      <translation>加入視角</translation>
     </message>
     <message>
       <source>Collect automatically</source>
@@ -205,7 +277,7 @@
     </message>
     <message>
       <source>Clear views</source>
-      <translation>清除視圖</translation>
+      <translation>清除視角</translation>
     </message>
     <message>
       <source>Save calibration file…</source>
@@ -217,20 +289,20 @@
     </message>
     <message>
       <source>The inner corners across and down must differ (the board's orientation must be unambiguous).</source>
-      <translation>橫向與縱向內角點數必須不同（棋盤的方向才不會模稜兩可）。</translation>
+      <translation>橫向與縱向內角點數必須不同（棋盤格的方向必須明確）。</translation>
     </message>
     <message>
       <source>The frame is %1x%2, the views so far %3x%4: clear the views first.</source>
-      <translation>影格為 %1x%2，目前的視圖為 %3x%4：請先清除視圖。</translation>
+      <translation>影像為 %1x%2，已收集的視角為 %3x%4：請先清除視角。</translation>
     </message>
     <message>
       <source>No %1x%2 chessboard found in the current frame (the whole board must be in view).</source>
-      <translation>目前影格中找不到 %1x%2 棋盤格（整個棋盤必須在畫面中）。</translation>
+      <translation>目前影像中找不到 %1x%2 棋盤格（整個棋盤格必須在視野中）。</translation>
     </message>
     <message numerus="yes">
       <source>%n view(s).</source>
       <translation>
-        <numerusform>%n 個視圖。</numerusform>
+        <numerusform>%n 個視角。</numerusform>
       </translation>
     </message>
     <message>
@@ -239,11 +311,11 @@
     </message>
     <message>
       <source>Move the board into the grey cells too: the corners must reach every cell of the grid.</source>
-      <translation>也請把棋盤移到灰色格子：角點必須涵蓋網格的每一格。</translation>
+      <translation>也請將棋盤格移到灰色格子：角點必須涵蓋格網的每一格。</translation>
     </message>
     <message>
       <source>RMS reprojection error %1 px (worst view %2 px).</source>
-      <translation>RMS 重投影誤差 %1 px（最差視圖 %2 px）。</translation>
+      <translation>RMS 重投影誤差 %1 px（最差視角 %2 px）。</translation>
     </message>
     <message>
       <source>lx %1, ly %2, cx %3, cy %4 px; k1 %5, k2 %6, p1 %7, p2 %8, k3 %9</source>
@@ -251,7 +323,7 @@
     </message>
     <message>
       <source>The calibration failed on these views: clear them and start again.</source>
-      <translation>這些視圖無法完成校正：請清除後重新開始。</translation>
+      <translation>這些視角的校正失敗：請清除後重新開始。</translation>
     </message>
     <message>
       <source>%1: cannot write the file.</source>
@@ -259,7 +331,7 @@
     </message>
     <message>
       <source>No calibration yet: add views first.</source>
-      <translation>尚未校正：請先加入視圖。</translation>
+      <translation>尚無校正：請先加入視角。</translation>
     </message>
   </context>
   <context>
@@ -885,52 +957,12 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>&lt;table&gt;&lt;tr&gt;&lt;td&gt;已傳送&lt;/td&gt;&lt;td align=right&gt;%1 訊框&lt;/td&gt;&lt;td align=right&gt;%2 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;已接收&lt;/td&gt;&lt;td align=right&gt;%3 訊框&lt;/td&gt;&lt;td align=right&gt;%4 B&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;CRC 錯誤&lt;/td&gt;&lt;td align=right&gt;%5&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;重新同步&lt;/td&gt;&lt;td align=right&gt;%6&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;丟棄&lt;/td&gt;&lt;td align=right&gt;%7&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;序號缺漏&lt;/td&gt;&lt;td align=right&gt;%8&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;重新連線&lt;/td&gt;&lt;td align=right&gt;%9&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
     </message>
     <message>
-      <source>no such device</source>
-      <translation>沒有此裝置</translation>
-    </message>
-    <message>
-      <source>permission denied (another program has the port, or you are not in the dialout group)</source>
-      <translation>權限不足（其他程式正在使用此連接埠，或您不在 dialout 群組中）</translation>
-    </message>
-    <message>
-      <source>the port is already open</source>
-      <translation>連接埠已開啟</translation>
-    </message>
-    <message>
-      <source>the device went away (unplugged or switched off)</source>
-      <translation>裝置已消失（被拔除或關閉電源）</translation>
-    </message>
-    <message>
-      <source>cannot write to the device</source>
-      <translation>無法寫入裝置</translation>
-    </message>
-    <message>
-      <source>reading from the device failed (it may have gone away)</source>
-      <translation>讀取裝置失敗（裝置可能已消失）</translation>
-    </message>
-    <message>
-      <source>the device does not support these line settings</source>
-      <translation>裝置不支援這些線路設定</translation>
-    </message>
-    <message>
-      <source>the device did not answer in time</source>
-      <translation>裝置未及時回應</translation>
-    </message>
-    <message>
-      <source>the port is not open</source>
-      <translation>連接埠未開啟</translation>
-    </message>
-    <message>
-      <source>unknown error</source>
-      <translation>未知錯誤</translation>
-    </message>
-    <message>
-      <source>port error: %1 (%2)</source>
-      <translation>連接埠錯誤：%1（%2）</translation>
-    </message>
-    <message>
       <source>Link (the run's robot on %1): &lt;b style="color:%2"&gt;%3&lt;/b&gt;</source>
       <translation>連線（執行中的機器人，位於 %1）：&lt;b style="color:%2"&gt;%3&lt;/b&gt;</translation>
+    </message>
+    <message>
+      <source>port error: %1</source>
+      <translation>序列埠錯誤：%1</translation>
     </message>
   </context>
   <context>
@@ -1627,10 +1659,6 @@ Ctrl+S	儲存調校設定檔</translation>
       <source>unknown</source>
       <translation>未知</translation>
     </message>
-    <message>
-      <source>%1: %2</source>
-      <translation>%1：%2</translation>
-    </message>
     <message numerus="yes">
       <source>RX %n bad frame(s) skipped</source>
       <translation>
@@ -1638,8 +1666,84 @@ Ctrl+S	儲存調校設定檔</translation>
       </translation>
     </message>
     <message>
-      <source>robot speaks protocol v%1, this host v%2</source>
-      <translation>機器人使用協定 v%1，本主機為 v%2</translation>
+      <source>refused</source>
+      <translation>已拒絕</translation>
+    </message>
+    <message>
+      <source>no such device</source>
+      <translation>沒有此裝置</translation>
+    </message>
+    <message>
+      <source>permission denied (another program has it open, or you are not in the dialout group)</source>
+      <translation>權限不足（另一個程式正在使用，或您不在 dialout 群組中）</translation>
+    </message>
+    <message>
+      <source>already open</source>
+      <translation>已開啟</translation>
+    </message>
+    <message>
+      <source>the device went away (unplugged, or the robot closed the line)</source>
+      <translation>裝置已消失（被拔除，或機器人關閉了線路）</translation>
+    </message>
+    <message>
+      <source>cannot write to the device</source>
+      <translation>無法寫入裝置</translation>
+    </message>
+    <message>
+      <source>cannot read from the device</source>
+      <translation>無法從裝置讀取</translation>
+    </message>
+    <message>
+      <source>the device does not support these settings</source>
+      <translation>裝置不支援這些設定</translation>
+    </message>
+    <message>
+      <source>timed out</source>
+      <translation>逾時</translation>
+    </message>
+    <message>
+      <source>not open</source>
+      <translation>未開啟</translation>
+    </message>
+    <message>
+      <source>unknown error</source>
+      <translation>未知錯誤</translation>
+    </message>
+    <message>
+      <source>%1: %2 (%3)</source>
+      <translation>%1：%2（%3）</translation>
+    </message>
+    <message>
+      <source>the robot speaks protocol v%1, this host v%2: update the robot's firmware (docs/protocol.md)</source>
+      <translation>機器人使用協定 v%1，本主機為 v%2：請更新機器人的韌體（docs/protocol.md）</translation>
+    </message>
+    <message>
+      <source>another robot answered on %1: "%2" #%3, where "%4" #%5 was driven; connect again to accept it</source>
+      <translation>%1 上回應的是另一台機器人：「%2」#%3，先前操控的是「%4」#%5；重新連線以接受它</translation>
+    </message>
+    <message>
+      <source>the robot sends its state every %1 ms; this host needs one at least every %2 ms (a third of link.watchdog_timeout, %3 ms) to watch the robot</source>
+      <translation>機器人每 %1 毫秒傳送一次狀態；本主機至少需要每 %2 毫秒一次（link.watchdog_timeout %3 毫秒的三分之一）才能監看機器人</translation>
+    </message>
+    <message>
+      <source>%1 = %2 rad, outside %3..%4</source>
+      <translation>%1 = %2 rad，超出 %3..%4</translation>
+    </message>
+    <message>
+      <source>%1 range readings where HelloAck announced %2</source>
+      <translation>%1 筆距離讀數，但 HelloAck 宣告為 %2</translation>
+    </message>
+    <message>
+      <source>range[%1] = %2 m</source>
+      <translation>range[%1] = %2 m</translation>
+    </message>
+    <message>
+      <source>time_us = %1 went back from %2</source>
+      <translation>time_us = %1，自 %2 倒退</translation>
+    </message>
+    <message>
+      <source>%1 jumped by %2 counts in %3 ms (at most %4 are plausible)</source>
+      <translation>%1 在 %3 毫秒內跳動 %2 個計數（合理上限為 %4）</translation>
     </message>
   </context>
   <context>
