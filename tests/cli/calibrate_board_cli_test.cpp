@@ -5,6 +5,7 @@
 
 #include <QDir>
 #include <QJsonArray>
+#include <QTemporaryDir>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -21,9 +22,10 @@ using namespace test;  // kFx ..., Pose, BoardRenderer
 class CalibrateBoardCli : public testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new QString(QString::fromStdString(testing::TempDir()) + "calib_board");
-    QDir(*dir_).removeRecursively();
-    QDir().mkpath(*dir_);
+    // One folder per process: ctest runs each case of this suite in a process of its own, and
+    // at the same time.
+    tmp_ = new QTemporaryDir;
+    dir_ = new QString(tmp_->path());
     good_ = new QStringList;
     corner_ = new QStringList;
     const BoardRenderer r;
@@ -39,6 +41,7 @@ class CalibrateBoardCli : public testing::Test {
   }
   static void TearDownTestSuite() {
     delete dir_;
+    delete tmp_;
     delete good_;
     delete corner_;
     delete blank_;
@@ -51,12 +54,14 @@ class CalibrateBoardCli : public testing::Test {
   }
 
   static QString* dir_;
+  static QTemporaryDir* tmp_;
   static QStringList* good_;
   static QStringList* corner_;
   static QString* blank_;
 };
 
 QString* CalibrateBoardCli::dir_ = nullptr;
+QTemporaryDir* CalibrateBoardCli::tmp_ = nullptr;
 QStringList* CalibrateBoardCli::good_ = nullptr;
 QStringList* CalibrateBoardCli::corner_ = nullptr;
 QString* CalibrateBoardCli::blank_ = nullptr;
