@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sim/batch.h"
 #include "sim/sim_run.h"
 
 namespace visgrasp {
@@ -79,20 +80,43 @@ TEST_P(DocumentedThesisFigures, MatchTheDocs) {
   EXPECT_NEAR(s.time_to_converge, GetParam().converge_s, 0.05);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Docs, DocumentedThesisFigures,
-    ::testing::Values(DocumentedRun{"thesis-sim1", "thesis", 10.6, 16.2},
-                      DocumentedRun{"thesis-sim1", "dls", 0.7, 15.9},
-                      DocumentedRun{"thesis-sim1", "augmented", 0.0, 16.1},
-                      DocumentedRun{"thesis-sim2", "thesis", 7.6, 16.1},
-                      DocumentedRun{"thesis-sim2", "dls", 0.2, 15.9},
-                      DocumentedRun{"thesis-sim2", "augmented", 0.0, 16.1}),
-    [](const auto& info) {
-      std::string n = std::string(info.param.scenario) + "_" + info.param.law;
-      for (char& c : n)
-        if (c == '-') c = '_';
-      return n;
-    });
+INSTANTIATE_TEST_SUITE_P(Docs, DocumentedThesisFigures,
+                         ::testing::Values(DocumentedRun{"thesis-sim1", "thesis", 10.6, 16.2},
+                                           DocumentedRun{"thesis-sim1", "dls", 0.7, 15.9},
+                                           DocumentedRun{"thesis-sim1", "augmented", 0.0, 16.1},
+                                           DocumentedRun{"thesis-sim2", "thesis", 7.6, 16.1},
+                                           DocumentedRun{"thesis-sim2", "dls", 0.2, 15.9},
+                                           DocumentedRun{"thesis-sim2", "augmented", 0.0, 16.1}),
+                         [](const auto& info) {
+                           std::string n = std::string(info.param.scenario) + "_" + info.param.law;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+// The batch at a small N, as docs/behaviours.md gives it (`visgrasp-cli simulate --batch 20
+// --seed 1 --camera ideal --law augmented --law thesis`): pinned, so a change that moves it
+// fails until the docs move too.
+TEST(DocumentedBatch, TwentyIdealGraspsPerLawAsTheDocsSay) {
+  Scenario base = loadScenario(scenarioPath("demo"));
+  base.params.setFromText("sim.camera", "ideal", "test");
+  finalizeScenario(base);
+  BatchOptions opt;
+  opt.count = 20;
+  opt.seed = 1;
+  const std::vector<Scenario> cases = makeBatch(base, opt);
+  auto grasped = [&](const char* law) {
+    std::vector<BatchRun> runs;
+    for (Scenario sc : cases) {
+      sc.params.setFromText("far.law", law, "test");
+      sc.params.setFromText("near.law", law, "test");
+      runs.push_back({sc.world.motion.kind != TargetMotion::Kind::Static, runScenario(sc).summary});
+    }
+    return summarizeBatch(law, runs).grasped;
+  };
+  EXPECT_EQ(grasped("augmented"), 20);
+  EXPECT_EQ(grasped("thesis"), 1);
+}
 
 TEST(ThesisSimulations, TrueDepthsReduceTheThesisOvershoot) {
   auto run = [](const char* name) {
@@ -105,7 +129,8 @@ TEST(ThesisSimulations, TrueDepthsReduceTheThesisOvershoot) {
 }
 
 TEST(Scenarios, EveryShippedScenarioLoads) {
-  for (const auto& e : std::filesystem::directory_iterator(std::string(VISGRASP_RESOURCE_DIR) + "/scenarios")) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(VISGRASP_RESOURCE_DIR) + "/scenarios")) {
     if (e.path().extension() != ".yaml") continue;
     EXPECT_NO_THROW(loadScenario(e.path().string())) << e.path();
   }
@@ -128,8 +153,9 @@ TEST(Scenarios, SameSeedSameRunOtherSeedOtherRun) {
 
 class BadScenario : public ::testing::Test {
  protected:
-  std::string dir_ = (std::filesystem::temp_directory_path() /
-                      ("visgrasp_scen_" + std::to_string(::getpid()))).string();
+  std::string dir_ =
+      (std::filesystem::temp_directory_path() / ("visgrasp_scen_" + std::to_string(::getpid())))
+          .string();
   void SetUp() override { std::filesystem::create_directories(dir_); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
