@@ -1,46 +1,18 @@
 // visgrasp-cli robot-sim: the simulator's robot as firmware would be, behind a real serial device
 // (a pseudo-terminal or a given port), speaking docs/protocol.md, watchdog included.
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <QCoreApplication>
 #include <QFile>
-#include <QSocketNotifier>
 #include <QTextStream>
-#include <cerrno>
-#include <csignal>
 #include <cstdio>
-#include <cstring>
 
 #include "cli_common.h"
 #include "command.h"
 #include "runtime/sim_firmware.h"
+#include "runtime/termination.h"
 #include "sim/scenario.h"
 
 namespace visgrasp::cli {
 namespace {
-
-// SIGINT, SIGTERM and SIGHUP end robot-sim cleanly: the handler only writes the signal's number
-// into a pipe (the self-pipe trick), and the event loop reads it and shuts down.
-int g_signal_pipe[2] = {-1, -1};
-
-void onSignal(int sig) {
-  const int saved = errno;
-  const unsigned char b = static_cast<unsigned char>(sig);
-  [[maybe_unused]] const ssize_t n = ::write(g_signal_pipe[1], &b, 1);
-  errno = saved;
-}
-
-// Installs the handlers; false if the pipe cannot be made.
-bool catchExitSignals() {
-  if (::pipe2(g_signal_pipe, O_CLOEXEC | O_NONBLOCK) != 0) return false;
-  struct sigaction sa {};
-  sa.sa_handler = onSignal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESTART;
-  for (const int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
-  return true;
-}
 
 int runRobotSim(const QStringList& args) {
   const QString name = "robot-sim";
@@ -95,7 +67,9 @@ int runRobotSim(const QStringList& args) {
   char arg0[] = "visgrasp-cli";
   char* argv[] = {arg0, nullptr};
   QCoreApplication app(argc, argv);
-  if (!catchExitSignals()) {
+  // SIGINT, SIGTERM and SIGHUP end robot-sim cleanly (motors stopped, pty closed).
+  runtime::TerminationSignals termination;
+  if (!termination.ok()) {
     QTextStream(stderr) << "visgrasp-cli robot-sim: "
                         << QCoreApplication::translate("visgrasp::cli", "cannot catch signals")
                         << "\n";
@@ -129,14 +103,11 @@ int runRobotSim(const QStringList& args) {
   out.flush();
   QObject::connect(&endpoint, &robot::RobotEndpoint::transportClosed, &app,
                    &QCoreApplication::quit);
-  QSocketNotifier signals_in(g_signal_pipe[0], QSocketNotifier::Read);
-  QObject::connect(&signals_in, &QSocketNotifier::activated, &app, [&] {
-    unsigned char sig = 0;
-    if (::read(g_signal_pipe[0], &sig, 1) != 1) return;
+  QObject::connect(&termination, &runtime::TerminationSignals::received, &app, [&](int sig) {
     QTextStream(stderr) << "visgrasp-cli robot-sim: "
                         << QCoreApplication::translate("visgrasp::cli",
                                                        "%1: motors stopped, port closed")
-                               .arg(QString::fromLocal8Bit(::strsignal(sig)))
+                               .arg(runtime::TerminationSignals::name(sig))
                         << "\n";
     endpoint.close();  // stops the motors, closes the pty; transportClosed quits the loop
   });

@@ -453,7 +453,6 @@ void SerialLink::acceptState(const RobotState& st) {
   // A State counts only within a session we opened (after our HelloAck); one of an earlier
   // session, before the HelloAck, is ignored. While Lost the session may have survived.
   if (state_ != LinkState::Streaming && state_ != LinkState::Lost) return;
-  if (!snapshot().hello) return;
   const qint64 now = nowNs();
   const double host_dt = last_state_ ? double(now - last_state_ns_) * 1e-9 : 0.0;
   const QString wrong =

@@ -12,7 +12,8 @@ class TerminationSignals : public QObject {
   Q_OBJECT
  public:
   explicit TerminationSignals(QObject* parent = nullptr);
-  ~TerminationSignals() override;  // restores the default handlers
+  ~TerminationSignals() override;                   // restores the default handlers
+  bool ok() const { return notifier_ != nullptr; }  // false: the handlers could not be set
 
   static const char* name(int signo);  // "SIGTERM"...
 

@@ -22,6 +22,14 @@ struct LawCase {
 
 class ThesisSimulations : public ::testing::TestWithParam<LawCase> {};
 
+// "thesis_sim1_dls": a case's name from its scenario and law.
+const auto caseName = [](const auto& info) {
+  std::string n = std::string(info.param.scenario) + "_" + info.param.law;
+  for (char& c : n)
+    if (c == '-') c = '_';
+  return n;
+};
+
 TEST_P(ThesisSimulations, ConvergeInIdealModeWithEveryLaw) {
   Scenario sc = loadScenario(scenarioPath(GetParam().scenario));
   sc.params.setFromText("far.law", GetParam().law, "test");
@@ -40,12 +48,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(LawCase{"thesis-sim1", "thesis"}, LawCase{"thesis-sim1", "dls"},
                       LawCase{"thesis-sim1", "augmented"}, LawCase{"thesis-sim2", "thesis"},
                       LawCase{"thesis-sim2", "dls"}, LawCase{"thesis-sim2", "augmented"}),
-    [](const auto& info) {
-      std::string n = std::string(info.param.scenario) + "_" + info.param.law;
-      for (char& c : n)
-        if (c == '-') c = '_';
-      return n;
-    });
+    caseName);
 
 TEST(ThesisSimulations, DefaultLawCutsTheThesisArmOvershoot) {
   auto run = [](const char* law) {
@@ -87,12 +90,7 @@ INSTANTIATE_TEST_SUITE_P(Docs, DocumentedThesisFigures,
                                            DocumentedRun{"thesis-sim2", "thesis", 7.6, 16.1},
                                            DocumentedRun{"thesis-sim2", "dls", 0.2, 15.9},
                                            DocumentedRun{"thesis-sim2", "augmented", 0.0, 16.1}),
-                         [](const auto& info) {
-                           std::string n = std::string(info.param.scenario) + "_" + info.param.law;
-                           for (char& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
+                         caseName);
 
 // The batch at a small N, as docs/behaviours.md gives it (`visgrasp-cli simulate --batch 20
 // --seed 1 --camera ideal --law augmented --law thesis`): pinned, so a change that moves it
