@@ -18,6 +18,11 @@ target_compile_options(visgrasp_warnings INTERFACE -Wall -Wextra -Wpedantic
 add_library(visgrasp::warnings ALIAS visgrasp_warnings)
 
 set(VISGRASP_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+# The source tree's paths and the version live in one generated header that only the files that
+# use them include (not a definition on every compile line: the rest of the build stays the same
+# from one checkout to another, so a compiler cache shares it across worktrees).
+set(VISGRASP_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
+configure_file(engine/visgrasp_paths.h.in "${VISGRASP_GENERATED_DIR}/visgrasp_paths.h" @ONLY)
 
 enable_testing()
 add_subdirectory(engine)

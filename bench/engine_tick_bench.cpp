@@ -8,6 +8,7 @@
 #include "behavior/tick_core.h"
 #include "sim/render.h"
 #include "sim/scenario.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 namespace {

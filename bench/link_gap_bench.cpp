@@ -19,6 +19,7 @@
 #include "runtime/serial_robot.h"
 #include "runtime/sim_firmware.h"
 #include "sim/scenario.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 namespace {

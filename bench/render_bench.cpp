@@ -6,6 +6,7 @@
 #include "sim/render.h"
 #include "sim/scenario.h"
 #include "sim/sim_run.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 namespace {

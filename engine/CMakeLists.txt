@@ -13,9 +13,7 @@ target_link_libraries(visgrasp_algo PUBLIC Eigen3::Eigen ${OpenCV_LIBS} PRIVATE 
 # code does. None of these changes a result.
 set_source_files_properties(sim/render.cpp PROPERTIES COMPILE_OPTIONS
   "-fopenmp-simd;-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
-target_compile_definitions(visgrasp_algo PUBLIC
-  VISGRASP_RESOURCE_DIR="${VISGRASP_RESOURCE_DIR}"
-  VISGRASP_VERSION="${PROJECT_VERSION}")
+target_include_directories(visgrasp_algo PUBLIC ${VISGRASP_GENERATED_DIR})
 
 # Runtime layer: Qt Core + Qt SerialPort (threads, serial link, frame sources, recording).
 file(GLOB VISGRASP_RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp robot/*.cpp)

@@ -1,6 +1,13 @@
 # One test executable per engine/gui area; every GoogleTest case is discovered by ctest.
 include(GoogleTest)
 
+# The CLI's path and the test data folder, in a generated header (tests/test_paths.h includes it).
+file(GENERATE OUTPUT "${VISGRASP_GENERATED_DIR}/visgrasp_test_paths.h" CONTENT
+"#pragma once
+#define VISGRASP_CLI_PATH \"$<TARGET_FILE:visgrasp-cli>\"
+#define VISGRASP_TEST_DATA_DIR \"${CMAKE_CURRENT_SOURCE_DIR}/data\"
+")
+
 # visgrasp_add_test_dir(NAME DIR LIBS...): all DIR/*.cpp into test executable NAME.
 function(visgrasp_add_test_dir name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
@@ -11,9 +18,6 @@ function(visgrasp_add_test_dir name dir)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main visgrasp::warnings)
-  target_compile_definitions(${name} PRIVATE
-    VISGRASP_CLI_PATH="$<TARGET_FILE:visgrasp-cli>"
-    VISGRASP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(name STREQUAL "cli_tests")
     add_dependencies(${name} visgrasp-cli)  # runs the real binary
   endif()

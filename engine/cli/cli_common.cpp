@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "command.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp::cli {
 

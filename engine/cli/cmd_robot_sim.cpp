@@ -10,6 +10,7 @@
 #include "runtime/sim_firmware.h"
 #include "runtime/termination.h"
 #include "sim/scenario.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp::cli {
 namespace {

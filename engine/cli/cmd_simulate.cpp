@@ -15,6 +15,7 @@
 #include "plot/run_figures.h"
 #include "sim/batch.h"
 #include "sim/sim_run.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp::cli {
 namespace {

@@ -7,6 +7,7 @@
 #include "cli_common.h"
 #include "command.h"
 #include "vision/target_spec.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp::cli {
 namespace {

@@ -8,6 +8,7 @@
 #include <QLoggingCategory>
 #include <QSaveFile>
 #include <opencv2/imgcodecs.hpp>
+#include "visgrasp_paths.h"
 
 Q_LOGGING_CATEGORY(lcRecorder, "visgrasp.recorder")
 

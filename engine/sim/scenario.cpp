@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 

@@ -17,6 +17,7 @@
 #include "app/source_dialog.h"
 #include "app/translation.h"
 #include "runtime/termination.h"
+#include "visgrasp_paths.h"
 
 namespace {
 

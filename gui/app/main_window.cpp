@@ -40,6 +40,7 @@
 #include "app/tuning_panel.h"
 #include "plot/video_view.h"
 #include "runtime/recorder.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp::app {
 

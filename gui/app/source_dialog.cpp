@@ -15,6 +15,7 @@
 
 #include "app/dialogs.h"
 #include "robot/serial_link.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp::app {
 

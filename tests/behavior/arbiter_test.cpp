@@ -4,6 +4,7 @@
 
 #include "behavior/arbiter.h"
 #include "sim/sim_run.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 namespace {

@@ -4,6 +4,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QStringList>
+#include "visgrasp_test_paths.h"
 
 namespace visgrasp::test {
 

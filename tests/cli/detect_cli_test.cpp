@@ -12,6 +12,7 @@
 #include "config/params.h"
 #include "sim/render.h"
 #include "sim/target_truth.h"
+#include "visgrasp_test_paths.h"
 
 namespace visgrasp {
 namespace {

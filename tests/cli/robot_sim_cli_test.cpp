@@ -15,6 +15,7 @@
 #include "../robot/pty_fixture.h"
 #include "cli_fixture.h"
 #include "robot/serial_link.h"
+#include "visgrasp_test_paths.h"
 
 namespace visgrasp {
 namespace {

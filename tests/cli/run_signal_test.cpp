@@ -12,6 +12,8 @@
 #include "../robot/pty_fixture.h"
 #include "runtime/sim_firmware.h"
 #include "sim/scenario.h"
+#include "visgrasp_paths.h"
+#include "visgrasp_test_paths.h"
 
 namespace visgrasp {
 namespace {

@@ -8,6 +8,7 @@
 
 #include "cli_fixture.h"
 #include "vision/target_spec.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 namespace {

@@ -8,6 +8,7 @@
 
 #include "config/models.h"
 #include "config/params.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 namespace {

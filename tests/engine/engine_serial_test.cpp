@@ -12,6 +12,7 @@
 #include "runtime/robot.h"
 #include "runtime/sim_firmware.h"
 #include "sim/scenario.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 namespace {

@@ -10,6 +10,7 @@
 
 #include "runtime/engine.h"
 #include "runtime/frame_source.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 namespace {

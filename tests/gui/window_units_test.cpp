@@ -18,6 +18,7 @@
 #include "runtime/engine.h"
 #include "sim/scenario.h"
 #include "sim/sim_run.h"
+#include "visgrasp_paths.h"
 
 namespace {
 const QString kTsFile = QStringLiteral(VISGRASP_RESOURCE_DIR "/../translations/visgrasp_zh_TW.ts");

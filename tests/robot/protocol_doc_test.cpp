@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "robot/protocol.h"
+#include "visgrasp_paths.h"
 
 using namespace visgrasp::robot;
 

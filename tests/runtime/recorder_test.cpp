@@ -15,6 +15,7 @@
 #include <cstdio>
 
 #include "runtime_fixture.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp::runtime {
 namespace {

@@ -7,6 +7,7 @@
 
 #include "sim/batch.h"
 #include "sim/sim_run.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 namespace {

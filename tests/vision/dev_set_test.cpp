@@ -14,6 +14,7 @@
 
 #include "config/params.h"
 #include "vision/detector.h"
+#include "visgrasp_test_paths.h"
 
 namespace visgrasp {
 namespace {

@@ -8,6 +8,7 @@
 
 #include "config/params.h"
 #include "vision/target_spec.h"
+#include "visgrasp_paths.h"
 
 namespace visgrasp {
 namespace {
