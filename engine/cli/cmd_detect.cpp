@@ -24,13 +24,15 @@ QJsonValue point(const cv::Point2d& p) {
 
 QJsonValue features(const vision::Features& f) {
   if (!f.found) return QJsonValue::Null;
-  QJsonObject o{{"tl", point(f.tl)}, {"br", point(f.br)}};
-  if (f.has_tr) o["tr"] = point(f.tr);
-  if (f.has_bl) o["bl"] = point(f.bl);
-  QJsonObject raw{{"tl", point(f.raw_tl)}, {"br", point(f.raw_br)}};
-  if (f.has_tr) raw["tr"] = point(f.raw_tr);
-  if (f.has_bl) raw["bl"] = point(f.raw_bl);
-  o["raw"] = raw;  // the same corners in the image as given (before undistortion)
+  // The corners where they are in the image, and "ideal": the same corners undistorted (the
+  // pinhole positions the control law uses; equal to the image ones without lens distortion).
+  QJsonObject o{{"tl", point(f.raw_tl)}, {"br", point(f.raw_br)}};
+  if (f.has_tr) o["tr"] = point(f.raw_tr);
+  if (f.has_bl) o["bl"] = point(f.raw_bl);
+  QJsonObject ideal{{"tl", point(f.tl)}, {"br", point(f.br)}};
+  if (f.has_tr) ideal["tr"] = point(f.tr);
+  if (f.has_bl) ideal["bl"] = point(f.bl);
+  o["ideal"] = ideal;
   o["id"] = f.id;
   o["depths_m"] = QJsonArray{f.depth_tl, f.depth_br};
   o["confidence"] = f.confidence;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -47,43 +48,47 @@ std::array<int, 3> bestCorner(const cv::Mat& bin, int x0, int x1, int y0, int y1
   return {bx, by, bs};
 }
 
-// Least-squares line u = a + b v through points; two passes of outlier rejection (a few rows
-// past a corner, where the band's edge curves into the silhouette, pull the first fit over by
-// up to a pixel, which one pass does not undo).
-bool fitLine(const std::vector<cv::Point2d>& pts, double* a, double* b) {
-  if (pts.size() < 3) return false;
-  std::vector<char> use(pts.size(), 1);
-  for (int pass = 0; pass < 3; ++pass) {
-    double n = 0, sv = 0, su = 0, svv = 0, svu = 0;
-    for (size_t i = 0; i < pts.size(); ++i) {
-      if (!use[i]) continue;
-      n += 1;
-      sv += pts[i].y;
-      su += pts[i].x;
-      svv += pts[i].y * pts[i].y;
-      svu += pts[i].y * pts[i].x;
+// The line u = a + b v (|b| <= 0.3: the silhouettes of an upright cylinder are near vertical)
+// through the most points: of the lines through two of them that `accept` (where the side can
+// be, from where it was seen), the one most points lie within a pixel of (a
+// background edge some rows run into, or a stripe's end, lies off it), then least squares on
+// those (twice: a few rows past a corner, where the band's edge curves into the silhouette,
+// pull the first fit over by up to a pixel).
+// Returns how many points lie on the line (0: no line).
+template <class Accept>
+int fitLine(const std::vector<cv::Point2d>& pts, Accept accept, double* a, double* b) {
+  const int n = static_cast<int>(pts.size());
+  if (n < 3) return 0;
+  const int stride = std::max(1, n / 32);  // (the candidate lines from at most ~32 points)
+  int best = 0;
+  double best_a = 0, best_b = 0;
+  for (int i = 0; i < n; i += stride)
+    for (int j = i + stride; j < n; j += stride) {
+      const double dv = pts[j].y - pts[i].y;
+      if (std::abs(dv) < 3) continue;
+      const double bb = (pts[j].x - pts[i].x) / dv;
+      if (!(std::abs(bb) <= 0.3)) continue;
+      const double aa = pts[i].x - bb * pts[i].y;
+      if (!accept(aa, bb)) continue;
+      int fit = 0;
+      for (const cv::Point2d& p : pts) fit += std::abs(p.x - (aa + bb * p.y)) < 1.0;
+      if (fit > best) best = fit, best_a = aa, best_b = bb;
     }
-    if (n < 3) return false;
-    const double den = n * svv - sv * sv;
-    if (den < 1e-9) {
-      *b = 0;
-      *a = su / n;
-    } else {
-      *b = (n * svu - sv * su) / den;
-      *a = (su - *b * sv) / n;
+  if (best < std::max(3, n / 3)) return 0;
+  *a = best_a, *b = best_b;
+  for (int pass = 0; pass < 2; ++pass) {
+    double m = 0, sv = 0, su = 0, svv = 0, svu = 0;
+    for (const cv::Point2d& p : pts) {
+      if (std::abs(p.x - (*a + *b * p.y)) >= (pass == 0 ? 1.0 : 0.75)) continue;
+      m += 1, sv += p.y, su += p.x, svv += p.y * p.y, svu += p.y * p.x;
     }
-    if (std::abs(*b) > 0.3) {  // silhouettes of an upright cylinder are near vertical
-      *b = 0;
-      std::vector<double> us;
-      for (size_t i = 0; i < pts.size(); ++i)
-        if (use[i]) us.push_back(pts[i].x);
-      std::nth_element(us.begin(), us.begin() + us.size() / 2, us.end());
-      *a = us[us.size() / 2];
-    }
-    for (size_t i = 0; i < pts.size(); ++i)
-      use[i] = std::abs(pts[i].x - (*a + *b * pts[i].y)) < 0.75;
+    const double den = m * svv - sv * sv;
+    if (m < 3 || den < 1e-9) break;
+    const double bb = (m * svu - sv * su) / den, aa = (su - bb * sv) / m;
+    if (!(std::abs(bb) <= 0.3) || !accept(aa, bb)) break;
+    *b = bb, *a = aa;
   }
-  return true;
+  return best;
 }
 
 }  // namespace
@@ -656,7 +661,10 @@ int Detector::refineBox(Box& box) const {
   // Silhouette points: the strongest step going outwards from inside (u0) in each row, placed
   // by edgeOffset between the band's level inside and the background's level outside. Rows of
   // black bands are preferred (a white band's shading falls off toward the limb).
-  auto silhouette = [&](const std::vector<int>& rows, double u0, int dir, double* a, double* b) {
+  // The line's slope is held within b_tol of b_ref (b_tol infinite: free); returns how many
+  // points lie on it (0: none found).
+  auto silhouette = [&](const std::vector<int>& rows, double u0, double v_corner, int dir,
+                        double b_ref, double b_tol, double* a, double* b) {
     std::vector<cv::Point2d> dark, light;
     for (int y : rows) {
       if (y < 0 || y >= H) continue;
@@ -677,17 +685,45 @@ int Detector::refineBox(Box& box) const {
       const cv::Point2d q = ideal({best - dir + dir * off, double(y)});
       (in < outl ? dark : light).push_back(q);
     }
-    if (dark.size() >= 4) return fitLine(dark, a, b);
+    // Where the side can be: at the template corner's row (v_corner) within the reach past
+    // the outermost column that read every band (u0), and nowhere inside that column (less
+    // the limb's mixed pixels); slanted, it lies farther out at the other end.
+    const cv::Point2d c = ideal({u0, v_corner});
+    const double v0 = ideal({u0, box.topL}).y, v1 = ideal({u0, box.botR}).y;
+    auto accept = [&](double aa, double bb) {
+      const double out = dir * (aa + bb * c.y - c.x);
+      return out >= -3 && out <= reach + 2 && dir * (aa + bb * v0 - c.x) >= -3 &&
+             dir * (aa + bb * v1 - c.x) >= -3 && !(std::abs(bb - b_ref) > b_tol);
+    };
+    if (dark.size() >= 4)
+      if (const int n = fitLine(dark, accept, a, b)) return n;
     dark.insert(dark.end(), light.begin(), light.end());
-    return fitLine(dark, a, b);
+    return fitLine(dark, accept, a, b);
   };
   // The silhouette lines u = a + b v, in the ideal (undistorted) image, where the can's sides
   // are straight; the measurements are taken in the raw image.
   const double mid_v = 0.5 * (box.topL + box.botR);
   const double uL0 = ideal({box.uL, mid_v}).x, uR0 = ideal({box.uR, mid_v}).x;
   double aL = uL0, bL = 0, aR = uR0, bR = 0;
-  if (!silhouette(box.rowsL, box.uL, -1, &aL, &bL)) aL = uL0, bL = 0;
-  if (!silhouette(box.rowsR, box.uR, +1, &aR, &bR)) aR = uR0, bR = 0;
+  const double free = std::numeric_limits<double>::infinity();
+  int nL = silhouette(box.rowsL, box.uL, box.topL, -1, 0, free, &aL, &bL);
+  int nR = silhouette(box.rowsR, box.uR, box.botR, +1, 0, free, &aR, &bR);
+  // The two sides are two vertical lines of the world close together: their slopes differ by
+  // at most their distance / focal length x tan(pitch) (15 deg) and a little noise. When they
+  // differ by more, one of them ran along a background edge: each is refitted with the other's
+  // slope, and the pair that more points lie on is kept.
+  const double b_tol = 0.02 + 0.3 * (uR0 - uL0) / cam_.lx;
+  if (nL > 0 && nR > 0 && std::abs(bL - bR) > b_tol) {
+    double aL2 = aL, bL2 = bL, aR2 = aR, bR2 = bR;
+    const int nL2 = silhouette(box.rowsL, box.uL, box.topL, -1, bR, b_tol, &aL2, &bL2);
+    const int nR2 = silhouette(box.rowsR, box.uR, box.botR, +1, bL, b_tol, &aR2, &bR2);
+    if (nL2 + nR >= nL + nR2 && nL2 > 0)
+      aL = aL2, bL = bL2, nL = nL2;
+    else if (nR2 > 0)
+      aR = aR2, bR = bR2, nR = nR2;
+  }
+  if (nL == 0) aL = uL0, bL = 0;
+  if (nR == 0) aR = uR0, bR = 0;
   // Horizontal edge near a side: tracked in every column from the seed (x0, v0) -- a point on
   // it -- inwards to 0.6 of the half width and outwards to the silhouette, predicting each
   // column's row from the last two (the edge steepens toward the silhouette, where the ellipse

@@ -60,8 +60,8 @@ TEST(DetectCli, OneJsonObjectPerFrameWithTheContractFields) {
 }
 
 // An OpenCV calibration file's distortion coefficients change the output: on a lens distortion
-// image of the outside set the corners (tl, br: undistorted) move, and "raw" keeps where they
-// are in the image (equal to tl, br without the coefficients).
+// image of the outside set the corners stay where they are in the image (tl, br: as without the
+// coefficients) and "ideal" holds them undistorted (equal to tl, br without the coefficients).
 TEST(DetectCli, DistortionCoefficientsOfAnOpenCVFileReachTheCorners) {
   const QString data = QString(VISGRASP_TEST_DATA_DIR) + "/vision_dev/";
   const QString image = data + "img/far_dist_b2_d00__distortion.png";
@@ -71,15 +71,16 @@ TEST(DetectCli, DistortionCoefficientsOfAnOpenCVFileReachTheCorners) {
     return QJsonDocument::fromJson(r.out.trimmed()).object()["far"].toObject();
   };
   const QJsonObject lens = far("camera_dist_opencv.yaml"), pinhole = far("camera.yaml");
-  ASSERT_TRUE(lens.contains("raw"));
-  ASSERT_TRUE(pinhole.contains("raw"));
-  EXPECT_EQ(pinhole["tl"], pinhole["raw"].toObject()["tl"]);
-  const QJsonArray tl = lens["tl"].toArray(), raw = lens["raw"].toObject()["tl"].toArray();
+  ASSERT_TRUE(lens.contains("ideal"));
+  ASSERT_TRUE(pinhole.contains("ideal"));
+  EXPECT_EQ(pinhole["tl"], pinhole["ideal"].toObject()["tl"]);
+  const QJsonArray tl = lens["tl"].toArray(), ideal = lens["ideal"].toObject()["tl"].toArray();
   const QJsonArray tl0 = pinhole["tl"].toArray();
-  EXPECT_GT(std::hypot(tl[0].toDouble() - raw[0].toDouble(), tl[1].toDouble() - raw[1].toDouble()),
-            0.5);
-  EXPECT_NEAR(raw[0].toDouble(), tl0[0].toDouble(), 1.0);
-  EXPECT_NEAR(raw[1].toDouble(), tl0[1].toDouble(), 1.0);
+  EXPECT_GT(
+      std::hypot(tl[0].toDouble() - ideal[0].toDouble(), tl[1].toDouble() - ideal[1].toDouble()),
+      0.5);
+  EXPECT_NEAR(tl[0].toDouble(), tl0[0].toDouble(), 1.0);
+  EXPECT_NEAR(tl[1].toDouble(), tl0[1].toDouble(), 1.0);
 }
 
 TEST(DetectCli, UnreadableInputsAreReportedAndSkipped) {
