@@ -585,6 +585,40 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
     c.members.push_back(h);
     std::erase_if(active, [&](int a) { return clusters[a].last_k < hit.k - kMaxGap; });
   }
+  // A cluster's end column must continue the edges of the two columns next to it (within a
+  // twentieth of the height): next to the limb a column can run into a stripe's end or the
+  // background and read an edge 15-20 px off, which would seed its corner there. Up to three
+  // such columns are passed over at each end.
+  auto continues = [&](int a, int b, int c) {  // hit a against the line through hits b and c
+    const auto &A = hits[a], &B = hits[b], &C = hits[c];
+    if (B.x == C.x || B.cut_top || B.cut_bottom || C.cut_top || C.cut_bottom) return true;
+    const double tol = std::max(2.0, (B.edges[bot_i] - B.edges[top_i]) / 20.0);
+    for (int e = top_i; e <= bot_i; ++e) {
+      const double pred = B.edges[e] + double(B.edges[e] - C.edges[e]) * (A.x - B.x) / (B.x - C.x);
+      if (std::abs(A.edges[e] - pred) > tol) return false;
+    }
+    return true;
+  };
+  for (Cluster& c : clusters) {
+    const auto& m = c.members;
+    const int n = static_cast<int>(m.size());
+    for (int i = 0; i < std::min(3, n - 2); ++i)
+      if (m[i] == c.left && !continues(m[i], m[i + 1], m[i + 2])) {
+        for (int j = i + 1; j < n; ++j)
+          if (!hits[m[j]].cut_top) {
+            c.left = m[j];
+            break;
+          }
+      }
+    for (int i = n - 1; i >= std::max(2, n - 3); --i)
+      if (m[i] == c.right && !continues(m[i], m[i - 1], m[i - 2])) {
+        for (int j = i - 1; j >= 0; --j)
+          if (!hits[m[j]].cut_bottom) {
+            c.right = m[j];
+            break;
+          }
+      }
+  }
   return clusters;
 }
 
