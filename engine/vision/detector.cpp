@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -854,7 +855,9 @@ bool Detector::aspectPossible(const int* edges_l, int xl, const int* edges_r, in
                               double aspect, double tol) const {
   // Before the corner search: the corners move at most step + r across and r up or down.
   const int r = cfg_.ssd_search, step = std::max(1, cfg_.scan_step);
-  const double w = xr - xl + 1, h = edges_r[bot] - edges_l[0];
+  // (The height at each side: a rolled or skewed view lifts one side of the box.)
+  const double w = xr - xl + 1,
+               h = 0.5 * ((edges_l[bot] - edges_l[0]) + (edges_r[bot] - edges_r[0]));
   if (!(w > 0) || !(h > 0)) return false;
   const double slack = 1.5 * (1 + tol) * (2.0 * (step + r) / w + 2.0 * r / h);
   return aspectError(w, h, aspect) <= tol + slack;
@@ -893,31 +896,84 @@ bool Detector::straightSide(const int* edges, int nbands, int x0, int dir,
   }
   const double contrast = white / (nbands / 2) - black / (nbands - nbands / 2);
   if (!(contrast >= cfg_.min_contrast)) return false;
-  int n = 0, er[8], ex[8];  // the bands that end: row, column
+  int n = 0, er[8], ex[8], eb[8];  // the bands that end: row, column, band
   for (int b = 0; b < nbands; ++b) {
     const unsigned char* row = g.ptr<unsigned char>(rows[b]);
     for (int s = 1; s <= reach; ++s) {
       const int x = x0 + dir * s;
       if (x < 0 || x >= W) break;
       if (std::abs(row[x] - level[b]) > cfg_.side_step * contrast) {
-        er[n] = rows[b], ex[n++] = x;
+        er[n] = rows[b], eb[n] = b, ex[n++] = x;
         break;
       }
     }
   }
-  // The line through two ends (slope at most 0.15) that the most ends fit; one end may be off
-  // it (a background edge a band ran on into).
+  // The line through two ends (slope at most 0.15) that the most ends fit. An end past the line
+  // is a band that ran on into a background of its own grey up to an edge there: allowed for
+  // the bands of one colour (a background can continue the white bands or the black ones, not
+  // both: a zigzag of ends, as on a rotated checkerboard, is no side). One end may lie off the
+  // line otherwise (a background edge crossing where the limb's mixed pixels are).
   const double tol = 2 + 0.02 * height;
-  int best = 0;
+  int best = 0, best_off = 8;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
       const double slope = double(ex[j] - ex[i]) / (er[j] - er[i]);
       if (!(std::abs(slope) <= 0.15)) continue;
-      int fit = 0;
-      for (int k = 0; k < n; ++k) fit += std::abs(ex[i] + slope * (er[k] - er[i]) - ex[k]) <= tol;
-      best = std::max(best, fit);
+      int fit = 0, inside = 0, past[2] = {0, 0};
+      for (int k = 0; k < n; ++k) {
+        const double off = dir * (ex[k] - (ex[i] + slope * (er[k] - er[i])));
+        fit += std::abs(off) <= tol;
+        inside += off < -tol;
+        past[eb[k] % 2] += off > tol;
+      }
+      // Ends off the line that no background of one grey explains: those inside, and past it
+      // the bands of the rarer colour (all of them when some end lies inside as well).
+      const int off =
+          inside + (inside > 0 ? past[0] + past[1] : std::min(past[0], past[1]));
+      if (fit > best || (fit == best && off < best_off)) best = fit, best_off = off;
     }
-  return best >= 2 && best >= n - 1;
+  return best >= 2 && best_off <= 1;
+}
+
+bool Detector::farStripesAgree(const std::vector<ColumnHit>& hits, const std::vector<int>& members,
+                               const ColumnHit& L, const ColumnHit& R, const TargetSpec& spec) {
+  // V3 carries the ID's white stripes. Where they are wide enough to be
+  // seen (4 px at the can's middle), V3's middle row across the can must show them at the ID's
+  // spacing: the stripe count estimated as the near features do (a band code of V1..V5 read off
+  // a window grid or a rotated checkerboard has no such stripes).
+  const int w = R.x - L.x + 1;
+  const double stripe_px =
+      0.5 * w * (2 * std::numbers::pi / spec.stripe_count) * spec.stripe_white_fraction;
+  if (stripe_px < 4) return true;
+  // The row: V3's middle in each scanned column, interpolated between them.
+  rowTop_.assign(w, (L.edges[2] + L.edges[3]) / 2);
+  int prev = -1;
+  for (int q : members) {
+    const ColumnHit& c = hits[q];
+    const int i = c.x - L.x;
+    if (i < 0 || i >= w) continue;
+    rowTop_[i] = (c.edges[2] + c.edges[3]) / 2;
+    if (prev < 0)
+      std::fill(rowTop_.begin(), rowTop_.begin() + i, rowTop_[i]);
+    else
+      for (int j = prev + 1; j < i; ++j)
+        rowTop_[j] = rowTop_[prev] + (rowTop_[i] - rowTop_[prev]) * (j - prev) / (i - prev);
+    prev = i;
+  }
+  if (prev >= 0) std::fill(rowTop_.begin() + prev, rowTop_.end(), rowTop_[prev]);
+  samples_.resize(w);
+  for (int i = 0; i < w; ++i)
+    samples_[i] = bin_.at<unsigned char>(std::clamp(rowTop_[i], 0, bin_.rows - 1), L.x + i);
+  runLengths(samples_.data(), w, 1, L.x, runs_);
+  const int trim = std::max(1, w / 25);
+  const std::vector<Run> stripes = stripeRuns(runs_, L.x + trim, R.x - trim);
+  const double yc = 0.5 * (rowTop_.front() + rowTop_.back());
+  std::vector<double> centres;
+  for (const Run& r : stripes) centres.push_back(ideal({r.start + 0.5 * (r.length - 1), yc}).x);
+  const double step = std::max(1, cfg_.scan_step);
+  const double n = estimateStripeCount(centres, ideal({L.x - 0.5 * step, yc}).x,
+                                       ideal({R.x + 0.5 * step, yc}).x, cam_.lx, cam_.cx);
+  return std::abs(n / spec.stripe_count - 1) <= 2 * cfg_.stripe_count_tolerance;
 }
 
 void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
@@ -954,6 +1010,7 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     if (!straightSide(L.edges, 5, L.x, -1, mid_margin) ||
         !straightSide(R.edges, 5, R.x, +1, mid_margin))
       continue;
+    if (!farStripesAgree(hits, cl.members, L, R, spec)) continue;
     reach(Stage::Sides);
     // SSD (3.1) around the scanned corner, then the thesis's code check from the corner.
     const auto t =
@@ -1005,7 +1062,13 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     for (int j = 0; j < static_cast<int>(brs.size()); ++j) {
       // One cluster of columns is one can: its own TL and BR make the pair.
       if (tls[i].cluster != brs[j].cluster) continue;
-      const double w = brs[j].x - tls[i].x + 1, h = brs[j].y - tls[i].y + 1;
+      // The height between TL and BR less the rise of the bands from the left column to the
+      // right one (a rolled or skewed view lifts one side of the box).
+      const auto& cl = clusters[tls[i].cluster];
+      const int* el = hits[cl.left].edges;
+      const int* er = hits[cl.right].edges;
+      const double rise = 0.5 * ((er[0] - el[0]) + (er[5] - el[5]));
+      const double w = brs[j].x - tls[i].x + 1, h = brs[j].y - tls[i].y + 1 - rise;
       const TargetSpec& s = cfg_.family.targets[tls[i].fam];
       // Farther than far_max_distance the bands are too thin to trust: not searched.
       const double dm = std::max(cfg_.far_max_distance, 1.5 * s.radius());
@@ -1099,6 +1162,8 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     const int uL = t[0], uR = b[0], vT = t[1], vB = b[1];
     const int w = uR - uL + 1, h = vB - vT + 1;
     if (w < min_near_width || h < cfg_.min_near_height) continue;
+    // A bar that runs off the image has no end there (its limb is out of view).
+    if (uL < step + 2 || uR > bin_.cols - 3 - step) continue;
     reach(Stage::Corners);
     out.candidates.push_back({Candidate::NearTopLeft, {double(uL), double(vT)}, -1});
     out.candidates.push_back({Candidate::NearBottomRight, {double(uR), double(vB)}, -1});
@@ -1216,7 +1281,9 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
       if (!same) continue;
     }
     // Aspect ratio of the V3 box against the expected one (3.3.2 step 2).
-    const double err = aspectError(w, h, s.nearAspect());
+    // (Less the rise of the bar from its left end to its right: a rolled or skewed view.)
+    const double rise = 0.5 * ((R.edges[0] - L.edges[0]) + (R.edges[1] - L.edges[1]));
+    const double err = aspectError(w, h - rise, s.nearAspect());
     if (err > best_err) continue;
     reach(Stage::Aspect);
     best_err = err;

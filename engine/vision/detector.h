@@ -176,6 +176,9 @@ class Detector {
   // is read at mid_margin of its height (its solid margin, clear of the stripes).
   bool straightSide(const int* edges, int nbands, int x0, int dir, double mid_margin) const;
   double aspectError(double w, double h, double aspect) const;  // relative, vs expected
+  // Far: V3 between the columns L and R shows the stripes of `spec` (where they can be seen).
+  bool farStripesAgree(const std::vector<ColumnHit>& hits, const std::vector<int>& members,
+                       const ColumnHit& L, const ColumnHit& R, const TargetSpec& spec);
   bool aspectPossible(const int* edges_l, int xl, const int* edges_r, int xr, int bot,
                       double aspect, double tol) const;
   double threshAt(int x, int y) const;
@@ -192,8 +195,8 @@ class Detector {
   std::vector<std::array<double, 6>> code_expect_;  // per family member: far code ratios
   std::vector<unsigned char> cmin_, cmax_, trow_;
   std::vector<ColumnHit> far_hits_, near_hits_;
-  std::vector<int> rowTop_, rowBot_;    // near: the bar's top and bottom row per column
-  std::vector<unsigned char> samples_;  // near: one code's binary samples
+  std::vector<int> rowTop_, rowBot_;    // the bar's top and bottom row per column (far: V3's middle)
+  std::vector<unsigned char> samples_;  // one row code's binary samples
 };
 
 // OpenCV's lens model on pixel coordinates (origin at the top-left pixel's centre): the raw

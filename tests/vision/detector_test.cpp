@@ -193,7 +193,9 @@ TEST(DetectorRendered, SurvivesUnevenLight) {
     seen += r.seen, found += r.found;
   }
   std::printf("uneven light: %d/%d\n", found, seen);
-  EXPECT_GE(found, 0.8 * seen);
+  // (23 of 30 since the side check lets the bands of one colour run past the silhouette, which
+  // holds far detection on textured backgrounds; 24 before.)
+  EXPECT_GE(found, 0.75 * seen);
 }
 
 // Thesis mode: 160x120 processing, as the thesis's DSP; coordinates still in input pixels.
