@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(visgrasp VERSION 0.1.0 LANGUAGES CXX)
+project(visgrasp VERSION 0.1.0 LANGUAGES C CXX)
 
 # visgrasp: vision-guided grasping for a mobile manipulator (IBVS, after a 2006 thesis).
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -25,6 +25,7 @@ set(VISGRASP_GENERATED_DIR "${CMAKE_BINARY_DIR}/generated")
 configure_file(engine/visgrasp_paths.h.in "${VISGRASP_GENERATED_DIR}/visgrasp_paths.h" @ONLY)
 
 enable_testing()
+add_subdirectory(firmware)
 add_subdirectory(engine)
 add_subdirectory(gui)
 add_subdirectory(tests)

@@ -20,7 +20,7 @@ file(GLOB VISGRASP_RUNTIME_SOURCES CONFIGURE_DEPENDS runtime/*.cpp robot/*.cpp)
 add_library(visgrasp_runtime STATIC ${VISGRASP_RUNTIME_SOURCES})
 add_library(visgrasp::runtime ALIAS visgrasp_runtime)
 set_target_properties(visgrasp_runtime PROPERTIES AUTOMOC ON LINKER_LANGUAGE CXX)
-target_link_libraries(visgrasp_runtime PUBLIC visgrasp::algo Qt6::Core Qt6::SerialPort
+target_link_libraries(visgrasp_runtime PUBLIC visgrasp::algo visgrasp::firmware Qt6::Core Qt6::SerialPort
                       PRIVATE visgrasp::warnings)
 
 # Headless command line: each subcommand lives in its own cmd_*.cpp and registers itself.

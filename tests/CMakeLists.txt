@@ -40,3 +40,17 @@ if(TARGET gui_tests AND TARGET visgrasp)
   target_compile_definitions(gui_tests PRIVATE VISGRASP_GUI_PATH="$<TARGET_FILE:visgrasp>")
   add_dependencies(gui_tests visgrasp)
 endif()
+
+# The firmware core: its host tests (firmware/), and its fuzz test with the C core itself compiled
+# under ASan + UBSan, so the sanitizers run on it in every build (a few seconds).
+visgrasp_add_test_dir(firmware_tests firmware visgrasp::runtime)
+add_executable(firmware_fuzz_tests firmware/fuzz/core_fuzz_test.cpp
+               ${PROJECT_SOURCE_DIR}/firmware/src/vg_proto.c
+               ${PROJECT_SOURCE_DIR}/firmware/src/vg_robot.c)
+set_target_properties(firmware_fuzz_tests PROPERTIES C_STANDARD 11 C_EXTENSIONS OFF)
+target_include_directories(firmware_fuzz_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/src)
+target_compile_options(firmware_fuzz_tests PRIVATE -fsanitize=address,undefined
+                       -fno-sanitize-recover=all -fno-omit-frame-pointer)
+target_link_options(firmware_fuzz_tests PRIVATE -fsanitize=address,undefined)
+target_link_libraries(firmware_fuzz_tests PRIVATE GTest::gtest_main visgrasp::warnings)
+gtest_discover_tests(firmware_fuzz_tests DISCOVERY_TIMEOUT 60)

@@ -11,16 +11,10 @@ namespace visgrasp::robot {
 
 namespace {
 
-constexpr std::array<std::uint32_t, 256> makeCrcTable() {
-  std::array<std::uint32_t, 256> t{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? (c >> 1) ^ 0x82F63B78u : c >> 1;
-    t[i] = c;
-  }
-  return t;
-}
-constexpr auto kCrcTable = makeCrcTable();
+static_assert(kProtocolVersion == VG_PROTOCOL_VERSION && kHeaderSize == VG_HEADER_SIZE &&
+              kCrcSize == VG_CRC_SIZE && kMaxRawFrame == VG_MAX_RAW_FRAME &&
+              kMaxEncodedFrame == VG_MAX_ENCODED_FRAME && kMaxRangeSensors == VG_MAX_RANGE_SENSORS &&
+              kMaxErrorText == VG_MAX_ERROR_TEXT && kFirmwareNameSize == VG_FIRMWARE_NAME_SIZE);
 
 // Little-endian writer into a fixed buffer (callers size it from the message layout).
 struct Writer {
@@ -59,11 +53,6 @@ struct Reader {
   std::int32_t i32() { return static_cast<std::int32_t>(u32()); }
   float f32() { return std::bit_cast<float>(u32()); }
 };
-
-// Payload sizes (docs/protocol.md section 4).
-constexpr std::size_t kHelloSize = 8;
-constexpr std::size_t kHelloAckSize = 15 + kFirmwareNameSize;  // 31
-constexpr std::size_t kStateFixed = 28;  // RobotState payload without the ranges
 
 void writePayload(Writer& w, const Hello& m) {
   w.u16(m.command_timeout_ms);
@@ -113,24 +102,21 @@ void writePayload(Writer& w, const ErrorMessage& m) {
   w.bytes(m.text_data.data(), std::min<std::size_t>(m.text_size, kMaxErrorText));
 }
 
-// Decodes the payload of `type`; false when its length does not fit the layout.
-bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
+// Reads the payload of `type`, whose length vg_frame_check has found to fit the layout.
+void readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
   switch (type) {
     case MessageType::Hello: {
-      if (len != kHelloSize) return false;
       Hello m;
       m.command_timeout_ms = r.u16();
       m.state_period_ms = r.u16();
       m.nonce = r.u32();
       out = m;
-      return true;
+      return;
     }
     case MessageType::Heartbeat:
-      if (len != 0) return false;
       out = Heartbeat{};
-      return true;
+      return;
     case MessageType::Velocity: {
-      if (len != 20) return false;
       VelocityCommand m;
       m.seq = r.u32();
       m.v = r.f32();
@@ -138,23 +124,20 @@ bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
       m.dtheta1 = r.f32();
       m.dtheta2 = r.f32();
       out = m;
-      return true;
+      return;
     }
     case MessageType::Gripper: {
-      if (len != 5) return false;
       GripperCommand m;
       m.seq = r.u32();
       m.action = static_cast<GripperAction>(r.u8());  // any byte: the robot judges it
       out = m;
-      return true;
+      return;
     }
     case MessageType::Stop: {
-      if (len != 4) return false;
       out = StopCommand{r.u32()};
-      return true;
+      return;
     }
     case MessageType::HelloAck: {
-      if (len != kHelloAckSize) return false;
       HelloAck m;
       m.protocol_version = r.u8();
       m.capabilities = r.u8();
@@ -165,10 +148,9 @@ bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
       m.nonce = r.u32();
       m.robot_id = r.u32();
       out = m;
-      return true;
+      return;
     }
     case MessageType::State: {
-      if (len < kStateFixed) return false;
       RobotState m;
       m.time_us = r.u32();
       m.last_command_seq = r.u32();
@@ -179,37 +161,27 @@ bool readPayload(MessageType type, Reader r, std::size_t len, Message& out) {
       m.faults = r.u16();
       m.gripper = static_cast<GripperState>(r.u8());  // any byte: a newer robot's state
       m.range_count = r.u8();
-      if (m.range_count > kMaxRangeSensors || len != kStateFixed + 4u * m.range_count) return false;
       for (std::size_t i = 0; i < m.range_count; ++i) m.ranges[i] = r.f32();
       out = m;
-      return true;
+      return;
     }
     case MessageType::Error: {
-      if (len < 1 || len > 1 + kMaxErrorText) return false;
       ErrorMessage m;
       m.code = static_cast<ErrorCode>(r.u8());  // any code: a newer peer's
       m.text_size = std::uint8_t(len - 1);
       for (std::size_t i = 0; i < m.text_size; ++i) m.text_data[i] = static_cast<char>(r.u8());
       out = m;
-      return true;
+      return;
     }
   }
-  return false;
 }
 
-bool knownType(std::uint8_t t) {
-  switch (static_cast<MessageType>(t)) {
-    case MessageType::Hello:
-    case MessageType::Heartbeat:
-    case MessageType::Velocity:
-    case MessageType::Gripper:
-    case MessageType::Stop:
-    case MessageType::HelloAck:
-    case MessageType::State:
-    case MessageType::Error:
-      return true;
-  }
-  return false;
+// A raw frame that passed vg_frame_check, read into out.
+void readFrame(std::span<const std::uint8_t> raw, Frame& out) {
+  readPayload(static_cast<MessageType>(raw[1]), Reader{raw.data() + kHeaderSize},
+              raw.size() - kHeaderSize - kCrcSize, out.message);
+  out.version = raw[0];
+  out.seq = vg_get_u16(raw.data() + 2);
 }
 
 std::string fmt(const char* f, auto... args) {
@@ -307,63 +279,23 @@ const char* typeName(MessageType t) {
 }
 
 std::uint32_t crc32c(std::span<const std::uint8_t> data, std::uint32_t crc) {
-  crc = ~crc;
-  for (std::uint8_t b : data) crc = kCrcTable[(crc ^ b) & 0xFFu] ^ (crc >> 8);
-  return ~crc;
+  return vg_crc32c(crc, data.data(), data.size());
 }
 
 std::size_t cobsEncode(std::span<const std::uint8_t> in, std::span<std::uint8_t> out) {
-  std::size_t code_at = 0, n = 1;
-  std::uint8_t code = 1;
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    if (in[i] == 0) {
-      out[code_at] = code;
-      code_at = n++;
-      code = 1;
-      continue;
-    }
-    out[n++] = in[i];
-    if (++code == 0xFF) {
-      out[code_at] = code;
-      if (i + 1 == in.size()) return n;  // a full block at the end needs no closing code
-      code_at = n++;
-      code = 1;
-    }
-  }
-  out[code_at] = code;
-  return n;
+  return vg_cobs_encode(in.data(), in.size(), out.data());
 }
 
 std::ptrdiff_t cobsDecode(std::span<const std::uint8_t> in, std::span<std::uint8_t> out) {
-  std::size_t i = 0, n = 0;
-  while (i < in.size()) {
-    const std::uint8_t code = in[i++];
-    if (code == 0) return -1;
-    const std::size_t run = code - 1u;
-    if (i + run > in.size() || n + run > out.size()) return -1;
-    for (std::size_t k = 0; k < run; ++k) {
-      if (in[i + k] == 0) return -1;
-      out[n++] = in[i + k];
-    }
-    i += run;
-    // A code below 0xFF stands for a zero after its run, except at the very end.
-    if (code != 0xFF && i < in.size()) {
-      if (n >= out.size()) return -1;
-      out[n++] = 0;
-    }
-  }
-  return std::ptrdiff_t(n);
+  const std::size_t n = vg_cobs_decode(in.data(), in.size(), out.data(), out.size());
+  return n == VG_COBS_ERROR ? -1 : std::ptrdiff_t(n);
 }
 
 std::size_t encodeRaw(const Message& m, std::uint16_t seq,
                       std::span<std::uint8_t, kMaxRawFrame> out) {
-  Writer w{out.data()};
-  w.u8(kProtocolVersion);
-  w.u8(static_cast<std::uint8_t>(typeOf(m)));
-  w.u16(seq);
+  Writer w{out.data() + kHeaderSize};
   std::visit([&w](const auto& msg) { writePayload(w, msg); }, m);
-  w.u32(crc32c({out.data(), w.n}));
-  return w.n;
+  return vg_frame_seal(out.data(), static_cast<std::uint8_t>(typeOf(m)), seq, w.n);
 }
 
 std::size_t encodeFrame(const Message& m, std::uint16_t seq,
@@ -382,60 +314,48 @@ std::vector<std::uint8_t> encodeFrame(const Message& m, std::uint16_t seq) {
 }
 
 DecodeStatus decodeRaw(std::span<const std::uint8_t> raw, Frame& out) {
-  if (raw.size() < kHeaderSize + kCrcSize || raw.size() > kMaxRawFrame) {
-    return DecodeStatus::Malformed;
+  switch (vg_frame_check(raw.data(), raw.size())) {
+    case VG_FRAME_OK:
+      break;
+    case VG_FRAME_CRC_ERROR:
+      return DecodeStatus::CrcError;
+    case VG_FRAME_BAD_VERSION:
+      out.version = raw[0];
+      out.seq = vg_get_u16(raw.data() + 2);
+      return DecodeStatus::BadVersion;
+    case VG_FRAME_UNKNOWN_TYPE:
+      return DecodeStatus::UnknownType;
+    default:
+      return DecodeStatus::Malformed;
   }
-  const std::size_t body = raw.size() - kCrcSize;
-  Reader crc_reader{raw.data() + body};
-  if (crc_reader.u32() != crc32c(raw.first(body))) return DecodeStatus::CrcError;
-  Reader r{raw.data()};
-  const std::uint8_t version = r.u8();
-  const std::uint8_t type = r.u8();
-  const std::uint16_t seq = r.u16();
-  if (version != kProtocolVersion) {
-    out.version = version;
-    out.seq = seq;
-    return DecodeStatus::BadVersion;
-  }
-  if (!knownType(type)) return DecodeStatus::UnknownType;
-  if (!readPayload(static_cast<MessageType>(type), Reader{raw.data() + kHeaderSize},
-                   body - kHeaderSize, out.message)) {
-    return DecodeStatus::Malformed;
-  }
-  out.version = version;
-  out.seq = seq;
+  readFrame(raw, out);
   return DecodeStatus::Ok;
 }
 
-bool Decoder::finish() {
-  DecodeStatus status = DecodeStatus::Malformed;
-  foreign_version_ = 0;
-  if (overflow_) {
-    ++stats_.oversize;
-  } else {
-    const std::ptrdiff_t n = cobsDecode({buf_.data(), len_}, raw_);
-    if (n >= 0) status = decodeRaw({raw_.data(), std::size_t(n)}, frame_);
-    switch (status) {
-      case DecodeStatus::Ok:
-        ++stats_.frames;
-        return true;
-      case DecodeStatus::CrcError:
-        ++stats_.crc_errors;
-        break;
-      case DecodeStatus::Malformed:
-        ++stats_.malformed;
-        break;
-      case DecodeStatus::BadVersion:
-        ++stats_.bad_version;
-        foreign_version_ = frame_.version;
-        break;
-      case DecodeStatus::UnknownType:
-        ++stats_.unknown_type;
-        break;
-    }
+bool Decoder::finish(vg_frame_status status) {
+  switch (status) {
+    case VG_FRAME_OK:
+      readFrame({decoder_.buf, decoder_.raw_size}, frame_);
+      ++stats_.frames;
+      return true;
+    case VG_FRAME_CRC_ERROR:
+      ++stats_.crc_errors;
+      break;
+    case VG_FRAME_OVERSIZE:
+      ++stats_.oversize;
+      break;
+    case VG_FRAME_BAD_VERSION:
+      ++stats_.bad_version;
+      break;
+    case VG_FRAME_UNKNOWN_TYPE:
+      ++stats_.unknown_type;
+      break;
+    default:
+      ++stats_.malformed;
+      break;
   }
   ++stats_.resyncs;
-  stats_.bytes_skipped += len_;
+  stats_.bytes_skipped += decoder_.frame_size;
   return false;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// visgrasp robot protocol v2 (docs/protocol.md): CRC-32C, COBS framing, message layouts, an
-// encoder and a streaming decoder. Plain C++20, no Qt, no allocation on the decode path, bounded
-// buffers: the same code can run on the robot's firmware.
+// visgrasp robot protocol v2 (docs/protocol.md), the host's side: message layouts as C++ types,
+// an encoder and a streaming decoder. The framing (CRC-32C, COBS, the frame check, the byte-wise
+// decoder) is the robot firmware's own C code (firmware/src/vg_proto.h): one implementation for
+// both ends. Plain C++20, no Qt, no allocation on the decode path, bounded buffers.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -10,6 +11,8 @@
 #include <string_view>
 #include <variant>
 #include <vector>
+
+#include "vg_proto.h"
 
 namespace visgrasp::robot {
 
@@ -207,41 +210,23 @@ class Decoder {
   void feed(std::span<const std::uint8_t> chunk, OnFrame&& on_frame, OnForeign&& on_foreign) {
     stats_.bytes += chunk.size();
     for (std::uint8_t b : chunk) {
-      if (b != 0) {
-        if (len_ < buf_.size()) {
-          buf_[len_] = b;
-        } else {
-          overflow_ = true;
-        }
-        ++len_;
-        continue;
-      }
-      if (len_ > 0) {
-        if (finish())
-          on_frame(static_cast<const Frame&>(frame_));
-        else if (foreign_version_ != 0)
-          on_foreign(foreign_version_);
-      }
-      len_ = 0;
-      overflow_ = false;
+      const vg_frame_status status = vg_decoder_push(&decoder_, b);
+      if (status == VG_FRAME_NONE) continue;
+      if (finish(status))
+        on_frame(static_cast<const Frame&>(frame_));
+      else if (status == VG_FRAME_BAD_VERSION)
+        on_foreign(decoder_.buf[0]);
     }
   }
   // Drops a partial frame without counting it (e.g. after reopening the port).
-  void reset() {
-    len_ = 0;
-    overflow_ = false;
-  }
+  void reset() { vg_decoder_reset(&decoder_); }
   const DecoderStats& stats() const { return stats_; }
   void clearStats() { stats_ = {}; }
 
  private:
-  bool finish();  // decodes buf_[0, len_) into frame_, counts the result
+  bool finish(vg_frame_status status);  // counts the frame; a good one is read into frame_
 
-  std::array<std::uint8_t, kMaxEncodedFrame> buf_{};
-  std::array<std::uint8_t, kMaxEncodedFrame> raw_{};
-  std::size_t len_ = 0;
-  bool overflow_ = false;
-  std::uint8_t foreign_version_ = 0;  // the version byte of the last frame refused for it
+  vg_decoder decoder_{};
   Frame frame_;
   DecoderStats stats_;
 };

@@ -19,9 +19,68 @@ Q_LOGGING_CATEGORY(lcEndpoint, "visgrasp.endpoint")
 namespace {
 constexpr int kFdRetryMs = 20;
 constexpr qsizetype kMaxFdPending = 64 * 1024;  // a UART with no reader loses bytes too
-constexpr std::uint16_t kMinTimeoutMs = 50, kMaxTimeoutMs = 2000;
-constexpr std::uint16_t kMinPeriodMs = 5, kMaxPeriodMs = 1000;
+
+RobotEndpoint* self(void* ctx) { return static_cast<RobotEndpoint*>(ctx); }
+
+std::uint8_t sensed(GripperState g) {
+  switch (g) {
+    case GripperState::Open:
+      return VG_SENSE_OPEN;
+    case GripperState::Closed:
+      return VG_SENSE_CLOSED;
+    case GripperState::Moving:
+      return VG_SENSE_MOVING;
+    case GripperState::Holding:
+      return VG_SENSE_STALLED;
+    default:
+      return VG_SENSE_NONE;
+  }
+}
 }  // namespace
+
+// The board functions of the core: trampolines into the endpoint (ctx) with its members.
+struct EndpointBoard {
+  static const RobotState& m(void* ctx) { return self(ctx)->measured_; }
+  static vg_board make(RobotEndpoint* ep) {
+    vg_board b{};
+    b.ctx = ep;
+    b.millis = [](void* ctx) { return std::uint32_t(self(ctx)->clock_.elapsed()); };
+    b.uart_read = [](void* ctx) {
+      RobotEndpoint* e = self(ctx);
+      if (e->rx_taken_ >= e->rx_.size()) return -1;
+      return int(e->rx_[e->rx_taken_++]);
+    };
+    b.uart_write = [](void* ctx, const std::uint8_t* data, std::size_t n) {
+      self(ctx)->sendFrame(data, n);
+    };
+    b.set_wheels = [](void* ctx, float left, float right) {
+      RobotEndpoint* e = self(ctx);
+      e->wheels_[0] = left;
+      e->wheels_[1] = right;
+    };
+    b.set_joints = [](void* ctx, float d1, float d2) {
+      RobotEndpoint* e = self(ctx);
+      emit e->motorsDriven(e->wheels_[0], e->wheels_[1], d1, d2);  // after set_wheels
+    };
+    b.set_gripper = [](void* ctx, std::uint8_t close) { emit self(ctx)->gripperDriven(close); };
+    b.read_encoders = [](void* ctx, std::int32_t* l, std::int32_t* r) {
+      *l = m(ctx).left_ticks;
+      *r = m(ctx).right_ticks;
+    };
+    b.read_joints = [](void* ctx, float* t1, float* t2) {
+      *t1 = m(ctx).theta1;
+      *t2 = m(ctx).theta2;
+    };
+    b.read_gripper = [](void* ctx) { return sensed(m(ctx).gripper); };
+    b.read_ranges = [](void* ctx, float* out, std::uint8_t n) {
+      for (std::uint8_t i = 0; i < n; ++i) out[i] = m(ctx).ranges[i];
+    };
+    b.estop = [](void* ctx) { return std::uint8_t((m(ctx).faults & kFaultEstop) != 0); };
+    b.faults = [](void* ctx) { return std::uint16_t(m(ctx).faults & ~kFaultEstop); };
+    b.event = [](void* ctx, const vg_event* e) { self(ctx)->onEvent(*e); };
+    return b;
+  }
+};
 
 RobotEndpoint::RobotEndpoint(EndpointSettings settings, QObject* parent)
     : QObject(parent), settings_(std::move(settings)), rng_(settings_.faults.seed) {
@@ -30,9 +89,20 @@ RobotEndpoint::RobotEndpoint(EndpointSettings settings, QObject* parent)
   qRegisterMetaType<StopReason>();
   qRegisterMetaType<GripperAction>();
   clock_.start();
-  command_timeout_ms_ = settings_.default_command_timeout_ms;
-  state_period_ms_ = settings_.default_state_period_ms;
-  watchdog_.setSingleShot(true);
+  config_.firmware = settings_.firmware.c_str();
+  config_.robot_id = settings_.robot_id;
+  config_.capabilities = settings_.capabilities;
+  config_.range_sensors = settings_.range_sensors;
+  config_.default_command_timeout_ms = settings_.default_command_timeout_ms;
+  config_.default_state_period_ms = settings_.default_state_period_ms;
+  config_.wheel_radius = settings_.wheel_radius;
+  config_.wheel_base = settings_.wheel_base;
+  std::copy(settings_.limits.begin(), settings_.limits.end(), config_.limits);
+  config_.gripper_timeout_ms = settings_.gripper_timeout_ms;
+  board_ = EndpointBoard::make(this);
+  vg_robot_init(&core_, &config_, &board_);
+  tick_.setSingleShot(true);
+  tick_.setTimerType(Qt::PreciseTimer);
   close_timer_.setSingleShot(true);
   fd_retry_timer_.setSingleShot(true);
   connect(&port_, &QSerialPort::readyRead, this, [this] {
@@ -44,8 +114,7 @@ RobotEndpoint::RobotEndpoint(EndpointSettings settings, QObject* parent)
     qCWarning(lcEndpoint) << "port error" << port_.errorString();
     close();
   });
-  connect(&state_timer_, &QTimer::timeout, this, &RobotEndpoint::sendState);
-  connect(&watchdog_, &QTimer::timeout, this, &RobotEndpoint::onWatchdog);
+  connect(&tick_, &QTimer::timeout, this, &RobotEndpoint::poll);
   connect(&close_timer_, &QTimer::timeout, this, &RobotEndpoint::close);
   connect(&fd_retry_timer_, &QTimer::timeout, this, [this] {
     if (read_notifier_) read_notifier_->setEnabled(true);
@@ -122,20 +191,19 @@ bool RobotEndpoint::isOpen() const {
 
 void RobotEndpoint::close() {
   const bool was_open = isOpen();
-  state_timer_.stop();
-  watchdog_.stop();
+  tick_.stop();
   close_timer_.stop();
   fd_retry_timer_.stop();
-  if (moving_) stopMotors(StopReason::Closed);
-  session_ = false;
+  vg_robot_end_session(&core_);  // stops the motors (StopReason::Closed if they were moving)
   read_notifier_.reset();
   write_notifier_.reset();
   fd_pending_.clear();
   rx_frame_.clear();
+  rx_.clear();
+  rx_taken_ = 0;
   if (fd_ >= 0 && own_fd_) ::close(fd_);
   fd_ = -1;
   if (port_.isOpen()) port_.close();
-  decoder_.reset();
   if (was_open) emit transportClosed();
 }
 
@@ -144,8 +212,24 @@ void RobotEndpoint::setFaults(const FaultInjection& f) {
   rng_.seed(f.seed);
 }
 
+void RobotEndpoint::setMeasuredState(const RobotState& s) {
+  measured_ = s;
+  poll();  // the E-stop input may have changed
+}
+
 const EndpointStats& RobotEndpoint::stats() const {
-  stats_.rx = decoder_.stats();
+  const vg_counters& c = core_.counters;
+  DecoderStats& rx = stats_.rx;
+  rx.bytes = c.bytes;
+  rx.frames = c.frames;
+  rx.crc_errors = c.crc_errors;
+  rx.malformed = c.malformed;
+  rx.oversize = c.oversize;
+  rx.bad_version = c.bad_version;
+  rx.unknown_type = c.unknown_type;
+  rx.resyncs = rx.errors();
+  rx.bytes_skipped = c.bytes_skipped;
+  stats_.watchdog_stops = c.watchdog_stops;
   return stats_;
 }
 
@@ -201,10 +285,10 @@ void RobotEndpoint::writeBytes(const std::uint8_t* data, std::size_t n) {
   flushFd();
 }
 
-void RobotEndpoint::send(const Message& m) {
+void RobotEndpoint::sendFrame(const std::uint8_t* data, std::size_t n) {
   if (settings_.faults.silent || !isOpen()) return;
   std::array<std::uint8_t, kMaxWireFrame> buf;
-  const std::size_t n = encodeFrame(m, tx_seq_++, buf);
+  std::copy_n(data, std::min(n, buf.size()), buf.begin());
   ++stats_.frames_sent;
   if (draw(settings_.faults.tx_drop)) {
     ++stats_.dropped;
@@ -229,138 +313,60 @@ void RobotEndpoint::send(const Message& m) {
 }
 
 void RobotEndpoint::onBytes(std::span<const std::uint8_t> data) {
-  auto deliver = [this](const Frame& f) {
-    if (draw(settings_.faults.rx_drop)) {
-      ++stats_.rx_dropped;
+  if (settings_.faults.rx_corrupt <= 0) {
+    rx_.insert(rx_.end(), data.begin(), data.end());
+  } else {
+    // A line that damages frames on the way in: whole frames, one bit each, then decoded.
+    for (const std::uint8_t b : data) {
+      rx_frame_.push_back(b);
+      if (b != 0 && rx_frame_.size() < kMaxEncodedFrame + 1) continue;
+      if (rx_frame_.size() > 1 && b == 0 && draw(settings_.faults.rx_corrupt)) {
+        ++stats_.rx_corrupted;
+        rx_frame_[rng_() % (rx_frame_.size() - 1)] ^= std::uint8_t(1u << (rng_() % 8));
+      }
+      rx_.insert(rx_.end(), rx_frame_.begin(), rx_frame_.end());
+      rx_frame_.clear();
+    }
+  }
+  poll();
+}
+
+void RobotEndpoint::poll() {
+  if (polling_) return;  // a slot of one of the signals below polled again
+  polling_ = true;
+  vg_robot_poll(&core_);
+  polling_ = false;
+  rx_.erase(rx_.begin(), rx_.begin() + std::ptrdiff_t(std::min(rx_taken_, rx_.size())));
+  rx_taken_ = 0;
+  const std::uint32_t due = vg_robot_due_ms(&core_);
+  if (due == UINT32_MAX || !isOpen())
+    tick_.stop();
+  else
+    tick_.start(int(std::min<std::uint32_t>(due, 60000)));
+}
+
+void RobotEndpoint::onEvent(const vg_event& e) {
+  switch (e.kind) {
+    case VG_EVENT_SESSION:
+      emit sessionOpened(Hello{e.timeout_ms, e.period_ms, e.nonce});
+      return;
+    case VG_EVENT_VELOCITY:
+      emit velocityApplied(VelocityCommand{e.seq, e.u[0], e.u[1], e.u[2], e.u[3]});
+      return;
+    case VG_EVENT_STOP: {
+      if (e.reason == VG_STOP_WATCHDOG)
+        qCInfo(lcEndpoint) << "no command for" << core_.timeout_ms << "ms: motors stopped";
+      static constexpr StopReason kReasons[] = {StopReason::StopCommand, StopReason::Watchdog,
+                                                StopReason::InvalidCommand,
+                                                StopReason::NewSession, StopReason::Closed};
+      emit motorsStopped(kReasons[std::min<std::size_t>(e.reason, std::size(kReasons) - 1)],
+                         e.seq);
       return;
     }
-    handleFrame(f);
-  };
-  // A good frame of another protocol version: say why this robot will not talk.
-  auto foreign = [this](std::uint8_t) {
-    sendError(ErrorCode::UnsupportedVersion,
-              "this robot speaks protocol v" + std::to_string(kProtocolVersion));
-  };
-  if (settings_.faults.rx_corrupt <= 0) {
-    decoder_.feed(data, deliver, foreign);
-    return;
+    case VG_EVENT_GRIPPER:
+      emit gripperCommanded(e.action ? GripperAction::Close : GripperAction::Open, e.seq);
+      return;
   }
-  // A line that damages frames on the way in: whole frames, one bit each, then decoded.
-  for (const std::uint8_t b : data) {
-    rx_frame_.push_back(b);
-    if (b != 0 && rx_frame_.size() < kMaxEncodedFrame + 1) continue;
-    if (rx_frame_.size() > 1 && b == 0 && draw(settings_.faults.rx_corrupt)) {
-      ++stats_.rx_corrupted;
-      rx_frame_[rng_() % (rx_frame_.size() - 1)] ^= std::uint8_t(1u << (rng_() % 8));
-    }
-    decoder_.feed(rx_frame_, deliver, foreign);
-    rx_frame_.clear();
-    if (fd_ < 0 && !port_.isOpen()) return;  // closed while handling
-  }
-}
-
-void RobotEndpoint::handleFrame(const Frame& f) {
-  auto notReady = [this] { sendError(ErrorCode::NotReady, "no session: send Hello first"); };
-  if (const auto* hello = std::get_if<Hello>(&f.message)) {
-    if (moving_) stopMotors(StopReason::NewSession);
-    command_timeout_ms_ = hello->command_timeout_ms
-                              ? std::clamp(hello->command_timeout_ms, kMinTimeoutMs, kMaxTimeoutMs)
-                              : settings_.default_command_timeout_ms;
-    state_period_ms_ = hello->state_period_ms
-                           ? std::clamp(hello->state_period_ms, kMinPeriodMs, kMaxPeriodMs)
-                           : settings_.default_state_period_ms;
-    session_ = true;
-    timeout_fault_ = invalid_fault_ = false;
-    HelloAck ack;
-    ack.capabilities = settings_.capabilities;
-    ack.range_sensors =
-        std::uint8_t(std::min<std::size_t>(settings_.range_sensors, kMaxRangeSensors));
-    ack.command_timeout_ms = command_timeout_ms_;
-    ack.state_period_ms = state_period_ms_;
-    ack.setFirmwareName(settings_.firmware);
-    ack.nonce = hello->nonce;
-    ack.robot_id = settings_.robot_id;
-    send(ack);
-    state_timer_.start(state_period_ms_);
-    armWatchdog();
-    emit sessionOpened(*hello);
-    return;
-  }
-  if (std::holds_alternative<Heartbeat>(f.message)) {
-    if (session_) armWatchdog();
-    return;
-  }
-  if (const auto* stop = std::get_if<StopCommand>(&f.message)) {
-    if (session_) armWatchdog();
-    last_command_seq_ = stop->seq;
-    invalid_fault_ = false;
-    stopMotors(StopReason::StopCommand);
-    return;
-  }
-  if (const auto* v = std::get_if<VelocityCommand>(&f.message)) {
-    if (!session_) return notReady();
-    armWatchdog();
-    if (!std::isfinite(v->v) || !std::isfinite(v->w) || !std::isfinite(v->dtheta1) ||
-        !std::isfinite(v->dtheta2)) {
-      return rejectCommand("non-finite velocity: motors stopped");
-    }
-    last_command_seq_ = v->seq;
-    timeout_fault_ = invalid_fault_ = false;
-    moving_ = v->v != 0 || v->w != 0 || v->dtheta1 != 0 || v->dtheta2 != 0;
-    emit velocityApplied(*v);
-    return;
-  }
-  if (const auto* g = std::get_if<GripperCommand>(&f.message)) {
-    if (!session_) return notReady();
-    armWatchdog();
-    if (g->action != GripperAction::Open && g->action != GripperAction::Close) {
-      return rejectCommand("unknown gripper action: motors stopped");
-    }
-    last_command_seq_ = g->seq;
-    invalid_fault_ = false;
-    emit gripperCommanded(g->action, g->seq);
-    return;
-  }
-  // HelloAck, State, Error are robot -> host: ignored here.
-}
-
-void RobotEndpoint::sendState() {
-  if (!session_) return;
-  RobotState s = measured_;
-  s.time_us = std::uint32_t(std::uint64_t(clock_.nsecsElapsed()) / 1000u);
-  s.last_command_seq = last_command_seq_;
-  if (timeout_fault_) s.faults |= kFaultCommandTimeout;
-  if (invalid_fault_) s.faults |= kFaultInvalidCommand;
-  s.range_count = std::uint8_t(std::min<std::size_t>(settings_.range_sensors, kMaxRangeSensors));
-  send(s);
-}
-
-void RobotEndpoint::onWatchdog() {
-  if (!session_) return;
-  timeout_fault_ = true;
-  if (!moving_) return;
-  ++stats_.watchdog_stops;
-  qCInfo(lcEndpoint) << "no command for" << command_timeout_ms_ << "ms: motors stopped";
-  stopMotors(StopReason::Watchdog);
-  sendError(ErrorCode::CommandTimeout, "no command in time: motors stopped");
-}
-
-void RobotEndpoint::rejectCommand(std::string_view text) {
-  invalid_fault_ = true;
-  stopMotors(StopReason::InvalidCommand);
-  sendError(ErrorCode::InvalidCommand, text);
-}
-
-void RobotEndpoint::sendError(ErrorCode code, std::string_view text) {
-  ErrorMessage e;
-  e.code = code;
-  e.setText(text);
-  send(e);
-}
-
-void RobotEndpoint::stopMotors(StopReason reason) {
-  moving_ = false;
-  emit motorsStopped(reason, last_command_seq_);
 }
 
 }  // namespace visgrasp::robot

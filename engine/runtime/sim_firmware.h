@@ -1,7 +1,8 @@
 #pragma once
-// The simulator's robot as firmware: the scenario's World, stepped with the robot clock, driven
-// by the commands a RobotEndpoint receives and reporting its encoders, joints and gripper back in
-// every State (docs/protocol.md). Behind `visgrasp-cli robot-sim` and the engine's tests over ptys.
+// The simulator's robot as firmware: the scenario's World as the board of the firmware core
+// (RobotEndpoint), stepped with the robot clock, driven by the core's motor and gripper outputs
+// and reporting its encoders, joints, gripper and faults back in every State (docs/protocol.md,
+// docs/firmware.md). The core saturates commands by the robot's speed limits. Behind `visgrasp-cli robot-sim` and the engine's tests over ptys.
 #include <QObject>
 #include <QTimer>
 #include <optional>
@@ -23,7 +24,8 @@ class SimFirmware : public QObject {
   // Stops sending after this much robot time (0: never), the "goes silent" fault.
   void setSilentAfter(double seconds) { silent_after_ = seconds; }
   // Fault bits of the robot's hardware (robot::kFaultEstop...), in every State until cleared;
-  // while kFaultEstop is set the motors do not move, whatever is commanded (the robot's button).
+  // kFaultEstop is the E-stop input: the core holds the motors at zero while it is set, whatever
+  // is commanded, and they stay stopped after it until the next command (the robot's button).
   void setHardwareFaults(std::uint16_t faults);
   // A Hello from a new host (its nonce differs from the previous session's, or the first Hello)
   // puts the world back at the scenario's start and restarts the robot clock at 0, as a robot
@@ -33,7 +35,7 @@ class SimFirmware : public QObject {
 
   robot::RobotEndpoint& endpoint() { return endpoint_; }
   const World& world() const { return world_; }
-  // The last velocity the robot applied (zero after a stop or the watchdog).
+  // The last velocity the motors were driven with (zero after a stop, the watchdog, an E-stop).
   const Command& applied() const { return applied_; }
 
  private:

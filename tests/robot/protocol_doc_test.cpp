@@ -3,84 +3,24 @@
 // reads as the "decodes as:" line below the block. Every v2 message type appears (issue 6).
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "doc_examples.h"
 #include "robot/protocol.h"
-#include "visgrasp_paths.h"
 
 using namespace visgrasp::robot;
-
-namespace {
-
-using Bytes = std::vector<std::uint8_t>;
-
-std::string readDoc() {
-  const std::string path = std::string(VISGRASP_RESOURCE_DIR) + "/../docs/protocol.md";
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << "cannot open " << path;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Bytes parseHex(const std::string& text) {
-  Bytes out;
-  std::istringstream in(text);
-  std::string tok;
-  while (in >> tok) {
-    EXPECT_EQ(tok.size(), 2u) << "bad hex byte '" << tok << "'";
-    out.push_back(std::uint8_t(std::stoul(tok, nullptr, 16)));
-  }
-  return out;
-}
-
-struct Example {
-  Bytes raw, wire;
-  std::string decodes_as;
-  int line;
-};
-
-std::vector<Example> examples(const std::string& doc) {
-  std::vector<Example> out;
-  std::istringstream in(doc);
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line != "```hex") continue;
-    Example e;
-    e.line = n;
-    while (std::getline(in, line) && line != "```") {
-      ++n;
-      if (line.rfind("raw:", 0) == 0) e.raw = parseHex(line.substr(4));
-      if (line.rfind("wire:", 0) == 0) e.wire = parseHex(line.substr(5));
-    }
-    ++n;
-    while (std::getline(in, line) && line.empty()) ++n;
-    ++n;
-    const std::string prefix = "decodes as: `";
-    if (line.rfind(prefix, 0) == 0 && line.back() == '`') {
-      e.decodes_as = line.substr(prefix.size(), line.size() - prefix.size() - 1);
-    }
-    out.push_back(e);
-  }
-  return out;
-}
-
-}  // namespace
+using visgrasp::test::Bytes;
 
 TEST(ProtocolDoc, ExampleFramesDecodeAsDocumented) {
-  const std::string doc = readDoc();
+  const std::string doc = visgrasp::test::readProtocolDoc();
   ASSERT_FALSE(doc.empty());
   EXPECT_NE(doc.find("visgrasp robot protocol v2"), std::string::npos);
   EXPECT_NE(doc.find("0xE3069283"), std::string::npos) << "the CRC check value is documented";
-  const auto list = examples(doc);
+  const auto list = visgrasp::test::docExamples(doc);
   std::set<MessageType> seen;
-  for (const Example& e : list) {
+  for (const visgrasp::test::DocExample& e : list) {
     SCOPED_TRACE("docs/protocol.md line " + std::to_string(e.line));
     ASSERT_GE(e.raw.size(), kHeaderSize + kCrcSize);
     ASSERT_FALSE(e.wire.empty());
