@@ -6,3 +6,9 @@ set_target_properties(visgrasp_firmware PROPERTIES C_STANDARD 11 C_STANDARD_REQU
                       C_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
 target_include_directories(visgrasp_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(visgrasp_firmware PRIVATE visgrasp::warnings)
+
+# The cross-builds (Cortex-M0+, ATmega328P) with their size goals; skipped (exit 77) only when
+# no cross compiler is installed (scripts/install-deps installs both).
+add_test(NAME firmware_cross_build
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cross-build ${CMAKE_CURRENT_BINARY_DIR}/cross)
+set_tests_properties(firmware_cross_build PROPERTIES SKIP_RETURN_CODE 77)

@@ -46,7 +46,7 @@ typedef struct {
   void (*read_joints)(void *ctx, float *theta1, float *theta2);
   /* The gripper's sensed position, VG_SENSE_*. */
   uint8_t (*read_gripper)(void *ctx);
-  /* n (= vg_config.range_sensors) range readings in m, 0 = no echo. */
+  /* n (= vg_config.range_sensors) range readings in m, 0 = no echo. NULL when n is 0. */
   void (*read_ranges)(void *ctx, float *out, uint8_t n);
   /* Non-zero while the robot's own E-stop button is pressed. */
   uint8_t (*estop)(void *ctx);
@@ -127,7 +127,8 @@ typedef struct {
   uint8_t gripper_target; /* 0 open, 1 close, 0xFF never commanded */
 } vg_robot;
 
-/* Sets up r (no session, motors at zero: set_wheels and set_joints are called once). */
+/* Sets up r (no session, motors at zero: set_wheels and set_joints are called once). cfg:
+ * wheel_radius > 0; range_sensors 0..8. */
 void vg_robot_init(vg_robot *r, const vg_config *cfg, const vg_board *board);
 /* The main loop's call: takes every waiting byte and acts on each frame, holds the motors at
  * zero while the E-stop is pressed, runs the watchdog and sends State when it is due. Call it

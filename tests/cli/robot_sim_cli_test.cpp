@@ -15,6 +15,7 @@
 #include "../robot/pty_fixture.h"
 #include "cli_fixture.h"
 #include "robot/serial_link.h"
+#include "visgrasp_paths.h"
 #include "visgrasp_test_paths.h"
 
 namespace visgrasp {
@@ -188,6 +189,34 @@ TEST(RobotSimCli, ExitsCleanlyOnSignals) {
         },
         5000));
   }
+}
+
+// The engine grasps the demo's can through the robot-sim binary, the firmware core behind a pty:
+// `visgrasp-cli run --robot serial:` against `visgrasp-cli robot-sim`, two processes, as
+// docs/protocol.md section 7 and docs/firmware.md (bench test) show it.
+TEST(RobotSimCli, TheEngineGraspsTheCanThroughIt) {
+  test::ensureApp();
+  QTemporaryDir dir;
+  const QString link = dir.filePath("robot");
+  QProcess sim;
+  sim.start(VISGRASP_CLI_PATH, {"robot-sim", "--pty", "--link", link});
+  ASSERT_TRUE(sim.waitForStarted(10000));
+  ASSERT_TRUE(waitFor([&] { return sim.canReadLine(); }, 20000))
+      << sim.readAllStandardError().toStdString();
+  const QString scenario = QString(VISGRASP_RESOURCE_DIR) + "/scenarios/demo.yaml";
+  const test::CliResult run = test::runCli(
+      {"run", "--source", "sim:" + scenario, "--robot", "serial:" + link, "--duration", "60"},
+      180000);
+  sim.terminate();
+  EXPECT_TRUE(sim.waitForFinished(10000));
+  ASSERT_EQ(run.exit_code, 0) << run.err.toStdString();
+  const QList<QByteArray> lines = run.out.trimmed().split('\n');
+  const QJsonObject summary = QJsonDocument::fromJson(lines.last()).object();
+  EXPECT_EQ(summary["outcome"].toString(), "grasped") << lines.last().toStdString();
+  const QJsonObject line = summary["link"].toObject();
+  EXPECT_GT(line["frames_received"].toDouble(), 100);
+  EXPECT_EQ(line["bad_frames"].toDouble(), 0);
+  EXPECT_EQ(line["reconnects"].toDouble(), 0);
 }
 
 TEST(RobotSimCli, BadArgumentsAreRefused) {

@@ -189,7 +189,12 @@ static void Default_Handler(void) {
   }
 }
 typedef void (*vector)(void);
-__attribute__((section(".isr_vector"), used)) static const vector vectors[16 + 32] = {
-    (vector)&_estack, Reset_Handler, Default_Handler, Default_Handler, /* NMI, HardFault */
-    [11] = Default_Handler, [14] = Default_Handler,                    /* SVC, PendSV */
-    [15] = SysTick_Handler, [16 + UART_IRQ] = UART_IRQHandler};
+struct vector_table {
+  uint32_t *stack;        /* the initial stack pointer */
+  vector handler[15 + 32]; /* exceptions 1..15, then the interrupts */
+};
+__attribute__((section(".isr_vector"), used)) static const struct vector_table vectors = {
+    &_estack,
+    {[0] = Reset_Handler, [1] = Default_Handler, [2] = Default_Handler, /* NMI, HardFault */
+     [10] = Default_Handler, [13] = Default_Handler,                    /* SVC, PendSV */
+     [14] = SysTick_Handler, [15 + UART_IRQ] = UART_IRQHandler}};
