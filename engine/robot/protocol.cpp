@@ -13,8 +13,9 @@ namespace {
 
 static_assert(kProtocolVersion == VG_PROTOCOL_VERSION && kHeaderSize == VG_HEADER_SIZE &&
               kCrcSize == VG_CRC_SIZE && kMaxRawFrame == VG_MAX_RAW_FRAME &&
-              kMaxEncodedFrame == VG_MAX_ENCODED_FRAME && kMaxRangeSensors == VG_MAX_RANGE_SENSORS &&
-              kMaxErrorText == VG_MAX_ERROR_TEXT && kFirmwareNameSize == VG_FIRMWARE_NAME_SIZE);
+              kMaxEncodedFrame == VG_MAX_ENCODED_FRAME &&
+              kMaxRangeSensors == VG_MAX_RANGE_SENSORS && kMaxErrorText == VG_MAX_ERROR_TEXT &&
+              kFirmwareNameSize == VG_FIRMWARE_NAME_SIZE);
 
 // Little-endian writer into a fixed buffer (callers size it from the message layout).
 struct Writer {

@@ -20,7 +20,9 @@ namespace {
 constexpr int kFdRetryMs = 20;
 constexpr qsizetype kMaxFdPending = 64 * 1024;  // a UART with no reader loses bytes too
 
-RobotEndpoint* self(void* ctx) { return static_cast<RobotEndpoint*>(ctx); }
+RobotEndpoint* self(void* ctx) {
+  return static_cast<RobotEndpoint*>(ctx);
+}
 
 std::uint8_t sensed(GripperState g) {
   switch (g) {
@@ -357,10 +359,9 @@ void RobotEndpoint::onEvent(const vg_event& e) {
       if (e.reason == VG_STOP_WATCHDOG)
         qCInfo(lcEndpoint) << "no command for" << core_.timeout_ms << "ms: motors stopped";
       static constexpr StopReason kReasons[] = {StopReason::StopCommand, StopReason::Watchdog,
-                                                StopReason::InvalidCommand,
-                                                StopReason::NewSession, StopReason::Closed};
-      emit motorsStopped(kReasons[std::min<std::size_t>(e.reason, std::size(kReasons) - 1)],
-                         e.seq);
+                                                StopReason::InvalidCommand, StopReason::NewSession,
+                                                StopReason::Closed};
+      emit motorsStopped(kReasons[std::min<std::size_t>(e.reason, std::size(kReasons) - 1)], e.seq);
       return;
     }
     case VG_EVENT_GRIPPER:

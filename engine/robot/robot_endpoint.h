@@ -36,8 +36,8 @@ struct EndpointSettings {
   std::uint8_t range_sensors = 2;
   std::uint16_t default_command_timeout_ms = 250;
   std::uint16_t default_state_period_ms = 20;
-  std::string firmware = "visgrasp-endpoint";  // at most 16 bytes (HelloAck)
-  std::uint32_t robot_id = 0;                  // serial number in HelloAck, 0 = none
+  std::string firmware = "visgrasp-endpoint";       // at most 16 bytes (HelloAck)
+  std::uint32_t robot_id = 0;                       // serial number in HelloAck, 0 = none
   float wheel_radius = 0.075f, wheel_base = 0.40f;  // m: (v_B, w_B) to the wheels' rad/s
   // Saturation by the worst ratio: |v_B| m/s, |w_B|, |dtheta1|, |dtheta2| rad/s; 0 = no limit.
   std::array<float, 4> limits{};
@@ -130,7 +130,7 @@ class RobotEndpoint : public QObject {
   std::vector<std::uint8_t> rx_frame_;  // with rx_corrupt: the incoming frame so far
   std::vector<std::uint8_t> rx_;        // received, not yet taken by the core
   std::size_t rx_taken_ = 0;
-  QTimer tick_{this};                   // the core's next timed work
+  QTimer tick_{this};  // the core's next timed work
   QTimer close_timer_{this};
   QTimer fd_retry_timer_{this};  // re-enables reading after EIO (no peer on the pty)
   QElapsedTimer clock_;          // the board's millisecond clock

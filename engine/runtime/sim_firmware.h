@@ -2,7 +2,8 @@
 // The simulator's robot as firmware: the scenario's World as the board of the firmware core
 // (RobotEndpoint), stepped with the robot clock, driven by the core's motor and gripper outputs
 // and reporting its encoders, joints, gripper and faults back in every State (docs/protocol.md,
-// docs/firmware.md). The core saturates commands by the robot's speed limits. Behind `visgrasp-cli robot-sim` and the engine's tests over ptys.
+// docs/firmware.md). The core saturates commands by the robot's speed limits. Behind `visgrasp-cli
+// robot-sim` and the engine's tests over ptys.
 #include <QObject>
 #include <QTimer>
 #include <optional>

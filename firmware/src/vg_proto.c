@@ -7,7 +7,7 @@ static const VG_FLASH uint32_t crc_nibble[16] = {
     0x61C69362u, 0x7198540Du, 0x82F63B78u, 0x92A8FC17u, 0xA24BB5A6u, 0xB21572C9u,
     0xC38D26C4u, 0xD3D3E1ABu, 0xE330A81Au, 0xF36E6F75u};
 
-uint32_t vg_crc32c(uint32_t crc, const uint8_t *data, size_t n) {
+uint32_t vg_crc32c(uint32_t crc, const uint8_t* data, size_t n) {
   uint32_t c = ~crc;
   while (n--) {
     c ^= *data++;
@@ -17,7 +17,7 @@ uint32_t vg_crc32c(uint32_t crc, const uint8_t *data, size_t n) {
   return ~c;
 }
 
-size_t vg_cobs_encode(const uint8_t *in, size_t n, uint8_t *out) {
+size_t vg_cobs_encode(const uint8_t* in, size_t n, uint8_t* out) {
   size_t code_at = 0, o = 1, i;
   uint8_t code = 1;
   for (i = 0; i < n; ++i) {
@@ -39,7 +39,7 @@ size_t vg_cobs_encode(const uint8_t *in, size_t n, uint8_t *out) {
   return o;
 }
 
-size_t vg_cobs_decode(const uint8_t *in, size_t n, uint8_t *out, size_t cap) {
+size_t vg_cobs_decode(const uint8_t* in, size_t n, uint8_t* out, size_t cap) {
   size_t i = 0, o = 0, k;
   while (i < n) {
     const uint8_t code = in[i++];
@@ -60,7 +60,7 @@ size_t vg_cobs_decode(const uint8_t *in, size_t n, uint8_t *out, size_t cap) {
   return o;
 }
 
-static int payload_fits(uint8_t type, const uint8_t *payload, size_t len) {
+static int payload_fits(uint8_t type, const uint8_t* payload, size_t len) {
   switch (type) {
     case VG_MSG_HELLO:
       return len == VG_HELLO_SIZE;
@@ -84,7 +84,7 @@ static int payload_fits(uint8_t type, const uint8_t *payload, size_t len) {
   }
 }
 
-vg_frame_status vg_frame_check(const uint8_t *raw, size_t n) {
+vg_frame_status vg_frame_check(const uint8_t* raw, size_t n) {
   size_t body;
   int fits;
   if (n < VG_HEADER_SIZE + VG_CRC_SIZE || n > VG_MAX_RAW_FRAME) return VG_FRAME_MALFORMED;
@@ -113,12 +113,12 @@ size_t vg_frame_encode(uint8_t raw[VG_MAX_RAW_FRAME], uint8_t type, uint16_t seq
   return n + 1;
 }
 
-void vg_decoder_reset(vg_decoder *d) {
+void vg_decoder_reset(vg_decoder* d) {
   d->len = 0;
   d->overflow = 0;
 }
 
-vg_frame_status vg_decoder_push(vg_decoder *d, uint8_t byte) {
+vg_frame_status vg_decoder_push(vg_decoder* d, uint8_t byte) {
   vg_frame_status status = VG_FRAME_MALFORMED;
   if (byte != 0) {
     if (d->len < sizeof d->buf)

@@ -24,7 +24,7 @@ extern "C" {
 #define VG_CRC_SIZE 4u     /* CRC-32C, little-endian */
 #define VG_MAX_PAYLOAD 72u /* bound on any payload (frozen framing) */
 #define VG_MAX_RAW_FRAME (VG_HEADER_SIZE + VG_MAX_PAYLOAD + VG_CRC_SIZE) /* 80 */
-#define VG_MAX_ENCODED_FRAME (VG_MAX_RAW_FRAME + 1u) /* after COBS, without the delimiter */
+#define VG_MAX_ENCODED_FRAME (VG_MAX_RAW_FRAME + 1u)  /* after COBS, without the delimiter */
 #define VG_MAX_WIRE_FRAME (VG_MAX_ENCODED_FRAME + 1u) /* with the 0x00 delimiter */
 #define VG_MAX_RANGE_SENSORS 8u
 #define VG_MAX_ERROR_TEXT 64u
@@ -90,30 +90,30 @@ enum {
 /* CRC-32C (Castagnoli: reflected polynomial 0x82F63B78, init and final xor 0xFFFFFFFF).
  * crc = 0 starts a CRC; pass a previous result to continue it over more bytes.
  * vg_crc32c(0, "123456789", 9) == 0xE3069283. */
-uint32_t vg_crc32c(uint32_t crc, const uint8_t *data, size_t n);
+uint32_t vg_crc32c(uint32_t crc, const uint8_t* data, size_t n);
 
 /* COBS (Cheshire and Baker 1999). Encode: out needs n + n / 254 + 1 bytes and receives no 0x00;
  * returns the bytes written. Decode: returns the decoded size, or VG_COBS_ERROR on a malformed
  * input (a 0x00, a code running past the end, or more than cap bytes of output). out may be in
  * (decoding in place: the output never overtakes the input). */
 #define VG_COBS_ERROR ((size_t)-1)
-size_t vg_cobs_encode(const uint8_t *in, size_t n, uint8_t *out);
-size_t vg_cobs_decode(const uint8_t *in, size_t n, uint8_t *out, size_t cap);
+size_t vg_cobs_encode(const uint8_t* in, size_t n, uint8_t* out);
+size_t vg_cobs_decode(const uint8_t* in, size_t n, uint8_t* out, size_t cap);
 
 /* What became of one frame. */
 typedef enum {
   VG_FRAME_OK = 0,
-  VG_FRAME_CRC_ERROR,   /* CRC mismatch */
-  VG_FRAME_MALFORMED,   /* bad COBS, shorter than header + CRC, longer than 80, bad payload length */
-  VG_FRAME_BAD_VERSION, /* CRC fine, version byte not 2 (raw[0] says which) */
+  VG_FRAME_CRC_ERROR, /* CRC mismatch */
+  VG_FRAME_MALFORMED, /* bad COBS, shorter than header + CRC, longer than 80, bad payload length */
+  VG_FRAME_BAD_VERSION,  /* CRC fine, version byte not 2 (raw[0] says which) */
   VG_FRAME_UNKNOWN_TYPE, /* CRC fine, a type this version does not know (ignored) */
-  VG_FRAME_OVERSIZE,    /* more than VG_MAX_ENCODED_FRAME bytes without a delimiter */
-  VG_FRAME_NONE         /* decoder only: no frame ended with this byte */
+  VG_FRAME_OVERSIZE,     /* more than VG_MAX_ENCODED_FRAME bytes without a delimiter */
+  VG_FRAME_NONE          /* decoder only: no frame ended with this byte */
 } vg_frame_status;
 
 /* Checks one raw (COBS-decoded) frame: length, CRC, version, type, payload length for the type.
  * VG_FRAME_OK means every field of the payload can be read as section 4 lays it out. */
-vg_frame_status vg_frame_check(const uint8_t *raw, size_t n);
+vg_frame_status vg_frame_check(const uint8_t* raw, size_t n);
 
 /* Completes a raw frame whose payload the caller wrote at raw + VG_HEADER_SIZE: writes the
  * header and the CRC after the payload. Returns the raw size (header + payload + CRC). */
@@ -136,22 +136,22 @@ typedef struct {
   uint32_t frame_size; /* of the frame the last push ended */
 } vg_decoder;
 
-void vg_decoder_reset(vg_decoder *d); /* drops a partial frame */
-vg_frame_status vg_decoder_push(vg_decoder *d, uint8_t byte);
+void vg_decoder_reset(vg_decoder* d); /* drops a partial frame */
+vg_frame_status vg_decoder_push(vg_decoder* d, uint8_t byte);
 
 /* Little-endian field access (every multi-byte field is little-endian). */
-static inline void vg_put_u16(uint8_t *p, uint16_t v) {
+static inline void vg_put_u16(uint8_t* p, uint16_t v) {
   p[0] = (uint8_t)v;
   p[1] = (uint8_t)(v >> 8);
 }
-static inline void vg_put_u32(uint8_t *p, uint32_t v) {
+static inline void vg_put_u32(uint8_t* p, uint32_t v) {
   vg_put_u16(p, (uint16_t)v);
   vg_put_u16(p + 2, (uint16_t)(v >> 16));
 }
-static inline uint16_t vg_get_u16(const uint8_t *p) {
+static inline uint16_t vg_get_u16(const uint8_t* p) {
   return (uint16_t)(p[0] | ((uint16_t)p[1] << 8));
 }
-static inline uint32_t vg_get_u32(const uint8_t *p) {
+static inline uint32_t vg_get_u32(const uint8_t* p) {
   return (uint32_t)vg_get_u16(p) | ((uint32_t)vg_get_u16(p + 2) << 16);
 }
 

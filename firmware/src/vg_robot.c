@@ -8,9 +8,11 @@ static flash_text txt_non_finite = "non-finite velocity: motors stopped";
 static flash_text txt_action = "unknown gripper action: motors stopped";
 static flash_text txt_timeout = "no command in time: motors stopped";
 
-static uint32_t now_ms(const vg_robot *r) { return r->board->millis(r->board->ctx); }
+static uint32_t now_ms(const vg_robot* r) {
+  return r->board->millis(r->board->ctx);
+}
 
-static float get_f32(const uint8_t *p) {
+static float get_f32(const uint8_t* p) {
   union {
     uint32_t u;
     float f;
@@ -19,7 +21,7 @@ static float get_f32(const uint8_t *p) {
   return x.f;
 }
 
-static void put_f32(uint8_t *p, float f) {
+static void put_f32(uint8_t* p, float f) {
   union {
     uint32_t u;
     float f;
@@ -56,18 +58,18 @@ void vg_saturate(float u[4], const float limits[4]) {
   }
 }
 
-static void emit(vg_robot *r, vg_event *e) {
+static void emit(vg_robot* r, vg_event* e) {
   if (r->board->event) r->board->event(r->board->ctx, e);
 }
 
-static void send(vg_robot *r, uint8_t type, size_t payload_size) {
+static void send(vg_robot* r, uint8_t type, size_t payload_size) {
   const size_t n = vg_frame_encode(r->tx_raw, type, r->tx_seq++, payload_size, r->tx_wire);
   ++r->counters.frames_sent;
   r->board->uart_write(r->board->ctx, r->tx_wire, n);
 }
 
-static void send_error(vg_robot *r, uint8_t code, const VG_FLASH char *text) {
-  uint8_t *p = r->tx_raw + VG_HEADER_SIZE;
+static void send_error(vg_robot* r, uint8_t code, const VG_FLASH char* text) {
+  uint8_t* p = r->tx_raw + VG_HEADER_SIZE;
   size_t n = 0;
   p[0] = code;
   while (text[n] != 0 && n < VG_MAX_ERROR_TEXT) {
@@ -78,9 +80,9 @@ static void send_error(vg_robot *r, uint8_t code, const VG_FLASH char *text) {
 }
 
 /* The motors get u, or zero while the E-stop is pressed. */
-static void drive(vg_robot *r) {
-  const vg_board *b = r->board;
-  const float *u = r->u;
+static void drive(vg_robot* r) {
+  const vg_board* b = r->board;
+  const float* u = r->u;
   float left = 0, right = 0, d1 = 0, d2 = 0;
   if (!r->estop) {
     const float turn = 0.5f * r->cfg->wheel_base * u[1];
@@ -94,7 +96,7 @@ static void drive(vg_robot *r) {
 }
 
 /* Motors to zero; tells the board why when `always` or the robot was moving. */
-static void stop_motors(vg_robot *r, uint8_t reason, int always) {
+static void stop_motors(vg_robot* r, uint8_t reason, int always) {
   const int was_moving = r->moving;
   int i;
   for (i = 0; i < 4; ++i) r->u[i] = 0.0f;
@@ -109,13 +111,13 @@ static void stop_motors(vg_robot *r, uint8_t reason, int always) {
   }
 }
 
-static void arm_watchdog(vg_robot *r) {
+static void arm_watchdog(vg_robot* r) {
   r->command_ms = now_ms(r);
   r->watchdog_armed = 1;
 }
 
 /* Stop, INVALID_COMMAND, Error(InvalidCommand). */
-static void reject(vg_robot *r, const VG_FLASH char *text) {
+static void reject(vg_robot* r, const VG_FLASH char* text) {
   r->invalid_fault = 1;
   stop_motors(r, VG_STOP_INVALID, 1);
   send_error(r, VG_ERR_INVALID_COMMAND, text);
@@ -125,18 +127,18 @@ static uint16_t clamp_u16(uint16_t v, uint16_t lo, uint16_t hi) {
   return v < lo ? lo : v > hi ? hi : v;
 }
 
-static void on_hello(vg_robot *r, const uint8_t *p) {
-  const vg_config *c = r->cfg;
+static void on_hello(vg_robot* r, const uint8_t* p) {
+  const vg_config* c = r->cfg;
   const uint16_t timeout = vg_get_u16(p), period = vg_get_u16(p + 2);
   const uint32_t nonce = vg_get_u32(p + 4);
-  uint8_t *a = r->tx_raw + VG_HEADER_SIZE;
+  uint8_t* a = r->tx_raw + VG_HEADER_SIZE;
   vg_event e = {0};
   size_t i;
   stop_motors(r, VG_STOP_NEW_SESSION, 0);
   r->timeout_ms = timeout ? clamp_u16(timeout, VG_MIN_TIMEOUT_MS, VG_MAX_TIMEOUT_MS)
                           : c->default_command_timeout_ms;
-  r->period_ms = period ? clamp_u16(period, VG_MIN_PERIOD_MS, VG_MAX_PERIOD_MS)
-                        : c->default_state_period_ms;
+  r->period_ms =
+      period ? clamp_u16(period, VG_MIN_PERIOD_MS, VG_MAX_PERIOD_MS) : c->default_state_period_ms;
   r->session = 1;
   r->timeout_fault = r->invalid_fault = 0;
   a[0] = VG_PROTOCOL_VERSION;
@@ -159,7 +161,7 @@ static void on_hello(vg_robot *r, const uint8_t *p) {
   emit(r, &e);
 }
 
-static void on_velocity(vg_robot *r, const uint8_t *p) {
+static void on_velocity(vg_robot* r, const uint8_t* p) {
   float u[4];
   vg_event e = {0};
   int i;
@@ -184,7 +186,7 @@ static void on_velocity(vg_robot *r, const uint8_t *p) {
   emit(r, &e);
 }
 
-static void on_gripper(vg_robot *r, const uint8_t *p) {
+static void on_gripper(vg_robot* r, const uint8_t* p) {
   const uint8_t action = p[4];
   vg_event e = {0};
   arm_watchdog(r);
@@ -205,10 +207,10 @@ static void on_gripper(vg_robot *r, const uint8_t *p) {
   emit(r, &e);
 }
 
-static void on_frame(vg_robot *r, vg_frame_status status) {
-  const uint8_t *f = r->rx.buf;
-  const uint8_t *p = f + VG_HEADER_SIZE;
-  vg_counters *c = &r->counters;
+static void on_frame(vg_robot* r, vg_frame_status status) {
+  const uint8_t* f = r->rx.buf;
+  const uint8_t* p = f + VG_HEADER_SIZE;
+  vg_counters* c = &r->counters;
   switch (status) {
     case VG_FRAME_OK:
       ++c->frames;
@@ -255,7 +257,7 @@ static void on_frame(vg_robot *r, vg_frame_status status) {
 }
 
 /* The gripper byte of State, and whether it failed to get where it was sent. */
-static uint8_t gripper_state(vg_robot *r, uint8_t *fault) {
+static uint8_t gripper_state(vg_robot* r, uint8_t* fault) {
   static const VG_FLASH uint8_t as_sensed[5] = {VG_GRIPPER_UNKNOWN, VG_GRIPPER_OPEN,
                                                 VG_GRIPPER_CLOSED, VG_GRIPPER_MOVING,
                                                 VG_GRIPPER_HOLDING};
@@ -275,11 +277,11 @@ static uint8_t gripper_state(vg_robot *r, uint8_t *fault) {
   return VG_GRIPPER_MOVING;
 }
 
-static void send_state(vg_robot *r) {
-  const vg_board *b = r->board;
-  uint8_t *p = r->tx_raw + VG_HEADER_SIZE;
-  const uint8_t n = r->cfg->range_sensors < VG_MAX_RANGE_SENSORS ? r->cfg->range_sensors
-                                                                  : VG_MAX_RANGE_SENSORS;
+static void send_state(vg_robot* r) {
+  const vg_board* b = r->board;
+  uint8_t* p = r->tx_raw + VG_HEADER_SIZE;
+  const uint8_t n =
+      r->cfg->range_sensors < VG_MAX_RANGE_SENSORS ? r->cfg->range_sensors : VG_MAX_RANGE_SENSORS;
   int32_t left = 0, right = 0;
   float th1 = 0, th2 = 0, ranges[VG_MAX_RANGE_SENSORS] = {0};
   uint16_t faults = (uint16_t)(b->faults(b->ctx) & 0x00FFu);
@@ -304,8 +306,8 @@ static void send_state(vg_robot *r) {
   send(r, VG_MSG_STATE, VG_STATE_FIXED_SIZE + 4u * n);
 }
 
-void vg_robot_init(vg_robot *r, const vg_config *cfg, const vg_board *board) {
-  uint8_t *z = (uint8_t *)r;
+void vg_robot_init(vg_robot* r, const vg_config* cfg, const vg_board* board) {
+  uint8_t* z = (uint8_t*)r;
   size_t i;
   for (i = 0; i < sizeof *r; ++i) z[i] = 0;
   r->cfg = cfg;
@@ -317,8 +319,8 @@ void vg_robot_init(vg_robot *r, const vg_config *cfg, const vg_board *board) {
   drive(r);
 }
 
-void vg_robot_poll(vg_robot *r) {
-  const vg_board *b = r->board;
+void vg_robot_poll(vg_robot* r) {
+  const vg_board* b = r->board;
   const uint8_t estop = b->estop(b->ctx) ? 1 : 0;
   int c;
   if (estop != r->estop) {
@@ -336,8 +338,7 @@ void vg_robot_poll(vg_robot *r) {
     int i;
     for (i = 0; i < 4; ++i) r->u[i] = 0.0f; /* nothing resumes when it is released */
   }
-  if (r->session && r->watchdog_armed &&
-      (uint32_t)(now_ms(r) - r->command_ms) > r->timeout_ms) {
+  if (r->session && r->watchdog_armed && (uint32_t)(now_ms(r) - r->command_ms) > r->timeout_ms) {
     r->watchdog_armed = 0;
     r->timeout_fault = 1;
     if (r->moving) {
@@ -353,7 +354,7 @@ void vg_robot_poll(vg_robot *r) {
   }
 }
 
-uint32_t vg_robot_due_ms(const vg_robot *r) {
+uint32_t vg_robot_due_ms(const vg_robot* r) {
   const uint32_t now = now_ms(r);
   uint32_t due = UINT32_MAX, since;
   if (!r->session) return due;
@@ -367,17 +368,19 @@ uint32_t vg_robot_due_ms(const vg_robot *r) {
   return due;
 }
 
-void vg_robot_end_session(vg_robot *r) {
+void vg_robot_end_session(vg_robot* r) {
   stop_motors(r, VG_STOP_CLOSED, 0);
   r->session = 0;
   r->watchdog_armed = 0;
   vg_decoder_reset(&r->rx);
 }
 
-void vg_robot_restart(vg_robot *r) {
+void vg_robot_restart(vg_robot* r) {
   r->epoch_ms = now_ms(r);
   r->last_command_seq = 0;
   r->gripper_target = 0xFF;
 }
 
-uint32_t vg_robot_uptime_ms(const vg_robot *r) { return now_ms(r) - r->epoch_ms; }
+uint32_t vg_robot_uptime_ms(const vg_robot* r) {
+  return now_ms(r) - r->epoch_ms;
+}

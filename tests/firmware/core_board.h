@@ -14,9 +14,9 @@ namespace visgrasp::test {
 struct CoreBoard {
   // The hardware.
   std::uint32_t ms = 0;
-  std::deque<std::uint8_t> rx;    // bytes the host sent, not yet read
-  std::vector<std::uint8_t> tx;   // every byte the robot sent
-  std::vector<robot::Frame> sent; // ... decoded by the host's decoder
+  std::deque<std::uint8_t> rx;     // bytes the host sent, not yet read
+  std::vector<std::uint8_t> tx;    // every byte the robot sent
+  std::vector<robot::Frame> sent;  // ... decoded by the host's decoder
   float wheels[2] = {9, 9}, joints[2] = {9, 9};
   int drives = 0;
   std::uint8_t gripper = 0xFF;  // last set_gripper

@@ -33,14 +33,16 @@
 #define ESTOP_PIN (1u << PB5)
 /* Wheel encoders, quadrature, A/B on PC0/PC1 (left) and PC2/PC3 (right), PCINT8..11. */
 /* Joint angles: read your joint encoders or potentiometers here (rad). */
-static void joint_angles(float *t1, float *t2) {
+static void joint_angles(float* t1, float* t2) {
   *t1 = 0.0f;
   *t2 = 0.0f;
 }
 /* ----------------------------------------------------------------------------------- ADAPT */
 
 static volatile uint32_t ms_now;
-ISR(TIMER0_COMPA_vect) { ++ms_now; }
+ISR(TIMER0_COMPA_vect) {
+  ++ms_now;
+}
 
 #define RING 64u /* a power of two, < 256 */
 static volatile uint8_t rx_buf[RING], tx_buf[RING];
@@ -52,7 +54,7 @@ ISR(USART_RX_vect) {
 }
 ISR(USART_UDRE_vect) {
   if (tx_tail == tx_head) {
-    UCSR0B &= (uint8_t)~(1u << UDRIE0);
+    UCSR0B &= (uint8_t) ~(1u << UDRIE0);
     return;
   }
   UDR0 = tx_buf[tx_tail++ % RING];
@@ -68,7 +70,7 @@ ISR(PCINT1_vect) { /* quadrature decoding of both wheels, x4 */
   last_ab = ab;
 }
 
-static uint32_t b_millis(void *ctx) {
+static uint32_t b_millis(void* ctx) {
   uint32_t t;
   (void)ctx;
   cli();
@@ -76,11 +78,11 @@ static uint32_t b_millis(void *ctx) {
   sei();
   return t;
 }
-static int b_uart_read(void *ctx) {
+static int b_uart_read(void* ctx) {
   (void)ctx;
   return rx_tail == rx_head ? -1 : rx_buf[rx_tail++ % RING];
 }
-static void b_uart_write(void *ctx, const uint8_t *data, size_t n) {
+static void b_uart_write(void* ctx, const uint8_t* data, size_t n) {
   (void)ctx;
   while (n--) {
     while ((uint8_t)(tx_head - tx_tail) >= RING) {
@@ -97,17 +99,17 @@ static uint8_t duty(uint8_t ch, float rad_s) {
     DIR_PORT &= (uint8_t)~DIR_PIN(ch);
   return mag >= MOTOR_MAX_RAD_S ? 255u : (uint8_t)(mag * (255.0f / MOTOR_MAX_RAD_S));
 }
-static void b_set_wheels(void *ctx, float left, float right) {
+static void b_set_wheels(void* ctx, float left, float right) {
   (void)ctx;
   OCR1A = duty(0, left);
   OCR1B = duty(1, right);
 }
-static void b_set_joints(void *ctx, float d1, float d2) {
+static void b_set_joints(void* ctx, float d1, float d2) {
   (void)ctx;
   OCR2A = duty(2, d1);
   OCR2B = duty(3, d2);
 }
-static void b_set_gripper(void *ctx, uint8_t close) {
+static void b_set_gripper(void* ctx, uint8_t close) {
   (void)ctx;
   if (close)
     PORTB |= GRIP_CLOSE;
@@ -115,40 +117,49 @@ static void b_set_gripper(void *ctx, uint8_t close) {
     PORTB &= (uint8_t)~GRIP_CLOSE;
   PORTB |= GRIP_RUN;
 }
-static void b_read_encoders(void *ctx, int32_t *left, int32_t *right) {
+static void b_read_encoders(void* ctx, int32_t* left, int32_t* right) {
   (void)ctx;
   cli();
   *left = ticks[0];
   *right = ticks[1];
   sei();
 }
-static void b_read_joints(void *ctx, float *t1, float *t2) {
+static void b_read_joints(void* ctx, float* t1, float* t2) {
   (void)ctx;
   joint_angles(t1, t2);
 }
-static uint8_t b_read_gripper(void *ctx) {
+static uint8_t b_read_gripper(void* ctx) {
   (void)ctx;
   if (!(PINC & GRIP_OPEN_END)) return VG_SENSE_OPEN;
   if (!(PINC & GRIP_CLOSED_END)) return VG_SENSE_CLOSED;
   if (!(PIND & GRIP_STALL)) return VG_SENSE_STALLED;
   return VG_SENSE_MOVING;
 }
-static uint8_t b_estop(void *ctx) {
+static uint8_t b_estop(void* ctx) {
   (void)ctx;
   return (PINB & ESTOP_PIN) == 0;
 }
-static uint16_t b_faults(void *ctx) {
+static uint16_t b_faults(void* ctx) {
   (void)ctx;
   return 0;
 }
 
-static const vg_config config = {
-    "uno-example", 1, VG_CAP_ARM | VG_CAP_GRIPPER, 0, 250, 20,
-    0.075f, 0.40f, {0.3f, 1.0f, 0.8f, 1.0f}, 2000};
-static const vg_board board = {0,           b_millis,        b_uart_read,   b_uart_write,
-                               b_set_wheels, b_set_joints,   b_set_gripper, b_read_encoders,
-                               b_read_joints, b_read_gripper, 0 /* no range sensors */,
-                               b_estop,      b_faults,       0};
+static const vg_config config = {"uno-example", 1,     VG_CAP_ARM | VG_CAP_GRIPPER, 0,   250, 20,
+                                 0.075f,        0.40f, {0.3f, 1.0f, 0.8f, 1.0f},    2000};
+static const vg_board board = {0,
+                               b_millis,
+                               b_uart_read,
+                               b_uart_write,
+                               b_set_wheels,
+                               b_set_joints,
+                               b_set_gripper,
+                               b_read_encoders,
+                               b_read_joints,
+                               b_read_gripper,
+                               0 /* no range sensors */,
+                               b_estop,
+                               b_faults,
+                               0};
 static vg_robot robot;
 
 int main(void) {

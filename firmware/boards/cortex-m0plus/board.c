@@ -15,7 +15,7 @@
 
 /* ----------------------------------------------------------------------------------- ADAPT */
 #define F_CPU_HZ 48000000u /* core clock after your clock set-up */
-#define REG(addr) (*(volatile uint32_t *)(addr))
+#define REG(addr) (*(volatile uint32_t*)(addr))
 /* UART (8N1, 115200): status bits, data register, and its interrupt number. */
 #define UART_STATUS REG(0x40004000u)
 #define UART_DATA REG(0x40004004u)
@@ -27,14 +27,14 @@
 #define PWM_DUTY(ch) REG(0x40008000u + 4u * (ch))
 #define GPIO_OUT REG(0x4000C000u)
 #define GPIO_IN REG(0x4000C004u)
-#define PIN_DIR(ch) (1u << (ch))   /* direction of motor ch (0 left, 1 right, 2, 3 joints) */
+#define PIN_DIR(ch) (1u << (ch)) /* direction of motor ch (0 left, 1 right, 2, 3 joints) */
 #define PIN_GRIPPER_CLOSE (1u << 4)
 #define PIN_GRIPPER_RUN (1u << 5)
-#define PIN_GRIPPER_OPEN_END (1u << 8)   /* limit switches, high at the end */
+#define PIN_GRIPPER_OPEN_END (1u << 8) /* limit switches, high at the end */
 #define PIN_GRIPPER_CLOSED_END (1u << 9)
-#define PIN_GRIPPER_STALL (1u << 10)     /* the driver's current limit, high = stalled */
-#define PIN_ESTOP (1u << 11)             /* low while the button is pressed (fail-safe) */
-#define PIN_DRIVER_FAULT (1u << 12)      /* low on a motor driver fault */
+#define PIN_GRIPPER_STALL (1u << 10) /* the driver's current limit, high = stalled */
+#define PIN_ESTOP (1u << 11)         /* low while the button is pressed (fail-safe) */
+#define PIN_DRIVER_FAULT (1u << 12)  /* low on a motor driver fault */
 /* Quadrature counters of the wheels and the joint angle sensors. */
 #define ENCODER_LEFT REG(0x40010000u)
 #define ENCODER_RIGHT REG(0x40010004u)
@@ -59,7 +59,9 @@ static float range_reading(uint8_t i) {
 #define NVIC_ISER REG(0xE000E100u)
 
 static volatile uint32_t ms_now;
-void SysTick_Handler(void) { ++ms_now; }
+void SysTick_Handler(void) {
+  ++ms_now;
+}
 
 /* Ring buffers: the receive interrupt fills rx, the main loop empties tx into the UART. */
 #define RING 128u /* a power of two */
@@ -77,15 +79,15 @@ static void tx_pump(void) {
   while (tx_tail != tx_head && (UART_STATUS & UART_TX_EMPTY)) UART_DATA = tx_buf[tx_tail++ % RING];
 }
 
-static uint32_t b_millis(void *ctx) {
+static uint32_t b_millis(void* ctx) {
   (void)ctx;
   return ms_now;
 }
-static int b_uart_read(void *ctx) {
+static int b_uart_read(void* ctx) {
   (void)ctx;
   return rx_tail == rx_head ? -1 : rx_buf[rx_tail++ % RING];
 }
-static void b_uart_write(void *ctx, const uint8_t *data, size_t n) {
+static void b_uart_write(void* ctx, const uint8_t* data, size_t n) {
   (void)ctx;
   while (n--) {
     while (tx_head - tx_tail >= RING) tx_pump(); /* full: wait for the line (a frame < 1 ms) */
@@ -102,17 +104,17 @@ static void motor(uint8_t ch, float rad_s) {
     GPIO_OUT &= ~PIN_DIR(ch);
   PWM_DUTY(ch) = (uint32_t)(duty * (float)PWM_TOP);
 }
-static void b_set_wheels(void *ctx, float left, float right) {
+static void b_set_wheels(void* ctx, float left, float right) {
   (void)ctx;
   motor(0, left);
   motor(1, right);
 }
-static void b_set_joints(void *ctx, float d1, float d2) {
+static void b_set_joints(void* ctx, float d1, float d2) {
   (void)ctx;
   motor(2, d1);
   motor(3, d2);
 }
-static void b_set_gripper(void *ctx, uint8_t close) {
+static void b_set_gripper(void* ctx, uint8_t close) {
   (void)ctx;
   if (close)
     GPIO_OUT |= PIN_GRIPPER_CLOSE;
@@ -120,17 +122,17 @@ static void b_set_gripper(void *ctx, uint8_t close) {
     GPIO_OUT &= ~PIN_GRIPPER_CLOSE;
   GPIO_OUT |= PIN_GRIPPER_RUN;
 }
-static void b_read_encoders(void *ctx, int32_t *left, int32_t *right) {
+static void b_read_encoders(void* ctx, int32_t* left, int32_t* right) {
   (void)ctx;
   *left = (int32_t)ENCODER_LEFT;
   *right = (int32_t)ENCODER_RIGHT;
 }
-static void b_read_joints(void *ctx, float *t1, float *t2) {
+static void b_read_joints(void* ctx, float* t1, float* t2) {
   (void)ctx;
   *t1 = (float)(int32_t)JOINT_COUNTS(0) * JOINT_RAD_PER_COUNT;
   *t2 = (float)(int32_t)JOINT_COUNTS(1) * JOINT_RAD_PER_COUNT;
 }
-static uint8_t b_read_gripper(void *ctx) {
+static uint8_t b_read_gripper(void* ctx) {
   const uint32_t in = GPIO_IN;
   (void)ctx;
   if (in & PIN_GRIPPER_OPEN_END) return VG_SENSE_OPEN;
@@ -138,27 +140,36 @@ static uint8_t b_read_gripper(void *ctx) {
   if (in & PIN_GRIPPER_STALL) return VG_SENSE_STALLED;
   return VG_SENSE_MOVING;
 }
-static void b_read_ranges(void *ctx, float *out, uint8_t n) {
+static void b_read_ranges(void* ctx, float* out, uint8_t n) {
   uint8_t i;
   (void)ctx;
   for (i = 0; i < n; ++i) out[i] = range_reading(i);
 }
-static uint8_t b_estop(void *ctx) {
+static uint8_t b_estop(void* ctx) {
   (void)ctx;
   return (GPIO_IN & PIN_ESTOP) == 0;
 }
-static uint16_t b_faults(void *ctx) {
+static uint16_t b_faults(void* ctx) {
   (void)ctx;
   return (GPIO_IN & PIN_DRIVER_FAULT) ? 0 : VG_FAULT_MOTOR;
 }
 
-static const vg_config config = {
-    "m0plus-example", 1, VG_CAP_ARM | VG_CAP_GRIPPER, 2, 250, 20,
-    0.075f, 0.40f, {0.3f, 1.0f, 0.8f, 1.0f}, 2000};
-static const vg_board board = {0,           b_millis,        b_uart_read,   b_uart_write,
-                               b_set_wheels, b_set_joints,   b_set_gripper, b_read_encoders,
-                               b_read_joints, b_read_gripper, b_read_ranges, b_estop,
-                               b_faults,     0};
+static const vg_config config = {"m0plus-example", 1,     VG_CAP_ARM | VG_CAP_GRIPPER, 2,   250, 20,
+                                 0.075f,           0.40f, {0.3f, 1.0f, 0.8f, 1.0f},    2000};
+static const vg_board board = {0,
+                               b_millis,
+                               b_uart_read,
+                               b_uart_write,
+                               b_set_wheels,
+                               b_set_joints,
+                               b_set_gripper,
+                               b_read_encoders,
+                               b_read_joints,
+                               b_read_gripper,
+                               b_read_ranges,
+                               b_estop,
+                               b_faults,
+                               0};
 static vg_robot robot;
 
 int main(void) {
@@ -190,11 +201,15 @@ static void Default_Handler(void) {
 }
 typedef void (*vector)(void);
 struct vector_table {
-  uint32_t *stack;        /* the initial stack pointer */
+  uint32_t* stack;         /* the initial stack pointer */
   vector handler[15 + 32]; /* exceptions 1..15, then the interrupts */
 };
 __attribute__((section(".isr_vector"), used)) static const struct vector_table vectors = {
     &_estack,
-    {[0] = Reset_Handler, [1] = Default_Handler, [2] = Default_Handler, /* NMI, HardFault */
-     [10] = Default_Handler, [13] = Default_Handler,                    /* SVC, PendSV */
-     [14] = SysTick_Handler, [15 + UART_IRQ] = UART_IRQHandler}};
+    {[0] = Reset_Handler,
+     [1] = Default_Handler,
+     [2] = Default_Handler, /* NMI, HardFault */
+     [10] = Default_Handler,
+     [13] = Default_Handler, /* SVC, PendSV */
+     [14] = SysTick_Handler,
+     [15 + UART_IRQ] = UART_IRQHandler}};

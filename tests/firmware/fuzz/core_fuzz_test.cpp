@@ -7,12 +7,12 @@
 // is an error, and a good frame's raw bytes come out as they went in.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <random>
 #include <string_view>
 #include <unordered_map>
-#include <random>
 #include <vector>
 
 #include "vg_robot.h"
@@ -51,9 +51,9 @@ std::size_t payloadSize(std::uint8_t type, std::mt19937_64& rng, std::uint8_t* p
 }
 
 Encoded randomFrame(std::mt19937_64& rng) {
-  static const std::uint8_t kTypes[] = {VG_MSG_HELLO,     VG_MSG_HEARTBEAT, VG_MSG_VELOCITY,
-                                        VG_MSG_GRIPPER,   VG_MSG_STOP,      VG_MSG_HELLO_ACK,
-                                        VG_MSG_STATE,     VG_MSG_ERROR};
+  static const std::uint8_t kTypes[] = {VG_MSG_HELLO,   VG_MSG_HEARTBEAT, VG_MSG_VELOCITY,
+                                        VG_MSG_GRIPPER, VG_MSG_STOP,      VG_MSG_HELLO_ACK,
+                                        VG_MSG_STATE,   VG_MSG_ERROR};
   Encoded e;
   e.status = VG_FRAME_OK;
   std::uint8_t type = kTypes[rng() % 8];
@@ -143,8 +143,8 @@ struct FuzzBoard {
       }
     };
     board.set_wheels = [](void* c, float l, float r) {
-      self(c).motors_finite &= std::isfinite(l) && std::isfinite(r) && std::fabs(l) < 100 &&
-                               std::fabs(r) < 100;
+      self(c).motors_finite &=
+          std::isfinite(l) && std::isfinite(r) && std::fabs(l) < 100 && std::fabs(r) < 100;
     };
     board.set_joints = [](void* c, float a, float b) {
       self(c).motors_finite &= std::isfinite(a) && std::isfinite(b);
@@ -265,8 +265,7 @@ TEST(FirmwareCoreFuzz, MillionFramesUnderSanitizersCountedAndResynchronised) {
   // The robot counted what its decoder saw, acted on it, and everything it sent is a good frame.
   const vg_counters& c = robot.robot.counters;
   EXPECT_EQ(c.frames, good);
-  EXPECT_EQ(std::uint64_t(c.crc_errors) + c.malformed + c.oversize + c.bad_version +
-                c.unknown_type,
+  EXPECT_EQ(std::uint64_t(c.crc_errors) + c.malformed + c.oversize + c.bad_version + c.unknown_type,
             errors);
   EXPECT_GT(robot.tx_frames, 10000u);
   EXPECT_EQ(robot.tx_bad, 0u);
