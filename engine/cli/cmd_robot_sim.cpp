@@ -1,5 +1,6 @@
-// visgrasp-cli robot-sim: the simulator's robot as firmware would be, behind a real serial device
-// (a pseudo-terminal or a given port), speaking docs/protocol.md, watchdog included.
+// visgrasp-cli robot-sim: the robot's firmware core (firmware/, docs/firmware.md) on the
+// simulator's world as its board, behind a real serial device (a pseudo-terminal or a given port),
+// speaking docs/protocol.md, watchdog included; fault injection outside the core.
 #include <QCoreApplication>
 #include <QFile>
 #include <QTextStream>
