@@ -7,10 +7,10 @@
 #include <unistd.h>
 
 #include <QLoggingCategory>
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <string>
 
 namespace visgrasp::robot {
 
