@@ -197,7 +197,8 @@ DecodeStatus decodeRaw(std::span<const std::uint8_t> raw, Frame& out);
 
 // Streaming decoder: feed it any chunks of bytes; it calls on_frame(const Frame&) for each valid
 // frame. A frame ends at 0x00; consecutive delimiters (empty frames) are ignored, so a sender may
-// send 0x00 first to flush a partial frame at the receiver. Memory: two fixed buffers.
+// send 0x00 first to flush a partial frame at the receiver. The bytes go through the firmware
+// core's vg_decoder (one 81-byte buffer); this class counts the outcomes and reads the messages.
 class Decoder {
  public:
   template <class OnFrame>
