@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -58,20 +59,28 @@ void BM_VisgraspDetector(benchmark::State& state) {
 }
 BENCHMARK(BM_VisgraspDetector)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
-// The committed images of the outside set (an independent renderer's frames, tests/data/
-// vision_dev/img: every condition and distance, the negatives too), one frame per iteration in
-// turn; the median and 99th percentile of the per-frame times are the counters.
+// The images of an outside set, one frame per iteration in turn: the committed subset of the
+// first (tests/data/vision_dev/img: every condition and distance, the negatives too), or the
+// whole of a set whose folder is in VISGRASP_OUTSIDE_SET (its img/; docs/vision.md). The median
+// and 99th percentile of the per-frame times are the counters.
 void BM_VisgraspDetectorOutsideSet(benchmark::State& state) {
+  static const std::string dir = [] {
+    const char* set = std::getenv("VISGRASP_OUTSIDE_SET");
+    return set ? (std::filesystem::path(set) / "img").string() : std::string(VISGRASP_DEV_IMAGES);
+  }();
   static const std::vector<cv::Mat> frames = [] {
     std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(VISGRASP_DEV_IMAGES))
-      files.push_back(e.path());
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) files.push_back(e.path());
     std::sort(files.begin(), files.end());
     std::vector<cv::Mat> out;
-    for (const auto& f : files) out.push_back(cv::imread(f.string(), cv::IMREAD_GRAYSCALE));
+    for (const auto& f : files) {
+      cv::Mat g = cv::imread(f.string(), cv::IMREAD_GRAYSCALE);
+      if (!g.empty()) out.push_back(g);
+    }
     return out;
   }();
-  if (frames.empty()) return state.SkipWithError("no images in " VISGRASP_DEV_IMAGES);
+  if (frames.empty()) return state.SkipWithError(("no images in " + dir).c_str());
   vision::Detector det;
   std::vector<double> us;
   size_t i = 0;

@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "config/params.h"
+#include "outside_set.h"
 #include "vision/detector.h"
 #include "visgrasp_test_paths.h"
 
@@ -23,98 +24,33 @@ namespace fs = std::filesystem;
 const fs::path kDev = fs::path(VISGRASP_TEST_DATA_DIR) / "vision_dev";
 
 vision::DetectorConfig configFor(const std::string& camera_file) {
-  ParamSet p;
-  p.loadFile((kDev / camera_file).string(), {"camera."});
-  return vision::DetectorConfig::fromParams(p);
+  return outside::configFor(kDev / camera_file);
 }
-
-cv::Point2d point(const cv::FileNode& n) {
-  return {static_cast<double>(n[0]), static_cast<double>(n[1])};
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(std::lround(q * (v.size() - 1)))];
-}
+using outside::point;
+using outside::quantile;
 
 // The figures reached on the subset (far 18/18, near 9/12, corner error median 0.96 px, p90
 // 6.92 px; docs/vision.md), with a tolerance: one image fewer, errors 25 % higher.
 constexpr int kFarDetected = 17, kNearDetected = 8;
 constexpr double kMedianError = 1.2, kP90Error = 8.7;
 
-struct Score {
-  int n = 0, detected = 0;
-  std::vector<double> err;  // TL and BR of the detected boxes, px
-};
-
 TEST(DevSet, DetectsTheTargetAgainstGroundTruth) {
-  cv::FileStorage fs((kDev / "truth.json").string(), cv::FileStorage::READ);
-  ASSERT_TRUE(fs.isOpened());
-  std::map<std::string, vision::Detector> detectors;
-  Score far, near, raw;
-  int wrong_id = 0, negatives = 0, false_pos = 0, off_can = 0;
-  for (const cv::FileNode& r : fs["images"]) {
-    const std::string file = r["file"], kind = r["kind"], camera = r["camera_file"];
-    const int tid = r["tid"];
-    if (!detectors.count(camera)) detectors.emplace(camera, vision::Detector(configFor(camera)));
-    const cv::Mat g = cv::imread((kDev / file).string(), cv::IMREAD_GRAYSCALE);
-    ASSERT_FALSE(g.empty()) << file;
-    const vision::Detection d = detectors.at(camera).detect(g);
-    if (static_cast<int>(r["positive"]) == 0) {
-      ++negatives;
-      false_pos += d.far.found || d.near.found;
-      continue;
-    }
-    for (const vision::Features* f : {&d.far, &d.near}) wrong_id += f->found && f->id != tid;
-    // On the can: the midpoint of TL and BR inside the true far corners' bounding box, grown by
-    // 10 % of its height (as the outside set's scorer).
-    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-    for (const char* c : {"tl", "tr", "bl", "br"}) {
-      const cv::Point2d p = point(r["far"][c]["px"]);
-      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
-      y1 = std::max(y1, p.y);
-    }
-    const double grow = 0.1 * (y1 - y0);
-    auto onCan = [&](const vision::Features& f) {
-      const cv::Point2d m = 0.5 * (f.raw_tl + f.raw_br);
-      return m.x >= x0 - grow && m.x <= x1 + grow && m.y >= y0 - grow && m.y <= y1 + grow;
-    };
-    for (const vision::Features* f : {&d.far, &d.near}) off_can += f->found && !onCan(*f);
-    const vision::Features& f = kind == "far" ? d.far : d.near;
-    Score& s = kind == "far" ? far : near;
-    ++s.n;
-    if (!f.found || f.id != tid || !onCan(f)) {
-      std::printf("  missed: %s\n", file.c_str());
-      continue;
-    }
-    ++s.detected;
-    // The reported corners are undistorted pinhole pixels (truth "ideal"), the raw ones where
-    // they are in the image (truth "px"); both are the same without lens distortion.
-    const cv::FileNode t = r[kind];
-    s.err.push_back(cv::norm(f.tl - point(t["tl"]["ideal"])));
-    s.err.push_back(cv::norm(f.br - point(t["br"]["ideal"])));
-    raw.err.push_back(cv::norm(f.raw_tl - point(t["tl"]["px"])));
-    raw.err.push_back(cv::norm(f.raw_br - point(t["br"]["px"])));
-  }
-  std::vector<double> all = far.err;
-  all.insert(all.end(), near.err.begin(), near.err.end());
-  std::printf(
-      "outside set subset: far %d/%d, near %d/%d, corner error median %.2f px p90 %.2f px "
-      "(raw median %.2f px p90 %.2f px), wrong IDs %d, off-can boxes %d, "
-      "false positives %d/%d\n",
-      far.detected, far.n, near.detected, near.n, quantile(all, 0.5), quantile(all, 0.9),
-      quantile(raw.err, 0.5), quantile(raw.err, 0.9), wrong_id, off_can, false_pos, negatives);
-  ASSERT_GE(far.n, 15);
-  ASSERT_GE(near.n, 10);
-  ASSERT_GE(negatives, 4);
-  EXPECT_GE(far.detected, kFarDetected);
-  EXPECT_GE(near.detected, kNearDetected);
+  outside::SetScore s;
+  std::string error;
+  ASSERT_TRUE(outside::scoreSet(kDev, &s, &error)) << error;
+  for (const std::string& f : s.missed) std::printf("  missed: %s\n", f.c_str());
+  outside::printHeadline("outside set subset", s);
+  const std::vector<double> all = s.allErrors();
+  ASSERT_GE(s.far.n, 15);
+  ASSERT_GE(s.near.n, 10);
+  ASSERT_GE(s.negatives, 4);
+  EXPECT_GE(s.far.detected, kFarDetected);
+  EXPECT_GE(s.near.detected, kNearDetected);
   EXPECT_LE(quantile(all, 0.5), kMedianError);
   EXPECT_LE(quantile(all, 0.9), kP90Error);
-  EXPECT_EQ(wrong_id, 0);
-  EXPECT_EQ(off_can, 0);
-  EXPECT_EQ(false_pos, 0);
+  EXPECT_EQ(s.wrong_id, 0);
+  EXPECT_EQ(s.off_can, 0);
+  EXPECT_EQ(s.false_pos, 0);
 }
 
 // An OpenCV calibration file's distortion_coefficients reach the detector: on the set's lens
