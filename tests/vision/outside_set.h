@@ -130,8 +130,8 @@ inline bool scoreSet(const fs::path& folder, SetScore* s, std::string* error) {
     c.err.insert(c.err.end(), row.err.begin(), row.err.end());
     s->raw_err.push_back(cv::norm(f.raw_tl - point(t["tl"]["px"])));
     s->raw_err.push_back(cv::norm(f.raw_br - point(t["br"]["px"])));
-    const double height = 0.5 * (cv::norm(point(t["bl"]["px"]) - point(t["tl"]["px"])) +
-                                 cv::norm(point(t["br"]["px"]) - point(t["tr"]["px"])));
+    // gross: TL or BR farther than max(8 px, 10 % of the box's height TL-BL), as evaluate.py
+    const double height = std::abs(point(t["bl"]["px"]).y - point(t["tl"]["px"]).y);
     row.gross = std::max(row.err[0], row.err[1]) > std::max(8.0, 0.1 * height);
     s->gross += row.gross;
     row.depth_err = 100 * std::abs(f.depth / static_cast<double>(t["depth"]) - 1);

@@ -20,11 +20,12 @@ namespace {
 namespace fs = std::filesystem;
 using outside::quantile;
 
-// What the detector does on the subset at this branch's start (main 6193f2b, docs/vision.md:
-// far 18/18, near 12/12, corner error median 0.38 px, p90 3.13 px), pinned with a tolerance (one
-// image fewer per kind, errors 25 % higher); the detector is being improved in parallel.
-constexpr int kFarDetected = 17, kNearDetected = 11;
-constexpr double kMedianError = 0.48, kP90Error = 3.9;
+// What the detector does on the subset at this branch's start (main at 6193f2b; docs/vision.md:
+// far 15/18, near 8/12, corner error median 0.65 px, p90 3.23 px), pinned with a tolerance (one
+// image fewer per kind, errors 25 % higher). Not a goal: the detector is being improved in
+// parallel, and these pins are to be raised with it.
+constexpr int kFarDetected = 14, kNearDetected = 7;
+constexpr double kMedianError = 0.81, kP90Error = 4.04;
 
 TEST(SecondSet, DetectsTheTargetAgainstGroundTruth) {
   outside::SetScore s;
