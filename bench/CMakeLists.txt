@@ -25,3 +25,12 @@ if(TARGET vision_bench)
   target_compile_definitions(vision_bench PRIVATE
     VISGRASP_DEV_IMAGES="${PROJECT_SOURCE_DIR}/tests/data/vision_dev/img")
 endif()
+
+# window_bench: the window's CPU per second of the demo (docs/gui.md), needs the window library.
+if(TARGET window_bench)
+  if(TARGET visgrasp_app)
+    target_link_libraries(window_bench PRIVATE visgrasp::app)
+  else()
+    set_target_properties(window_bench PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+endif()

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "config/param_tables.h"
+#include "config/yaml_file.h"
 
 namespace visgrasp {
 
@@ -198,13 +199,14 @@ bool isOptionalKey(const std::string& name) {
 
 void ParamSet::loadFile(const std::string& path,
                         const std::vector<std::string>& required_prefixes) {
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_AUTO))
-      throw ConfigError(path + ": cannot open (missing or unreadable file)");
-  } catch (const cv::Exception& e) {
-    throw ConfigError(path + ": not a valid YAML file (" + e.msg + ")");
-  }
+  cv::FileStorage fs = openYamlFile(path);
+  const std::string text = readTextFile(path);
+  // Every problem of the file is listed, one per line, each where it is ("file:line: ...").
+  std::vector<std::string> errors;
+  auto at = [&](const std::string& key) {
+    const int line = yamlKeyLine(text, key);
+    return line > 0 ? path + ":" + std::to_string(line) : path;
+  };
   ParamSet next = *this;
   std::vector<std::string> seen;
   std::vector<std::pair<std::string, cv::FileNode>> leaves;
@@ -264,29 +266,38 @@ void ParamSet::loadFile(const std::string& path,
       const auto family = name.substr(0, name.find('.'));
       bool declared_family = false;
       for (const auto& d : paramTable()) declared_family |= startsWith(d.name, family + ".");
-      if (declared_family) throw ConfigError(path + ": unknown key '" + name + "'");
+      if (declared_family) errors.push_back(at(name) + ": unknown key '" + name + "'");
       continue;
     }
-    if (node.isString()) {
-      next.setFromText(name, node.string(), path);
-    } else if (def->type == ParamType::Choice && (node.isInt() || node.isReal())) {
-      next.setFromText(name, formatNumber(node.real()), path);  // a choice spelt as a number
-    } else if (node.isInt() || node.isReal()) {
-      next.set(name, node.real(), path);
-    } else {
-      throw ConfigError(path + ": " + name + " must be a single value (allowed " +
-                        describeRange(*def) + ")");
-    }
     seen.push_back(name);
+    try {
+      if (node.isString()) {
+        next.setFromText(name, node.string(), at(name));
+      } else if (def->type == ParamType::Choice && (node.isInt() || node.isReal())) {
+        next.setFromText(name, formatNumber(node.real()), at(name));  // a choice as a number
+      } else if (node.isInt() || node.isReal()) {
+        next.set(name, node.real(), at(name));
+      } else {
+        errors.push_back(at(name) + ": " + name + " must be a single value (allowed " +
+                         describeRange(*def) + ")");
+      }
+    } catch (const ConfigError& e) {
+      errors.push_back(e.what());
+    }
   }
   for (const auto& def : paramTable()) {
     if (isOptionalKey(def.name)) continue;
     for (const auto& prefix : required_prefixes) {
       if (startsWith(def.name, prefix) &&
           std::find(seen.begin(), seen.end(), def.name) == seen.end())
-        throw ConfigError(path + ": missing key '" + def.name + "' (" + def.description +
-                          ", allowed " + describeRange(def) + ")");
+        errors.push_back(path + ": missing key '" + def.name + "' (" + def.description +
+                         ", allowed " + describeRange(def) + ")");
     }
+  }
+  if (!errors.empty()) {
+    std::string all = errors.front();
+    for (size_t i = 1; i < errors.size(); ++i) all += "\n" + errors[i];
+    throw ConfigError(all);
   }
   *this = std::move(next);
 }

@@ -5,6 +5,7 @@
 #include <QEventLoop>
 #include <QLoggingCategory>
 #include <chrono>
+#include <cmath>
 #include <random>
 
 #include "behavior/tick_core.h"
@@ -65,6 +66,11 @@ void Engine::setDesired(const DesiredFeatures& desired) {
   pending_desired_ = desired;
 }
 
+DesiredFeatures Engine::sourceDesired() const {
+  std::lock_guard lock(pending_mutex_);
+  return source_desired_;
+}
+
 ParamSet Engine::params() const {
   std::lock_guard lock(pending_mutex_);
   return pending_params_ ? *pending_params_ : params_;
@@ -118,6 +124,7 @@ SnapshotPtr Engine::latest() const {
 
 bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace) {
   close();
+  ++opens_;
   pace_ = pace;
   source_uri_ = source_uri;
   robot_uri_ = robot_uri.isEmpty() ? QStringLiteral("sim") : robot_uri;
@@ -158,6 +165,18 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
         return false;
       }
       dt_ = source_->frameRate() > 0 ? 1.0 / source_->frameRate() : 1.0 / 30;
+      if (auto* run = dynamic_cast<runtime::RunSource*>(source_.get())) {
+        // A recorded run's goals: the desired features its approach ticks servoed to.
+        for (const TickRecord& r : run->recordedTicks()) {
+          if (!r.desired.allFinite()) continue;
+          if (r.behavior == Behavior::ApproachFar && !desired.hasFar())
+            desired.far = r.desired, desired.far_tilt = r.tilt_desired;
+          if (r.behavior == Behavior::ApproachNear && !desired.hasNear())
+            desired.near = r.desired, desired.near_tilt = r.tilt_desired;
+        }
+        if (!std::isfinite(desired.far_tilt)) desired.far_tilt = 0;
+        if (!std::isfinite(desired.near_tilt)) desired.near_tilt = 0;
+      }
       if (source_->live()) {
         grabber_ = std::make_unique<runtime::FrameGrabber>(std::move(source_));
         connect(grabber_.get(), &runtime::FrameGrabber::frameReady, this, [this] {
@@ -215,6 +234,7 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
   }
   {
     std::lock_guard lock(pending_mutex_);
+    source_desired_ = desired;
     if (pending_desired_) desired = *pending_desired_;
     pending_desired_.reset();
   }
@@ -291,6 +311,7 @@ bool Engine::startRecording(const QString& dir) {
     recorder_.reset();
     return false;
   }
+  emit recordingChanged(true, dir);
   return true;
 }
 
@@ -299,6 +320,7 @@ void Engine::stopRecording() {
   QString error;
   if (!recorder_->stop(&error)) emit failed(tr("Recording: %1").arg(error));
   recorder_.reset();
+  emit recordingChanged(false, {});
 }
 
 long Engine::runFor(double seconds) {
@@ -404,9 +426,11 @@ bool Engine::tick() {
   if (!have_frame && !grabber_) {
     // The source ended (or failed): stop the robot and the run.
     if (robot_) robot_->stop();
+    const bool was_running = running_;
     running_ = false;
     timer_.stop();
     emit finished(tr("source ended"));
+    if (was_running) emit stopped();
     return false;
   }
   RobotFeedback fb;
@@ -466,6 +490,7 @@ bool Engine::tick() {
     if (!recorder_->record(f, snap->record, &error)) {
       emit failed(tr("Recording stopped: %1").arg(error));
       recorder_.reset();
+      emit recordingChanged(false, {});
     } else {
       for (const auto& e : snap->events)
         recorder_->event(e.time, QString::fromStdString(e.kind), QString::fromStdString(e.text()));
@@ -473,6 +498,7 @@ bool Engine::tick() {
   }
   if (robot_) robot_->advance(dt_);
 
+  snap->run = opens_;
   snap->tick = ticks_;
   snap->tick_ms = msSince(t0);
   snap->latency_ms = snap->tick_ms + age * 1000;

@@ -37,6 +37,7 @@ QString eventText(const BehaviorEvent& e);
 
 // Everything one tick did, immutable once published.
 struct EngineSnapshot {
+  long run = 0;   // which open() of the engine this tick belongs to (1 for the first)
   long tick = 0;
   cv::Mat frame;                // CV_8UC1, this tick's frame (shared, never written again)
   vision::Detection detection;  // with candidates, for display
@@ -90,6 +91,9 @@ class Engine : public QObject {
   void setAutoResume(bool on) { auto_resume_.store(on); }
   // The newest snapshot (nullptr before the first tick).
   SnapshotPtr latest() const;
+  // The desired features the source brought with it at the last open(): a scenario's captured
+  // ones, a recorded run's (from its ticks); none for other sources.
+  DesiredFeatures sourceDesired() const;
   ParamSet params() const;
 
  public slots:
@@ -97,6 +101,7 @@ class Engine : public QObject {
   // Opens a source by URI (sim:SCENARIO, file:VIDEO, images:DIR, camera:N, gst:PIPELINE,
   // run:DIR) and the robot ("sim" = the simulated robot of a sim: source; "serial:DEVICE").
   // Emits failed(message) and returns false when either cannot be opened.
+  // Every call counts as a new run (EngineSnapshot::run), whether it succeeds or not.
   bool open(const QString& source_uri, const QString& robot_uri, Pace pace = Pace::RealTime);
   void start();    // tick; the operator's Start: releases a hold
   void pause();    // stop ticking, robot stopped
@@ -110,6 +115,7 @@ class Engine : public QObject {
   long runFor(double seconds);
   // One tick now (tests, stepping a paused replay).
   bool tickOnce();
+  bool isRunning() const { return running_; }  // ticking (between start() and a stop)
   // The robot being driven (nullptr: none), e.g. for its line statistics.
   const Robot* robot() const { return robot_.get(); }
 
@@ -121,7 +127,9 @@ class Engine : public QObject {
   void failed(const QString& message);
   void finished(const QString& outcome);
   void held(const QString& reason);  // the robot is held (why): see hold()
-  void stopped();                    // pause(), stopRun() or close(): no more ticks
+  void stopped();                    // pause(), stopRun(), close() or the source ended
+  // A recording started (into dir) or ended (stopRecording, close, or a write failure).
+  void recordingChanged(bool recording, const QString& dir);
 
  private:
   bool tick();
@@ -131,6 +139,7 @@ class Engine : public QObject {
   mutable std::mutex pending_mutex_;
   std::optional<ParamSet> pending_params_;
   std::optional<DesiredFeatures> pending_desired_;
+  DesiredFeatures source_desired_;  // guarded by pending_mutex_
   ParamSet params_;                   // engine thread
   std::string depth_mode_ = "width";  // params_'s sim.depth, read once per change (engine thread)
   std::atomic<bool> estop_{false};
@@ -157,6 +166,7 @@ class Engine : public QObject {
   CameraModel camera_;
   double time_ = 0.0, dt_ = 1.0 / 30;
   long ticks_ = 0;
+  long opens_ = 0;
   quint32 seq_ = 0;
   bool running_ = false;
   QString link_state_;  // the robot's link state, as its last linkStateChanged said

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
+
+#include "config/yaml_file.h"
 #include "visgrasp_paths.h"
 
 namespace visgrasp {
@@ -111,13 +113,7 @@ Scenario loadScenario(const std::string& path) {
   Scenario s;
   s.path = path;
   s.params.loadFile(path);  // parameter families (far., near., sim., robot. ...), checked
-  cv::FileStorage file;
-  try {
-    file.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw ConfigError(path + ": not a valid YAML file (" + e.msg + ")");
-  }
-  if (!file.isOpened()) throw ConfigError(path + ": cannot open");
+  cv::FileStorage file = openYamlFile(path);
   if (file["scenario"].empty()) throw ConfigError(path + ": missing section 'scenario'");
   if (file["target"].empty()) throw ConfigError(path + ": missing section 'target'");
 

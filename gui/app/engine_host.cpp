@@ -15,6 +15,17 @@ EngineHost::EngineHost(QObject* parent) : QObject(parent) {
       ctx, [this] { engine_ = new Engine; }, Qt::BlockingQueuedConnection);
   delete ctx;  // has no events pending: the blocking call returned
   connect(&thread_, &QThread::finished, engine_, &QObject::deleteLater);
+  // The engine's own word on its state, in the order it happened.
+  connect(
+      engine_, &Engine::stopped, this, [this] { setRunning(false); }, Qt::QueuedConnection);
+  connect(
+      engine_, &Engine::recordingChanged, this,
+      [this](bool on, const QString& dir) {
+        recording_ = on;
+        recording_dir_ = on ? dir : QString();
+        emit recordingChanged(on, recording_dir_);
+      },
+      Qt::QueuedConnection);
 }
 
 EngineHost::~EngineHost() {
@@ -30,23 +41,50 @@ void EngineHost::post(std::function<void()> fn) {
   QMetaObject::invokeMethod(engine_, std::move(fn), Qt::QueuedConnection);
 }
 
-void EngineHost::open(const QString& source, const QString& robot, Pace pace, bool start) {
+void EngineHost::setRunning(bool running) {
+  if (running == running_) return;
+  running_ = running;
+  emit runningChanged(running);
+}
+
+void EngineHost::postReporting(std::function<void(Engine*)> fn) {
+  Engine* e = engine_;
+  QPointer<EngineHost> self(this);
+  post([e, self, fn = std::move(fn)] {
+    fn(e);
+    const bool running = e->isRunning();
+    QMetaObject::invokeMethod(
+        self.data(),
+        [self, running] {
+          if (self) self->setRunning(running);
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+void EngineHost::open(const QString& source, const QString& robot, Pace pace, bool start,
+                      const QString& record_dir) {
   source_ = source;
   robot_ = robot;
   pace_ = pace;
   open_ = false;
+  ++opens_;
+  setRunning(false);
   Engine* e = engine_;
   QPointer<EngineHost> self(this);
-  post([e, self, source, robot, pace, start] {
+  post([e, self, source, robot, pace, start, record_dir] {
     e->close();
     const bool ok = e->open(source, robot, pace);
+    if (ok && !record_dir.isEmpty()) e->startRecording(record_dir);
     if (ok && start) e->start();
+    const bool running = e->isRunning();
     if (self)
       QMetaObject::invokeMethod(
           self.data(),
-          [self, ok, source, robot] {
+          [self, ok, running, source, robot] {
             if (!self) return;
             self->open_ = ok;
+            self->setRunning(running);
             emit self->opened(ok, source, robot);
           },
           Qt::QueuedConnection);
@@ -54,45 +92,34 @@ void EngineHost::open(const QString& source, const QString& robot, Pace pace, bo
 }
 
 void EngineHost::start() {
-  Engine* e = engine_;
-  post([e] { e->start(); });
+  setRunning(open_);
+  postReporting([](Engine* e) { e->start(); });
 }
 
 void EngineHost::pause() {
-  Engine* e = engine_;
-  post([e] { e->pause(); });
+  setRunning(false);
+  postReporting([](Engine* e) { e->pause(); });
 }
 
 void EngineHost::stopRun() {
-  Engine* e = engine_;
-  post([e] { e->stopRun(); });
-  emit recordingChanged(false, {});
+  setRunning(false);
+  postReporting([](Engine* e) { e->stopRun(); });
 }
 
 void EngineHost::close() {
   open_ = false;
-  Engine* e = engine_;
-  post([e] { e->close(); });
+  setRunning(false);
+  postReporting([](Engine* e) { e->close(); });
 }
 
 void EngineHost::startRecording(const QString& dir) {
   Engine* e = engine_;
-  QPointer<EngineHost> self(this);
-  post([e, self, dir] {
-    const bool ok = e->startRecording(dir);
-    QMetaObject::invokeMethod(
-        self.data(),
-        [self, ok, dir] {
-          if (self) emit self->recordingChanged(ok, ok ? dir : QString());
-        },
-        Qt::QueuedConnection);
-  });
+  post([e, dir] { e->startRecording(dir); });
 }
 
 void EngineHost::stopRecording() {
   Engine* e = engine_;
   post([e] { e->stopRecording(); });
-  emit recordingChanged(false, {});
 }
 
 void EngineHost::tickOnce() {
@@ -105,14 +132,19 @@ void EngineHost::seekReplay(long frame) {
   QPointer<EngineHost> self(this);
   const QString source = source_, robot = robot_;
   const Pace pace = pace_;
+  ++opens_;
   post([e, self, source, robot, pace, frame] {
     e->close();
     bool ok = e->open(source, robot, pace);
-    for (long i = 0; ok && i <= frame; ++i) ok = e->tickOnce();
+    std::vector<TickRecord> ticks;
+    for (long i = 0; ok && i <= frame; ++i) {
+      ok = e->tickOnce();
+      if (ok) ticks.push_back(e->latest()->record);
+    }
     QMetaObject::invokeMethod(
         self.data(),
-        [self, frame, ok] {
-          if (self) emit self->seekDone(frame, ok);
+        [self, frame, ok, ticks = std::move(ticks)] {
+          if (self) emit self->seekDone(frame, ok, ticks);
         },
         Qt::QueuedConnection);
   });

@@ -11,6 +11,7 @@
 #include <QTranslator>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include "app/engine_host.h"
 #include "app/main_window.h"
@@ -44,13 +45,26 @@ struct RateMeter {
   }
 };
 
+// --help and --version need no display: they are answered before the QApplication exists.
+bool onlyHelp(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    for (const char* h : {"-h", "--help", "-?", "--help-all", "-v", "--version"})
+      if (std::strcmp(argv[i], h) == 0) return true;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("visgrasp");
-  QApplication::setApplicationName("visgrasp");
-  QApplication::setApplicationVersion(QStringLiteral(VISGRASP_VERSION));
+  std::unique_ptr<QCoreApplication> core;
+  if (onlyHelp(argc, argv))
+    core = std::make_unique<QCoreApplication>(argc, argv);
+  else
+    core = std::make_unique<QApplication>(argc, argv);
+  QCoreApplication& app = *core;
+  QCoreApplication::setOrganizationName("visgrasp");
+  QCoreApplication::setApplicationName("visgrasp");
+  QCoreApplication::setApplicationVersion(QStringLiteral(VISGRASP_VERSION));
 
   QCommandLineParser parser;
   parser.setApplicationDescription("visgrasp: the operator and tuning window");
@@ -82,7 +96,7 @@ int main(int argc, char** argv) {
 
   const bool shot = parser.isSet(screenshot);
   const bool scripted = shot || parser.isSet(quit_after) || parser.isSet(headless);
-  QTranslator translator;
+  QTranslator translator, qt_translator;
   const QString language = visgrasp::app::chooseLanguage(
       parser.isSet(lang) ? parser.value(lang) : QSettings().value("language").toString(),
       QLocale::system().name());
@@ -91,6 +105,11 @@ int main(int argc, char** argv) {
                  qPrintable(language));
   else
     QApplication::installTranslator(&translator);
+  if (visgrasp::app::loadQtTranslation(qt_translator, language))
+    QApplication::installTranslator(&qt_translator);
+  else
+    std::fprintf(stderr, "visgrasp: Qt's own strings stay English (no qtbase_%s.qm; Debian: "
+                 "qt6-translations-l10n)\n", qPrintable(language));
 
   visgrasp::app::WindowOptions options;
   if (parser.isSet(source))
@@ -147,8 +166,7 @@ int main(int argc, char** argv) {
         [](const QString& m) { std::fprintf(stderr, "visgrasp: %s\n", qPrintable(m)); },
         Qt::QueuedConnection);
     host.open(options.source.isEmpty() ? "sim:" + visgrasp::app::demoScenario() : options.source,
-              options.robot.isEmpty() ? "sim" : options.robot, options.pace, true);
-    if (!options.record.isEmpty()) host.startRecording(options.record);
+              options.robot.isEmpty() ? "sim" : options.robot, options.pace, true, options.record);
     QTimer::singleShot(int((seconds > 0 ? seconds : 10) * 1000), &app, &QApplication::quit);
     const int rc = app.exec();
     if (parser.isSet(print_rate)) meter.print("headless");

@@ -167,17 +167,28 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
       Qt::QueuedConnection);
   connect(&host_, &EngineHost::opened, this, &MainWindow::onOpened);
   connect(&host_, &EngineHost::recordingChanged, this, [this](bool on, const QString& dir) {
-    status_->setRecording(on, dir);
-    QSignalBlocker b(record_action_);
-    record_action_->setChecked(on);
-    if (on) log(tr("record"), tr("recording into %1").arg(dir));
+    showRecording();
+    log(tr("record"), on ? tr("recording into %1").arg(dir) : tr("recording closed"));
   });
+  connect(&host_, &EngineHost::runningChanged, this, &MainWindow::updateActions);
+  connect(&host_, &EngineHost::seekDone, this,
+          [this](long, bool ok, const std::vector<TickRecord>& ticks) {
+            // The plots show the re-run from its start to the frame sought, nothing after it.
+            if (ok) plots_->setRecords(ticks);
+            const SnapshotPtr s = engine()->latest();
+            last_tick_ = s ? s->tick : -1;  // plotted with the re-run already
+            onSnapshotReady();
+            if (s && s->run == host_.currentRun())
+              replay_->frameShown(s->record.frame, s->record.time);  // the bar's time too
+          });
 
   connect(tuning_, &TuningPanel::paramsEdited, this, [this](const ParamSet& p) {
     engine()->setParams(p);
     serial_->setParams(p);
   });
   connect(tuning_, &TuningPanel::message, this, &MainWindow::showMessage);
+  connect(tuning_, &TuningPanel::changed, this,
+          [this](const QString& what) { log(tr("tuning"), what); });
   connect(desired_, &DesiredPanel::desiredEdited, this, [this](const DesiredFeatures& d) {
     engine()->setDesired(d);
     log(tr("desired"), tr("desired features sent to the engine"));
@@ -254,11 +265,21 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(log_dock, serial_dock);
   log_dock->raise();
   // Dock sizes apply once the window has its size.
+  // Sensible minimum sizes: the tuning rows readable, the bottom docks a few lines tall.
+  tuning_dock->setMinimumWidth(250);
+  log_dock->setMinimumHeight(90);
+  serial_dock->setMinimumHeight(90);
   QTimer::singleShot(0, this, [this, tuning_dock, desired_dock, log_dock] {
     if (restored_state_) return;
-    resizeDocks({tuning_dock}, {360}, Qt::Horizontal);
-    resizeDocks({log_dock}, {150}, Qt::Vertical);
+    // The left column takes less of a small window: the video keeps a usable share.
+    const int left = width() < 1300 ? 270 : 360;
+    resizeDocks({tuning_dock}, {left}, Qt::Horizontal);
+    resizeDocks({log_dock}, {height() < 800 ? 120 : 150}, Qt::Vertical);
     resizeDocks({tuning_dock, desired_dock}, {height() - 420, 330}, Qt::Vertical);
+    if (auto* sp = findChild<QSplitter*>("central_splitter")) {
+      const int w = sp->width();
+      sp->setSizes({w / 2, w - w / 2});
+    }
   });
 
   // The buttons do what the File menu's actions do (built next).
@@ -277,35 +298,38 @@ void MainWindow::buildActions() {
   connect(open_run_action_, &QAction::triggered, this, &MainWindow::chooseRun);
 
   start_action_ = new QAction(st->standardIcon(QStyle::SP_MediaPlay), tr("Start"), this);
-  start_action_->setToolTip(tr("Start the run (opens the source and the robot)"));
-  start_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  start_action_->setToolTip(
+      tr("Start the run (opens the source and the robot); after Stop, from the beginning"));
   connect(start_action_, &QAction::triggered, this, &MainWindow::startRun);
+  restart_action_ = new QAction(tr("Restart"), this);
+  restart_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  restart_action_->setToolTip(tr("Run the source again from its beginning (Ctrl+R)"));
+  connect(restart_action_, &QAction::triggered, this, &MainWindow::restartRun);
   pause_action_ = new QAction(st->standardIcon(QStyle::SP_MediaPause), tr("Pause"), this);
   pause_action_->setShortcut(QKeySequence(Qt::Key_Space));
+  pause_action_->setCheckable(true);  // checked while paused
   pause_action_->setToolTip(tr("Pause / resume (Space); the robot stops while paused"));
   connect(pause_action_, &QAction::triggered, this, &MainWindow::togglePause);
   stop_action_ = new QAction(st->standardIcon(QStyle::SP_MediaStop), tr("Stop"), this);
-  stop_action_->setToolTip(tr("Stop the run and close the recording"));
+  stop_action_->setToolTip(tr("End the run and close the recording; Start runs it again"));
   connect(stop_action_, &QAction::triggered, this, &MainWindow::stopRun);
   record_action_ = new QAction(tr("● Record"), this);
   record_action_->setCheckable(true);
-  record_action_->setToolTip(tr("Record the run into a folder (frames, telemetry, events)"));
+  record_action_->setToolTip(
+      tr("Record the run (frames, telemetry, events) into a new folder in the recording "
+         "folder, from the next tick; before Start: from the run's first tick"));
   connect(record_action_, &QAction::triggered, this, [this](bool on) {
-    if (on) {
-      QString dir = runtime::newRunDir(defaultRunParent());
-      if (!options_.persist) {
-        startRecording(dir);
-        return;
-      }
-      QFileDialog* d = askPath(this, PathKind::NewFolder, tr("Record into folder"), dir, {},
-                               [this](const QString& chosen) { startRecording(chosen); });
-      connect(d, &QDialog::rejected, this, [this] {
-        QSignalBlocker b(record_action_);
-        record_action_->setChecked(false);
-      });
-    } else {
+    if (on)
+      startRecording();
+    else
       stopRecording();
-    }
+  });
+  record_folder_action_ = new QAction(tr("Recording folder…"), this);
+  record_folder_action_->setToolTip(tr("Where new recordings go (the run goes on meanwhile)"));
+  connect(record_folder_action_, &QAction::triggered, this, [this] {
+    QDir().mkpath(recordingParent());
+    askPath(this, PathKind::Folder, tr("Recording folder"), recordingParent(), {},
+            [this](const QString& dir) { setRecordingParent(dir); });
   });
   step_fwd_action_ = new QAction(tr("Next frame"), this);
   step_fwd_action_->setShortcut(QKeySequence(Qt::Key_Right));
@@ -327,11 +351,10 @@ void MainWindow::buildActions() {
   save_profile_action_ = new QAction(tr("Save tuning profile…"), this);
   save_profile_action_->setShortcut(QKeySequence::Save);
   export_plots_action_ = new QAction(tr("Export all plots…"), this);
-  connect(export_plots_action_, &QAction::triggered, this, [this] {
-    askPath(this, PathKind::Folder, tr("Export plots"), {}, {}, [this](const QString& dir) {
-      QString error;
-      if (!plots_->exportAll(dir, &error)) showMessage(error, true);
-    });
+  connect(export_plots_action_, &QAction::triggered, plots_, &PlotsPanel::askExportAll);
+  connect(plots_, &PlotsPanel::exported, this, [this](const QString& text, bool error) {
+    log(tr("export"), text);
+    showMessage(text, error);
   });
   calibrate_action_ = new QAction(tr("Camera calibration…"), this);
   connect(calibrate_action_, &QAction::triggered, this, [this] {
@@ -387,8 +410,8 @@ void MainWindow::buildActions() {
               if (!saveProfile(path, &error)) showMessage(error, true);
             });
   });
-  addActions({start_action_, pause_action_, stop_action_, step_fwd_action_, step_back_action_,
-              clear_estop_action_});
+  addActions({start_action_, restart_action_, pause_action_, stop_action_, step_fwd_action_,
+              step_back_action_, clear_estop_action_});
 }
 
 void MainWindow::buildMenus() {
@@ -406,7 +429,9 @@ void MainWindow::buildMenus() {
   run->addAction(start_action_);
   run->addAction(pause_action_);
   run->addAction(stop_action_);
+  run->addAction(restart_action_);
   run->addAction(record_action_);
+  run->addAction(record_folder_action_);
   run->addSeparator();
   run->addAction(step_back_action_);
   run->addAction(step_fwd_action_);
@@ -444,7 +469,7 @@ void MainWindow::buildMenus() {
          tr("Esc\temergency stop (anywhere in the application)\n"
             "Ctrl+Shift+E\trelease the emergency stop\n"
             "Space\tpause / resume (replay: play / pause)\n"
-            "Ctrl+R\tstart\n"
+            "Ctrl+R\trestart the run from the beginning\n"
             "Left / Right\tprevious / next frame of a replay\n"
             "Ctrl+O\tsource and robot\n"
             "Ctrl+S\tsave the tuning profile"));
@@ -519,11 +544,16 @@ void MainWindow::openSource(const QString& source, const QString& requested_robo
     serial_->disconnectLink();
     log(tr("link"), tr("serial panel disconnected: the engine takes the port"));
   }
+  // The operator's desired features stay: the engine opens with them (a source's own are
+  // offered once it is open).
+  const DesiredFeatures mine = desired_->desired();
+  if (mine.hasFar() || mine.hasNear()) engine()->setDesired(mine);
   latest_.reset();
   last_tick_ = -1;
-  desired_synced_ = false;
+  ended_ = false;
   target_set_ = false;
   plots_->clear();
+  video_->setFrame({});
   replay_->unload();
   replay_->setVisible(isRun(source));
   if (isRun(source)) {
@@ -535,7 +565,12 @@ void MainWindow::openSource(const QString& source, const QString& requested_robo
   status_->setOutcome({}, false);
   last_event_.clear();
   last_safety_.clear();
-  host_.open(source, robot, options_.pace, start && !isRun(source));
+  // An armed recording (or --record) starts with the run's first tick.
+  QString record = std::exchange(armed_record_dir_, QString());
+  if (record.isEmpty()) record = std::exchange(options_.record, QString());
+  if (!record.isEmpty()) QDir().mkpath(QFileInfo(record).absolutePath());
+  host_.open(source, robot, options_.pace, start && !isRun(source), record);
+  showRecording();
   source_label_->setText(describeSource());
   log(tr("open"), tr("%1 with robot %2").arg(source, robot));
   updateActions();
@@ -543,9 +578,17 @@ void MainWindow::openSource(const QString& source, const QString& requested_robo
 
 void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) {
   if (!ok) {
+    showNothingOpen();
     updateActions();
     return;
   }
+  clearError();  // an earlier failure is over
+  const DesiredFeatures own = engine()->sourceDesired();
+  const DesiredFeatures mine = desired_->desired();
+  if (!mine.hasFar() && !mine.hasNear())
+    desired_->show(own);  // the engine uses the source's own
+  else
+    offerSourceDesired(own);
   const ParamSet p = engine()->params();
   tuning_->setBaseline(p);
   serial_->setParams(p);
@@ -556,14 +599,14 @@ void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) 
     st.setValue("source/uri", source);
     st.setValue("robot/uri", robot);
   }
-  if (!options_.record.isEmpty()) startRecording(std::exchange(options_.record, QString()));
   if (isRun(source)) host_.tickOnce();  // show the first frame of a replay
   updateActions();
 }
 
 void MainWindow::onSnapshotReady() {
   SnapshotPtr s = engine()->latest();  // taking it re-arms the engine's signal
-  if (!s) return;
+  // A snapshot of the run before (or of a seek's re-run) is not this run's.
+  if (!s || s->run != host_.currentRun() || replay_->seeking()) return;
   const bool fresh = s->tick != last_tick_;
   latest_ = s;
   last_tick_ = s->tick;
@@ -573,10 +616,6 @@ void MainWindow::onSnapshotReady() {
     if (replay_->loaded()) replay_->frameShown(s->record.frame, s->record.time);
   }
   desired_->setSnapshot(s);
-  if (!desired_synced_) {
-    desired_->show(s->desired);
-    desired_synced_ = true;
-  }
   if (!target_set_ && s->truth && s->truth->valid) {
     const Eigen::Vector3d c = 0.5 * (s->truth->far.tl.p_w + s->truth->far.br.p_w);
     plots_->setTarget(QPointF(c.x(), c.z()));
@@ -686,11 +725,19 @@ void MainWindow::startRun() {
     replay_->play();
     return;
   }
-  if (!host_.isOpen()) {
+  if (!host_.isOpen() || ended_) {
     openSource(host_.source(), host_.robot(), true);
     return;
   }
   host_.start();
+}
+
+void MainWindow::restartRun() {
+  if (isRun(host_.source()) && replay_->loaded()) {
+    replay_->seek(0);
+    return;
+  }
+  openSource(host_.source(), host_.robot(), true);
 }
 
 void MainWindow::togglePause() {
@@ -698,7 +745,7 @@ void MainWindow::togglePause() {
     replay_->togglePlay();
     return;
   }
-  if (latest_ && latest_->running)
+  if (host_.running())
     host_.pause();
   else
     startRun();
@@ -707,22 +754,86 @@ void MainWindow::togglePause() {
 void MainWindow::stopRun() {
   replay_->pause();
   host_.stopRun();
-  status_->setRecording(false, {});
+  ended_ = true;
+  updateActions();
+}
+
+QString MainWindow::recordingParent() const {
+  return record_parent_.isEmpty() ? defaultRunParent() : record_parent_;
+}
+
+void MainWindow::setRecordingParent(const QString& dir) {
+  record_parent_ = dir;
+  if (options_.persist) QSettings().setValue("record/parent", dir);
+  log(tr("record"), tr("new recordings go into %1").arg(dir));
 }
 
 void MainWindow::startRecording(const QString& dir) {
-  const QString d = dir.isEmpty() ? runtime::newRunDir(defaultRunParent()) : dir;
+  const QString d = dir.isEmpty() ? runtime::newRunDir(recordingParent()) : dir;
   QDir().mkpath(QFileInfo(d).absolutePath());
-  host_.startRecording(d);
+  if (host_.isOpen() && !ended_) {
+    host_.startRecording(d);  // from the next tick: the first one when not started yet
+  } else {
+    armed_record_dir_ = d;  // the next run records from its first tick
+    log(tr("record"), tr("armed: the next run records into %1").arg(d));
+  }
+  showRecording();
 }
 
 void MainWindow::stopRecording() {
+  armed_record_dir_.clear();
   host_.stopRecording();
+  showRecording();
+}
+
+void MainWindow::showRecording() {
+  {
+    QSignalBlocker b(record_action_);
+    record_action_->setChecked(host_.recording() || recordingArmed());
+  }
+  if (host_.recording())
+    status_->setRecording(StatusPanel::Recording::On, host_.recordingDir());
+  else if (recordingArmed())
+    status_->setRecording(StatusPanel::Recording::Armed, armed_record_dir_);
+  else
+    status_->setRecording(StatusPanel::Recording::Off, {});
+}
+
+void MainWindow::showNothingOpen() {
+  latest_.reset();
+  video_->setFrame({});
+  video_->setOverlay({});
+  status_->clearRun(tr("nothing open"));
+  source_label_->setText(
+      QStringLiteral("<span style=\"color:#a02020\">%1</span>").arg(tr("nothing open")));
+  showLink();
+}
+
+void MainWindow::offerSourceDesired(const DesiredFeatures& own) {
+  if (!own.hasFar() && !own.hasNear()) return;
+  const DesiredFeatures mine = desired_->desired();
+  auto same = [](const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+    return (!a.allFinite() && !b.allFinite()) || (a.allFinite() && b.allFinite() && a == b);
+  };
+  if (same(own.far, mine.far) && same(own.near, mine.near)) return;
+  auto* box = new QMessageBox(QMessageBox::Question, tr("Desired features"),
+                              tr("This source brings its own desired features. The run uses "
+                                 "yours; use the source's instead?"),
+                              QMessageBox::NoButton, this);
+  box->setObjectName("source_desired_offer");
+  box->addButton(tr("Keep mine"), QMessageBox::RejectRole);
+  QPushButton* use = box->addButton(tr("Use the source's"), QMessageBox::AcceptRole);
+  connect(use, &QPushButton::clicked, this, [this, own] {
+    desired_->set(own);
+    log(tr("desired"), tr("the source's desired features are used"));
+  });
+  showNonModal(box);
 }
 
 bool MainWindow::saveProfile(const QString& path, QString* error) {
   if (!app::saveProfile(path, tuning_->params(), desired_->desired(), error)) return false;
   if (options_.persist) QSettings().setValue("profile/last", path);
+  clearError();
   log(tr("profile"), tr("saved %1").arg(path));
   return true;
 }
@@ -734,6 +845,7 @@ bool MainWindow::loadProfile(const QString& path, QString* error) {
   tuning_->setAll(p);
   if (d.hasFar() || d.hasNear()) desired_->set(d);
   if (options_.persist) QSettings().setValue("profile/last", path);
+  clearError();
   log(tr("profile"), tr("loaded %1").arg(path));
   return true;
 }
@@ -743,6 +855,7 @@ bool MainWindow::loadProfile(const QString& path, QString* error) {
 void MainWindow::chooseSource() {
   auto* d = new SourceDialog(this);
   d->setSourceUri(host_.source());
+  d->setSerialPort(serial_->port());  // the port the serial panel is on
   d->setRobotUri(host_.robot());
   connect(d, &QDialog::accepted, this,
           [this, d] { openSource(d->sourceUri(), d->robotUri(), !isRun(d->sourceUri())); });
@@ -771,6 +884,7 @@ void MainWindow::showOutcome(const QString& outcome) {
   log(tr("run"), text);
   showMessage(text, failed);
   status_->setOutcome(text, failed);
+  ended_ = true;
   updateActions();
 }
 
@@ -779,7 +893,13 @@ void MainWindow::log(const QString& kind, const QString& text) {
                             .arg(QDateTime::currentDateTime().toString("HH:mm:ss"), kind, text));
 }
 
+void MainWindow::clearError() {
+  // The e-stop's line stays while it is latched.
+  if (message_is_error_ && !engine()->emergencyStopped()) message_->setVisible(false);
+}
+
 void MainWindow::showMessage(const QString& text, bool error) {
+  message_is_error_ = error;
   message_->setText(text);
   message_->setStyleSheet(
       error ? "background: #fbe3e1; color: #8a1510; border-bottom: 1px solid #e6a8a3;"
@@ -801,14 +921,24 @@ QString MainWindow::describeSource() const {
 }
 
 void MainWindow::updateActions() {
-  const bool running = latest_ && latest_->running;
+  const bool running = host_.running();
   const bool replay = replay_->loaded();
+  const bool paused = !replay && host_.isOpen() && !running && !ended_;
   pause_action_->setText(replay ? (replay_->playing() ? tr("Pause") : tr("Play"))
-                                : (running ? tr("Pause") : tr("Resume")));
-  stop_action_->setEnabled(running || replay);
+                                : (paused ? tr("Resume") : tr("Pause")));
+  {
+    QSignalBlocker b(pause_action_);
+    pause_action_->setChecked(replay ? !replay_->playing() : paused);
+  }
+  status_->setRunState(!host_.isOpen() ? QString()
+                       : ended_        ? tr("ended")
+                       : replay        ? (replay_->playing() ? QString() : tr("paused"))
+                       : running       ? QString()
+                                       : tr("paused"));
+  stop_action_->setEnabled(running || replay || (host_.isOpen() && !ended_));
   step_fwd_action_->setEnabled(replay);
   step_back_action_->setEnabled(replay);
-  record_action_->setEnabled(host_.isOpen());
+  record_action_->setEnabled(true);  // armed until a run is open
   clear_estop_action_->setEnabled(engine()->emergencyStopped());
 }
 
@@ -822,6 +952,7 @@ void MainWindow::restoreSettings() {
   if (auto* sp = findChild<QSplitter*>("central_splitter"); sp && st.contains("window/splitter"))
     sp->restoreState(st.value("window/splitter").toByteArray());
   plots_->setTimeWindow(st.value("plots/window", plots_->timeWindow()).toDouble());
+  record_parent_ = st.value("record/parent").toString();
   for (QAction* a : layer_actions_)
     a->setChecked(
         st.value(QStringLiteral("overlays/%1").arg(a->data().toInt()), a->isChecked()).toBool());

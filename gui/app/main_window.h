@@ -75,18 +75,28 @@ class MainWindow : public QMainWindow {
   // Profiles (tuning parameters + desired features).
   bool saveProfile(const QString& path, QString* error);
   bool loadProfile(const QString& path, QString* error);
-  // Records into `dir` (empty: a new ~/visgrasp-runs/run-... folder).
+  // Records into `dir` (empty: a new run-... folder in the recording folder) from the next tick;
+  // before Start, or after the run ended, the recording is armed: it starts with the next run's
+  // first tick.
   void startRecording(const QString& dir = {});
   void stopRecording();
+  bool recordingArmed() const { return !armed_record_dir_.isEmpty(); }
+  // The folder new recordings go into (Run ▸ Recording folder…; default ~/visgrasp-runs).
+  QString recordingParent() const;
+  void setRecordingParent(const QString& dir);
+  // Whether the run ended (Stop, an outcome, the source's end): Start runs it again from the
+  // beginning.
+  bool runEnded() const { return ended_; }
   // Draws the newest snapshot now (the redraw timer does this otherwise).
   void redraw();
 
  public slots:
   void emergencyStop();
   void clearEmergencyStop();
-  void startRun();
-  void togglePause();
-  void stopRun();
+  void startRun();     // Start: resumes a paused run, runs an ended one again from the beginning
+  void restartRun();   // Run ▸ Restart (Ctrl+R): the source again from its beginning
+  void togglePause();  // Space
+  void stopRun();      // Stop: ends the run (and its recording)
 
  signals:
   void snapshotShown(long tick);
@@ -108,9 +118,13 @@ class MainWindow : public QMainWindow {
   robot::LinkState runLinkState() const;     // the run's link before a snapshot says it
   void showBanner(const EngineSnapshot& s);  // link lost, held
   void showMessage(const QString& text, bool error);
+  void clearError();  // after a success: an earlier failure's line goes
   void chooseSource();
   void chooseRun();
   void updateActions();
+  void showRecording();  // the Record button and the status bar, from the host's state
+  void showNothingOpen();
+  void offerSourceDesired(const DesiredFeatures& own);
   void restoreSettings();
   void saveSettings() const;
   QString describeSource() const;
@@ -119,12 +133,15 @@ class MainWindow : public QMainWindow {
   EngineHost host_;
   SnapshotPtr latest_;
   long last_tick_ = -1;
-  bool desired_synced_ = false;
+  bool ended_ = false;
+  QString armed_record_dir_;
+  QString record_parent_;
   bool target_set_ = false;
   bool restored_state_ = false;
   QTimer redraw_timer_;
   QString last_event_;   // the engine's last event text: the reason of an outcome
   QString last_safety_;  // the last safety event logged
+  bool message_is_error_ = false;
 
   plot::VideoView* video_ = nullptr;
   ReplayBar* replay_ = nullptr;
@@ -143,6 +160,7 @@ class MainWindow : public QMainWindow {
   QToolBar* estop_bar_ = nullptr;
   QList<QDockWidget*> docks_;
 
+  QAction *restart_action_ = nullptr, *record_folder_action_ = nullptr;
   QAction *start_action_ = nullptr, *pause_action_ = nullptr, *stop_action_ = nullptr,
           *record_action_ = nullptr, *estop_action_ = nullptr, *clear_estop_action_ = nullptr,
           *source_action_ = nullptr, *open_run_action_ = nullptr, *load_profile_action_ = nullptr,

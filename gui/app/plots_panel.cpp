@@ -96,7 +96,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
       axis->setTitleFont(t);
     }
     auto* view = new plot::TickChartView(chart, charts);
-    view->setMinimumSize(240, 170);
+    view->setMinimumSize(190, 150);
     grid->addWidget(view, i / 2, i % 2);
     charts_.push_back(chart);
     menu->addAction(plot::TickChart::defaultTitle(kind) + QStringLiteral("…"), this,
@@ -104,12 +104,7 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
     ++i;
   }
   menu->addSeparator();
-  menu->addAction(tr("All plots into a folder…"), this, [this] {
-    askPath(this, PathKind::Folder, tr("Export plots"), {}, {}, [this](const QString& dir) {
-      QString error;
-      if (!exportAll(dir, &error)) tell(this, QMessageBox::Warning, tr("Export plots"), error);
-    });
-  });
+  menu->addAction(tr("All plots into a folder…"), this, &PlotsPanel::askExportAll);
   // As wide as the charts' minimum: they scroll up and down, never cut at the side.
   scroll->setMinimumWidth(charts->minimumSizeHint().width() +
                           scroll->verticalScrollBar()->sizeHint().width());
@@ -144,6 +139,12 @@ void PlotsPanel::clear() {
   feed_.stop();
   pending_.clear();
   for (auto* c : charts_) c->clear();
+}
+
+void PlotsPanel::setRecords(const std::vector<TickRecord>& ticks) {
+  feed_.stop();
+  pending_.clear();
+  for (auto* c : charts_) c->setRecords(ticks);
 }
 
 void PlotsPanel::setPaused(bool paused) {
@@ -196,9 +197,25 @@ void PlotsPanel::exportOne(plot::TickChart* chart) {
           });
 }
 
+void PlotsPanel::askExportAll() {
+  // A new folder may be typed: it is created.
+  askPath(this, PathKind::NewFolder, tr("Export plots"), QDir::home().filePath("visgrasp-plots"),
+          {}, [this](const QString& dir) {
+            QString error;
+            if (exportAll(dir, &error))
+              emit exported(tr("%n plot(s) written into %1", "", int(charts_.size())).arg(dir),
+                            false);
+            else
+              emit exported(error, true);
+          });
+}
+
 bool PlotsPanel::exportAll(const QString& dir, QString* error) {
   flush();
-  QDir().mkpath(dir);
+  if (!QDir().mkpath(dir)) {
+    if (error) *error = tr("cannot create the folder %1").arg(dir);
+    return false;
+  }
   for (auto* c : charts_) {
     const QString path =
         QDir(dir).filePath(QString::fromLatin1(plot::chartKindName(c->kind())) + ".png");

@@ -25,6 +25,8 @@ class PlotsPanel : public QWidget {
   // Hands the buffered records to the charts now (tests, exports).
   void flush();
   void clear();
+  // Replaces every chart's data by a whole run (a replay's seek).
+  void setRecords(const std::vector<TickRecord>& ticks);
   void setPaused(bool paused);
   bool paused() const;
   void setTimeWindow(double seconds);
@@ -34,8 +36,14 @@ class PlotsPanel : public QWidget {
 
   plot::TickChart* chart(plot::ChartKind kind) const;
   const std::vector<plot::TickChart*>& charts() const { return charts_; }
-  // Writes every chart as NAME.png into dir; false with a message.
+  // Writes every chart as NAME.png into dir (created when missing); false with a message.
   bool exportAll(const QString& dir, QString* error);
+  // Asks for a folder (a new one may be typed), exports, then reports through exported().
+  void askExportAll();
+
+ signals:
+  // What an export did: "6 plots written into DIR", or the error.
+  void exported(const QString& text, bool error);
 
  private:
   void exportOne(plot::TickChart* chart);

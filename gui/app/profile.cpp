@@ -5,6 +5,8 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
+#include "config/yaml_file.h"
+
 namespace visgrasp::app {
 
 namespace {
@@ -83,14 +85,14 @@ bool loadProfile(const QString& path, ParamSet* params, DesiredFeatures* desired
   }
   DesiredFeatures d;
   try {
-    cv::FileStorage fs(path.toStdString(), cv::FileStorage::READ);
+    cv::FileStorage fs = openYamlFile(path.toStdString());  // the file parsed above
     const cv::FileNode section = fs[kSection];
     if (!section.empty()) {
       if (!readSet(section, "far", &d.far, &d.far_tilt, path, error)) return false;
       if (!readSet(section, "near", &d.near, &d.near_tilt, path, error)) return false;
     }
-  } catch (const cv::Exception& e) {
-    *error = QObject::tr("%1: not a valid YAML file (%2)").arg(path, QString::fromStdString(e.msg));
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
     return false;
   }
   *params = next;

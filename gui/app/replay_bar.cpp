@@ -4,6 +4,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSlider>
+#include <QProxyStyle>
 #include <QStyle>
 #include <QToolButton>
 
@@ -14,7 +15,17 @@ namespace visgrasp::app {
 
 namespace {
 constexpr double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0};
-}
+
+// A click on the slider's groove jumps there (the platform default steps a page towards it).
+class JumpClickStyle : public QProxyStyle {
+ public:
+  int styleHint(StyleHint hint, const QStyleOption* option, const QWidget* widget,
+                QStyleHintReturn* ret) const override {
+    if (hint == QStyle::SH_Slider_AbsoluteSetButtons) return Qt::LeftButton;
+    return QProxyStyle::styleHint(hint, option, widget, ret);
+  }
+};
+}  // namespace
 
 ReplayBar::ReplayBar(EngineHost* host, QWidget* parent) : QWidget(parent), host_(host) {
   auto* h = new QHBoxLayout(this);
@@ -33,6 +44,9 @@ ReplayBar::ReplayBar(EngineHost* host, QWidget* parent) : QWidget(parent), host_
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setToolTip(tr("Seek: the engine replays the run up to the chosen frame"));
   slider_->setTracking(false);  // seek on release, not on every pixel of a drag
+  auto* jump = new JumpClickStyle;
+  jump->setParent(slider_);
+  slider_->setStyle(jump);
   h->addWidget(slider_, 1);
   label_ = new QLabel(this);
   label_->setMinimumWidth(190);
@@ -54,7 +68,7 @@ ReplayBar::ReplayBar(EngineHost* host, QWidget* parent) : QWidget(parent), host_
   connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
     if (timer_.isActive()) timer_.start(int(1000.0 / (rate_ * speed())));
   });
-  connect(host_, &EngineHost::seekDone, this, [this](long frame, bool ok) {
+  connect(host_, &EngineHost::seekDone, this, [this](long frame, bool ok, const std::vector<TickRecord>&) {
     seeking_ = false;
     if (ok) current_ = frame;
     updateLabel();

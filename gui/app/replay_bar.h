@@ -31,6 +31,7 @@ class ReplayBar : public QWidget {
   double speed() const;
   void setSpeed(double speed);
   bool playing() const { return timer_.isActive() || waiting_; }
+  bool seeking() const { return seeking_; }
 
   // The engine showed `frame` (from each snapshot's record.frame).
   void frameShown(long frame, double time);

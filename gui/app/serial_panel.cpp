@@ -53,8 +53,12 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
   auto* refresh = new QToolButton(this);
   refresh->setText(tr("Refresh"));
   refresh->setToolTip(tr("List the serial ports again"));
+  // Connect beside the port, at the top: on screen however short the dock.
+  connect_ = new QPushButton(tr("Connect"), this);
+  connect_->setCheckable(true);
   port_row->addWidget(port_, 1);
   port_row->addWidget(refresh);
+  port_row->addWidget(connect_);
   form->addRow(tr("Port"), port_row);
 
   baud_ = new QComboBox(this);
@@ -79,9 +83,6 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Flow control"), flow_);
   left->addLayout(form);
 
-  connect_ = new QPushButton(tr("Connect"), this);
-  connect_->setCheckable(true);
-  left->addWidget(connect_);
   state_ = new QLabel(this);
   error_ = new QLabel(this);
   error_->setWordWrap(true);

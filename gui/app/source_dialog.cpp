@@ -213,6 +213,14 @@ void SourceDialog::setRobotUri(const QString& uri) {
   }
 }
 
+void SourceDialog::setSerialPort(const QString& port) {
+  if (!port.isEmpty()) port_->setCurrentText(port);
+}
+
+QString SourceDialog::serialPort() const {
+  return port_->currentText().trimmed();
+}
+
 QString SourceDialog::problem() const {
   const QString uri = sourceUri();
   const QString arg = uri.mid(uri.indexOf(':') + 1);

@@ -29,6 +29,9 @@ class SourceDialog : public QDialog {
   QString robotUri() const;
   void setSourceUri(const QString& uri);
   void setRobotUri(const QString& uri);
+  // The port the serial robot choice proposes (the serial panel's), when the robot is not one.
+  void setSerialPort(const QString& port);
+  QString serialPort() const;
 
   // Checks the choice (files exist, index valid...): empty when fine, else what is wrong.
   QString problem() const;

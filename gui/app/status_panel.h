@@ -4,6 +4,7 @@
 // condition number, behaviour and e-stop.
 #include <QElapsedTimer>
 #include <QObject>
+#include <QTimer>
 #include <deque>
 
 #include "runtime/engine.h"
@@ -34,7 +35,14 @@ class StatusPanel : public QObject {
   void show(const EngineSnapshot& s);
   // The robot link as the window decides it (MainWindow::showLink), in its colour.
   void setLink(const QString& text, const QString& colour);
-  void setRecording(bool on, const QString& dir);
+  enum class Recording { Off, Armed, On };
+  void setRecording(Recording state, const QString& dir);
+  QString recordingText() const;
+  // "paused", "ended" beside the behaviour; empty: running.
+  void setRunState(const QString& state);
+  // No run to show (a source failed): `what` instead of the behaviour, no rates.
+  void clearRun(const QString& what);
+  QString behaviorText() const;
   // A run's outcome (Engine::finished): red when it failed, green otherwise; empty: none.
   void setOutcome(const QString& text, bool failed);
   const std::deque<double>& latencies() const { return latency_; }
@@ -44,13 +52,16 @@ class StatusPanel : public QObject {
   // seconds of wall time, measured here (0 until two snapshots were seen).
   double tickRate() const;
   double frameRate() const;
+  QString rateText() const;
 
  private:
   QLabel* make(const QString& tip);
+  void showRates();  // also every half second: rates fall to 0 when no tick comes
 
   QStatusBar* bar_;
   QLabel *behavior_, *outcome_, *fps_, *tick_, *latency_label_, *cond_, *link_, *rec_, *estop_;
   std::deque<double> latency_;
+  QTimer rate_timer_;
   // (wall time s, tick, frames dropped) of the snapshots of the last two seconds: the rates.
   struct Seen {
     double wall;
@@ -58,7 +69,10 @@ class StatusPanel : public QObject {
   };
   std::deque<Seen> seen_;
   QElapsedTimer wall_;
-  bool recording_ = false;
+  QString run_state_;
+  QString behavior_text_;
+  QString nothing_;  // shown instead of the behaviour when no run is (clearRun)
+  long frames_dropped_ = 0;
 };
 
 }  // namespace visgrasp::app

@@ -1,5 +1,7 @@
 #include "app/translation.h"
 
+#include <QLibraryInfo>
+
 namespace visgrasp::app {
 
 QString chooseLanguage(const QString& setting, const QString& system_locale) {
@@ -15,6 +17,12 @@ QString chooseLanguage(const QString& setting, const QString& system_locale) {
 bool loadTranslation(QTranslator& translator, const QString& language) {
   if (language == QStringLiteral("en")) return true;
   return translator.load(QStringLiteral(":/i18n/visgrasp_%1.qm").arg(language));
+}
+
+bool loadQtTranslation(QTranslator& translator, const QString& language) {
+  if (language == QStringLiteral("en")) return true;
+  return translator.load(QStringLiteral("qtbase_%1").arg(language),
+                         QLibraryInfo::path(QLibraryInfo::TranslationsPath));
 }
 
 }  // namespace visgrasp::app

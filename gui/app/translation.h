@@ -11,5 +11,8 @@ QString chooseLanguage(const QString& setting, const QString& system_locale);
 // Loads the embedded translation of `language` into `translator` ("en" loads nothing and
 // returns true: the sources are English). False when there is no such translation.
 bool loadTranslation(QTranslator& translator, const QString& language);
+// Loads Qt's own translation of its strings (OK, Cancel, the file dialog: qtbase_LANG.qm from
+// Qt's translations folder; Debian: qt6-translations-l10n). "en" loads nothing, returns true.
+bool loadQtTranslation(QTranslator& translator, const QString& language);
 
 }  // namespace visgrasp::app

@@ -6,6 +6,7 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSlider>
@@ -14,6 +15,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <cmath>
+
+#include "app/dialogs.h"
 
 namespace visgrasp::app {
 
@@ -67,10 +70,11 @@ TuningPanel::TuningPanel(QWidget* parent) : QWidget(parent) {
 
   auto* buttons = new QHBoxLayout;
   auto* reset = new QPushButton(tr("Defaults"), this);
-  reset->setToolTip(tr("Reset every parameter to its default value"));
+  reset->setObjectName("tuning_defaults");
+  reset->setToolTip(tr("Reset every parameter to its default value (asks first)"));
   auto* undo = new QPushButton(tr("Undo to start"), this);
   undo->setToolTip(tr("Return to the values the run started with"));
-  connect(reset, &QPushButton::clicked, this, &TuningPanel::resetAllToDefaults);
+  connect(reset, &QPushButton::clicked, this, &TuningPanel::askResetAllToDefaults);
   connect(undo, &QPushButton::clicked, this, &TuningPanel::undoToBaseline);
   buttons->addWidget(reset);
   buttons->addWidget(undo);
@@ -267,16 +271,57 @@ void TuningPanel::setAll(const ParamSet& params) {
   emit paramsEdited(params_);
 }
 
-void TuningPanel::resetAllToDefaults() {
+ParamSet TuningPanel::defaultsOfShown() const {
   // Only the parameters this panel shows; the robot and camera models stay as they are.
   ParamSet next = params_;
   const ParamSet defaults;
   for (const Row& row : rows_) next.set(row.def->name, defaults.get(row.def->name), "defaults");
+  return next;
+}
+
+QStringList TuningPanel::changesTo(const ParamSet& next) const {
+  QStringList out;
+  for (const ParamDef& d : paramTable()) {
+    const double a = params_.get(d.name), b = next.get(d.name);
+    if (a == b) continue;
+    const double scale = d.type == ParamType::Real ? displayScale(d) : 1.0;
+    out << QStringLiteral("%1 %2 → %3 %4")
+               .arg(QString::fromStdString(d.name), QString::number(a * scale, 'g', 6),
+                    QString::number(b * scale, 'g', 6), displayUnit(d))
+               .trimmed();
+  }
+  return out;
+}
+
+void TuningPanel::applyLogged(const ParamSet& next, const QString& why) {
+  const QStringList changes = changesTo(next);
   setAll(next);
+  if (!changes.isEmpty()) emit changed(tr("%1: %2").arg(why, changes.join(QStringLiteral(", "))));
+}
+
+void TuningPanel::askResetAllToDefaults() {
+  const QStringList changes = changesTo(defaultsOfShown());
+  if (changes.isEmpty()) {
+    emit message(tr("Every parameter is at its default already."), false);
+    return;
+  }
+  auto* box = new QMessageBox(QMessageBox::Question, tr("Defaults"),
+                              tr("Reset %n parameter(s) to the default?", "", int(changes.size())),
+                              QMessageBox::Yes | QMessageBox::Cancel, this);
+  box->setObjectName("defaults_question");
+  box->setInformativeText(changes.join('\n'));
+  connect(box, &QMessageBox::buttonClicked, this, [this, box](QAbstractButton* b) {
+    if (box->standardButton(b) == QMessageBox::Yes) resetAllToDefaults();
+  });
+  showNonModal(box);
+}
+
+void TuningPanel::resetAllToDefaults() {
+  applyLogged(defaultsOfShown(), tr("defaults"));
 }
 
 void TuningPanel::undoToBaseline() {
-  setAll(baseline_);
+  applyLogged(baseline_, tr("undo to start"));
 }
 
 QWidget* TuningPanel::editorOf(const std::string& name) const {

@@ -4,6 +4,7 @@
 // modified marker and a reset button; the description and range are the tooltip. A value
 // applies on Enter or on release (paramsEdited); profiles are saved and loaded as YAML.
 #include <QHash>
+#include <QStringList>
 #include <QWidget>
 #include <functional>
 #include <string>
@@ -45,6 +46,8 @@ class TuningPanel : public QWidget {
   // Whether a row is marked as modified (differs from its default).
   bool isMarkedModified(const std::string& name) const;
 
+  // Defaults: asks (which values change) before resetAllToDefaults().
+  void askResetAllToDefaults();
   void resetAllToDefaults();
   void undoToBaseline();
 
@@ -52,6 +55,8 @@ class TuningPanel : public QWidget {
   // A changed set, to be sent to the engine (Engine::setParams).
   void paramsEdited(const visgrasp::ParamSet& params);
   void message(const QString& text, bool error);
+  // What a reset changed ("defaults: far.k_v 0.7 → 0.5, ..."), for the event log.
+  void changed(const QString& what);
 
  private:
   struct Row {
@@ -64,6 +69,9 @@ class TuningPanel : public QWidget {
   QWidget* buildPage(const Page& page);
   void addRow(QGridLayout* grid, int row, const ParamDef& def);
   void apply(const std::string& name, double value);
+  ParamSet defaultsOfShown() const;
+  QStringList changesTo(const ParamSet& next) const;  // "name old → new unit"
+  void applyLogged(const ParamSet& next, const QString& why);
   void refreshRow(Row& row);
   void refreshAll();
 

@@ -1,6 +1,8 @@
 #include "plot/tick_chart.h"
 
 #include <QCoreApplication>
+#include <QGraphicsScene>
+#include <QGraphicsView>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QLogValueAxis>
@@ -17,6 +19,9 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr int kReplotMs = 40;  // PlotJuggler's replot period
+// Points a channel keeps at most: beyond, every second one goes (the whole run stays, at half
+// the resolution), so memory is bounded however long the run (12000: 6.7 min at 30 Hz in full).
+constexpr size_t kMaxPoints = 12000;
 
 QString behaviorLabel(Behavior b) {
   switch (b) {
@@ -158,7 +163,9 @@ struct TickChart::Channel {
 TickChart::TickChart(ChartKind kind, QGraphicsItem* parent) : QChart(parent), kind_(kind) {
   timer_.setSingleShot(true);
   timer_.setInterval(kReplotMs);
-  connect(&timer_, &QTimer::timeout, this, &TickChart::replot);
+  connect(&timer_, &QTimer::timeout, this, [this] {
+    if (onScreen()) replot();  // else it stays dirty: drawn when shown (TickChartView)
+  });
   connect(this, &QChart::plotAreaChanged, this, [this] {
     if (kind_ == ChartKind::Path && follow_) fitEqualAspect();
   });
@@ -251,10 +258,10 @@ void TickChart::build() {
           return QPointF(f[2 * i], f[2 * i + 1]);
         };
       };
-      addChannel(tr("far top-left"), kBlue, corner(false, 0));
-      addChannel(tr("far bottom-right"), kRed, corner(false, 1));
-      addChannel(tr("near top-left"), kGreen, corner(true, 0));
-      addChannel(tr("near bottom-right"), kPurple, corner(true, 1));
+      addChannel(tr("far TL"), kBlue, corner(false, 0));
+      addChannel(tr("far BR"), kRed, corner(false, 1));
+      addChannel(tr("near TL"), kGreen, corner(true, 0));
+      addChannel(tr("near BR"), kPurple, corner(true, 1));
       auto desired = [](int set) {
         return [set](const TickRecord& r) {
           if (featureSetUsed(r) != set || !r.desired.allFinite()) return QList<QPointF>{};
@@ -263,7 +270,7 @@ void TickChart::build() {
       };
       for (int set = 0; set < 2; ++set) {
         Channel& c =
-            addChannel(set == 0 ? tr("desired far") : tr("desired near"), Qt::black, nullptr);
+            addChannel(set == 0 ? tr("goal far") : tr("goal near"), Qt::black, nullptr);
         c.mode = Mode::Latest;
         c.scatter = true;
         c.shape = set == 0 ? QScatterSeries::MarkerShapeRectangle
@@ -286,10 +293,10 @@ void TickChart::build() {
     }
     case ChartKind::Velocities: {
       x_axis_ = valueAxis(Qt::AlignBottom, tr("time (s)"));
-      y_axis_ = valueAxis(Qt::AlignLeft, tr("linear velocity (m/s)"));
-      y_axis_right_ = valueAxis(Qt::AlignRight, tr("angular velocity (rad/s)"));
-      addChannel(tr("v_B (m/s, left axis)"), Qt::black, timeValue([](auto& r) { return r.u[0]; }));
-      const QString names[] = {tr("w_B (rad/s)"), tr("dθ1 (rad/s)"), tr("dθ2 (rad/s)")};
+      y_axis_ = valueAxis(Qt::AlignLeft, tr("v_B (m/s)"));
+      y_axis_right_ = valueAxis(Qt::AlignRight, tr("ω_B, θ̇1, θ̇2 (rad/s)"));
+      addChannel(tr("v_B"), Qt::black, timeValue([](auto& r) { return r.u[0]; }));
+      const QString names[] = {tr("ω_B"), tr("θ̇1"), tr("θ̇2")};
       const QColor colors[] = {kBlue, kRed, kGreen};
       for (int i = 1; i < 4; ++i) {
         Channel& c =
@@ -321,35 +328,35 @@ void TickChart::build() {
     case ChartKind::Joints: {
       x_axis_ = valueAxis(Qt::AlignBottom, tr("time (s)"));
       y_axis_ = valueAxis(Qt::AlignLeft, tr("angle (°)"));
-      addChannel(tr("θ1 shoulder"), kBlue,
+      addChannel(tr("θ1"), kBlue,
                  timeValue([](auto& r) { return r.arm.theta1 * kRadToDeg; }));
-      addChannel(tr("θ2 elbow"), kRed, timeValue([](auto& r) { return r.arm.theta2 * kRadToDeg; }));
-      addChannel(tr("camera tilt θ1+θ2"), kGreen,
+      addChannel(tr("θ2"), kRed, timeValue([](auto& r) { return r.arm.theta2 * kRadToDeg; }));
+      addChannel(tr("tilt"), kGreen,
                  timeValue([](auto& r) { return r.arm.tilt() * kRadToDeg; }));
-      addChannel(tr("desired tilt"), kGreen,
+      addChannel(tr("tilt goal"), kGreen,
                  timeValue([](auto& r) { return r.tilt_desired * kRadToDeg; }))
           .style = Qt::DashLine;
-      addChannel(tr("base heading"), kGrey,
+      addChannel(tr("heading"), kGrey,
                  timeValue([](auto& r) { return r.base.heading * kRadToDeg; }))
           .style = Qt::DotLine;
       break;
     }
     case ChartKind::Depth: {
       x_axis_ = valueAxis(Qt::AlignBottom, tr("time (s)"));
-      y_axis_ = valueAxis(Qt::AlignLeft, tr("depth z (m)"));
-      addChannel(tr("estimated z1 (top-left)"), kBlue,
+      y_axis_ = valueAxis(Qt::AlignLeft, tr("depth (m)"));
+      addChannel(tr("z1 est."), kBlue,
                  timeValue([](auto& r) { return r.depth_est[0]; }));
-      addChannel(tr("estimated z2 (bottom-right)"), kRed,
+      addChannel(tr("z2 est."), kRed,
                  timeValue([](auto& r) { return r.depth_est[1]; }));
-      addChannel(tr("true z1"), kBlue, timeValue([](auto& r) { return r.depth_true[0]; })).style =
+      addChannel(tr("z1 true"), kBlue, timeValue([](auto& r) { return r.depth_true[0]; })).style =
           Qt::DashLine;
-      addChannel(tr("true z2"), kRed, timeValue([](auto& r) { return r.depth_true[1]; })).style =
+      addChannel(tr("z2 true"), kRed, timeValue([](auto& r) { return r.depth_true[1]; })).style =
           Qt::DashLine;
       break;
     }
     case ChartKind::Error: {
       x_axis_ = valueAxis(Qt::AlignBottom, tr("time (s)"));
-      addChannel(tr("‖f_d − f‖₁ (px)"), kBlue, timeValue([](auto& r) { return r.error_norm1; }));
+      addChannel(tr("‖f_d − f‖₁"), kBlue, timeValue([](auto& r) { return r.error_norm1; }));
       setLogScale(log_);
       break;
     }
@@ -387,14 +394,14 @@ void TickChart::build() {
 
 void TickChart::append(const TickRecord& r) {
   ingest(r);
-  trim();
+  bound();
   scheduleReplot();
 }
 
 void TickChart::setRecords(const std::vector<TickRecord>& run) {
   clear();
   for (const TickRecord& r : run) ingest(r);
-  trim();
+  bound();
   dirty_ = true;
   replot();
 }
@@ -420,6 +427,7 @@ void TickChart::clear() {
 
 void TickChart::ingest(const TickRecord& r) {
   if (!std::isfinite(r.time)) return;
+  if (t_last_ && r.time < *t_last_ - 1e-9) clear();  // time went back: a new run
   if (!t_first_) t_first_ = r.time;
   t_last_ = r.time;
   for (auto& c : channels_) {
@@ -470,26 +478,34 @@ void TickChart::ingest(const TickRecord& r) {
   }
 }
 
-void TickChart::trim() {
-  if (!(window_ > 0.0) || !t_last_) return;
-  const double boundary = *t_last_ - window_;
+void TickChart::bound() {
   for (auto& c : channels_) {
     if (c->mode != Channel::Mode::Trace) continue;
-    for (auto& s : c->segments) {
-      while (!s.points.empty() && s.points.front().first < boundary) {
-        s.points.pop_front();
-        c->dirty = true;
-      }
+    size_t n = 0;
+    for (const auto& seg : c->segments) n += seg.points.size();
+    if (n <= kMaxPoints) continue;
+    for (auto& seg : c->segments) {
+      std::deque<std::pair<double, QPointF>> kept;
+      for (size_t i = 0; i < seg.points.size(); ++i)
+        if (i % 2 == 0 || i + 1 == seg.points.size()) kept.push_back(seg.points[i]);
+      seg.points.swap(kept);
     }
-    if (c->key) {
-      while (!c->segments.empty() && c->segments.front().points.empty()) {
-        removeSeries(c->segments.front().series);
-        delete c->segments.front().series;
-        c->segments.pop_front();
-      }
-    }
+    c->dirty = true;
   }
-  if (t_first_ && *t_first_ < boundary) t_first_ = boundary;
+}
+
+std::pair<double, double> TickChart::shownTimes() const {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!(window_ > 0.0) || !t_last_) return {-inf, inf};
+  return {*t_last_ - window_ - 1e-9, inf};
+}
+
+bool TickChart::onScreen() const {
+  // A chart in no view (a figure being saved) is drawn; in views, only when one is visible.
+  if (!scene() || scene()->views().isEmpty()) return true;
+  for (const QGraphicsView* v : scene()->views())
+    if (v->isVisible() && !v->visibleRegion().isEmpty()) return true;
+  return false;
 }
 
 void TickChart::scheduleReplot() {
@@ -500,15 +516,48 @@ void TickChart::scheduleReplot() {
 void TickChart::replot() {
   if (paused_) return;
   timer_.stop();
+  const auto [lo, hi] = shownTimes();
+  const bool time_x = kind_ != ChartKind::Features && kind_ != ChartKind::Path;
+  // About two points per pixel column of the plot area: more cannot be seen.
+  const int columns = std::max(100, int(plotArea().width()));
   for (auto& c : channels_) {
-    if (!c->dirty) continue;
+    if (!c->dirty && !window_moved_) continue;
     c->dirty = false;
     const bool log_y = kind_ == ChartKind::Error && log_;
     for (auto& s : c->segments) {
       QList<QPointF> pts;
-      pts.reserve(qsizetype(s.points.size()));
-      for (const auto& [t, p] : s.points) {
-        if (finitePoint(p) && (!log_y || p.y() > 0.0)) pts.push_back(p);
+      pts.reserve(qsizetype(std::min<size_t>(s.points.size(), 4 * size_t(columns))));
+      const auto first = std::lower_bound(
+          s.points.begin(), s.points.end(), lo,
+          [](const std::pair<double, QPointF>& a, double t) { return a.first < t; });
+      const size_t n = size_t(s.points.end() - first);
+      if (time_x && c->mode == Channel::Mode::Trace && n > 4 * size_t(columns)) {
+        // Min and max of each column, in time order: the curve's envelope is kept exactly.
+        const double t0 = first->first, t1 = s.points.back().first;
+        const double width = std::max(1e-12, (t1 - t0) / columns);
+        for (auto it = first; it != s.points.end();) {
+          const int col = int((it->first - t0) / width);
+          auto lo_it = s.points.end(), hi_it = s.points.end();
+          for (; it != s.points.end() && int((it->first - t0) / width) == col; ++it) {
+            const QPointF& p = it->second;
+            if (!finitePoint(p) || (log_y && p.y() <= 0.0)) continue;
+            if (lo_it == s.points.end() || p.y() < lo_it->second.y()) lo_it = it;
+            if (hi_it == s.points.end() || p.y() > hi_it->second.y()) hi_it = it;
+          }
+          if (lo_it == s.points.end()) continue;
+          if (lo_it->first > hi_it->first) std::swap(lo_it, hi_it);
+          pts.push_back(lo_it->second);
+          if (hi_it != lo_it) pts.push_back(hi_it->second);
+        }
+      } else {
+        const size_t stride = std::max<size_t>(1, n / (4 * size_t(columns)));
+        size_t i = 0;
+        for (auto it = first; it != s.points.end(); ++it, ++i) {
+          const QPointF& p = it->second;
+          if ((i % stride != 0 && i + 1 != n) || !finitePoint(p) || (log_y && p.y() <= 0.0))
+            continue;
+          pts.push_back(p);
+        }
       }
       s.series->replace(pts);
     }
@@ -522,13 +571,14 @@ void TickChart::replot() {
     }
   }
   dirty_ = false;
+  window_moved_ = false;
   if (follow_) fitAxes();
   emit replotted();
 }
 
 void TickChart::setTimeWindow(double seconds) {
   window_ = std::isfinite(seconds) && seconds > 0.0 ? seconds : 0.0;
-  trim();
+  window_moved_ = true;
   scheduleReplot();
 }
 
@@ -601,11 +651,12 @@ void TickChart::setLogScale(bool log) {
 }
 
 int TickChart::pointCount(const QString& channel) const {
+  const auto [lo, hi] = shownTimes();
   for (const auto& c : channels_) {
     if (c->name != channel) continue;
     int n = 0;
     for (const auto& s : c->segments)
-      for (const auto& [t, p] : s.points) n += finitePoint(p) ? 1 : 0;
+      for (const auto& [t, p] : s.points) n += finitePoint(p) && t >= lo ? 1 : 0;
     return n;
   }
   return -1;
@@ -635,7 +686,11 @@ void TickChart::fitAxes() {
   } else if (t1 - t0 < 1e-6) {
     t1 = t0 + 1.0;
   }
-  setLinearRange(static_cast<QValueAxis*>(x_axis_), t0, t1, 8);
+  // Labels about 70 px apart (they never run together in a narrow chart), rows 35 px.
+  const QRectF area = plotArea();
+  const int x_ticks = area.width() > 10 ? std::clamp(int(area.width() / 70), 2, 8) : 6;
+  const int y_ticks = area.height() > 10 ? std::clamp(int(area.height() / 35), 2, 6) : 5;
+  setLinearRange(static_cast<QValueAxis*>(x_axis_), t0, t1, x_ticks);
 
   struct Range {
     QValueAxis* axis;
@@ -647,11 +702,12 @@ void TickChart::fitAxes() {
     if (!axis) continue;
     const bool log_y = axis->type() == QAbstractAxis::AxisTypeLogValue;
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    const double shown_from = shownTimes().first;
     for (const auto& c : channels_) {
       if (c->right_axis != right) continue;
       for (const auto& s : c->segments)
         for (const auto& [t, p] : s.points) {
-          if (!finitePoint(p) || (log_y && p.y() <= 0.0)) continue;
+          if (t < shown_from || !finitePoint(p) || (log_y && p.y() <= 0.0)) continue;
           lo = std::min(lo, p.y());
           hi = std::max(hi, p.y());
         }
@@ -666,7 +722,8 @@ void TickChart::fitAxes() {
     }
     if (!(lo <= hi)) lo = -1.0, hi = 1.0;
     if (hi - lo < 1e-9) {
-      const double pad = std::max(1e-3, 0.05 * std::abs(hi));
+      // A constant: a range with short, round labels around it.
+      const double pad = std::max(0.05, 0.05 * std::abs(hi));
       lo -= pad, hi += pad;
     } else {
       const double pad = 0.06 * (hi - lo);
@@ -691,7 +748,7 @@ void TickChart::fitAxes() {
     }
     linear[1].axis->setGridLineVisible(false);
   }
-  for (const Range& r : linear) setLinearRange(r.axis, r.lo, r.hi, 6);
+  for (const Range& r : linear) setLinearRange(r.axis, r.lo, r.hi, y_ticks);
 }
 
 void TickChart::fitEqualAspect() {
@@ -747,6 +804,11 @@ void TickChartView::mouseReleaseEvent(QMouseEvent* e) {
   }
   QChartView::mouseReleaseEvent(e);
   if (chart_->isZoomed()) chart_->setFollow(false);
+}
+
+void TickChartView::paintEvent(QPaintEvent* e) {
+  if (chart_->isDirty() && !chart_->isPaused()) chart_->replot();
+  QChartView::paintEvent(e);
 }
 
 void TickChartView::mouseDoubleClickEvent(QMouseEvent* e) {

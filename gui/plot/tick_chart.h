@@ -59,15 +59,17 @@ class TickChart : public QChart {
   // Replaces the contents by a whole run and redraws at once.
   void setRecords(const std::vector<TickRecord>& run);
   void clear();
-  // Redraws now what append() has buffered (the timer calls this).
+  // Redraws now what append() has buffered (the timer calls this while the chart is on screen).
   void replot();
 
-  // Rolling window in seconds of run time; 0 (the default) keeps the whole run.
+  // Rolling window in seconds of run time shown; 0 (the default) shows the whole run. The chart
+  // keeps the whole run whatever the window (bounded: older points are thinned out).
   void setTimeWindow(double seconds);
   double timeWindow() const { return window_; }
   // While paused the data keep being buffered but the display stays as it is.
   void setPaused(bool paused);
   bool isPaused() const { return paused_; }
+  bool isDirty() const { return dirty_; }
   // Axis ranges follow the data unless the user zoomed in; setFollow(true) resets the zoom.
   void setFollow(bool follow);
   bool isFollowing() const { return follow_; }
@@ -80,7 +82,7 @@ class TickChart : public QChart {
   void setLogScale(bool log);
   bool logScale() const { return log_; }
 
-  // Number of points a channel currently holds after windowing (for tests and status lines);
+  // Number of points of a channel within the window (for tests and status lines);
   // channel names are the legend names.
   int pointCount(const QString& channel) const;
   // The drawn series of a channel (the first segment for segmented channels), or nullptr.
@@ -97,7 +99,9 @@ class TickChart : public QChart {
   Channel& addChannel(const QString& name, const QColor& color,
                       std::function<std::optional<QPointF>(const TickRecord&)> value);
   void ingest(const TickRecord& r);
-  void trim();
+  void bound();  // keeps each channel within kMaxPoints (halving old resolution)
+  std::pair<double, double> shownTimes() const;  // the window's run times
+  bool onScreen() const;
   void fitAxes();
   void fitEqualAspect();
   void scheduleReplot();
@@ -111,6 +115,7 @@ class TickChart : public QChart {
   bool follow_ = true;
   bool log_ = true;
   bool dirty_ = false;
+  bool window_moved_ = false;
   bool fitting_ = false;
   std::optional<double> t_first_, t_last_;
   std::optional<QPointF> target_;
@@ -134,6 +139,7 @@ class TickChartView : public QChartView {
   void mousePressEvent(QMouseEvent* e) override;
   void mouseReleaseEvent(QMouseEvent* e) override;
   void mouseDoubleClickEvent(QMouseEvent* e) override;
+  void paintEvent(QPaintEvent* e) override;  // a chart not drawn while hidden is drawn first
 
  private:
   TickChart* chart_;

@@ -67,7 +67,7 @@ TEST(TickChart, FeatureChartPutsTheImageOriginTopLeftWithVPointingDown) {
   l.chart->setImageSize({640, 480});
   l.chart->setRecords(testing::syntheticApproach().ticks);
   l.settle();
-  QXYSeries* s = l.chart->seriesOf(TickChart::tr("far top-left"));
+  QXYSeries* s = l.chart->seriesOf(TickChart::tr("far TL"));
   ASSERT_NE(s, nullptr);
   const QRectF area = l.chart->plotArea();
   ASSERT_GT(area.width(), 300);
@@ -114,8 +114,8 @@ TEST(TickChart, VelocityCommandsUseTheirOwnAxes) {
   l.settle();
   const QRectF area = l.chart->plotArea();
   // The largest value of each series is near the top of the plot: each follows its own axis.
-  QXYSeries* v = l.chart->seriesOf(TickChart::tr("v_B (m/s, left axis)"));
-  QXYSeries* w = l.chart->seriesOf(TickChart::tr("w_B (rad/s)"));
+  QXYSeries* v = l.chart->seriesOf(TickChart::tr("v_B"));
+  QXYSeries* w = l.chart->seriesOf(TickChart::tr("ω_B"));
   ASSERT_TRUE(v && w);
   const double top_v = l.chart->mapToPosition({10, 0.1}, v).y();
   const double top_w = l.chart->mapToPosition({10, 5.0}, w).y();
@@ -124,14 +124,14 @@ TEST(TickChart, VelocityCommandsUseTheirOwnAxes) {
   EXPECT_GT(l.chart->mapToPosition({0, 0.0}, v).y() - area.top(), 0.8 * area.height());
 }
 
-TEST(TickChart, RollingWindowDropsOldPointsAndScrollsTheTimeAxis) {
+TEST(TickChart, RollingWindowShowsTheLastSecondsAndScrollsTheTimeAxis) {
   TickChart chart(ChartKind::Error);
   chart.setLogScale(false);
   chart.setTimeWindow(2.0);
   const double dt = 1.0 / 30;
   for (int i = 0; i <= 300; ++i) chart.append(recordAt(i * dt));
   chart.replot();
-  const QString name = TickChart::tr("‖f_d − f‖₁ (px)");
+  const QString name = TickChart::tr("‖f_d − f‖₁");
   QXYSeries* s = chart.seriesOf(name);
   ASSERT_NE(s, nullptr);
   // Points within [10 - 2, 10] s: 61 (t = 8.0 .. 10.0).
@@ -144,17 +144,17 @@ TEST(TickChart, RollingWindowDropsOldPointsAndScrollsTheTimeAxis) {
   EXPECT_NEAR(x->min(), 8.0, 1e-9);
   EXPECT_NEAR(x->max(), 10.0, 1e-9);
 
-  chart.setTimeWindow(0.0);  // whole run from now on
+  chart.setTimeWindow(0.0);  // the whole run, the points before the window included
   for (int i = 301; i <= 330; ++i) chart.append(recordAt(i * dt));
   chart.replot();
-  EXPECT_EQ(s->count(), 61 + 30);
+  EXPECT_EQ(s->count(), 331);
 }
 
 TEST(TickChart, AppendsAreBatchedIntoOneTimedReplot) {
   TickChart chart(ChartKind::Velocities);
   QSignalSpy spy(&chart, &TickChart::replotted);
   for (int i = 0; i < 100; ++i) chart.append(recordAt(i * 0.01));
-  QXYSeries* s = chart.seriesOf(TickChart::tr("v_B (m/s, left axis)"));
+  QXYSeries* s = chart.seriesOf(TickChart::tr("v_B"));
   ASSERT_NE(s, nullptr);
   EXPECT_EQ(s->count(), 0);  // nothing drawn per point
   ASSERT_TRUE(spy.wait(2000));
@@ -167,10 +167,10 @@ TEST(TickChart, PauseFreezesTheDisplayButKeepsTheData) {
   chart.setPaused(true);
   for (int i = 0; i < 50; ++i) chart.append(recordAt(i * 0.1));
   chart.replot();
-  QXYSeries* s = chart.seriesOf(TickChart::tr("θ1 shoulder"));
+  QXYSeries* s = chart.seriesOf(TickChart::tr("θ1"));
   ASSERT_NE(s, nullptr);
   EXPECT_EQ(s->count(), 0);
-  EXPECT_EQ(chart.pointCount(TickChart::tr("θ1 shoulder")), 50);
+  EXPECT_EQ(chart.pointCount(TickChart::tr("θ1")), 50);
   chart.setPaused(false);
   EXPECT_EQ(s->count(), 50);
 }
@@ -184,7 +184,7 @@ TEST(TickChart, LogErrorAxisSkipsZeroErrorsThatTheLinearAxisShows) {
   }
   TickChart chart(ChartKind::Error);
   chart.setRecords(run);
-  const QString name = TickChart::tr("‖f_d − f‖₁ (px)");
+  const QString name = TickChart::tr("‖f_d − f‖₁");
   ASSERT_EQ(chart.axes(Qt::Vertical).front()->type(), QAbstractAxis::AxisTypeLogValue);
   EXPECT_EQ(chart.seriesOf(name)->count(), 8);
   chart.setLogScale(false);

@@ -31,37 +31,18 @@
 #include "app/tuning_panel.h"
 #include "robot/pty_fixture.h"
 #include "robot/robot_endpoint.h"
+#include "window_helpers.h"
 
 using visgrasp::app::MainWindow;
 using visgrasp::app::WindowOptions;
 
 namespace {
 
-WindowOptions demoOptions() {
-  WindowOptions o;
-  o.source = "sim:" + visgrasp::app::demoScenario();
-  o.robot = "sim";
-  o.autostart = false;
-  o.persist = false;
-  o.pace = visgrasp::Pace::Fast;
-  return o;
-}
-
-visgrasp::SnapshotPtr tick(MainWindow& w) {
-  w.host().tickOnce();
-  w.host().sync();
-  return w.engine()->latest();
-}
-
-// One tick, then the window shows it (its redraw run now).
-visgrasp::SnapshotPtr shownTick(MainWindow& w) {
-  const auto s = tick(w);
-  if (!s || !QTest::qWaitFor(
-                [&] { return w.shownSnapshot() && w.shownSnapshot()->tick >= s->tick; }, 5000))
-    return nullptr;
-  w.redraw();
-  return s;
-}
+using visgrasp::testing::demoOptions;
+using visgrasp::testing::shownTick;
+using visgrasp::testing::tick;
+using visgrasp::testing::actionNamed;
+using visgrasp::testing::shownDialog;
 
 bool moves(const visgrasp::SnapshotPtr& s) {
   return s && s->record.u.cwiseAbs().maxCoeff() > 1e-4;
@@ -79,13 +60,6 @@ void moving(MainWindow& w) {
   ASSERT_FALSE(w.engine()->emergencyStopped());
 }
 
-// The action of the window whose text (without '&') is `text`.
-QAction* actionNamed(MainWindow& w, const QString& text) {
-  for (QAction* a : w.findChildren<QAction*>())
-    if (a->text().remove('&') == text) return a;
-  return nullptr;
-}
-
 // Esc sent to `target` (the widget with the keyboard) latches the e-stop and the next tick
 // commands zero.
 void expectEscStops(MainWindow& w, QWidget* target, const char* what) {
@@ -98,20 +72,6 @@ void expectEscStops(MainWindow& w, QWidget* target, const char* what) {
   ASSERT_NE(s, nullptr);
   EXPECT_TRUE(s->estop);
   EXPECT_EQ(s->record.u, visgrasp::Command::Zero());
-}
-
-// The window's dialog of type T, once it is shown.
-template <class T>
-T* shownDialog(MainWindow& w) {
-  T* d = nullptr;
-  const bool shown = QTest::qWaitFor(
-      [&] {
-        for (T* c : w.findChildren<T*>())
-          if (c->isVisible()) d = c;
-        return d != nullptr;
-      },
-      5000);
-  return shown ? d : nullptr;
 }
 
 class WindowSafety : public ::testing::Test {
@@ -131,7 +91,7 @@ class WindowSafety : public ::testing::Test {
 
 TEST_F(WindowSafety, EscapeStopsFromEveryDialogMenuAndPopup) {
   WindowOptions o = demoOptions();
-  o.persist = true;  // Record asks for a folder only in an interactive start
+  o.persist = true;  // as an interactive start (the settings in a temporary folder)
   MainWindow w(o);
   w.show();
   ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
@@ -157,7 +117,7 @@ TEST_F(WindowSafety, EscapeStopsFromEveryDialogMenuAndPopup) {
   source->close();
 
   // The file dialogs of Load profile, Record and Export.
-  for (const char* name : {"Load tuning profile…", "● Record", "Export all plots…"}) {
+  for (const char* name : {"Load tuning profile…", "Recording folder…", "Export all plots…"}) {
     moving(w);
     QAction* a = actionNamed(w, name);
     ASSERT_NE(a, nullptr) << name;
@@ -168,7 +128,7 @@ TEST_F(WindowSafety, EscapeStopsFromEveryDialogMenuAndPopup) {
     expectEscStops(w, d, name);
     QTRY_VERIFY_WITH_TIMEOUT(!d->isVisible(), 2000);  // Esc closes the dialog too
   }
-  EXPECT_FALSE(actionNamed(w, "● Record")->isChecked()) << "a cancelled Record records nothing";
+  EXPECT_FALSE(actionNamed(w, "● Record")->isChecked()) << "choosing a folder records nothing";
 
   // A message box and the calibration dialog.
   moving(w);

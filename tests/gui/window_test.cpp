@@ -22,33 +22,16 @@
 #include "plot/video_view.h"
 #include "robot/pty_fixture.h"
 #include "robot/robot_endpoint.h"
+#include "window_helpers.h"
 
 using visgrasp::app::MainWindow;
 using visgrasp::app::WindowOptions;
 
 namespace {
 
-WindowOptions demoOptions(bool autostart = false) {
-  WindowOptions o;
-  o.source = "sim:" + visgrasp::app::demoScenario();
-  o.robot = "sim";
-  o.autostart = autostart;
-  o.persist = false;
-  o.pace = visgrasp::Pace::Fast;
-  return o;
-}
-
-// Waits for the window's engine to have opened its source.
-bool waitOpened(MainWindow& w) {
-  return QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000);
-}
-
-// One tick in the engine thread, finished before returning.
-visgrasp::SnapshotPtr tick(MainWindow& w) {
-  w.host().tickOnce();
-  w.host().sync();
-  return w.engine()->latest();
-}
+using visgrasp::testing::demoOptions;
+using visgrasp::testing::tick;
+using visgrasp::testing::waitOpened;
 
 }  // namespace
 

@@ -1,0 +1,199 @@
+// Legibility and the smaller things of issue 17, offscreen against the real window: legends
+// readable at 1024 width, the video's share at 1024x700, Connect on screen, Qt's own strings in
+// Traditional Chinese, --help without a display, the Source dialog's port, the replay slider and
+// label, Export all.
+#ifdef VISGRASP_HAVE_APP
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QProcess>
+#include <QPushButton>
+#include <QSettings>
+#include <QSlider>
+#include <QSplitter>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTranslator>
+
+#include "app/main_window.h"
+#include "app/plots_panel.h"
+#include "app/replay_bar.h"
+#include "app/serial_panel.h"
+#include "app/source_dialog.h"
+#include "app/translation.h"
+#include "plot/tick_chart.h"
+#include "plot/video_view.h"
+#include "window_helpers.h"
+
+using visgrasp::app::MainWindow;
+using namespace visgrasp::testing;
+
+namespace {
+
+class Legibility : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+  }
+  void TearDown() override {
+    for (QWidget* t : QApplication::topLevelWidgets())
+      if (qobject_cast<QDialog*>(t)) t->close();
+  }
+  QTemporaryDir settings_;
+  QTemporaryDir tmp_;
+};
+
+// A small window as a 1024x700 screen gives it, laid out.
+void smallWindow(MainWindow& w) {
+  w.resize(1024, 700);
+  w.show();
+  QTest::qWait(100);  // the deferred dock sizes
+  QApplication::processEvents();
+}
+
+}  // namespace
+
+TEST_F(Legibility, EveryLegendEntryIsReadableAt1024Width) {
+  MainWindow w(demoOptions());
+  smallWindow(w);
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(ticksShown(w, 60));
+  w.plotsPanel()->flush();
+  for (auto* chart : w.plotsPanel()->charts()) {
+    chart->replot();
+    QApplication::processEvents();
+    const QFontMetricsF fm(chart->legend()->font());
+    double needed = 0;
+    for (QLegendMarker* m : chart->legend()->markers()) {
+      if (!m->isVisible()) continue;
+      needed += fm.horizontalAdvance(m->label()) + fm.height() + 14;  // swatch and spacing
+    }
+    EXPECT_LE(needed, chart->size().width())
+        << visgrasp::plot::chartKindName(chart->kind()) << ": the legend is cut";
+  }
+}
+
+TEST_F(Legibility, TheVideoKeepsAUsableShareAt1024x700AndConnectIsOnScreen) {
+  MainWindow w(demoOptions());
+  smallWindow(w);
+  ASSERT_TRUE(waitOpened(w));
+  auto* splitter = w.findChild<QSplitter*>("central_splitter");
+  ASSERT_NE(splitter, nullptr);
+  const QList<int> sizes = splitter->sizes();
+  ASSERT_EQ(sizes.size(), 2);
+  EXPECT_GE(double(sizes[0]) / (sizes[0] + sizes[1]), 0.4)
+      << "video " << sizes[0] << " px, plots " << sizes[1] << " px";
+  // The Robot link dock, raised: its Connect button is on screen.
+  for (auto* d : w.findChildren<QDockWidget*>())
+    if (d->objectName() == "dock_serial") d->raise();
+  QApplication::processEvents();
+  QPushButton* connect = nullptr;
+  for (auto* b : w.serialPanel()->findChildren<QPushButton*>())
+    if (b->text() == "Connect") connect = b;
+  ASSERT_NE(connect, nullptr);
+  EXPECT_TRUE(connect->isVisible());
+  EXPECT_FALSE(connect->visibleRegion().isEmpty()) << "Connect is scrolled out of the dock";
+}
+
+TEST_F(Legibility, QtsOwnStringsComeInTraditionalChinese) {
+  QTranslator qt;
+  ASSERT_TRUE(visgrasp::app::loadQtTranslation(qt, "zh_TW"))
+      << "no qtbase_zh_TW.qm (Debian: qt6-translations-l10n)";
+  QCoreApplication::installTranslator(&qt);
+  const QString cancel = QCoreApplication::translate("QPlatformTheme", "Cancel");
+  QCoreApplication::removeTranslator(&qt);
+  EXPECT_NE(cancel, "Cancel");
+  EXPECT_TRUE(cancel.contains(QChar(0x53D6))) << cancel.toStdString();  // 取消
+}
+
+#ifdef VISGRASP_GUI_PATH
+TEST_F(Legibility, HelpWorksWithoutADisplay) {
+  QProcess p;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.remove("DISPLAY");
+  env.remove("WAYLAND_DISPLAY");
+  env.insert("QT_QPA_PLATFORM", "xcb");  // a platform that needs a display
+  p.setProcessEnvironment(env);
+  p.start(VISGRASP_GUI_PATH, {"--help"});
+  ASSERT_TRUE(p.waitForFinished(20000));
+  EXPECT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+  EXPECT_TRUE(p.readAllStandardOutput().contains("--scenario"));
+}
+#endif
+
+TEST_F(Legibility, TheSourceDialogProposesTheSerialPanelsPort) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  const QString port = tmp_.filePath("ttyROBOT");
+  w.serialPanel()->setPort(port);
+  actionNamed(w, "Source and robot…")->trigger();
+  auto* d = shownDialog<visgrasp::app::SourceDialog>(w);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->serialPort(), port);
+}
+
+TEST_F(Legibility, AClickOnTheReplayGrooveJumpsThereAndTheLabelAgreesWithTheStatusBar) {
+  QTemporaryDir tmp;
+  const QString run = tmp.filePath("run");
+  {
+    visgrasp::Engine e;
+    ASSERT_TRUE(e.open("sim:" + visgrasp::app::demoScenario(), "sim", visgrasp::Pace::Fast));
+    ASSERT_TRUE(e.startRecording(run));
+    for (int i = 0; i < 100; ++i) ASSERT_TRUE(e.tickOnce());
+    e.stopRecording();
+  }
+  auto o = demoOptions();
+  o.source = "run:" + run;
+  MainWindow w(o);
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  visgrasp::app::ReplayBar* bar = w.replayBar();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return bar->currentFrame() == 0; }, 5000));
+  QSlider* s = bar->slider();
+  QTest::mouseClick(s, Qt::LeftButton, {}, QPoint(int(s->width() * 0.8), s->height() / 2));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return bar->currentFrame() > 50 && !bar->seeking(); }, 10000))
+      << "the click moved to frame " << bar->currentFrame();
+  EXPECT_NEAR(bar->currentFrame(), 79, 6);
+  const long f = bar->currentFrame();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return w.shownSnapshot() && w.shownSnapshot()->record.frame == f; }, 5000));
+  w.redraw();
+  QLabel* label = nullptr;
+  for (auto* l : bar->findChildren<QLabel*>()) label = l;
+  ASSERT_NE(label, nullptr);
+  EXPECT_TRUE(label->text().startsWith(QStringLiteral("frame %1 /").arg(f)))
+      << label->text().toStdString();
+  EXPECT_TRUE(label->text().contains(QString::number(f / 30.0, 'f', 2) + " s"))
+      << label->text().toStdString();
+}
+
+TEST_F(Legibility, ExportAllCreatesTheFolderAndConfirms) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(ticksShown(w, 10));
+  const QString dir = tmp_.filePath("new/plots");
+  QString text;
+  bool error = true;
+  QObject::connect(w.plotsPanel(), &visgrasp::app::PlotsPanel::exported,
+                   [&](const QString& t, bool e) { text = t, error = e; });
+  w.plotsPanel()->askExportAll();
+  auto* d = shownDialog<QFileDialog>(w);
+  ASSERT_NE(d, nullptr);
+  d->selectFile(dir);
+  QMetaObject::invokeMethod(d, "accept");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !text.isEmpty(); }, 5000));
+  EXPECT_FALSE(error) << text.toStdString();
+  EXPECT_TRUE(QFileInfo(dir + "/error.png").isFile());
+  EXPECT_TRUE(text.contains(dir)) << text.toStdString();
+  EXPECT_TRUE(w.messageLine()->isVisible());
+}
+
+#endif  // VISGRASP_HAVE_APP

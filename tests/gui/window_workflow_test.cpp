@@ -1,0 +1,365 @@
+// The tuner's workflow (issue 17), offscreen against the real engine: nothing the operator did
+// is lost (desired features, recordings, a replay's plots), no state is stale (pause, stop,
+// restart, plots, a failed source, old errors), and profiles are read as ordinary YAML.
+#ifdef VISGRASP_HAVE_APP
+#include <gtest/gtest.h>
+
+#include <QDir>
+#include <QFile>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QXYSeries>
+
+#include "app/desired_panel.h"
+#include "app/main_window.h"
+#include "app/plots_panel.h"
+#include "app/replay_bar.h"
+#include "app/status_panel.h"
+#include "app/tuning_panel.h"
+#include "plot/tick_chart.h"
+#include "plot/video_view.h"
+#include "runtime/frame_source.h"
+#include "window_helpers.h"
+
+using visgrasp::app::MainWindow;
+using visgrasp::app::WindowOptions;
+using namespace visgrasp::testing;
+
+namespace {
+
+class Workflow : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+  }
+  void TearDown() override {
+    for (QWidget* t : QApplication::topLevelWidgets())
+      if (qobject_cast<QDialog*>(t)) t->close();
+  }
+  QTemporaryDir settings_;
+  QTemporaryDir tmp_;
+};
+
+// A short simulated run recorded by the engine itself (in this thread).
+QString recordDemo(const QString& dir, int ticks) {
+  visgrasp::Engine e;
+  if (!e.open("sim:" + visgrasp::app::demoScenario(), "sim", visgrasp::Pace::Fast)) return {};
+  if (!e.startRecording(dir)) return {};
+  for (int i = 0; i < ticks; ++i)
+    if (!e.tickOnce()) return {};
+  e.stopRecording();
+  e.close();
+  return dir;
+}
+
+// The x values of a chart's channel as drawn.
+std::vector<double> drawnTimes(visgrasp::plot::TickChart* chart, const QString& channel) {
+  std::vector<double> t;
+  for (const QPointF& p : chart->seriesOf(channel)->points()) t.push_back(p.x());
+  return t;
+}
+
+const QString kErrorChannel = QStringLiteral("‖f_d − f‖₁");
+
+}  // namespace
+
+// ---- work that is lost ----
+
+TEST_F(Workflow, TheOperatorsDesiredFeaturesSurviveOpeningAScenarioWhichOffersItsOwn) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  const auto first = shownTick(w);
+  ASSERT_NE(first, nullptr);
+  const visgrasp::DesiredFeatures scenario = first->desired;
+  ASSERT_TRUE(scenario.hasFar());
+  visgrasp::DesiredFeatures mine = scenario;
+  mine.far = scenario.far + Eigen::Vector4d(-20, -10, 20, 10);
+  w.desiredPanel()->set(mine);
+  EXPECT_TRUE(tick(w)->desired.far.isApprox(mine.far));
+
+  // Reopening the scenario keeps the operator's features and offers the scenario's.
+  w.openSource("sim:" + visgrasp::app::demoScenario(), "sim", false);
+  ASSERT_TRUE(waitOpened(w));
+  auto* offer = shownDialog<QMessageBox>(w);
+  ASSERT_NE(offer, nullptr) << "the scenario's own features are not offered";
+  EXPECT_TRUE(tick(w)->desired.far.isApprox(mine.far)) << "the operator's features were replaced";
+  EXPECT_TRUE(w.desiredPanel()->desired().far.isApprox(mine.far));
+  QPushButton* use = nullptr;
+  for (auto* b : offer->findChildren<QPushButton*>())
+    if (b->text() == "Use the source's") use = b;
+  ASSERT_NE(use, nullptr);
+  use->click();
+  EXPECT_TRUE(tick(w)->desired.far.isApprox(scenario.far));
+  EXPECT_TRUE(w.desiredPanel()->desired().far.isApprox(scenario.far));
+}
+
+TEST_F(Workflow, ARecordedRunBringsTheDesiredFeaturesItServoedTo) {
+  const QString run = recordDemo(tmp_.filePath("run"), 30);
+  ASSERT_FALSE(run.isEmpty());
+  visgrasp::Engine e;
+  ASSERT_TRUE(e.open("sim:" + visgrasp::app::demoScenario(), "sim", visgrasp::Pace::Fast));
+  ASSERT_TRUE(e.tickOnce());
+  const Eigen::Vector4d recorded = e.latest()->desired.far;
+  e.close();
+  WindowOptions o = demoOptions();
+  o.source = "run:" + run;
+  MainWindow w(o);
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.shownSnapshot() != nullptr; }, 5000));
+  EXPECT_TRUE(w.shownSnapshot()->desired.far.isApprox(recorded))
+      << "the replay has no desired features: it would sit idle";
+  EXPECT_TRUE(w.desiredPanel()->desired().far.isApprox(recorded));
+}
+
+TEST_F(Workflow, TheRecordingStateIsTheEnginesForButtonAndStatusBar) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  w.setRecordingParent(tmp_.path());
+  QAction* record = actionNamed(w, "● Record");
+  ASSERT_NE(record, nullptr);
+  record->trigger();  // no folder dialog: the run goes on meanwhile
+  QTest::qWait(50);
+  for (QWidget* t : QApplication::topLevelWidgets())
+    EXPECT_FALSE(qobject_cast<QDialog*>(t) && t->isVisible()) << "a dialog opened";
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().recording(); }, 5000));
+  EXPECT_TRUE(record->isChecked());
+  EXPECT_TRUE(w.statusPanel()->recordingText().contains("● REC"));
+  EXPECT_TRUE(w.host().recordingDir().startsWith(tmp_.path()));
+  // Reopening the source closes the recording: the button and the status bar say so.
+  w.openSource("sim:" + visgrasp::app::demoScenario(), "sim", false);
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.host().recording(); }, 5000));
+  EXPECT_FALSE(record->isChecked());
+  EXPECT_FALSE(w.statusPanel()->recordingText().contains("REC"));
+  // And Stop does too.
+  record->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().recording(); }, 5000));
+  actionNamed(w, "Stop")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.host().recording(); }, 5000));
+  EXPECT_FALSE(record->isChecked());
+  EXPECT_FALSE(w.statusPanel()->recordingText().contains("REC"));
+}
+
+TEST_F(Workflow, RecordArmedBeforeStartRecordsFromTheRunsFirstTick) {
+  WindowOptions o = demoOptions();
+  o.pace = visgrasp::Pace::RealTime;
+  MainWindow w(o);
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  w.setRecordingParent(tmp_.path());
+  actionNamed(w, "Stop")->trigger();  // an ended run: Record arms the next one
+  ASSERT_TRUE(w.runEnded());
+  actionNamed(w, "● Record")->trigger();
+  EXPECT_TRUE(w.recordingArmed());
+  EXPECT_TRUE(w.statusPanel()->recordingText().contains("armed"));
+  actionNamed(w, "Start")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().recording() && w.host().running(); }, 5000));
+  const QString dir = w.host().recordingDir();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return w.shownSnapshot() && w.shownSnapshot()->tick >= 10; }, 10000));
+  actionNamed(w, "Stop")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.host().recording(); }, 5000));
+  visgrasp::runtime::RunSource run(dir);
+  QString error;
+  ASSERT_TRUE(run.open(&error)) << error.toStdString();
+  ASSERT_FALSE(run.recordedTicks().empty());
+  EXPECT_EQ(run.recordedTicks().front().frame, 0) << "the recording missed the run's start";
+  EXPECT_DOUBLE_EQ(run.recordedTicks().front().time, 0.0);
+}
+
+TEST_F(Workflow, AReplaySeekReplacesThePlottedDataFromThatPoint) {
+  const QString run = recordDemo(tmp_.filePath("run"), 40);
+  ASSERT_FALSE(run.isEmpty());
+  WindowOptions o = demoOptions();
+  o.source = "run:" + run;
+  MainWindow w(o);
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  visgrasp::app::ReplayBar* bar = w.replayBar();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return bar->currentFrame() == 0; }, 5000));
+  bar->seek(30);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return bar->currentFrame() == 30 && !bar->seeking(); }, 10000));
+  bar->seek(10);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return bar->currentFrame() == 10 && !bar->seeking(); }, 10000));
+  for (int i = 0; i < 5; ++i) {
+    bar->stepForward();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return bar->currentFrame() == 11 + i; }, 5000));
+  }
+  w.plotsPanel()->flush();
+  auto* chart = w.plotsPanel()->chart(visgrasp::plot::ChartKind::Error);
+  chart->replot();
+  const std::vector<double> t = drawnTimes(chart, kErrorChannel);
+  ASSERT_FALSE(t.empty());
+  for (size_t i = 1; i < t.size(); ++i) ASSERT_GT(t[i], t[i - 1]) << "a retrace at point " << i;
+  EXPECT_NEAR(t.back(), 15 / 30.0, 1e-6);  // frame 15 is the last drawn
+  EXPECT_LE(t.size(), 16u);
+}
+
+// ---- state that is stale or invisible ----
+
+TEST_F(Workflow, SpaceTogglesPauseAndResumeAndPausedIsVisible) {
+  WindowOptions o = demoOptions(true);
+  o.pace = visgrasp::Pace::RealTime;
+  MainWindow w(o);
+  w.show();
+  w.activateWindow();
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.shownSnapshot() && w.host().running(); }, 5000));
+  QAction* pause = actionNamed(w, "Pause");
+  ASSERT_NE(pause, nullptr);
+  pause->trigger();  // Space's action
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.host().running(); }, 5000));
+  w.host().sync();
+  EXPECT_TRUE(pause->isChecked());
+  EXPECT_EQ(pause->text(), "Resume");
+  EXPECT_TRUE(w.statusPanel()->behaviorText().contains("paused"));
+  // The rates fall to zero rather than freezing at their last value.
+  EXPECT_TRUE(QTest::qWaitFor([&] { return w.statusPanel()->tickRate() == 0.0; }, 5000))
+      << w.statusPanel()->tickRate();
+  EXPECT_TRUE(QTest::qWaitFor([&] { return w.statusPanel()->rateText().contains("0.0 Hz"); }, 2000))
+      << w.statusPanel()->rateText().toStdString();
+  const long paused_at = w.engine()->latest()->tick;
+  // Space again resumes.
+  pause->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().running(); }, 5000));
+  EXPECT_FALSE(pause->isChecked());
+  EXPECT_TRUE(QTest::qWaitFor([&] { return w.engine()->latest()->tick > paused_at + 3; }, 5000));
+  EXPECT_FALSE(w.statusPanel()->behaviorText().contains("paused"));
+}
+
+TEST_F(Workflow, StopEndsTheRunAndStartRunsItAgainFromTheBeginningWithFreshPlots) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(ticksShown(w, 60));
+  actionNamed(w, "Stop")->trigger();
+  EXPECT_TRUE(w.runEnded());
+  EXPECT_TRUE(w.statusPanel()->behaviorText().contains("ended"));
+  actionNamed(w, "Start")->trigger();
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().running() && w.shownSnapshot(); }, 5000));
+  w.host().pause();
+  w.host().sync();
+  EXPECT_FALSE(w.runEnded());
+  w.plotsPanel()->flush();
+  auto* chart = w.plotsPanel()->chart(visgrasp::plot::ChartKind::Error);
+  chart->replot();
+  const std::vector<double> t = drawnTimes(chart, kErrorChannel);
+  ASSERT_FALSE(t.empty());
+  EXPECT_NEAR(t.front(), 0.0, 1e-9) << "the new run did not start from the beginning";
+  for (size_t i = 1; i < t.size(); ++i)
+    ASSERT_GT(t[i], t[i - 1]) << "the old run is still plotted, at " << i << " of " << t.size();
+  // Ctrl+R restarts too.
+  QAction* restart = actionNamed(w, "Restart");
+  ASSERT_NE(restart, nullptr);
+  EXPECT_EQ(restart->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_R));
+}
+
+TEST_F(Workflow, TheChartsKeepTheWholeRunSoAnyWindowCanBeShown) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  w.plotsPanel()->setTimeWindow(5);
+  ASSERT_TRUE(ticksShown(w, 300));  // 10 s of run time
+  w.plotsPanel()->flush();
+  auto* chart = w.plotsPanel()->chart(visgrasp::plot::ChartKind::Error);
+  chart->replot();
+  std::vector<double> t = drawnTimes(chart, kErrorChannel);
+  ASSERT_FALSE(t.empty());
+  EXPECT_GT(t.front(), 4.9);  // the 5 s window
+  w.plotsPanel()->setTimeWindow(0);  // the whole run
+  chart->replot();
+  t = drawnTimes(chart, kErrorChannel);
+  ASSERT_FALSE(t.empty());
+  EXPECT_LT(t.front(), 0.1) << "the data before the window were lost";
+  EXPECT_NEAR(t.back(), 299 / 30.0, 1e-6);
+}
+
+TEST_F(Workflow, AFailedSourceShowsThatNothingIsOpen) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_NE(shownTick(w), nullptr);
+  ASSERT_FALSE(w.videoView()->frame().isNull());
+  w.openSource("sim:" + tmp_.filePath("no-such-scenario.yaml"), "sim", true);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.messageLine()->isVisible(); }, 5000));
+  EXPECT_TRUE(QTest::qWaitFor(
+      [&] { return w.statusPanel()->behaviorText().contains("nothing open"); }, 5000));
+  EXPECT_TRUE(w.videoView()->frame().isNull()) << "the old run's last frame is still shown";
+  EXPECT_EQ(w.shownSnapshot(), nullptr);
+  EXPECT_FALSE(w.statusPanel()->rateText().contains("Hz"));
+}
+
+TEST_F(Workflow, AnErrorLineGoesAfterALaterSuccess) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  const QString good = tmp_.filePath("good.yaml");
+  QString error;
+  ASSERT_TRUE(w.saveProfile(good, &error)) << error.toStdString();
+  w.openSource("sim:" + tmp_.filePath("missing.yaml"), "sim", false);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.messageLine()->isVisible(); }, 5000));
+  ASSERT_TRUE(w.loadProfile(good, &error)) << error.toStdString();
+  EXPECT_FALSE(w.messageLine()->isVisible()) << "the old error is still shown";
+}
+
+// ---- input the window refuses ----
+
+TEST_F(Workflow, AProfileIsOrdinaryYamlAndEveryErrorIsListedWithItsLine) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  auto write = [&](const QString& name, const char* text) {
+    QFile f(tmp_.filePath(name));
+    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(text);
+    return f.fileName();
+  };
+  QString error;
+  // No "%YAML:1.0" line: accepted.
+  const QString plain = write("plain.yaml", "# my gains\nfar:\n  k_v: 0.7\nnear:\n  k_w: 0.9\n");
+  ASSERT_TRUE(w.loadProfile(plain, &error)) << error.toStdString();
+  EXPECT_DOUBLE_EQ(w.tuningPanel()->params().get("far.k_v"), 0.7);
+  EXPECT_DOUBLE_EQ(w.tuningPanel()->params().get("near.k_w"), 0.9);
+  // Malformed: file:line: what.
+  const QString broken = write("broken.yaml", "far:\n  k_v: 0.3\n  k_w 0.2\n");
+  ASSERT_FALSE(w.loadProfile(broken, &error));
+  EXPECT_TRUE(error.startsWith(broken + ":3: ")) << error.toStdString();
+  EXPECT_FALSE(error.contains("OpenCV")) << error.toStdString();
+  // Two wrong values: both listed, each with its line.
+  const QString wrong = write("wrong.yaml", "far:\n  k_v: 99\n  k_nonsense: 1\n");
+  ASSERT_FALSE(w.loadProfile(wrong, &error));
+  EXPECT_TRUE(error.contains(wrong + ":2: ")) << error.toStdString();
+  EXPECT_TRUE(error.contains(wrong + ":3: unknown key 'far.k_nonsense'")) << error.toStdString();
+}
+
+TEST_F(Workflow, DefaultsAsksFirstAndTheLogSaysWhatChanged) {
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  const double def = visgrasp::findParam("far.k_v")->def;
+  ASSERT_TRUE(w.tuningPanel()->setValue("far.k_v", 0.8));
+  auto* defaults = w.tuningPanel()->findChild<QPushButton*>("tuning_defaults");
+  ASSERT_NE(defaults, nullptr);
+  defaults->click();
+  auto* ask = shownDialog<QMessageBox>(w);
+  ASSERT_NE(ask, nullptr) << "Defaults reset without asking";
+  EXPECT_DOUBLE_EQ(w.tuningPanel()->params().get("far.k_v"), 0.8) << "reset before the answer";
+  EXPECT_TRUE(ask->informativeText().contains("far.k_v 0.8 → 0.5")) << ask->informativeText().toStdString();
+  ask->button(QMessageBox::Yes)->click();
+  EXPECT_DOUBLE_EQ(w.tuningPanel()->params().get("far.k_v"), def);
+  EXPECT_DOUBLE_EQ(tick(w) ? w.engine()->params().get("far.k_v") : -1, def);
+  EXPECT_TRUE(w.eventLog()->toPlainText().contains("defaults: far.k_v 0.8 → 0.5"))
+      << w.eventLog()->toPlainText().toStdString();
+}
+
+#endif  // VISGRASP_HAVE_APP
