@@ -7,6 +7,8 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLegend>
+#include <QLegendMarker>
+#include <QScatterSeries>
 #include <QMenu>
 #include <QPointer>
 #include <QScrollArea>
@@ -21,14 +23,59 @@ namespace visgrasp::app {
 
 namespace {
 constexpr QSize kExportSize{960, 600};
+
+// A chart's legend as rich text that wraps between entries (Qt's legend cuts names short in a
+// narrow chart): each entry is the series' line or marker in its colour, then its name.
+QString legendHtml(const QChart* chart) {
+  QStringList entries;
+  for (QLegendMarker* m : chart->legend()->markers()) {
+    if (!m->isVisible()) continue;
+    QString symbol = QStringLiteral("━");
+    QColor colour = Qt::black;
+    if (auto* sc = qobject_cast<QScatterSeries*>(m->series())) {
+      colour = sc->borderColor();
+      const bool hollow = sc->brush().style() == Qt::NoBrush;
+      switch (sc->markerShape()) {
+        case QScatterSeries::MarkerShapeRectangle:
+          symbol = hollow ? QStringLiteral("□") : QStringLiteral("■");
+          break;
+        case QScatterSeries::MarkerShapeRotatedRectangle:
+          symbol = hollow ? QStringLiteral("◇") : QStringLiteral("◆");
+          break;
+        case QScatterSeries::MarkerShapeStar:
+          symbol = QStringLiteral("★");
+          break;
+        default:
+          symbol = hollow ? QStringLiteral("○") : QStringLiteral("●");
+          break;
+      }
+    } else if (auto* line = qobject_cast<QXYSeries*>(m->series())) {
+      colour = line->pen().color();
+      const Qt::PenStyle st = line->pen().style();
+      symbol = st == Qt::DashLine ? QStringLiteral("╍╍") : st == Qt::DotLine ? QStringLiteral("┈┈")
+                                                                           : QStringLiteral("━━");
+    }
+    QString name = m->label().toHtmlEscaped();
+    name.replace(' ', QStringLiteral("&nbsp;"));
+    entries << QStringLiteral("<span style=\"color:%1\">%2</span>&nbsp;%3")
+                   .arg(colour.name(), symbol, name);
+  }
+  return entries.join(QStringLiteral("&nbsp;&nbsp; "));
 }
+}  // namespace
 
 PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
-  auto* bar = new QHBoxLayout;
+  // The buttons in one row, or two when the panel is narrow (layoutBar): the bar never makes
+  // the plots wider than their charts need.
+  head_ = new QWidget(this);
+  tail_ = new QWidget(this);
+  auto* bar = new QHBoxLayout(head_);
   bar->setContentsMargins(4, 2, 4, 0);
+  auto* bar2 = new QHBoxLayout(tail_);
+  bar2->setContentsMargins(4, 2, 4, 0);
   pause_ = new QToolButton(this);
   pause_->setText(tr("Pause plots"));
   pause_->setCheckable(true);
@@ -56,12 +103,16 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   bar->addWidget(pause_);
   bar->addWidget(follow);
   bar->addWidget(clear);
-  bar->addSpacing(12);
-  bar->addWidget(new QLabel(tr("Window"), this));
-  bar->addWidget(window_);
   bar->addStretch(1);
-  bar->addWidget(exp);
-  layout->addLayout(bar);
+  bar2->addWidget(new QLabel(tr("Window"), this));
+  bar2->addWidget(window_);
+  bar2->addStretch(1);
+  bar2->addWidget(exp);
+  bar_ = new QGridLayout;
+  bar_->setContentsMargins(0, 0, 0, 0);
+  bar_->setSpacing(0);
+  layout->addLayout(bar_);
+  layoutBar();
 
   // The charts scroll when the panel is shorter than their minimum (a 1024x700 window).
   auto* scroll = new QScrollArea(this);
@@ -95,9 +146,29 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
       t.setPointSizeF(7.5);
       axis->setTitleFont(t);
     }
-    auto* view = new plot::TickChartView(chart, charts);
-    view->setMinimumSize(190, 150);
-    grid->addWidget(view, i / 2, i % 2);
+    auto* cell = new QWidget(charts);
+    auto* cv = new QVBoxLayout(cell);
+    cv->setContentsMargins(0, 0, 0, 0);
+    cv->setSpacing(0);
+    auto* view = new plot::TickChartView(chart, cell);
+    view->setMinimumSize(180, 140);
+    cv->addWidget(view, 1);
+    // The legend below the plot, wrapping: every name whole at any width (the PNG export
+    // draws the chart's own legend, which has room at the figure's size).
+    chart->legend()->hide();
+    auto* legend = new QLabel(cell);
+    legend->setObjectName(QStringLiteral("legend_%1").arg(plot::chartKindName(kind)));
+    legend->setWordWrap(true);
+    legend->setTextFormat(Qt::RichText);
+    legend->setFont(small);
+    legend->setContentsMargins(6, 0, 6, 3);
+    legend->setText(legendHtml(chart));
+    connect(chart, &plot::TickChart::replotted, legend, [chart, legend] {
+      const QString html = legendHtml(chart);
+      if (html != legend->text()) legend->setText(html);
+    });
+    cv->addWidget(legend);
+    grid->addWidget(cell, i / 2, i % 2);
     charts_.push_back(chart);
     menu->addAction(plot::TickChart::defaultTitle(kind) + QStringLiteral("…"), this,
                     [this, chart] { exportOne(chart); });
@@ -121,6 +192,22 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   feed_.setInterval(kFeedMs);
   connect(&feed_, &QTimer::timeout, this,
           &PlotsPanel::flush);  // s: a rolling window keeps each replot's cost bounded
+}
+
+void PlotsPanel::layoutBar() {
+  const bool one_row =
+      width() >= head_->minimumSizeHint().width() + tail_->minimumSizeHint().width();
+  if (bar_->count() == 2 && one_row_ == one_row) return;
+  one_row_ = one_row;
+  bar_->removeWidget(head_);
+  bar_->removeWidget(tail_);
+  bar_->addWidget(head_, 0, 0);
+  bar_->addWidget(tail_, one_row ? 0 : 1, one_row ? 1 : 0);
+}
+
+void PlotsPanel::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  layoutBar();
 }
 
 void PlotsPanel::append(const TickRecord& r) {
@@ -203,8 +290,7 @@ void PlotsPanel::askExportAll() {
           {}, [this](const QString& dir) {
             QString error;
             if (exportAll(dir, &error))
-              emit exported(tr("%n plot(s) written into %1", "", int(charts_.size())).arg(dir),
-                            false);
+              emit exported(tr("%1 plots written into %2").arg(charts_.size()).arg(dir), false);
             else
               emit exported(error, true);
           });

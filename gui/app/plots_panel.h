@@ -8,6 +8,7 @@
 #include "plot/tick_chart.h"
 
 class QDoubleSpinBox;
+class QGridLayout;
 class QToolButton;
 
 namespace visgrasp::app {
@@ -45,14 +46,21 @@ class PlotsPanel : public QWidget {
   // What an export did: "6 plots written into DIR", or the error.
   void exported(const QString& text, bool error);
 
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
  private:
   void exportOne(plot::TickChart* chart);
+  void layoutBar();
 
   std::vector<plot::TickChart*> charts_;
   std::vector<TickRecord> pending_;
   QTimer feed_;
   QToolButton* pause_ = nullptr;
   QDoubleSpinBox* window_ = nullptr;
+  QWidget *head_ = nullptr, *tail_ = nullptr;
+  QGridLayout* bar_ = nullptr;
+  bool one_row_ = true;
 };
 
 }  // namespace visgrasp::app

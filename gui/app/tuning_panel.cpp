@@ -306,7 +306,7 @@ void TuningPanel::askResetAllToDefaults() {
     return;
   }
   auto* box = new QMessageBox(QMessageBox::Question, tr("Defaults"),
-                              tr("Reset %n parameter(s) to the default?", "", int(changes.size())),
+                              tr("Reset %1 parameters to their defaults?").arg(changes.size()),
                               QMessageBox::Yes | QMessageBox::Cancel, this);
   box->setObjectName("defaults_question");
   box->setInformativeText(changes.join('\n'));

@@ -6,6 +6,7 @@
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
 #include <QImage>
+#include <QLegend>
 #include <QPainter>
 #include <memory>
 
@@ -54,6 +55,9 @@ bool saveChartPng(QChart* chart, const QString& path, QSize size, QString* error
     own_scene->addItem(chart);
     scene = own_scene.get();
   }
+  // The window shows its legends below the plots; a figure has its own.
+  const bool legend_shown = chart->legend()->isVisible();
+  chart->legend()->setVisible(true);
   chart->setGeometry(QRectF(QPointF(0, 0), QSizeF(size)));
   settleLayout(chart);
 
@@ -65,6 +69,7 @@ bool saveChartPng(QChart* chart, const QString& path, QSize size, QString* error
     painter.setRenderHint(QPainter::TextAntialiasing);
     scene->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), chart->sceneBoundingRect());
   }
+  chart->legend()->setVisible(legend_shown);
   if (own_scene) {
     own_scene->removeItem(chart);  // the chart stays the caller's
   } else {

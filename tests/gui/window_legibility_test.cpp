@@ -68,14 +68,20 @@ TEST_F(Legibility, EveryLegendEntryIsReadableAt1024Width) {
   for (auto* chart : w.plotsPanel()->charts()) {
     chart->replot();
     QApplication::processEvents();
-    const QFontMetricsF fm(chart->legend()->font());
-    double needed = 0;
+    const char* kind = visgrasp::plot::chartKindName(chart->kind());
+    auto* legend = w.plotsPanel()->findChild<QLabel*>(QStringLiteral("legend_%1").arg(kind));
+    ASSERT_NE(legend, nullptr) << kind;
+    EXPECT_TRUE(legend->isVisible()) << kind;
+    EXPECT_TRUE(legend->wordWrap()) << kind;
+    // Every entry's whole name, and the label tall enough for its wrapped lines.
     for (QLegendMarker* m : chart->legend()->markers()) {
       if (!m->isVisible()) continue;
-      needed += fm.horizontalAdvance(m->label()) + fm.height() + 14;  // swatch and spacing
+      QString name = m->label().toHtmlEscaped();
+      name.replace(' ', "&nbsp;");
+      EXPECT_TRUE(legend->text().contains(name)) << kind << ": " << m->label().toStdString();
     }
-    EXPECT_LE(needed, chart->size().width())
-        << visgrasp::plot::chartKindName(chart->kind()) << ": the legend is cut";
+    EXPECT_LE(legend->heightForWidth(legend->width()), legend->height() + 1) << kind;
+    EXPECT_GE(legend->width(), 150) << kind;
   }
 }
 
@@ -152,12 +158,14 @@ TEST_F(Legibility, AClickOnTheReplayGrooveJumpsThereAndTheLabelAgreesWithTheStat
   auto o = demoOptions();
   o.source = "run:" + run;
   MainWindow w(o);
+  w.resize(1600, 1000);
   w.show();
   ASSERT_TRUE(waitOpened(w));
   visgrasp::app::ReplayBar* bar = w.replayBar();
   ASSERT_TRUE(QTest::qWaitFor([&] { return bar->currentFrame() == 0; }, 5000));
   QSlider* s = bar->slider();
   QTest::mouseClick(s, Qt::LeftButton, {}, QPoint(int(s->width() * 0.8), s->height() / 2));
+
   ASSERT_TRUE(QTest::qWaitFor([&] { return bar->currentFrame() > 50 && !bar->seeking(); }, 10000))
       << "the click moved to frame " << bar->currentFrame();
   EXPECT_NEAR(bar->currentFrame(), 79, 6);
@@ -179,7 +187,7 @@ TEST_F(Legibility, ExportAllCreatesTheFolderAndConfirms) {
   w.show();
   ASSERT_TRUE(waitOpened(w));
   ASSERT_TRUE(ticksShown(w, 10));
-  const QString dir = tmp_.filePath("new/plots");
+  const QString dir = tmp_.filePath("new-plots");
   QString text;
   bool error = true;
   QObject::connect(w.plotsPanel(), &visgrasp::app::PlotsPanel::exported,
@@ -187,11 +195,12 @@ TEST_F(Legibility, ExportAllCreatesTheFolderAndConfirms) {
   w.plotsPanel()->askExportAll();
   auto* d = shownDialog<QFileDialog>(w);
   ASSERT_NE(d, nullptr);
-  d->selectFile(dir);
+  d->setDirectory(tmp_.path());
+  d->selectFile("new-plots");  // typed: a folder that does not exist yet
   QMetaObject::invokeMethod(d, "accept");
   ASSERT_TRUE(QTest::qWaitFor([&] { return !text.isEmpty(); }, 5000));
   EXPECT_FALSE(error) << text.toStdString();
-  EXPECT_TRUE(QFileInfo(dir + "/error.png").isFile());
+  EXPECT_TRUE(QFileInfo(dir + "/error.png").isFile()) << text.toStdString();
   EXPECT_TRUE(text.contains(dir)) << text.toStdString();
   EXPECT_TRUE(w.messageLine()->isVisible());
 }

@@ -214,6 +214,7 @@ TEST_F(Workflow, SpaceTogglesPauseAndResumeAndPausedIsVisible) {
   w.activateWindow();
   ASSERT_TRUE(waitOpened(w));
   ASSERT_TRUE(QTest::qWaitFor([&] { return w.shownSnapshot() && w.host().running(); }, 5000));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.statusPanel()->tickRate() > 10; }, 5000));
   QAction* pause = actionNamed(w, "Pause");
   ASSERT_NE(pause, nullptr);
   pause->trigger();  // Space's action
@@ -223,6 +224,7 @@ TEST_F(Workflow, SpaceTogglesPauseAndResumeAndPausedIsVisible) {
   EXPECT_EQ(pause->text(), "Resume");
   EXPECT_TRUE(w.statusPanel()->behaviorText().contains("paused"));
   // The rates fall to zero rather than freezing at their last value.
+  EXPECT_GT(w.statusPanel()->tickRate(), 0.0);
   EXPECT_TRUE(QTest::qWaitFor([&] { return w.statusPanel()->tickRate() == 0.0; }, 5000))
       << w.statusPanel()->tickRate();
   EXPECT_TRUE(QTest::qWaitFor([&] { return w.statusPanel()->rateText().contains("0.0 Hz"); }, 2000))
