@@ -19,10 +19,6 @@
       <source>%1: write failed (%2)</source>
       <translation>%1：寫入失敗（%2）</translation>
     </message>
-    <message>
-      <source>%1: not a valid YAML file (%2)</source>
-      <translation>%1：不是有效的 YAML 檔（%2）</translation>
-    </message>
   </context>
   <context>
     <name>visgrasp::Engine</name>
@@ -468,10 +464,6 @@
       <translation>開始</translation>
     </message>
     <message>
-      <source>Start the run (opens the source and the robot)</source>
-      <translation>開始執行（開啟來源與機器人）</translation>
-    </message>
-    <message>
       <source>Pause</source>
       <translation>暫停</translation>
     </message>
@@ -484,20 +476,8 @@
       <translation>停止</translation>
     </message>
     <message>
-      <source>Stop the run and close the recording</source>
-      <translation>停止執行並關閉記錄</translation>
-    </message>
-    <message>
       <source>● Record</source>
       <translation>● 記錄</translation>
-    </message>
-    <message>
-      <source>Record the run into a folder (frames, telemetry, events)</source>
-      <translation>將執行記錄到資料夾（影像、遙測、事件）</translation>
-    </message>
-    <message>
-      <source>Record into folder</source>
-      <translation>記錄至資料夾</translation>
     </message>
     <message>
       <source>Next frame</source>
@@ -530,10 +510,6 @@
     <message>
       <source>Export all plots…</source>
       <translation>匯出所有圖表…</translation>
-    </message>
-    <message>
-      <source>Export plots</source>
-      <translation>匯出圖表</translation>
     </message>
     <message>
       <source>Camera calibration…</source>
@@ -614,22 +590,6 @@
     <message>
       <source>Keyboard shortcuts</source>
       <translation>鍵盤快速鍵</translation>
-    </message>
-    <message>
-      <source>Esc	emergency stop (anywhere in the application)
-Ctrl+Shift+E	release the emergency stop
-Space	pause / resume (replay: play / pause)
-Ctrl+R	start
-Left / Right	previous / next frame of a replay
-Ctrl+O	source and robot
-Ctrl+S	save the tuning profile</source>
-      <translation>Esc	緊急停止（在應用程式任何地方）
-Ctrl+Shift+E	解除緊急停止
-空白鍵	暫停／繼續（重播：播放／暫停）
-Ctrl+R	開始
-左／右	重播的上一張／下一張影像
-Ctrl+O	來源與機器人
-Ctrl+S	儲存調校設定檔</translation>
     </message>
     <message>
       <source>About visgrasp</source>
@@ -767,6 +727,106 @@ Ctrl+S	儲存調校設定檔</translation>
       <source>Run failed: %1 (%2)</source>
       <translation>執行失敗：%1（%2）</translation>
     </message>
+    <message>
+      <source>recording closed</source>
+      <translation>錄製已關閉</translation>
+    </message>
+    <message>
+      <source>tuning</source>
+      <translation>調校</translation>
+    </message>
+    <message>
+      <source>Start the run (opens the source and the robot); after Stop, from the beginning</source>
+      <translation>開始執行（開啟來源與機器人）；停止後從頭開始</translation>
+    </message>
+    <message>
+      <source>Restart</source>
+      <translation>重新開始</translation>
+    </message>
+    <message>
+      <source>Run the source again from its beginning (Ctrl+R)</source>
+      <translation>從頭重新執行來源（Ctrl+R）</translation>
+    </message>
+    <message>
+      <source>End the run and close the recording; Start runs it again</source>
+      <translation>結束執行並關閉錄製；按「開始」可再次執行</translation>
+    </message>
+    <message>
+      <source>Record the run (frames, telemetry, events) into a new folder in the recording folder, from the next tick; before Start: from the run's first tick</source>
+      <translation>將執行過程（影像、遙測、事件）錄製到錄製資料夾中的新資料夾，從下一個週期開始；在開始前按下：從第一個週期開始</translation>
+    </message>
+    <message>
+      <source>Recording folder…</source>
+      <translation>錄製資料夾…</translation>
+    </message>
+    <message>
+      <source>Where new recordings go (the run goes on meanwhile)</source>
+      <translation>新錄製存放的位置（執行不受影響）</translation>
+    </message>
+    <message>
+      <source>Recording folder</source>
+      <translation>錄製資料夾</translation>
+    </message>
+    <message>
+      <source>export</source>
+      <translation>匯出</translation>
+    </message>
+    <message>
+      <source>Esc	emergency stop (anywhere in the application)
+Ctrl+Shift+E	release the emergency stop
+Space	pause / resume (replay: play / pause)
+Ctrl+R	restart the run from the beginning
+Left / Right	previous / next frame of a replay
+Ctrl+O	source and robot
+Ctrl+S	save the tuning profile</source>
+      <translation>Esc	緊急停止（在應用程式任何地方）
+Ctrl+Shift+E	解除緊急停止
+空白鍵	暫停／繼續（重播：播放／暫停）
+Ctrl+R	從頭重新執行
+左／右	重播的上一張／下一張影像
+Ctrl+O	來源與機器人
+Ctrl+S	儲存調校設定檔</translation>
+    </message>
+    <message>
+      <source>new recordings go into %1</source>
+      <translation>新錄製存放於 %1</translation>
+    </message>
+    <message>
+      <source>armed: the next run records into %1</source>
+      <translation>已預備：下一次執行將錄製到 %1</translation>
+    </message>
+    <message>
+      <source>nothing open</source>
+      <translation>未開啟任何來源</translation>
+    </message>
+    <message>
+      <source>This source brings its own desired features. The run uses yours; use the source's instead?</source>
+      <translation>此來源帶有自己的期望特徵。目前執行使用您的期望特徵；要改用來源的嗎？</translation>
+    </message>
+    <message>
+      <source>Keep mine</source>
+      <translation>保留我的</translation>
+    </message>
+    <message>
+      <source>Use the source's</source>
+      <translation>使用來源的</translation>
+    </message>
+    <message>
+      <source>the source's desired features are used</source>
+      <translation>已改用來源的期望特徵</translation>
+    </message>
+    <message>
+      <source>ended</source>
+      <translation>已結束</translation>
+    </message>
+    <message>
+      <source>paused</source>
+      <translation>已暫停</translation>
+    </message>
+    <message>
+      <source>Runs</source>
+      <translation>執行紀錄</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::app::PlotsPanel</name>
@@ -826,6 +886,14 @@ Ctrl+S	儲存調校設定檔</translation>
       <source>PNG images (*.png)</source>
       <translation>PNG 影像（*.png）</translation>
     </message>
+    <message>
+      <source>%1 plots written into %2</source>
+      <translation>已將 %1 張圖寫入 %2</translation>
+    </message>
+    <message>
+      <source>cannot create the folder %1</source>
+      <translation>無法建立資料夾 %1</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::app::ReplayBar</name>
@@ -860,6 +928,77 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>frame %1 / %2   %3 s / %4 s</source>
       <translation>第 %1 / %2 張   %3 秒 / %4 秒</translation>
+    </message>
+  </context>
+  <context>
+    <name>visgrasp::app::RunList</name>
+    <message>
+      <source>Run</source>
+      <translation>執行</translation>
+    </message>
+    <message>
+      <source>Source</source>
+      <translation>來源</translation>
+    </message>
+    <message>
+      <source>Gains changed</source>
+      <translation>變更的增益</translation>
+    </message>
+    <message>
+      <source>Outcome</source>
+      <translation>結果</translation>
+    </message>
+    <message>
+      <source>Time to grasp (s)</source>
+      <translation>夾取所需時間（秒）</translation>
+    </message>
+    <message>
+      <source>Tilt overshoot (°)</source>
+      <translation>俯仰角超越量（°）</translation>
+    </message>
+    <message>
+      <source>Final error (px)</source>
+      <translation>最終誤差（px）</translation>
+    </message>
+    <message>
+      <source>Frames without target</source>
+      <translation>未偵測到目標的影像數</translation>
+    </message>
+    <message>
+      <source>Re-run on this recording with the current gains</source>
+      <translation>以目前增益在此錄製上重新執行</translation>
+    </message>
+    <message>
+      <source>Export CSV…</source>
+      <translation>匯出 CSV…</translation>
+    </message>
+    <message>
+      <source>Export the run list</source>
+      <translation>匯出執行紀錄</translation>
+    </message>
+    <message>
+      <source>CSV files (*.csv)</source>
+      <translation>CSV 檔案 (*.csv)</translation>
+    </message>
+    <message>
+      <source>run list written to %1</source>
+      <translation>執行紀錄已寫入 %1</translation>
+    </message>
+    <message>
+      <source>(first)</source>
+      <translation>（第一次）</translation>
+    </message>
+    <message>
+      <source>none</source>
+      <translation>無</translation>
+    </message>
+    <message>
+      <source>ended</source>
+      <translation>已結束</translation>
+    </message>
+    <message>
+      <source>cannot write %1 (%2)</source>
+      <translation>無法寫入 %1（%2）</translation>
     </message>
   </context>
   <context>
@@ -1162,6 +1301,14 @@ Ctrl+S	儲存調校設定檔</translation>
       <source>How the run ended</source>
       <translation>執行的結束方式</translation>
     </message>
+    <message>
+      <source>&lt;b style="color:#b06000"&gt;◎ REC armed&lt;/b&gt;</source>
+      <translation>&lt;b style="color:#b06000"&gt;◎ 錄製已預備&lt;/b&gt;</translation>
+    </message>
+    <message>
+      <source>The next run records into %1 from its first tick</source>
+      <translation>下一次執行將從第一個週期起錄製到 %1</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::app::TuningPanel</name>
@@ -1186,10 +1333,6 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>預設值</translation>
     </message>
     <message>
-      <source>Reset every parameter to its default value</source>
-      <translation>將所有參數重設為預設值</translation>
-    </message>
-    <message>
       <source>Undo to start</source>
       <translation>還原至開始</translation>
     </message>
@@ -1200,6 +1343,30 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>Reset to the default (%1)</source>
       <translation>重設為預設值（%1）</translation>
+    </message>
+    <message>
+      <source>Reset every parameter to its default value (asks first)</source>
+      <translation>將每個參數重設為預設值（會先詢問）</translation>
+    </message>
+    <message>
+      <source>%1: %2</source>
+      <translation>%1：%2</translation>
+    </message>
+    <message>
+      <source>Every parameter is at its default already.</source>
+      <translation>所有參數皆已是預設值。</translation>
+    </message>
+    <message>
+      <source>Reset %1 parameters to their defaults?</source>
+      <translation>要將 %1 個參數重設為預設值嗎？</translation>
+    </message>
+    <message>
+      <source>defaults</source>
+      <translation>預設值</translation>
+    </message>
+    <message>
+      <source>undo to start</source>
+      <translation>復原至開始時</translation>
     </message>
   </context>
   <context>
@@ -1447,60 +1614,12 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>v（px，向下）</translation>
     </message>
     <message>
-      <source>far top-left</source>
-      <translation>遠距左上</translation>
-    </message>
-    <message>
-      <source>far bottom-right</source>
-      <translation>遠距右下</translation>
-    </message>
-    <message>
-      <source>near top-left</source>
-      <translation>近距左上</translation>
-    </message>
-    <message>
-      <source>near bottom-right</source>
-      <translation>近距右下</translation>
-    </message>
-    <message>
-      <source>desired far</source>
-      <translation>期望遠距</translation>
-    </message>
-    <message>
-      <source>desired near</source>
-      <translation>期望近距</translation>
-    </message>
-    <message>
       <source>start</source>
       <translation>起點</translation>
     </message>
     <message>
       <source>time (s)</source>
       <translation>時間（秒）</translation>
-    </message>
-    <message>
-      <source>linear velocity (m/s)</source>
-      <translation>線速度（m/s）</translation>
-    </message>
-    <message>
-      <source>angular velocity (rad/s)</source>
-      <translation>角速度（rad/s）</translation>
-    </message>
-    <message>
-      <source>v_B (m/s, left axis)</source>
-      <translation>v_B（m/s，左軸）</translation>
-    </message>
-    <message>
-      <source>w_B (rad/s)</source>
-      <translation>w_B（rad/s）</translation>
-    </message>
-    <message>
-      <source>dθ1 (rad/s)</source>
-      <translation>dθ1（rad/s）</translation>
-    </message>
-    <message>
-      <source>dθ2 (rad/s)</source>
-      <translation>dθ2（rad/s）</translation>
     </message>
     <message>
       <source>x, lateral (m)</source>
@@ -1523,56 +1642,104 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>角度（°）</translation>
     </message>
     <message>
-      <source>θ1 shoulder</source>
-      <translation>θ1 肩關節</translation>
-    </message>
-    <message>
-      <source>θ2 elbow</source>
-      <translation>θ2 肘關節</translation>
-    </message>
-    <message>
-      <source>camera tilt θ1+θ2</source>
-      <translation>攝影機俯仰角 θ1+θ2</translation>
-    </message>
-    <message>
-      <source>desired tilt</source>
-      <translation>期望俯仰角</translation>
-    </message>
-    <message>
-      <source>base heading</source>
-      <translation>底盤航向</translation>
-    </message>
-    <message>
-      <source>depth z (m)</source>
-      <translation>深度 z（m）</translation>
-    </message>
-    <message>
-      <source>estimated z1 (top-left)</source>
-      <translation>估測 z1（左上）</translation>
-    </message>
-    <message>
-      <source>estimated z2 (bottom-right)</source>
-      <translation>估測 z2（右下）</translation>
-    </message>
-    <message>
-      <source>true z1</source>
-      <translation>真實 z1</translation>
-    </message>
-    <message>
-      <source>true z2</source>
-      <translation>真實 z2</translation>
-    </message>
-    <message>
-      <source>‖f_d − f‖₁ (px)</source>
-      <translation>‖f_d − f‖₁（px）</translation>
-    </message>
-    <message>
       <source>error (px, log scale)</source>
       <translation>誤差（px，對數刻度）</translation>
     </message>
     <message>
       <source>error (px)</source>
       <translation>誤差（px）</translation>
+    </message>
+    <message>
+      <source>far TL</source>
+      <translation>遠 左上</translation>
+    </message>
+    <message>
+      <source>far BR</source>
+      <translation>遠 右下</translation>
+    </message>
+    <message>
+      <source>near TL</source>
+      <translation>近 左上</translation>
+    </message>
+    <message>
+      <source>near BR</source>
+      <translation>近 右下</translation>
+    </message>
+    <message>
+      <source>goal far</source>
+      <translation>目標 遠</translation>
+    </message>
+    <message>
+      <source>goal near</source>
+      <translation>目標 近</translation>
+    </message>
+    <message>
+      <source>v_B (m/s)</source>
+      <translation>v_B (m/s)</translation>
+    </message>
+    <message>
+      <source>v_B</source>
+      <translation>v_B</translation>
+    </message>
+    <message>
+      <source>ω_B</source>
+      <translation>ω_B</translation>
+    </message>
+    <message>
+      <source>θ1</source>
+      <translation>θ1</translation>
+    </message>
+    <message>
+      <source>θ2</source>
+      <translation>θ2</translation>
+    </message>
+    <message>
+      <source>tilt</source>
+      <translation>傾角</translation>
+    </message>
+    <message>
+      <source>tilt goal</source>
+      <translation>目標傾角</translation>
+    </message>
+    <message>
+      <source>heading</source>
+      <translation>航向</translation>
+    </message>
+    <message>
+      <source>depth (m)</source>
+      <translation>深度 (m)</translation>
+    </message>
+    <message>
+      <source>z1 est.</source>
+      <translation>z1 估計</translation>
+    </message>
+    <message>
+      <source>z2 est.</source>
+      <translation>z2 估計</translation>
+    </message>
+    <message>
+      <source>z1 true</source>
+      <translation>z1 真值</translation>
+    </message>
+    <message>
+      <source>z2 true</source>
+      <translation>z2 真值</translation>
+    </message>
+    <message>
+      <source>‖f_d − f‖₁</source>
+      <translation>‖f_d − f‖₁</translation>
+    </message>
+    <message>
+      <source>ω_B, dθ1, dθ2 (rad/s)</source>
+      <translation>ω_B, dθ1, dθ2 (rad/s)</translation>
+    </message>
+    <message>
+      <source>dθ1</source>
+      <translation>dθ1</translation>
+    </message>
+    <message>
+      <source>dθ2</source>
+      <translation>dθ2</translation>
     </message>
   </context>
   <context>

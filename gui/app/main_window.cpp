@@ -168,6 +168,7 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   connect(&host_, &EngineHost::opened, this, &MainWindow::onOpened);
   connect(&host_, &EngineHost::recordingChanged, this, [this](bool on, const QString& dir) {
     showRecording();
+    if (on && current_run_) current_run_->recording = dir;
     log(tr("record"), on ? tr("recording into %1").arg(dir) : tr("recording closed"));
   });
   connect(&host_, &EngineHost::runningChanged, this, &MainWindow::updateActions);
@@ -195,6 +196,11 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   });
   connect(desired_, &DesiredPanel::message, this, &MainWindow::showMessage);
   connect(serial_, &SerialPanel::linkStateChanged, this, &MainWindow::showLink);
+  connect(runs_, &RunList::message, this, &MainWindow::showMessage);
+  connect(runs_, &RunList::rerunRequested, this, [this](const QString& dir) {
+    play_when_open_ = true;  // the recorded frames again, with the gains as they are now
+    openSource(QStringLiteral("run:") + dir, QStringLiteral("none"), false);
+  });
   connect(banner_start_, &QPushButton::clicked, this, &MainWindow::startRun);
 
   // Within the screen's available area (a restored geometry too: restoreGeometry clamps it).
@@ -262,7 +268,11 @@ void MainWindow::buildDocks() {
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(5000);
   auto* log_dock = makeDock(tr("Events"), "dock_events", log_, Qt::BottomDockWidgetArea);
+  runs_ = new RunList(this);
+  auto* runs_dock = makeDock(tr("Runs"), "dock_runs", runs_, Qt::BottomDockWidgetArea);
+  runs_dock->setMinimumHeight(90);
   tabifyDockWidget(log_dock, serial_dock);
+  tabifyDockWidget(log_dock, runs_dock);
   log_dock->raise();
   // Dock sizes apply once the window has its size.
   // Sensible minimum sizes: the tuning rows readable, the bottom docks a few lines tall.
@@ -275,7 +285,9 @@ void MainWindow::buildDocks() {
     const int left = width() < 1300 ? 270 : 360;
     resizeDocks({tuning_dock}, {left}, Qt::Horizontal);
     resizeDocks({log_dock}, {height() < 800 ? 120 : 150}, Qt::Vertical);
-    resizeDocks({tuning_dock, desired_dock}, {height() - 420, 330}, Qt::Vertical);
+    const int desired_height = std::min(330, height() * 2 / 5);
+    resizeDocks({tuning_dock, desired_dock}, {height() - 90 - desired_height, desired_height},
+                Qt::Vertical);
     if (auto* sp = findChild<QSplitter*>("central_splitter")) {
       const int w = sp->width();
       sp->setSizes({w / 2, w - w / 2});
@@ -548,6 +560,7 @@ void MainWindow::openSource(const QString& source, const QString& requested_robo
   // offered once it is open).
   const DesiredFeatures mine = desired_->desired();
   if (mine.hasFar() || mine.hasNear()) engine()->setDesired(mine);
+  finishRun();
   latest_.reset();
   last_tick_ = -1;
   ended_ = false;
@@ -583,6 +596,11 @@ void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) 
     return;
   }
   clearError();  // an earlier failure is over
+  current_run_ = RunSummary{};
+  current_run_->source = source;
+  current_run_->params = engine()->params();
+  if (isRun(source)) current_run_->recording = source.mid(4);
+  if (host_.recording()) current_run_->recording = host_.recordingDir();
   const DesiredFeatures own = engine()->sourceDesired();
   const DesiredFeatures mine = desired_->desired();
   if (!mine.hasFar() && !mine.hasNear())
@@ -600,6 +618,7 @@ void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) 
     st.setValue("robot/uri", robot);
   }
   if (isRun(source)) host_.tickOnce();  // show the first frame of a replay
+  if (std::exchange(play_when_open_, false)) replay_->play();
   updateActions();
 }
 
@@ -613,6 +632,7 @@ void MainWindow::onSnapshotReady() {
   if (fresh) {
     status_->addSample(*s);
     plots_->append(s->record);
+    if (current_run_) current_run_->add(s->record);
     if (replay_->loaded()) replay_->frameShown(s->record.frame, s->record.time);
   }
   desired_->setSnapshot(s);
@@ -755,6 +775,7 @@ void MainWindow::stopRun() {
   replay_->pause();
   host_.stopRun();
   ended_ = true;
+  finishRun();
   updateActions();
 }
 
@@ -797,6 +818,11 @@ void MainWindow::showRecording() {
     status_->setRecording(StatusPanel::Recording::Armed, armed_record_dir_);
   else
     status_->setRecording(StatusPanel::Recording::Off, {});
+}
+
+void MainWindow::finishRun() {
+  if (current_run_ && current_run_->ticks > 0) runs_->add(*current_run_);
+  current_run_.reset();
 }
 
 void MainWindow::showNothingOpen() {
@@ -885,6 +911,11 @@ void MainWindow::showOutcome(const QString& outcome) {
   showMessage(text, failed);
   status_->setOutcome(text, failed);
   ended_ = true;
+  if (current_run_) {
+    current_run_->outcome = outcome;
+    if (outcome == QLatin1String("grasped")) current_run_->grasp_time = current_run_->last_time;
+    finishRun();
+  }
   updateActions();
 }
 

@@ -6,6 +6,7 @@
 #include <QTimer>
 
 #include "app/engine_host.h"
+#include "app/run_list.h"
 #include "runtime/engine.h"
 
 class QAction;
@@ -62,6 +63,7 @@ class MainWindow : public QMainWindow {
   PlotsPanel* plotsPanel() const { return plots_; }
   ReplayBar* replayBar() const { return replay_; }
   StatusPanel* statusPanel() const { return status_; }
+  RunList* runList() const { return runs_; }
   QPushButton* estopButton() const { return estop_button_; }
   QToolBar* estopBar() const { return estop_bar_; }
   QAction* estopAction() const { return estop_action_; }
@@ -124,6 +126,7 @@ class MainWindow : public QMainWindow {
   void updateActions();
   void showRecording();  // the Record button and the status bar, from the host's state
   void showNothingOpen();
+  void finishRun();  // the run so far goes into the run list
   void offerSourceDesired(const DesiredFeatures& own);
   void restoreSettings();
   void saveSettings() const;
@@ -135,6 +138,8 @@ class MainWindow : public QMainWindow {
   long last_tick_ = -1;
   bool ended_ = false;
   QString armed_record_dir_;
+  std::optional<RunSummary> current_run_;
+  bool play_when_open_ = false;
   QString record_parent_;
   bool target_set_ = false;
   bool restored_state_ = false;
@@ -149,6 +154,7 @@ class MainWindow : public QMainWindow {
   TuningPanel* tuning_ = nullptr;
   DesiredPanel* desired_ = nullptr;
   SerialPanel* serial_ = nullptr;
+  RunList* runs_ = nullptr;
   StatusPanel* status_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QLabel* message_ = nullptr;

@@ -29,7 +29,8 @@ constexpr QSize kExportSize{960, 600};
 QString legendHtml(const QChart* chart) {
   QStringList entries;
   for (QLegendMarker* m : chart->legend()->markers()) {
-    if (!m->isVisible()) continue;
+    // (A marker's own visibility follows the hidden legend: the series' is what counts.)
+    if (!m->series()->isVisible()) continue;
     QString symbol = QStringLiteral("━");
     QColor colour = Qt::black;
     if (auto* sc = qobject_cast<QScatterSeries*>(m->series())) {
@@ -57,8 +58,9 @@ QString legendHtml(const QChart* chart) {
     }
     QString name = m->label().toHtmlEscaped();
     name.replace(' ', QStringLiteral("&nbsp;"));
-    entries << QStringLiteral("<span style=\"color:%1\">%2</span>&nbsp;%3")
-                   .arg(colour.name(), symbol, name);
+    const QString entry = QStringLiteral("<span style=\"color:%1\">%2</span>&nbsp;%3")
+                              .arg(colour.name(), symbol, name);
+    if (!entries.contains(entry)) entries << entry;  // a path's segments of one behaviour
   }
   return entries.join(QStringLiteral("&nbsp;&nbsp; "));
 }

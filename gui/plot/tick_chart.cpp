@@ -294,9 +294,9 @@ void TickChart::build() {
     case ChartKind::Velocities: {
       x_axis_ = valueAxis(Qt::AlignBottom, tr("time (s)"));
       y_axis_ = valueAxis(Qt::AlignLeft, tr("v_B (m/s)"));
-      y_axis_right_ = valueAxis(Qt::AlignRight, tr("ω_B, θ̇1, θ̇2 (rad/s)"));
+      y_axis_right_ = valueAxis(Qt::AlignRight, tr("ω_B, dθ1, dθ2 (rad/s)"));
       addChannel(tr("v_B"), Qt::black, timeValue([](auto& r) { return r.u[0]; }));
-      const QString names[] = {tr("ω_B"), tr("θ̇1"), tr("θ̇2")};
+      const QString names[] = {tr("ω_B"), tr("dθ1"), tr("dθ2")};
       const QColor colors[] = {kBlue, kRed, kGreen};
       for (int i = 1; i < 4; ++i) {
         Channel& c =

@@ -74,8 +74,8 @@ TEST_F(Legibility, EveryLegendEntryIsReadableAt1024Width) {
     EXPECT_TRUE(legend->isVisible()) << kind;
     EXPECT_TRUE(legend->wordWrap()) << kind;
     // Every entry's whole name, and the label tall enough for its wrapped lines.
+    ASSERT_FALSE(chart->legend()->markers().isEmpty()) << kind;
     for (QLegendMarker* m : chart->legend()->markers()) {
-      if (!m->isVisible()) continue;
       QString name = m->label().toHtmlEscaped();
       name.replace(' ', "&nbsp;");
       EXPECT_TRUE(legend->text().contains(name)) << kind << ": " << m->label().toStdString();

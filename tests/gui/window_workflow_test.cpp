@@ -365,3 +365,57 @@ TEST_F(Workflow, DefaultsAsksFirstAndTheLogSaysWhatChanged) {
 }
 
 #endif  // VISGRASP_HAVE_APP
+
+#ifdef VISGRASP_HAVE_APP
+#include <QTableWidget>
+
+#include "app/run_list.h"
+
+// ---- comparing runs ----
+
+TEST_F(Workflow, TheRunListComparesRunsAndReRunsARecordingWithTheCurrentGains) {
+  WindowOptions o = demoOptions(true);
+  MainWindow w(o);
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  w.setRecordingParent(tmp_.path());
+  auto* runs = w.runList();
+  // The demo, to its grasp (fast pace); then a gain changed and the run again.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return runs->runs().size() == 1; }, 60000));
+  EXPECT_EQ(runs->runs()[0].outcome, "grasped");
+  EXPECT_GT(runs->runs()[0].grasp_time, 1.0);
+  EXPECT_TRUE(std::isfinite(runs->runs()[0].final_error));
+  ASSERT_TRUE(w.tuningPanel()->setValue("far.k_v", 0.9));
+  actionNamed(w, "● Record")->trigger();  // armed: the run ended
+  actionNamed(w, "Restart")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return runs->runs().size() == 2; }, 60000));
+  const auto& second = runs->runs()[1];
+  EXPECT_TRUE(second.gains.contains("far.k_v 0.5 → 0.9")) << second.gains.toStdString();
+  EXPECT_EQ(runs->table()->rowCount(), 2);
+  EXPECT_FALSE(second.recording.isEmpty());
+  EXPECT_NE(second.grasp_time, runs->runs()[0].grasp_time) << "the gain changed nothing";
+  QString error;
+  const QString csv = tmp_.filePath("runs.csv");
+  ASSERT_TRUE(runs->exportCsv(csv, &error)) << error.toStdString();
+  QFile f(csv);
+  ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+  const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+  ASSERT_EQ(lines.size(), 3);
+  EXPECT_TRUE(lines[0].startsWith("run,source,recording,gains_changed,outcome,time_to_grasp_s"));
+  EXPECT_TRUE(lines[2].contains("grasped"));
+  // Re-run the second run's recording with the gains as they are now.
+  actionNamed(w, "Stop")->trigger();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.host().recording(); }, 5000));
+  runs->table()->selectRow(1);
+  QPushButton* rerun = nullptr;
+  for (auto* b : runs->findChildren<QPushButton*>())
+    if (b->text().startsWith("Re-run")) rerun = b;
+  ASSERT_NE(rerun, nullptr);
+  ASSERT_TRUE(rerun->isEnabled());
+  rerun->click();
+  ASSERT_TRUE(waitOpened(w));
+  EXPECT_EQ(w.host().source(), "run:" + second.recording);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return w.replayBar()->currentFrame() > 5; }, 10000));
+  EXPECT_DOUBLE_EQ(w.engine()->params().get("far.k_v"), 0.9);
+}
+#endif  // VISGRASP_HAVE_APP
