@@ -214,7 +214,8 @@ void TuningPanel::addRow(QGridLayout* grid, int r, const ParamDef& d) {
     }
   }
   auto* unit = new QLabel(displayUnit(d));
-  unit->setMinimumWidth(34);
+  // Never clipped: as wide as its text (at least the column's usual width).
+  unit->setMinimumWidth(std::max(34, unit->fontMetrics().horizontalAdvance(unit->text()) + 4));
   grid->addWidget(unit, r, 2);
   row.reset = new QToolButton;
   row.reset->setText(QStringLiteral("↺"));

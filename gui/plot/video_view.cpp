@@ -277,8 +277,9 @@ void VideoView::drawErrorVectors(QPainter& p, const Eigen::Vector4d& f,
   }
 }
 
-void VideoView::drawTextBox(QPainter& p, const QStringList& lines, Qt::Alignment corner) const {
-  if (lines.isEmpty()) return;
+QRect VideoView::drawTextBox(QPainter& p, const QStringList& lines, Qt::Alignment corner,
+                             const QRect& avoid) const {
+  if (lines.isEmpty()) return {};
   const QFontMetrics fm(p.font());
   int w = 0;
   for (const QString& l : lines) w = std::max(w, fm.horizontalAdvance(l));
@@ -288,12 +289,14 @@ void VideoView::drawTextBox(QPainter& p, const QStringList& lines, Qt::Alignment
   box.moveLeft(corner & Qt::AlignRight ? area.right() - box.width() : area.left());
   if (corner & Qt::AlignHCenter) box.moveLeft(area.center().x() - box.width() / 2);
   box.moveTop(corner & Qt::AlignBottom ? area.bottom() - box.height() : area.top());
+  if (box.intersects(avoid)) box.moveTop(avoid.bottom() + 6);  // below the box it would cover
   p.setPen(Qt::NoPen);
   p.setBrush(QColor(0, 0, 0, 170));
   p.drawRoundedRect(box, 4, 4);
   p.setPen(Qt::white);
   for (int i = 0; i < lines.size(); ++i)
     p.drawText(box.left() + pad, box.top() + pad + fm.ascent() + i * fm.height(), lines[i]);
+  return box;
 }
 
 void VideoView::paintEvent(QPaintEvent*) {
@@ -349,6 +352,7 @@ void VideoView::paintEvent(QPaintEvent*) {
   }
   p.setClipping(false);
 
+  QRect info;
   if (layers_ & InfoText) {
     QStringList lines;
     if (overlay_.detected_id >= 0) lines << tr("target ID %1").arg(overlay_.detected_id);
@@ -356,7 +360,7 @@ void VideoView::paintEvent(QPaintEvent*) {
       lines << tr("depth %1 m (estimated)").arg(overlay_.depth, 0, 'f', 3);
     if (!overlay_.behavior.isEmpty()) lines << tr("behaviour: %1").arg(overlay_.behavior);
     if (!overlay_.status.isEmpty()) lines << tr("status: %1").arg(overlay_.status);
-    drawTextBox(p, lines, Qt::AlignTop | Qt::AlignLeft);
+    info = drawTextBox(p, lines, Qt::AlignTop | Qt::AlignLeft);
   }
   if ((layers_ & CursorReadout) && hover_) {
     const QPoint px(std::clamp(int(std::lround(hover_->x())), 0, frame_.width() - 1),
@@ -375,7 +379,7 @@ void VideoView::paintEvent(QPaintEvent*) {
                                : tr("Click the top-left corner of the %1 target, or drag a "
                                     "rectangle (Esc cancels)")
                                      .arg(set)},
-                Qt::AlignTop | Qt::AlignRight);
+                Qt::AlignTop | Qt::AlignRight, info);
   }
 }
 

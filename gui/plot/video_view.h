@@ -112,7 +112,9 @@ class VideoView : public QWidget {
   void drawFeatures(QPainter& p, const Eigen::Vector4d& f, const QColor& tl, const QColor& br,
                     bool square) const;
   void drawErrorVectors(QPainter& p, const Eigen::Vector4d& f, const Eigen::Vector4d& d) const;
-  void drawTextBox(QPainter& p, const QStringList& lines, Qt::Alignment corner) const;
+  // Draws a text box in a corner, moved below `avoid` if it would cover it; returns where.
+  QRect drawTextBox(QPainter& p, const QStringList& lines, Qt::Alignment corner,
+                    const QRect& avoid = {}) const;
 
   QImage frame_;
   VideoOverlay overlay_;

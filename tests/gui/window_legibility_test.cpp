@@ -17,6 +17,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTranslator>
@@ -26,6 +27,7 @@
 #include "app/replay_bar.h"
 #include "app/serial_panel.h"
 #include "app/source_dialog.h"
+#include "app/tuning_panel.h"
 #include "app/translation.h"
 #include "plot/tick_chart.h"
 #include "plot/video_view.h"
@@ -105,6 +107,28 @@ TEST_F(Legibility, TheVideoKeepsAUsableShareAt1024x700AndConnectIsOnScreen) {
   ASSERT_NE(connect, nullptr);
   EXPECT_TRUE(connect->isVisible());
   EXPECT_FALSE(connect->visibleRegion().isEmpty()) << "Connect is scrolled out of the dock";
+}
+
+TEST_F(Legibility, NoUnitIsClippedOnTheTuningPages) {
+  MainWindow w(demoOptions());
+  smallWindow(w);
+  ASSERT_TRUE(waitOpened(w));
+  auto* tabs = w.tuningPanel()->findChild<QTabWidget*>();
+  ASSERT_NE(tabs, nullptr);
+  int units = 0;
+  for (int t = 0; t < tabs->count(); ++t) {
+    tabs->setCurrentIndex(t);
+    QApplication::processEvents();
+    for (QLabel* l : tabs->widget(t)->findChildren<QLabel*>()) {
+      const QString text = l->text();
+      if (text.isEmpty() || text.contains('<') || !l->isVisible()) continue;
+      // Every label (names and units) is at least as wide as its text.
+      EXPECT_GE(l->width(), l->fontMetrics().horizontalAdvance(text))
+          << tabs->tabText(t).toStdString() << ": " << text.toStdString();
+      ++units;
+    }
+  }
+  EXPECT_GT(units, 20);
 }
 
 TEST_F(Legibility, QtsOwnStringsComeInTraditionalChinese) {
