@@ -670,8 +670,12 @@ QXYSeries* TickChart::seriesOf(const QString& channel) const {
 
 void TickChart::fitAxes() {
   if (kind_ == ChartKind::Features) {
-    setLinearRange(static_cast<QValueAxis*>(x_axis_), 0.0, image_size_.width(), 8);
-    setLinearRange(static_cast<QValueAxis*>(y_axis_), 0.0, image_size_.height(), 6);
+    // Fewer labels in a small chart: they never run together (nor turn into "...").
+    const QRectF area = plotArea();
+    const int u_ticks = area.width() > 10 ? std::clamp(int(area.width() / 45), 2, 8) : 8;
+    const int v_ticks = area.height() > 10 ? std::clamp(int(area.height() / 30), 2, 6) : 6;
+    setLinearRange(static_cast<QValueAxis*>(x_axis_), 0.0, image_size_.width(), u_ticks);
+    setLinearRange(static_cast<QValueAxis*>(y_axis_), 0.0, image_size_.height(), v_ticks);
     return;
   }
   if (kind_ == ChartKind::Path) {
