@@ -8,6 +8,7 @@
 #include "plot/tick_chart.h"
 
 class QDoubleSpinBox;
+class QGridLayout;
 class QToolButton;
 
 namespace visgrasp::app {
@@ -25,6 +26,8 @@ class PlotsPanel : public QWidget {
   // Hands the buffered records to the charts now (tests, exports).
   void flush();
   void clear();
+  // Replaces every chart's data by a whole run (a replay's seek).
+  void setRecords(const std::vector<TickRecord>& ticks);
   void setPaused(bool paused);
   bool paused() const;
   void setTimeWindow(double seconds);
@@ -34,17 +37,30 @@ class PlotsPanel : public QWidget {
 
   plot::TickChart* chart(plot::ChartKind kind) const;
   const std::vector<plot::TickChart*>& charts() const { return charts_; }
-  // Writes every chart as NAME.png into dir; false with a message.
+  // Writes every chart as NAME.png into dir (created when missing); false with a message.
   bool exportAll(const QString& dir, QString* error);
+  // Asks for a folder (a new one may be typed), exports, then reports through exported().
+  void askExportAll();
+
+ signals:
+  // What an export did: "6 plots written into DIR", or the error.
+  void exported(const QString& text, bool error);
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
 
  private:
   void exportOne(plot::TickChart* chart);
+  void layoutBar();
 
   std::vector<plot::TickChart*> charts_;
   std::vector<TickRecord> pending_;
   QTimer feed_;
   QToolButton* pause_ = nullptr;
   QDoubleSpinBox* window_ = nullptr;
+  QWidget *head_ = nullptr, *tail_ = nullptr;
+  QGridLayout* bar_ = nullptr;
+  bool one_row_ = true;
 };
 
 }  // namespace visgrasp::app
