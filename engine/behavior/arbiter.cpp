@@ -8,6 +8,10 @@
 
 namespace visgrasp {
 
+namespace {
+constexpr double kLatencyWindow = 2.0;  // s of commands kept: the largest latency measured
+}  // namespace
+
 const char* outcomeName(Outcome o) {
   switch (o) {
     case Outcome::Running:
@@ -61,6 +65,7 @@ BehaviorConfig BehaviorConfig::fromParams(const ParamSet& p) {
   c.search = p.getBool("behavior.search");
   c.search_rate = p.get("behavior.search_rate");
   c.stale_frame_age = p.get("behavior.stale_frame_age");
+  c.latency = p.get("behavior.latency");
   c.avoid_distance = p.get("behavior.avoid_distance");
   c.avoid_turn = p.getChoice("behavior.avoid_mode") == "turn";
   c.avoid_turn_rate = p.get("behavior.avoid_turn_rate");
@@ -86,12 +91,20 @@ void Arbiter::setConfig(const BehaviorConfig& config) {
   near_.setConfig(config.near);
 }
 
+void Arbiter::setModels(const RobotModel& robot, const CameraModel& camera) {
+  robot_ = robot;
+  camera_ = camera;
+  far_.setModels(robot, camera);
+  near_.setModels(robot, camera);
+}
+
 void Arbiter::reset() {
   active_ = Behavior::Idle;
   outcome_ = Outcome::Running;
   near_seen_ = near_missed_ = 0;
   near_mode_ = false;
   have_last_ = have_last_robot_ = false;
+  sent_v_.clear();
   grasp_closing_ = false;
   target_rate_.setZero();
   last_u_.setZero();
@@ -127,16 +140,18 @@ Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedbac
   d.tilt_desired = near ? desired_.near_tilt : desired_.far_tilt;
   IbvsController& law = near ? near_ : far_;
 
-  // The robot's own motion over the last tick, from its encoders (for the target-motion estimate).
+  // The robot's own motion since the last tick (more than dt after a lost frame), from its
+  // encoders (for the target-motion estimate and the prediction).
   Command moved = Command::Zero();
-  if (have_last_robot_ && dt > 0) {
+  const double step = have_last_robot_ ? time - last_robot_time_ : dt;
+  if (have_last_robot_ && step > 0) {
     const BasePose& a = last_robot_.odometry;
     const BasePose& b = robot.odometry;
     const double ds = std::hypot(b.x - a.x, b.z - a.z);
     const double fwd = std::sin(a.heading) * (b.x - a.x) + std::cos(a.heading) * (b.z - a.z);
-    moved = Command((fwd >= 0 ? ds : -ds) / dt, (b.heading - a.heading) / dt,
-                    (robot.arm.theta1 - last_robot_.arm.theta1) / dt,
-                    (robot.arm.theta2 - last_robot_.arm.theta2) / dt);
+    moved = Command((fwd >= 0 ? ds : -ds) / step, (b.heading - a.heading) / step,
+                    (robot.arm.theta1 - last_robot_.arm.theta1) / step,
+                    (robot.arm.theta2 - last_robot_.arm.theta2) / step);
   }
 
   Eigen::Vector4d f;
@@ -166,7 +181,7 @@ Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedbac
     const auto fj =
         featureJacobian(robot_, camera_, robot.arm, centerFeatures(last_features_, camera_),
                         last_depths_, law.config().model);
-    last_features_ += (fj.J * moved + target_rate_) * dt;
+    last_features_ += (fj.J * moved + target_rate_) * (step > 0 ? step : dt);
     f = last_features_;
     z = last_depths_;
     d.predicted = true;
@@ -199,7 +214,11 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
     if (!out.u.allFinite()) out.u.setZero();
     last_u_ = out.u;
     last_robot_ = robot;
+    last_robot_time_ = time;
     have_last_robot_ = true;
+    sent_v_.emplace_back(time, out.u[0]);
+    while (!sent_v_.empty() && sent_v_.front().first <= time - kLatencyWindow)
+      sent_v_.pop_front();
     return out;
   };
 
@@ -242,10 +261,48 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
   }
 
   // Grasp: drive forward by odometry, close, confirm. While the near features are in view the
-  // near law keeps steering (yaw and arm), so a moving target stays between the jaws.
+  // near law keeps steering (yaw and arm), so a moving target stays between the jaws. With a
+  // known latency the drive ends early by what the commands still on their way will drive.
   if (active_ == Behavior::Grasp) {
-    const double driven =
+    const double odometry =
         std::hypot(robot.odometry.x - grasp_start_.x, robot.odometry.z - grasp_start_.z);
+    // The latency, measured: when the odometry first shows the drive at its speed over a whole
+    // tick (after less than half of it), it began odometry / v earlier (an acceleration ramp
+    // makes that a little later: the drive then ends a few millimetres early); its first command went out at
+    // grasp_drive_start_. Until then: while nothing moved, at least the time since that command;
+    // else (moving all along, no onset to see) behavior.latency.
+    const double speed = std::min(config_.grasp_speed, robot_.v_max);
+    if (grasp_drive_start_ >= 0 && grasp_latency_ < 0 && have_last_robot_ &&
+        time > last_robot_time_) {
+      const BasePose& a = last_robot_.odometry;
+      const double v = (std::sin(a.heading) * (robot.odometry.x - a.x) +
+                        std::cos(a.heading) * (robot.odometry.z - a.z)) /
+                       (time - last_robot_time_);
+      if (v < 0.5 * speed) {
+        grasp_was_still_ = true;
+      } else if (grasp_was_still_ && v > 0.95 * speed) {  // at speed over the whole last tick
+        const double began = time - odometry / speed;
+        grasp_latency_ = std::max(0.0, began - grasp_drive_start_);
+        note(time, "grasp",
+             {QT_TRANSLATE_NOOP("visgrasp::events",
+                                "the drive began %1 s after its command (the latency)"),
+              {std::to_string(grasp_latency_)}});
+      }
+    }
+    double latency = config_.latency;
+    if (grasp_latency_ >= 0)
+      latency = grasp_latency_;
+    else if (grasp_drive_start_ >= 0 && odometry < 1e-3)
+      latency = std::max(latency, time - grasp_drive_start_);
+    // What the commands of the last `latency` s will still drive: each holds until the next
+    // (a lost frame sends none), the last until now.
+    double on_the_way = 0;
+    for (size_t k = 0; k < sent_v_.size(); ++k) {
+      const double from = std::max(sent_v_[k].first, time - latency);
+      const double to = k + 1 < sent_v_.size() ? sent_v_[k + 1].first : time;
+      if (to > from) on_the_way += sent_v_[k].second * (to - from);
+    }
+    const double driven = odometry + on_the_way;
     Command steer = Command::Zero();
     if (seen.near_found) {
       const Decision n = approach(true, seen, robot, time, dt);
@@ -256,8 +313,9 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
       d.control = n.control;
     }
     if (!grasp_closing_) {
-      if (driven < config_.grasp_distance) {
-        d.u = Command(std::min(config_.grasp_speed, robot_.v_max), steer[1], steer[2], steer[3]);
+      if (driven + 0.5 * speed * dt < config_.grasp_distance) {  // stop on the nearest tick
+        d.u = Command(speed, steer[1], steer[2], steer[3]);
+        if (grasp_drive_start_ < 0) grasp_drive_start_ = time;
         return finish(d);
       }
       grasp_closing_ = true;
@@ -317,6 +375,8 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
            {std::to_string(d.control.error_norm1)}});
       grasp_start_ = robot.odometry;
       grasp_closing_ = false;
+      grasp_drive_start_ = grasp_latency_ = -1;
+      grasp_was_still_ = false;
       d.u = Command::Zero();
     } else if (found && !near_mode_ && !desired_.hasNear() &&
                d.control.error_norm1 < config_.far_threshold) {

@@ -3,6 +3,7 @@
 // Safety > Avoid > Grasp > Approach_near > Approach_far > Search > Idle. One tick per frame;
 // plain values in, one command out; every switch is an event with its reason.
 #include <Eigen/Core>
+#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,6 +51,7 @@ struct BehaviorConfig {
   bool search = false;                               // turn in place to find the target when lost
   double search_rate = 0.3;                          // rad/s
   double stale_frame_age = 0.3;                      // s: older frames mean Safety stops the robot
+  double latency = 0.0;                              // s, known capture-to-motors time
   double avoid_distance = 0.0;                       // m: a range reading below stops (0 = off)
   bool avoid_turn = false;                           // turn away instead of stopping
   double avoid_turn_rate = 0.4;                      // rad/s
@@ -112,8 +114,11 @@ class Arbiter {
  public:
   Arbiter(const RobotModel& robot, const CameraModel& camera, const BehaviorConfig& config);
 
-  // Parameters and desired features change here, between ticks.
+  // Parameters, models and desired features change here, between ticks.
   void setConfig(const BehaviorConfig& config);
+  // The robot and camera model the laws, the prediction and the feedforward use (a profile or
+  // camera file loaded while running).
+  void setModels(const RobotModel& robot, const CameraModel& camera);
   void setDesired(const DesiredFeatures& desired) { desired_ = desired; }
   const DesiredFeatures& desired() const { return desired_; }
   const BehaviorConfig& config() const { return config_; }
@@ -152,11 +157,17 @@ class Arbiter {
   Eigen::Vector4d target_rate_ = Eigen::Vector4d::Zero();  // px/s, the target's own motion
   Command last_u_ = Command::Zero();
   RobotFeedback last_robot_;
+  double last_robot_time_ = 0.0;
   bool have_last_robot_ = false;
+  // Forward speeds sent in the last 2 s (time, v): those within the latency are on their way.
+  std::deque<std::pair<double, double>> sent_v_;
   // Grasp.
   BasePose grasp_start_;
   double grasp_close_time_ = 0.0;
   bool grasp_closing_ = false;
+  double grasp_drive_start_ = -1;  // s: the grasp's first forward command (-1: not yet)
+  double grasp_latency_ = -1;      // s: measured from the drive's onset (-1: not yet)
+  bool grasp_was_still_ = false;   // the odometry showed less than half the drive's speed
   double search_dir_ = 1.0;
 };
 

@@ -26,8 +26,12 @@ std::vector<ParamDef> behaviorParams() {
       real("behavior.track_filter", "s", 0.3, 0.0, 10.0,
            "Time constant of the target image-motion estimate"),
       integer("behavior.target_id", "", -1, -1, 1000, "Servo to this target ID only (-1: any)"),
+      real("behavior.latency", "s", 0.0, 0.0, 2.0,
+           "Known time from a frame's capture to its command reaching the motors: the grasp "
+           "counts the forward drive still on its way", "ms", 1000),
       real("grasp.forward_distance", "m", 0.05, 0.0, 1.0,
-           "Grasp: drive forward this far (odometry) before closing", "cm", 100),
+           "Grasp: drive forward this far (odometry and the commands on their way) before "
+           "closing", "cm", 100),
       real("grasp.forward_speed", "m/s", 0.05, 0.001, 1.0, "Grasp: forward speed"),
       real("grasp.close_timeout", "s", 4.0, 0.1, 60.0,
            "Grasp: the gripper must report closed within this time"),

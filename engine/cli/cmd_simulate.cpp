@@ -9,6 +9,7 @@
 #include <cmath>
 #include <thread>
 
+#include "batch_report.h"
 #include "behavior/telemetry_csv.h"
 #include "cli_common.h"
 #include "command.h"
@@ -34,6 +35,7 @@ QJsonObject summaryJson(const Scenario& sc, const RunSummary& s) {
   o["time_to_converge_s"] = number(s.time_to_converge);
   o["time_to_grasp_s"] = number(s.time_to_grasp);
   o["frames_without_detection"] = double(s.frames_without_detection);
+  o["frames_dropped"] = double(s.frames_dropped);
   o["final_error_px"] = number(s.final_error_px);
   o["max_arm_overshoot_rad"] = s.max_overshoot;
   o["max_arm_overshoot_deg"] = s.max_overshoot * 180.0 / M_PI;
@@ -46,72 +48,50 @@ QJsonObject summaryJson(const Scenario& sc, const RunSummary& s) {
 }
 
 
-QJsonObject statsJson(const LawStats& s) {
-  QJsonObject o;
-  o["law"] = QString::fromStdString(s.law);
-  o["runs"] = s.runs;
-  o["grasped"] = s.grasped;
-  o["success_rate"] = s.runs ? double(s.grasped) / s.runs : 0.0;
-  o["static_success_rate"] = s.static_runs ? double(s.static_grasped) / s.static_runs : QJsonValue();
-  o["moving_success_rate"] = s.moving_runs ? double(s.moving_grasped) / s.moving_runs : QJsonValue();
-  o["static_runs"] = s.static_runs;
-  o["moving_runs"] = s.moving_runs;
-  o["median_time_to_grasp_s"] = number(s.median_time_to_grasp);
-  o["p95_time_to_grasp_s"] = number(s.p95_time_to_grasp);
-  o["median_arm_overshoot_deg"] = number(s.median_overshoot * 180 / M_PI);
-  o["max_arm_overshoot_deg"] = number(s.max_overshoot * 180 / M_PI);
-  QJsonObject f;
-  for (const auto& [cause, n] : s.failures) f[QString::fromStdString(cause)] = n;
-  o["failures"] = f;
-  return o;
-}
-
-// Runs every scenario with every law on all cores; prints one table row (or JSON) per law.
-int runBatch(const Scenario& base, const BatchOptions& opt, QStringList laws, bool json) {
+// Runs every scenario of the shard (index % shards == shard - 1; all of them for 1/1) with every
+// law on all cores; prints one table row per law, or the report as JSON (with every run).
+int runBatch(const Scenario& base, const BatchOptions& opt, QStringList laws, bool json,
+             int shard, int shards) {
   if (laws.isEmpty()) laws << QString::fromStdString(base.params.getChoice("far.law"));
-  const std::vector<Scenario> cases = makeBatch(base, opt);
+  const std::vector<Scenario> all_cases = makeBatch(base, opt);
+  std::vector<int> mine;
+  for (int i = 0; i < int(all_cases.size()); ++i)
+    if (i % shards == shard - 1) mine.push_back(i);
   QTextStream out(stdout);
-  QJsonArray all;
-  if (!json)
-    out << QString("%1 %2 %3 %4 %5 %6 %7 %8  %9\n")
-               .arg("law", -10).arg("runs", 5).arg("grasp%", 7).arg("static%", 8).arg("moving%", 8)
-               .arg("t_med[s]", 9).arg("t_p95[s]", 9).arg("overshoot_max[deg]", 19).arg("failures");
+  std::vector<LawRuns> reports;
+  if (!json) out << batchTableHeader();
   for (const QString& law : laws) {
-    std::vector<BatchRun> runs(cases.size());
+    std::vector<BatchRun> runs(mine.size());
     std::atomic<size_t> next{0};
     auto worker = [&] {
-      for (size_t i; (i = next.fetch_add(1)) < cases.size();) {
-        Scenario sc = cases[i];
+      for (size_t k; (k = next.fetch_add(1)) < mine.size();) {
+        Scenario sc = all_cases[size_t(mine[k])];
         sc.params.setFromText("far.law", law.toStdString(), "--law");
         sc.params.setFromText("near.law", law.toStdString(), "--law");
-        runs[i].moving = sc.world.motion.kind != TargetMotion::Kind::Static;
-        runs[i].summary = runScenario(sc).summary;
+        runs[k].index = mine[k];
+        runs[k].moving = sc.world.motion.kind != TargetMotion::Kind::Static;
+        runs[k].summary = runScenario(sc).summary;
       }
     };
     std::vector<std::thread> pool;
-    for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t) pool.emplace_back(worker);
+    for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
+      pool.emplace_back(worker);
     for (auto& t : pool) t.join();
-    const LawStats st = summarizeBatch(law.toStdString(), runs);
-    if (json) {
-      all.append(statsJson(st));
-      continue;
+    LawRuns report{law, {}};
+    for (size_t k = 0; k < mine.size(); ++k)
+      report.runs.push_back(runJson(all_cases[size_t(mine[k])], runs[k]));
+    if (!json) {
+      out << batchTableRow(lawStats(report));
+      out.flush();
     }
-    QString failures;
-    for (const auto& [cause, n] : st.failures) failures += QString("%1=%2 ").arg(QString::fromStdString(cause)).arg(n);
-    auto pct = [](int a, int b) { return b ? QString::number(100.0 * a / b, 'f', 1) : QString("-"); };
-    out << QString("%1 %2 %3 %4 %5 %6 %7 %8  %9\n")
-               .arg(law, -10).arg(st.runs, 5).arg(pct(st.grasped, st.runs), 7)
-               .arg(pct(st.static_grasped, st.static_runs), 8).arg(pct(st.moving_grasped, st.moving_runs), 8)
-               .arg(st.median_time_to_grasp, 9, 'f', 2).arg(st.p95_time_to_grasp, 9, 'f', 2)
-               .arg(st.max_overshoot * 180 / M_PI, 19, 'f', 2).arg(failures.isEmpty() ? "none" : failures);
-    out.flush();
+    reports.push_back(std::move(report));
   }
   if (json) {
-    QJsonObject o;
-    o["count"] = int(cases.size());
-    o["seed"] = double(opt.seed);
-    o["camera"] = QString::fromStdString(base.params.getChoice("sim.camera"));
-    o["laws"] = all;
+    BatchInfo info{int(all_cases.size()), double(opt.seed),
+                   QString::fromStdString(base.params.getChoice("sim.camera")),
+                   mismatchName(opt.mismatch)};
+    QJsonObject o = batchJson(info, reports);
+    if (shards > 1) o["shard"] = QString("%1/%2").arg(shard).arg(shards);
     out << QJsonDocument(o).toJson(QJsonDocument::Compact) << "\n";
   }
   return 0;
@@ -132,7 +112,15 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"no-figures", "Skip the PNG figures."});
   parser.addOption({"batch", "Run N randomised scenarios built on SCENARIO (default: the demo) "
                              "and print a table per law (--law may repeat).", "N"});
-  parser.addOption({"json", "With --batch: print JSON instead of the table."});
+  parser.addOption({"json", "With --batch: print JSON (the table's figures and every run) "
+                            "instead of the table."});
+  parser.addOption({"mismatch", "With --batch: how far each run's true world is from the model "
+                                "(docs/simulator.md).", "none|realistic|harsh"});
+  parser.addOption({"run", "With --batch and --out: run only the batch's run I (from 0) into the "
+                           "run folder, as a single simulate does (a failure's telemetry).", "I"});
+  parser.addOption({"shard", "With --batch: run only the K-th of M disjoint slices of the batch "
+                             "(the runs an unsharded batch would draw); combine with batch-merge.",
+                    "K/M"});
   int code = 0;
   if (!parseArgs(parser, name, args, code)) return code;
   const bool batch = parser.isSet("batch");
@@ -140,7 +128,9 @@ int runSimulate(const QStringList& args) {
   if (batch && positional.isEmpty())
     positional << QString(VISGRASP_RESOURCE_DIR) + "/scenarios/demo.yaml";
   if (positional.size() != 1) return usageError(name, "needs exactly one SCENARIO file");
-  if (!batch && !parser.isSet("out")) return usageError(name, "--out DIR is required");
+  const bool one_of_batch = batch && parser.isSet("run");
+  if ((!batch || one_of_batch) && !parser.isSet("out"))
+    return usageError(name, "--out DIR is required");
 
   Scenario sc;
   try {
@@ -171,7 +161,34 @@ int runSimulate(const QStringList& args) {
     for (const QString& law : parser.values("law"))
       if (law != "thesis" && law != "dls" && law != "augmented")
         return usageError(name, "--law must be thesis, dls or augmented");
-    return runBatch(sc, opt, parser.values("law"), parser.isSet("json"));
+    const QString mismatch = parser.value("mismatch");
+    if (mismatch == "realistic")
+      opt.mismatch = Mismatch::Realistic;
+    else if (mismatch == "harsh")
+      opt.mismatch = Mismatch::Harsh;
+    else if (!mismatch.isEmpty() && mismatch != "none")
+      return usageError(name, "--mismatch must be none, realistic or harsh");
+    int shard = 1, shards = 1;
+    if (parser.isSet("shard")) {
+      const QStringList km = parser.value("shard").split('/');
+      bool ok1 = false, ok2 = false;
+      if (km.size() == 2) shard = km[0].toInt(&ok1), shards = km[1].toInt(&ok2);
+      if (!ok1 || !ok2 || shards < 1 || shard < 1 || shard > shards)
+        return usageError(name, "--shard needs K/M with 1 <= K <= M, e.g. 2/4");
+      if (!parser.isSet("json"))
+        return usageError(name, "--shard needs --json (merge the shards with batch-merge)");
+    }
+    if (!one_of_batch)
+      return runBatch(sc, opt, parser.values("law"), parser.isSet("json"), shard, shards);
+    const int index = parser.value("run").toInt(&ok);
+    const std::vector<Scenario> cases = makeBatch(sc, opt);
+    if (!ok || index < 0 || index >= int(cases.size()))
+      return usageError(name, QString("--run needs a run of the batch, 0 to %1").arg(cases.size() - 1));
+    sc = cases[size_t(index)];
+    if (parser.isSet("law")) {
+      sc.params.setFromText("far.law", parser.value("law").toStdString(), "--law");
+      sc.params.setFromText("near.law", parser.value("law").toStdString(), "--law");
+    }
   }
 
   const QString dir = parser.value("out");

@@ -8,6 +8,9 @@ namespace visgrasp {
 struct RobotModel {
   double L1 = 0.40, L2 = 0.25, L3 = 0.15;            // m
   double theta_x = 0.0;                              // camera mounting yaw about its Y axis, rad
+  // Camera mounting pitch about its X axis, rad: not a profile key (a profile's camera is level
+  // on its link); the simulated world's mounting error (world.mount_pitch).
+  double mount_pitch = 0.0;
   double shoulder_height = 0.45;                     // shoulder axis above the floor, m
   double wheel_base = 0.40, wheel_radius = 0.075;    // m
   double theta1_min = -0.5236, theta1_max = 0.5236;  // rad

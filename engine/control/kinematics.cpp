@@ -20,10 +20,13 @@ Pose cameraInBase(const RobotModel& m, const ArmState& arm) {
   const double reach = m.L3 * s12 + m.L2 * c12 + m.L1 * c1;  // horizontal distance (2.17)
   Pose p;
   p.t << 0.0, m.L3 * c12 - m.L2 * s12 - m.L1 * s1, reach;
-  // (2.18) with theta_B = 0.
-  p.R << cx, 0, sx,              //
-      s12 * sx, c12, -s12 * cx,  //
-      -c12 * sx, s12, c12 * cx;
+  // (2.18) with theta_B = 0: R = Rx(theta1 + theta2) Ry(theta_x); a mounting pitch adds to the
+  // link's pitch in the rotation only.
+  const double sp = std::sin(arm.theta1 + arm.theta2 + m.mount_pitch);
+  const double cp = std::cos(arm.theta1 + arm.theta2 + m.mount_pitch);
+  p.R << cx, 0, sx,            //
+      sp * sx, cp, -sp * cx,  //
+      -cp * sx, sp, cp * cx;
   return p;
 }
 

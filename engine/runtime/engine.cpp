@@ -5,32 +5,83 @@
 #include <QEventLoop>
 #include <QLoggingCategory>
 #include <chrono>
-#include <random>
+#include <functional>
 
-#include "behavior/tick_core.h"
+#include "behavior/closed_loop.h"
 #include "runtime/frame_grabber.h"
 #include "runtime/frame_source.h"
 #include "runtime/recorder.h"
 #include "runtime/robot.h"
 #include "runtime/serial_robot.h"
-#include "sim/render.h"
-#include "sim/scenario.h"
+#include "sim/sim_camera.h"
 
 Q_LOGGING_CATEGORY(lcEngine, "visgrasp.engine")
 
 namespace visgrasp {
 
-// The simulator as a frame source: renders the simulated robot's current view of its world.
-struct SimCamera {
+// A sim: source: its scenario, the camera poses its rendered frames are taken from, and for a
+// robot behind a serial port the scenario's target motion (that robot runs the world itself).
+struct SimSource {
   Scenario scenario;
-  RenderScene scene;
-  RenderOptions options;
-  std::mt19937 rng;
-  Renderer renderer;
-  Pose previous;
-  bool has_previous = false;
-  std::unique_ptr<World> mirror;  // the scenario's target motion, for a robot behind a serial port
+  std::unique_ptr<World> mirror;
+  std::unique_ptr<PoseProvider> poses;
 };
+
+namespace {
+
+// Camera poses from a function (the serial robot's reported pose, or none).
+class FunctionPoses : public PoseProvider {
+ public:
+  explicit FunctionPoses(std::function<std::optional<CameraView>()> f) : f_(std::move(f)) {}
+  std::optional<CameraView> view() const override { return f_(); }
+
+ private:
+  std::function<std::optional<CameraView>()> f_;
+};
+
+// A runtime frame source (file, images, recorded run) or a live camera's grabber as the loop's
+// frame provider. Warnings and errors go to the callbacks (the engine's signals).
+class SourceFrames : public FrameProvider {
+ public:
+  SourceFrames(runtime::FrameSource* source, runtime::FrameGrabber* grabber,
+               std::function<void(const QString&)> warn, std::function<void(const QString&)> fail)
+      : source_(source), grabber_(grabber), warn_(std::move(warn)), fail_(std::move(fail)) {}
+  Result next(Frame& frame) override {
+    QString error;
+    std::optional<runtime::Frame> f;
+    if (grabber_) {
+      f = grabber_->takeNewest();
+    } else if (source_) {
+      f = source_->read(&error);
+      for (const QString& w : source_->takeWarnings()) warn_(w);
+    }
+    if (!f || f->grey.empty()) {
+      if (!error.isEmpty()) fail_(error);
+      return grabber_ ? Result::NoFrame : Result::Ended;  // a live camera may only be late
+    }
+    frame.image = f->grey;
+    return Result::Frame;
+  }
+
+ private:
+  runtime::FrameSource* source_;
+  runtime::FrameGrabber* grabber_;
+  std::function<void(const QString&)> warn_, fail_;
+};
+
+// The tick's phases on the steady clock (detection and control times of the snapshot).
+struct PhaseTimes : TickPhases {
+  std::chrono::steady_clock::time_point framed_at, perceived_at, decided_at;
+  void framed() override { framed_at = std::chrono::steady_clock::now(); }
+  void perceived() override { perceived_at = std::chrono::steady_clock::now(); }
+  void decided() override { decided_at = std::chrono::steady_clock::now(); }
+};
+
+double msBetween(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+}  // namespace
 
 QString eventText(const BehaviorEvent& e) {
   auto tr = [](const char* s) { return QCoreApplication::translate("visgrasp::events", s); };
@@ -130,23 +181,19 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
   }
   try {
     if (source_uri.startsWith("sim:")) {
-      sim_ = std::make_unique<SimCamera>();
+      sim_ = std::make_unique<SimSource>();
       Scenario& sc = sim_->scenario;
       sc = loadScenario(source_uri.mid(4).toStdString());
       // Overrides the user set (GUI tuning) win over the scenario's own values.
       for (const auto& name : params_.modified()) sc.params.set(name, params_.get(name), "engine");
       finalizeScenario(sc);
       params_ = sc.params;
-      sim_->rng.seed(sc.seed);
-      const TargetPlacement& p = sc.world.target_start;
-      sim_->scene = makeRenderScene(sc.params, sc.world.target, p.center_w.x(), p.center_w.z(),
-                                    p.yaw, sc.support_y);
-      sim_->options = RenderOptions::fromParams(sc.params);
       dt_ = sc.dt();
-      if (sc.far.enabled) desired.far = sc.far.features, desired.far_tilt = sc.far.tilt;
-      if (sc.near.enabled) desired.near = sc.near.features, desired.near_tilt = sc.near.tilt;
+      desired = scenarioDesired(sc);
       if (robot_uri_ == "sim") {
-        robot_ = std::make_unique<SimRobot>(sc.world);
+        auto sim_robot = std::make_unique<SimRobot>(sc.world, sc.params.get("world.latency"));
+        sim_->poses = std::make_unique<WorldPoses>(sim_robot->world());
+        robot_ = std::move(sim_robot);
       } else {
         sim_->mirror = std::make_unique<World>(sc.world);
       }
@@ -182,11 +229,27 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
   }
   if (robot_uri_.startsWith("serial:")) {
     auto serial = std::make_unique<SerialRobot>(robot_uri_.mid(7), params_);
-    if (sim_)
+    if (sim_) {
       serial->setStartPose(sim_->scenario.world.start_base);  // odometry in the scenario's {W}
+      // The robot-sim runs the world; the camera is rendered here from the pose the robot
+      // reports (odometry and joints) and the scenario's target at the robot's time.
+      sim_->poses = std::make_unique<FunctionPoses>(
+          [robot = serial.get(), sim = sim_.get()]() -> std::optional<CameraView> {
+            const RobotFeedback fb = robot->feedback();
+            CameraView v;
+            v.wMc = cameraInWorld(sim->scenario.world.robot, fb.odometry, fb.arm);
+            v.target = sim->mirror->targetAt(robot->robotTime());
+            if (fb.gripper == GripperState::Holding)
+              v.target.center_w = v.wMc.t + baseInWorld(fb.odometry).R.col(2) *
+                                                sim->scenario.params.get("sim.gripper_reach");
+            return v;
+          });
+    }
     robot_ = std::move(serial);
     pace_ = Pace::RealTime;  // a real robot keeps its own time
   }
+  if (sim_ && !sim_->poses)  // no robot carries the camera: no frames
+    sim_->poses = std::make_unique<FunctionPoses>([] { return std::optional<CameraView>(); });
   if (!robot_ && robot_uri_ != "none" && robot_uri_ != "sim") {
     emit failed(tr("Unknown robot '%1' (use sim, serial:DEVICE or none)").arg(robot_uri_));
     close();
@@ -218,21 +281,25 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
     if (pending_desired_) desired = *pending_desired_;
     pending_desired_.reset();
   }
-  camera_ = CameraModel::fromParams(params_);
-  depth_mode_ = params_.getChoice("sim.depth");
-  const RobotModel model = RobotModel::fromParams(params_);
-  arbiter_ = std::make_unique<Arbiter>(model, camera_, BehaviorConfig::fromParams(params_));
-  arbiter_->setDesired(desired);
-  vision::DetectorConfig dc = vision::DetectorConfig::fromParams(params_);
   if (sim_) {
-    TargetFamily family;
-    family.targets.push_back(sim_->scenario.world.target);
-    dc.family = family;
+    SimRig rig = makeSimRig(sim_->scenario, *sim_->poses, true);  // frames for display too
+    frames_ = std::move(rig.frames);
+    perceiver_ = std::move(rig.perceiver);
+  } else {
+    replay_ = dynamic_cast<const runtime::RunSource*>(source_.get());
+    frames_ = std::make_unique<SourceFrames>(
+        source_.get(), grabber_.get(),
+        [this](const QString& w) { emit engineEvent(time_, "source", w); },
+        [this](const QString& e) { emit failed(tr("Source: %1").arg(e)); });
+    perceiver_ = std::make_unique<DetectorPerceiver>(params_);
   }
-  detector_ = std::make_unique<vision::Detector>(dc);
+  arbiter_ = std::make_unique<Arbiter>(RobotModel::fromParams(params_),
+                                       CameraModel::fromParams(params_),
+                                       BehaviorConfig::fromParams(params_));
+  arbiter_->setDesired(desired);
+  loop_ = std::make_unique<ClosedLoop>(*frames_, *perceiver_, robot_.get(), *arbiter_);
   time_ = 0;
   ticks_ = 0;
-  seq_ = 0;
   last_outcome_ = Outcome::Running;
   timer_.setInterval(pace_ == Pace::Fast ? 0 : int(std::lround(dt_ * 1000)));
   qCInfo(lcEngine) << "opened" << source_uri << "robot" << robot_uri_ << "dt" << dt_;
@@ -269,13 +336,16 @@ void Engine::close() {
   stopRun();
   if (robot_) robot_->disconnect(this);  // no events from a robot being closed
   if (grabber_) grabber_->stop();
+  loop_.reset();
+  arbiter_.reset();
+  perceiver_.reset();
+  frames_.reset();
+  replay_ = nullptr;
   grabber_.reset();
   source_.reset();
+  sim_.reset();
   robot_.reset();
   link_state_.clear();
-  sim_.reset();
-  arbiter_.reset();
-  detector_.reset();
 }
 
 bool Engine::startRecording(const QString& dir) {
@@ -334,51 +404,6 @@ bool Engine::tickOnce() {
   return arbiter_ && tick();
 }
 
-bool Engine::nextFrame(cv::Mat& frame, std::optional<TargetTruth>& truth, double& age_s) {
-  age_s = 0;
-  if (sim_) {
-    Pose wMc;
-    TargetPlacement target;
-    if (auto* sim_robot = dynamic_cast<SimRobot*>(robot_.get())) {
-      wMc = sim_robot->world().cameraPose();
-      target = sim_robot->world().target();
-    } else if (auto* serial = dynamic_cast<SerialRobot*>(robot_.get()); serial && sim_->mirror) {
-      // The robot-sim runs the world; the camera is rendered here from the pose the robot reports
-      // (odometry and joints) and the scenario's target at the robot's time.
-      const RobotFeedback fb = serial->feedback();
-      wMc = cameraInWorld(sim_->scenario.world.robot, fb.odometry, fb.arm);
-      target = sim_->mirror->targetAt(serial->robotTime());
-      if (fb.gripper == GripperState::Holding)
-        target.center_w = wMc.t + baseInWorld(fb.odometry).R.col(2) *
-                                      sim_->scenario.params.get("sim.gripper_reach");
-    } else {
-      return false;
-    }
-    sim_->scene.placement = target;
-    const bool blur = sim_->options.blur_samples > 1 && sim_->has_previous;
-    sim_->renderer.render(sim_->scene, camera_, wMc, sim_->options, sim_->rng, frame,
-                          blur ? &sim_->previous : nullptr);
-    sim_->previous = wMc;
-    sim_->has_previous = true;
-    truth = targetTruth(sim_->scenario.world.target, target, wMc, camera_);
-    return true;
-  }
-  QString error;
-  std::optional<runtime::Frame> f;
-  if (grabber_) {
-    f = grabber_->takeNewest();
-  } else if (source_) {
-    f = source_->read(&error);
-    for (const QString& w : source_->takeWarnings()) emit engineEvent(time_, "source", w);
-  }
-  if (!f) {
-    if (!error.isEmpty()) emit failed(tr("Source: %1").arg(error));
-    return false;
-  }
-  frame = f->grey;
-  return !frame.empty();
-}
-
 bool Engine::tick() {
   const auto t0 = std::chrono::steady_clock::now();
   // Tick boundary: parameters and desired features change here, atomically.
@@ -387,11 +412,9 @@ bool Engine::tick() {
     if (pending_params_) {
       params_ = *pending_params_;
       pending_params_.reset();
-      depth_mode_ = params_.getChoice("sim.depth");
       arbiter_->setConfig(BehaviorConfig::fromParams(params_));
-      vision::DetectorConfig dc = vision::DetectorConfig::fromParams(params_);
-      dc.family = detector_->config().family;
-      detector_->setConfig(dc);
+      arbiter_->setModels(RobotModel::fromParams(params_), CameraModel::fromParams(params_));
+      perceiver_->setParams(params_);
     }
     if (pending_desired_) {
       arbiter_->setDesired(*pending_desired_);
@@ -399,9 +422,29 @@ bool Engine::tick() {
     }
   }
   auto snap = std::make_shared<EngineSnapshot>();
-  double age = 0;
-  const bool have_frame = nextFrame(snap->frame, snap->truth, age);
-  if (!have_frame && !grabber_) {
+  SafetyInputs safety;
+  safety.estop = estop_.load();
+  if (auto_resume_.load() && robot_ && robot_->feedback().link_ok &&
+      robot_->blockingFault().isEmpty() && !safety.estop) {
+    std::lock_guard lock(hold_mutex_);
+    if (!held_.isEmpty()) emit engineEvent(time_, "safety", tr("resumed (--auto-resume)"));
+    held_.clear();
+  }
+  const QString held = heldReason();
+  safety.held = !held.isEmpty();
+  std::optional<RobotFeedback> recorded;
+  if (replay_ && !robot_) {
+    // Replaying a run without a robot: the recorded joint states stand in for the encoders.
+    recorded.emplace();
+    const auto& rec = replay_->recordedTicks();
+    if (ticks_ < long(rec.size())) {
+      recorded->arm = rec[size_t(ticks_)].arm;
+      recorded->odometry = rec[size_t(ticks_)].base;
+    }
+  }
+  PhaseTimes phases;
+  TickResult t = loop_->tick(safety, time_, dt_, ticks_, recorded, &phases);
+  if (t.frame_result == FrameProvider::Result::Ended) {
     // The source ended (or failed): stop the robot and the run.
     if (robot_) robot_->stop();
     running_ = false;
@@ -409,54 +452,23 @@ bool Engine::tick() {
     emit finished(tr("source ended"));
     return false;
   }
-  RobotFeedback fb;
-  if (robot_) fb = robot_->feedback();
-  if (auto* run = dynamic_cast<runtime::RunSource*>(source_.get()); run && !robot_) {
-    // Replaying a run without a robot: the recorded joint states stand in for the encoders.
-    const auto& rec = run->recordedTicks();
-    if (ticks_ < long(rec.size())) {
-      fb.arm = rec[size_t(ticks_)].arm;
-      fb.odometry = rec[size_t(ticks_)].base;
-    }
+  if (t.frame_result == FrameProvider::Result::Dropped) {
+    // A simulated frame lost on the way (world.frame_drop): no tick, the robot went on.
+    ++ticks_;
+    time_ += dt_;
+    return true;
   }
-  const auto t_detect = std::chrono::steady_clock::now();
-  detector_->setCameraTilt(fb.arm.tilt(), 0.0);  // the encoders' camera pitch, for the depths
-  if (have_frame) snap->detection = detector_->detect(snap->frame);
-  snap->detect_ms = msSince(t_detect);
-
-  const TargetTruth* truth = snap->truth ? &*snap->truth : nullptr;
-  Perception seen = perceptionFromDetection(snap->detection, depth_mode_, truth);
-  seen.frame_age = age;
-  SafetyInputs safety;
-  safety.estop = estop_.load();
-  if (auto_resume_.load() && robot_ && fb.link_ok && robot_->blockingFault().isEmpty() &&
-      !safety.estop) {
-    std::lock_guard lock(hold_mutex_);
-    if (!held_.isEmpty()) emit engineEvent(time_, "safety", tr("resumed (--auto-resume)"));
-    held_.clear();
-  }
-  const QString held = heldReason();
-  safety.held = !held.isEmpty();
-  safety.frame_missing = !have_frame;
-  const auto t_control = std::chrono::steady_clock::now();
-  const Decision d = arbiter_->tick(seen, fb, safety, time_, dt_);
-  snap->control_ms = msSince(t_control);
-  if (robot_) {
-    if (safety.estop || safety.held)
-      robot_->stop();
-    else
-      robot_->send(d.u, d.close_gripper, ++seq_);
-  }
-  snap->record = makeTickRecord(time_, ticks_, seen, d, fb, truth);
-  if (safety.estop || safety.held) snap->record.u.setZero();
-  if (sim_) {
-    if (auto* sim_robot = dynamic_cast<SimRobot*>(robot_.get()))
-      snap->record.base = sim_robot->world().truth().base;
-  }
+  const bool have_frame = t.frame_result == FrameProvider::Result::Frame;
+  snap->frame = t.frame.image;
+  snap->truth = t.frame.truth;
+  if (have_frame) snap->detection = perceiver_->detection();
+  snap->detect_ms = msBetween(phases.framed_at, phases.perceived_at);
+  snap->control_ms = msBetween(phases.perceived_at, phases.decided_at);
+  snap->record = t.record;
   snap->desired = arbiter_->desired();
-  snap->camera = detector_->config().camera;
-  snap->lens = detector_->config().lens;
-  snap->events = arbiter_->takeEvents();
+  snap->camera = perceiver_->camera();
+  snap->lens = perceiver_->lens();
+  snap->events = std::move(t.events);
   for (const auto& e : snap->events)
     emit engineEvent(e.time, QString::fromStdString(e.kind), eventText(e));
 
@@ -471,11 +483,9 @@ bool Engine::tick() {
         recorder_->event(e.time, QString::fromStdString(e.kind), QString::fromStdString(e.text()));
     }
   }
-  if (robot_) robot_->advance(dt_);
-
   snap->tick = ticks_;
   snap->tick_ms = msSince(t0);
-  snap->latency_ms = snap->tick_ms + age * 1000;
+  snap->latency_ms = snap->tick_ms + t.frame.age * 1000;
   snap->frames_dropped = grabber_ ? grabber_->dropped() : 0;
   {
     static thread_local QElapsedTimer wall;
@@ -502,7 +512,7 @@ bool Engine::tick() {
   }
   ++ticks_;
   time_ += dt_;
-  const Outcome outcome = d.outcome;
+  const Outcome outcome = t.decision.outcome;
   if (outcome != Outcome::Running && last_outcome_ == Outcome::Running) {
     last_outcome_ = outcome;
     if (robot_) robot_->stop();

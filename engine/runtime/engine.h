@@ -1,5 +1,7 @@
 #pragma once
-// The engine: one tick per frame (features, control, arbitration, command) on its own thread.
+// The engine: one tick per frame (features, control, arbitration, command) on its own thread:
+// the closed loop of behavior/closed_loop.h, the same as `simulate` runs, over the source and
+// the robot opened by URI.
 // It never touches a widget; observers get an immutable snapshot per tick, and everything they
 // change (parameters, desired features, start/stop, e-stop) is applied at the next tick boundary.
 #include <QObject>
@@ -22,13 +24,15 @@
 namespace visgrasp {
 
 class Robot;
-class Renderer;
-struct RenderScene;
-struct SimCamera;
+class ClosedLoop;
+class FrameProvider;
+class Perceiver;
+struct SimSource;
 namespace runtime {
 class FrameSource;
 class FrameGrabber;
 class Recorder;
+class RunSource;
 }  // namespace runtime
 
 // An arbiter event's text in the language of the installed translation (context
@@ -125,14 +129,12 @@ class Engine : public QObject {
 
  private:
   bool tick();
-  bool nextFrame(cv::Mat& frame, std::optional<TargetTruth>& truth, double& age_s);
 
   // Pending changes (guarded by pending_mutex_), applied at the tick boundary.
   mutable std::mutex pending_mutex_;
   std::optional<ParamSet> pending_params_;
   std::optional<DesiredFeatures> pending_desired_;
-  ParamSet params_;                   // engine thread
-  std::string depth_mode_ = "width";  // params_'s sim.depth, read once per change (engine thread)
+  ParamSet params_;  // engine thread
   std::atomic<bool> estop_{false};
   std::atomic<bool> auto_resume_{false};
   mutable std::mutex hold_mutex_;
@@ -149,15 +151,14 @@ class Engine : public QObject {
   std::unique_ptr<runtime::FrameSource> source_;
   std::unique_ptr<runtime::FrameGrabber> grabber_;
   std::unique_ptr<runtime::Recorder> recorder_;
+  const runtime::RunSource* replay_ = nullptr;  // source_ when it is a recorded run
+  std::unique_ptr<SimSource> sim_;             // the scenario of a sim: source
+  std::unique_ptr<FrameProvider> frames_;
+  std::unique_ptr<Perceiver> perceiver_;
   std::unique_ptr<Arbiter> arbiter_;
-  std::unique_ptr<vision::Detector> detector_;
-  std::unique_ptr<Renderer> renderer_;
-  std::unique_ptr<RenderScene> scene_;
-  std::unique_ptr<SimCamera> sim_;
-  CameraModel camera_;
+  std::unique_ptr<ClosedLoop> loop_;
   double time_ = 0.0, dt_ = 1.0 / 30;
   long ticks_ = 0;
-  quint32 seq_ = 0;
   bool running_ = false;
   QString link_state_;  // the robot's link state, as its last linkStateChanged said
   Outcome last_outcome_ = Outcome::Running;

@@ -1,18 +1,18 @@
 #pragma once
 // The robot as the engine sees it: one interface for the in-process simulated robot and the
 // serial robot (ViSP's vpRobot). Lives in the engine thread; the engine cannot tell which it drives.
+// It is the closed loop's RobotPort, with the signals the engine needs for holds and e-stops.
 #include <QObject>
 #include <QString>
 #include <memory>
 
-#include "behavior/arbiter.h"
+#include "behavior/closed_loop.h"
 #include "robot/serial_link.h"
-#include "sim/scenario.h"
-#include "sim/world.h"
+#include "sim/sim_camera.h"
 
 namespace visgrasp {
 
-class Robot : public QObject {
+class Robot : public QObject, public RobotPort {
   Q_OBJECT
  public:
   using QObject::QObject;
@@ -20,14 +20,8 @@ class Robot : public QObject {
 
   // Starts talking to the robot; false with a message when it cannot.
   virtual bool start(QString* error) = 0;
-  // One command per tick; `seq` increases by one each tick.
-  virtual void send(const Command& u, bool close_gripper, quint32 seq) = 0;
-  // Zero velocity now (e-stop, safety): never dropped, never delayed behind commands.
-  virtual void stop() = 0;
-  // The latest state the robot reported.
-  virtual RobotFeedback feedback() const = 0;
-  // Advances simulated time by dt (the simulated robot); no-op for a real robot.
-  virtual void advance(double /*dt*/) {}
+  // send(), feedback(), advance() as RobotPort says; stop() (e-stop, safety) is never dropped,
+  // never delayed behind commands.
   virtual QString describe() const = 0;
   // Statistics of the line to the robot (all zero for a robot without one).
   virtual robot::LinkStats linkStats() const { return {}; }
@@ -48,19 +42,22 @@ class Robot : public QObject {
 class SimRobot : public Robot {
   Q_OBJECT
  public:
-  explicit SimRobot(const WorldConfig& world, QObject* parent = nullptr);
+  // `latency`: s from a command's sending to the motors (world.latency).
+  explicit SimRobot(const WorldConfig& world, double latency = 0.0, QObject* parent = nullptr);
 
   bool start(QString* error) override;
-  void send(const Command& u, bool close_gripper, quint32 seq) override;
-  void stop() override;
-  RobotFeedback feedback() const override;
-  void advance(double dt) override;
+  void send(const Command& u, bool close_gripper, quint32 seq) override {
+    port_.send(u, close_gripper, seq);
+  }
+  void stop() override { port_.stop(); }
+  RobotFeedback feedback() const override { return port_.feedback(); }
+  void advance(double dt) override { port_.advance(dt); }
   QString describe() const override { return tr("simulated robot (in process)"); }
 
-  const World& world() const { return world_; }
+  const World& world() const { return port_.world(); }
 
  private:
-  World world_;
+  WorldRobot port_;  // the simulator's own robot port: the same as `simulate` drives
 };
 
 }  // namespace visgrasp

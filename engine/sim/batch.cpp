@@ -17,12 +17,55 @@ double quantile(std::vector<double> v, double q) {
 }
 }  // namespace
 
+const char* mismatchName(Mismatch m) {
+  switch (m) {
+    case Mismatch::None:
+      return "none";
+    case Mismatch::Realistic:
+      return "realistic";
+    case Mismatch::Harsh:
+      return "harsh";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& mismatchKeys() {
+  static const std::vector<std::string> keys = {
+      "world.focal_error", "world.principal_dx", "world.principal_dy", "world.L1_error",
+      "world.L2_error",    "world.L3_error",     "world.mount_pitch",  "world.latency",
+      "world.frame_drop",  "sim.frame_rate",     "behavior.latency"};
+  return keys;
+}
+
+namespace {
+// Draws run i's true world into its parameters (from a stream of its own).
+void drawMismatch(Scenario& s, Mismatch m, std::mt19937& rng) {
+  if (m == Mismatch::None) return;
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const double k = m == Mismatch::Harsh ? 2.0 : 1.0;
+  const double fps = m == Mismatch::Harsh ? 7.5 : 30.0;
+  ParamSet& p = s.params;
+  const char* why = "--mismatch";
+  p.set("world.focal_error", 0.05 * k * U(rng), why);
+  p.set("world.principal_dx", 10.0 * k * U(rng), why);
+  p.set("world.principal_dy", 10.0 * k * U(rng), why);
+  p.set("world.L1_error", 0.02 * k * U(rng), why);
+  p.set("world.L2_error", 0.02 * k * U(rng), why);
+  p.set("world.L3_error", 0.02 * k * U(rng), why);
+  p.set("world.mount_pitch", 2.0 * k * M_PI / 180 * U(rng), why);
+  const double ticks = k * (2.0 + U(rng));  // 1-3 ticks, harsh 2-6
+  p.set("sim.frame_rate", fps, why);
+  p.set("world.latency", ticks / fps, why);
+  p.set("behavior.latency", 2.0 * k / fps, why);  // the middle of the range, as measured
+  p.set("world.frame_drop", 0.05 * k, why);
+}
+}  // namespace
+
 std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& o) {
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   auto in = [&](double lo, double hi) { return lo + (hi - lo) * U(rng); };
-  const RobotModel& robot = base.world.robot;
-  const double floor_y = robot.shoulder_height;
+  const double floor_y = base.world.robot.shoulder_height;
   std::vector<Scenario> out;
   out.reserve(size_t(o.count));
   for (int draw = 0; int(out.size()) < o.count && draw < 10 * o.count; ++draw) {
@@ -30,6 +73,10 @@ std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& o) {
     Scenario s = base;
     s.name = base.name + "-batch-" + std::to_string(i);
     s.seed = o.seed * 100003u + unsigned(draw);
+    std::mt19937 world_rng(s.seed ^ 0x5bd1e995u);
+    drawMismatch(s, o.mismatch, world_rng);
+    applyWorld(s);  // the true robot and camera for the placement below
+    const RobotModel& robot = s.world.robot;
     const TargetSpec& spec = s.world.target;
     // A table the arm can reach: the camera level with the pattern centre at the grasp.
     double table = 0, centre_y = 0;
@@ -38,17 +85,25 @@ std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& o) {
       centre_y = floor_y - table - spec.can_height + spec.referenceBelowCanTop();
       if (armForCamera(robot, centre_y, 0.0)) break;
     }
-    const auto arm = armForCamera(robot, centre_y, 0.0);
-    if (!arm) continue;
-    s.world.start_arm = *arm;
+    if (!armForCamera(robot, centre_y, 0.0)) continue;
     s.world.start_base = {};
-    // Target ahead of the camera at the start, at a distance and bearing.
-    const Pose wMc = cameraInWorld(robot, s.world.start_base, *arm);
+    s.support_y = floor_y - table;
+    // The arm anywhere over its range, the target ahead of the camera at a distance and bearing,
+    // wholly in view.
     const double d = in(o.min_distance, o.max_distance);
     const double bearing = in(-o.max_bearing, o.max_bearing);
-    const double x = wMc.t.x() + d * std::sin(bearing), z = wMc.t.z() + d * std::cos(bearing);
-    s.support_y = floor_y - table;
-    s.world.target_start = placeOnSupport(spec, x, z, s.support_y, in(-M_PI, M_PI));
+    const double yaw = in(-M_PI, M_PI);
+    bool in_view = false;
+    for (int tries = 0; tries < 200 && !in_view; ++tries) {
+      s.world.start_arm = {in(robot.theta1_min, robot.theta1_max),
+                           in(robot.theta2_min, robot.theta2_max)};
+      const Pose wMc = cameraInWorld(robot, s.world.start_base, s.world.start_arm);
+      const double x = wMc.t.x() + d * std::sin(bearing), z = wMc.t.z() + d * std::cos(bearing);
+      s.world.target_start = placeOnSupport(spec, x, z, s.support_y, yaw);
+      const TargetTruth t = targetTruth(spec, s.world.target_start, wMc, s.camera);
+      in_view = t.valid && t.far.allVisible();
+    }
+    if (!in_view) continue;
     s.world.motion = {};
     if (U(rng) < o.moving_share) {
       s.world.motion.kind = TargetMotion::Kind::Velocity;

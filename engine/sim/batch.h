@@ -9,20 +9,35 @@
 
 namespace visgrasp {
 
+// How far each run's true world is from the model (simulate --batch --mismatch), drawn per run
+// uniformly within +-the bound (docs/simulator.md):
+//   none:      the world is the model, 30 frames/s (or the base scenario's), no latency;
+//   realistic: focal +-5 %, principal point +-10 px, links +-2 %, mounting pitch +-2 deg,
+//              latency 1-3 ticks at 30 frames/s, 5 % of the frames lost;
+//   harsh:     twice each of those (latency 2-6 ticks, 10 % lost) at 7.5 frames/s.
+// The controller knows the middle of the latency range (behavior.latency), as a measured one.
+enum class Mismatch { None, Realistic, Harsh };
+const char* mismatchName(Mismatch m);  // "none", "realistic", "harsh"
+// The world.* keys a mismatch draws (and sim.frame_rate, behavior.latency): what --json reports.
+const std::vector<std::string>& mismatchKeys();
+
 struct BatchOptions {
   int count = 200;
   unsigned seed = 1;
+  Mismatch mismatch = Mismatch::None;
   double moving_share = 0.25;   // share of moving targets
   double min_distance = 0.3, max_distance = 2.5;  // camera to target axis at the start, m
   double max_bearing = 0.35;    // |bearing| of the target from the optical axis at the start, rad
 };
 
 // N scenarios built on `base` (its robot, camera, gains, camera mode): target distance, bearing,
-// side (yaw), a table height the arm can reach, and for a share of them a sideways motion.
-// Deterministic for options.seed.
+// side (yaw), a table height the arm can reach, the arm's start anywhere over its range with the
+// target in view, for a share of them a sideways motion, and the mismatch's true world.
+// Deterministic for options.seed: run i is the same whatever the count beyond it.
 std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& options);
 
 struct BatchRun {
+  int index = 0;  // in the batch
   bool moving = false;
   RunSummary summary;
 };

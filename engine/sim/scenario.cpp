@@ -1,5 +1,6 @@
 #include "sim/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
@@ -68,8 +69,26 @@ std::string resolveTargetFile(const std::string& scenario_path, const std::strin
 
 }  // namespace
 
+PixelReading::PixelReading(const Scenario& s)
+    : truth(s.camera),
+      model(CameraModel::fromParams(s.params)),
+      truth_lens(s.lens),
+      model_lens(vision::DetectorConfig::fromParams(s.params).lens) {}
+
+Eigen::Vector4d PixelReading::operator()(const Eigen::Vector4d& f) const {
+  if (truth_lens.none() && model_lens.none() && truth == model) return f;
+  Eigen::Vector4d out;
+  for (int i = 0; i < 4; i += 2) {
+    const cv::Point2d raw = vision::distortPoint(truth, truth_lens, {f[i], f[i + 1]});
+    const cv::Point2d seen = vision::undistortPoint(model, model_lens, raw);
+    out[i] = seen.x;
+    out[i + 1] = seen.y;
+  }
+  return out;
+}
+
 void captureDesired(const Scenario& s, DesiredCapture& c, const std::string& where) {
-  const RobotModel& robot = s.world.robot;
+  const RobotModel& robot = s.world.robot;  // the true robot holds the camera
   if (c.solve_arm) {
     const double y = s.world.target_start.center_w.y() + c.camera_height;
     const auto arm = armForCamera(robot, y, c.camera_tilt);
@@ -80,12 +99,11 @@ void captureDesired(const Scenario& s, DesiredCapture& c, const std::string& whe
                         " to " + std::to_string(robot.theta1_max) + " rad)");
     c.arm = *arm;
   }
-  const CameraModel cam = CameraModel::fromParams(s.params);
   const Pose wMc = cameraInWorld(robot, BasePose{}, c.arm);
   TargetPlacement place = s.world.target_start;
   place.center_w.x() = wMc.t.x();
   place.center_w.z() = wMc.t.z() + c.distance;
-  const TargetTruth truth = targetTruth(s.world.target, place, wMc, cam);
+  const TargetTruth truth = targetTruth(s.world.target, place, wMc, s.camera);
   const bool near = &c == &s.near;
   const CornerSet& box = near ? truth.near : truth.far;
   if (!truth.valid || !box.allVisible())
@@ -93,16 +111,46 @@ void captureDesired(const Scenario& s, DesiredCapture& c, const std::string& whe
                       std::to_string(c.distance) + " m ahead with theta1 " +
                       std::to_string(c.arm.theta1) + ", theta2 " + std::to_string(c.arm.theta2) +
                       " rad");
-  c.features = box.tlbr();
+  c.features = PixelReading(s)(box.tlbr());
   c.depths = box.depths();
-  c.tilt = c.arm.tilt();
+  c.tilt = jointReading(robot, s.world.reading ? *s.world.reading : robot, c.arm).tilt();
+}
+
+void applyWorld(Scenario& s) {
+  const ParamSet& p = s.params;
+  const RobotModel model = RobotModel::fromParams(p);
+  RobotModel truth = model;
+  truth.L1 *= 1 + p.get("world.L1_error");
+  truth.L2 *= 1 + p.get("world.L2_error");
+  truth.L3 *= 1 + p.get("world.L3_error");
+  truth.wheel_radius *= 1 + p.get("world.wheel_radius_error");
+  truth.wheel_base *= 1 + p.get("world.wheel_base_error");
+  const double cpr = 1 + p.get("world.encoder_error");
+  truth.wheel_encoder_cpr = std::max(16, int(std::lround(model.wheel_encoder_cpr * cpr)));
+  truth.joint_encoder_cpr = std::max(16, int(std::lround(model.joint_encoder_cpr * cpr)));
+  truth.mount_pitch = p.get("world.mount_pitch");
+  truth.theta_x += p.get("world.mount_yaw");
+  s.world.robot = truth;
+  s.world.reading = model;
+  s.camera = CameraModel::fromParams(p);
+  s.camera.lx *= 1 + p.get("world.focal_error");
+  s.camera.ly *= 1 + p.get("world.focal_error");
+  s.camera.cx += p.get("world.principal_dx");
+  s.camera.cy += p.get("world.principal_dy");
+  s.lens = vision::DetectorConfig::fromParams(p).lens;
+  s.lens.k1 += p.get("world.k1");
+  s.lens.k2 += p.get("world.k2");
+  s.world.target = s.target;
+  s.world.target.diameter *= 1 + p.get("world.target_diameter_error");
+  if (p.get("sim.frame_rate") > 0) s.frame_rate = p.get("sim.frame_rate");
 }
 
 void finalizeScenario(Scenario& s) {
-  s.world.robot = RobotModel::fromParams(s.params);
-  s.world.gripper.reach = s.params.get("sim.gripper_reach");
-  s.world.gripper.drop = s.params.get("sim.gripper_drop");
-  s.world.gripper.capture_radius = s.params.get("sim.capture_radius");
+  applyWorld(s);
+  const ParamSet& p = s.params;
+  s.world.gripper.reach = p.get("sim.gripper_reach");
+  s.world.gripper.drop = p.get("sim.gripper_drop");
+  s.world.gripper.capture_radius = p.get("sim.capture_radius");
   if (s.far.enabled) captureDesired(s, s.far, s.path + ": desired.far");
   if (s.near.enabled) captureDesired(s, s.near, s.path + ": desired.near");
 }
@@ -139,12 +187,12 @@ Scenario loadScenario(const std::string& path) {
   const int id = static_cast<int>(tg.number("id", -1, -1, 1e6));
   try {
     if (id < 0) {
-      s.world.target = loadTargetSpec(spec_file);
+      s.target = loadTargetSpec(spec_file);
     } else {
       const TargetFamily family = loadTargetFamily(spec_file);
       const TargetSpec* spec = family.find(id);
       if (!spec) throw ConfigError("no target with ID " + std::to_string(id) + " in " + spec_file);
-      s.world.target = *spec;
+      s.target = *spec;
     }
   } catch (const ConfigError& e) {
     throw ConfigError(tg.where("spec") + ": " + e.what());
@@ -159,12 +207,12 @@ Scenario loadScenario(const std::string& path) {
   if (!pos.empty()) {
     s.world.target_start.center_w = Eigen::Vector3d(pos[0], pos[1], pos[2]);
     s.world.target_start.yaw = yaw;
-    s.support_y = pos[1] - s.world.target.referenceBelowCanTop() + s.world.target.can_height;
+    s.support_y = pos[1] - s.target.referenceBelowCanTop() + s.target.can_height;
   } else {
     const auto xz = tg.numbers("position_xz", 2, 2);
     if (xz.size() != 2) throw ConfigError(tg.where("position_xz") + " needs two numbers [x, z]");
     s.support_y = floor_y - tg.number("table_height", 0, 0, 3);
-    s.world.target_start = placeOnSupport(s.world.target, xz[0], xz[1], s.support_y, yaw);
+    s.world.target_start = placeOnSupport(s.target, xz[0], xz[1], s.support_y, yaw);
   }
   if (s.support_y > floor_y + 1e-9)
     throw ConfigError(tg.where("position") + ": the can would stand below the floor (its bottom at " +

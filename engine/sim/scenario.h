@@ -7,6 +7,7 @@
 #include "config/params.h"
 #include "sim/target_truth.h"
 #include "sim/world.h"
+#include "vision/detector.h"
 
 namespace visgrasp {
 
@@ -26,13 +27,20 @@ struct DesiredCapture {
   double camera_height = 0.0, camera_tilt = 0.0;
 };
 
+// The world is not the model: `params` (robot.*, camera.*) and `target` are what the operator
+// configured, what the controller, its depth estimate, prediction and feedforward use; `world`,
+// `camera` and `lens` are the true robot, camera and can, the model changed by world.* (all zero:
+// the model exactly).
 struct Scenario {
   std::string path, name, description;
   ParamSet params;  // defaults, then the families the file sets (far., near., sim., render. ...)
   double duration = 30.0;    // s
   double frame_rate = 30.0;  // frames/s
   unsigned seed = 1;
-  WorldConfig world;         // robot, start, target, motion, gripper
+  TargetSpec target;         // the target as its spec file says (the model)
+  WorldConfig world;         // true robot, start, true target, motion, gripper
+  CameraModel camera;        // the true camera
+  vision::Lens lens;         // its true lens distortion
   double support_y = 0.45;   // top of what the can stands on, {W}
   DesiredCapture far, near;
 
@@ -42,10 +50,22 @@ struct Scenario {
 // Reads a scenario file; throws ConfigError naming the file, the key and the reason. Target
 // spec paths are relative to the scenario's folder, then to resources/targets.
 Scenario loadScenario(const std::string& path);
-// Rebuilds what depends on params (robot model, gripper, desired features) after overrides.
+// The true robot, camera, lens and can from the model (params, target) and world.*; the frame
+// rate from sim.frame_rate when set.
+void applyWorld(Scenario& s);
+// Rebuilds what depends on params (applyWorld, gripper, desired features) after overrides.
 void finalizeScenario(Scenario& s);
-// Takes the desired features of `capture` for the scenario's target and camera; throws
-// ConfigError (with `where`) when the target is not fully in view there.
+// Takes the desired features of `capture` as an operator teaches them: in the true world (robot,
+// camera, can) at the grasp pose, the corners as the model's camera reads them, the tilt as the
+// encoders report it. Throws ConfigError (with `where`) when the target is not fully in view.
 void captureDesired(const Scenario& s, DesiredCapture& capture, const std::string& where);
+// How the model reads the true camera's pixels: a true pinhole point [u v ...] through the true
+// lens, then undistorted with the model's camera and lens.
+struct PixelReading {
+  explicit PixelReading(const Scenario& s);
+  Eigen::Vector4d operator()(const Eigen::Vector4d& true_px) const;
+  CameraModel truth, model;
+  vision::Lens truth_lens, model_lens;
+};
 
 }  // namespace visgrasp

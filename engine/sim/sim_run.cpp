@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
-#include <random>
 
-#include "behavior/tick_core.h"
-#include "sim/render.h"
-#include "vision/detector.h"
+#include "behavior/closed_loop.h"
+#include "sim/sim_camera.h"
 
 namespace visgrasp {
 
@@ -33,66 +30,15 @@ void measureOvershoot(const std::vector<TickRecord>& all, RunSummary& summary) {
   summary.max_overshoot = std::max(summary.overshoot_theta1, summary.overshoot_theta2);
 }
 
-namespace {
-
-// Depth of the two corners of a box as the scenario's depth mode says.
-Eigen::Vector2d boxDepths(const std::string& mode, const CornerSet& truth, const Eigen::Vector4d& f,
-                          double radius, const CameraModel& cam) {
-  if (mode == "true") return truth.depths();
-  if (mode == "points") {
-    const auto top = vision::silhouetteDepth(truth.tl.px.x(), truth.tr.px.x(), radius, cam.lx,
-                                             cam.cx, vision::DepthModel::Cylinder);
-    const auto bottom = vision::silhouetteDepth(truth.bl.px.x(), truth.br.px.x(), radius, cam.lx,
-                                                cam.cx, vision::DepthModel::Cylinder);
-    return {top.left, bottom.right};
-  }
-  const auto d =
-      vision::silhouetteDepth(f[0], f[2], radius, cam.lx, cam.cx, vision::DepthModel::Thesis);
-  return {d.left, d.left};
-}
-
-}  // namespace
-
 RunResult runScenario(const Scenario& sc) {
   RunResult result;
-  World world(sc.world);
-  const CameraModel cam = CameraModel::fromParams(sc.params);
+  WorldRobot robot(sc.world, sc.params.get("world.latency"));
+  const WorldPoses poses(robot.world());
+  SimRig rig = makeSimRig(sc, poses, false);
   const BehaviorConfig bc = BehaviorConfig::fromParams(sc.params);
-  Arbiter arbiter(sc.world.robot, cam, bc);
-  DesiredFeatures desired;
-  if (sc.far.enabled) {
-    desired.far = sc.far.features;
-    desired.far_tilt = sc.far.tilt;
-  }
-  if (sc.near.enabled) {
-    desired.near = sc.near.features;
-    desired.near_tilt = sc.near.tilt;
-  }
-  arbiter.setDesired(desired);
-
-  std::mt19937 rng(sc.seed);
-  const bool rendered = sc.params.getChoice("sim.camera") == "rendered";
-  const std::string depth_mode = sc.params.getChoice("sim.depth");
-  const IdealOptions ideal{sc.params.get("sim.ideal_noise_px"), sc.params.get("sim.ideal_dropout")};
-  const double radius = sc.world.target.radius();
-  const double near_range = sc.params.get("sim.ideal_near_range");
-  std::unique_ptr<Renderer> renderer;
-  std::unique_ptr<vision::Detector> detector;
-  RenderScene scene;
-  RenderOptions render_opt;
-  cv::Mat frame;
-  if (rendered) {
-    renderer = std::make_unique<Renderer>();
-    vision::DetectorConfig dc = vision::DetectorConfig::fromParams(sc.params);
-    TargetFamily family;
-    family.targets.push_back(sc.world.target);
-    dc.family = family;
-    detector = std::make_unique<vision::Detector>(dc);
-    const TargetPlacement& p = sc.world.target_start;
-    scene = makeRenderScene(sc.params, sc.world.target, p.center_w.x(), p.center_w.z(), p.yaw,
-                            sc.support_y);
-    render_opt = RenderOptions::fromParams(sc.params);
-  }
+  Arbiter arbiter(RobotModel::fromParams(sc.params), CameraModel::fromParams(sc.params), bc);
+  arbiter.setDesired(scenarioDesired(sc));
+  ClosedLoop loop(*rig.frames, *rig.perceiver, &robot, arbiter);
 
   const double dt = sc.dt();
   const long n = std::lround(sc.duration / dt);
@@ -101,46 +47,17 @@ RunResult runScenario(const Scenario& sc) {
   sum.outcome = "timeout";
   double idle_since = -1;
   bool ever_approached = false;
-  Pose previous_camera = world.cameraPose();
 
   for (long i = 0; i <= n; ++i) {
-    const TargetPlacement target = world.target();
-    const Pose wMc = world.cameraPose();
-    const TargetTruth truth = targetTruth(sc.world.target, target, wMc, cam);
-    Perception seen;
-    if (rendered) {
-      scene.placement = target;
-      renderer->render(scene, cam, wMc, render_opt, rng, frame,
-                       render_opt.blur_samples > 1 ? &previous_camera : nullptr);
-      detector->setCameraTilt(world.sensors().arm.tilt(), 0.0);  // the encoders' camera pitch
-      seen = perceptionFromDetection(detector->detect(frame), depth_mode, &truth);
-    } else {
-      const IdealFeatures f = idealFeatures(truth, ideal, rng);
-      seen.far_found = f.far_ok;
-      seen.near_found = f.near_ok && truth.axis_distance <= near_range;
-      seen.id = sc.world.target.id;
-      if (f.far_ok) {
-        seen.far = f.far;
-        seen.far_depths = boxDepths(depth_mode, truth.far, f.far, radius, cam);
-      }
-      if (seen.near_found) {
-        seen.near = f.near;
-        seen.near_depths = boxDepths(depth_mode, truth.near, f.near, radius, cam);
-      }
+    TickResult t = loop.tick(SafetyInputs{}, robot.world().time(), dt, i);
+    if (t.frame_result == FrameProvider::Result::Dropped) {
+      ++sum.frames_dropped;
+      continue;
     }
-    previous_camera = wMc;
-    if (!seen.far_found && !seen.near_found) ++sum.frames_without_detection;
-
-    RobotFeedback fb;
-    fb.arm = world.sensors().arm;
-    fb.odometry = world.sensors().odometry;
-    fb.gripper = world.sensors().gripper;
-    fb.joint_fault = world.sensors().joint_fault;
-    const Decision d = arbiter.tick(seen, fb, SafetyInputs{}, world.time(), dt);
-    for (auto& e : arbiter.takeEvents()) result.events.push_back(e);
-
-    TickRecord r = makeTickRecord(world.time(), i, seen, d, fb, &truth);
-    r.base = world.truth().base;  // the simulator knows the true pose
+    if (!t.seen.far_found && !t.seen.near_found) ++sum.frames_without_detection;
+    for (auto& e : t.events) result.events.push_back(std::move(e));
+    const TickRecord& r = t.record;
+    const Decision& d = t.decision;
     if (d.behavior == Behavior::ApproachFar || d.behavior == Behavior::ApproachNear)
       ever_approached = true;
     if (std::isfinite(r.error_norm1)) sum.final_error_px = r.error_norm1;
@@ -164,9 +81,6 @@ RunResult runScenario(const Scenario& sc) {
     } else {
       idle_since = -1;
     }
-    world.command(d.u);
-    world.gripper(d.close_gripper);
-    world.step(dt);
   }
   sum.converged = sum.outcome == "reached" || sum.outcome == "grasped";
   const TickRecord& last = result.ticks.back();

@@ -23,6 +23,7 @@ struct RunSummary {
   double duration = 0.0;           // simulated s
   long ticks = 0;
   long frames_without_detection = 0;
+  long frames_dropped = 0;         // lost frames (world.frame_drop): no tick
   std::string law;
 };
 

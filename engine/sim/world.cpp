@@ -31,6 +31,14 @@ const char* gripperStateName(GripperState s) {
   return "?";
 }
 
+ArmState jointReading(const RobotModel& robot, const RobotModel& reading, const ArmState& arm) {
+  auto one = [&](double angle) {
+    const double counts = double(std::llround(angle / kTwoPi * robot.joint_encoder_cpr));
+    return counts * kTwoPi / reading.joint_encoder_cpr;
+  };
+  return {one(arm.theta1), one(arm.theta2)};
+}
+
 BasePose integrateUnicycle(const BasePose& p, double v, double w, double t) {
   BasePose n = p;
   const double h = p.heading;
@@ -133,18 +141,24 @@ void World::step(double dt) {
     truth_.wheel_left += (truth_.v + 0.5 * m.wheel_base * truth_.w) / m.wheel_radius * dt;
     truth_.wheel_right += (truth_.v - 0.5 * m.wheel_base * truth_.w) / m.wheel_radius * dt;
 
-    // Joints: velocity servos with a first-order lag (exact discretisation), hard stops a little
-    // beyond the software bounds.
+    // Joints: velocity servos with a first-order lag (exact discretisation) whose rate changes
+    // by at most joint_accel_max (then at that constant acceleration over the step), hard stops
+    // a little beyond the software bounds.
     auto joint = [&](double& angle, double& rate, double cmd, double lo, double hi) {
       const double tau = m.joint_time_constant;
+      double next = cmd, moved = cmd * dt;
       if (tau > 0) {
         const double a = std::exp(-dt / tau);
-        angle += cmd * dt + (rate - cmd) * tau * (1 - a);
-        rate = cmd + (rate - cmd) * a;
-      } else {
-        angle += cmd * dt;
-        rate = cmd;
+        moved = cmd * dt + (rate - cmd) * tau * (1 - a);
+        next = cmd + (rate - cmd) * a;
       }
+      const double max_change = m.joint_accel_max * dt;
+      if (std::abs(next - rate) > max_change) {
+        next = rate + std::clamp(next - rate, -max_change, max_change);
+        moved = 0.5 * (rate + next) * dt;
+      }
+      angle += moved;
+      rate = next;
       if (angle > hi + kHardStopMargin || angle < lo - kHardStopMargin) {
         angle = std::clamp(angle, lo - kHardStopMargin, hi + kHardStopMargin);
         rate = 0;
@@ -176,7 +190,9 @@ void World::step(double dt) {
     time_ += dt;
   }
 
-  // Encoders, quantised; odometry integrated from the count increments.
+  // Encoders, quantised (the true counts per revolution); read with the reading model's; odometry
+  // integrated from the count increments with its wheel radius and track.
+  const RobotModel& r = config_.reading ? *config_.reading : m;
   auto counts = [](double angle, int cpr) {
     return static_cast<long long>(std::floor(angle / kTwoPi * cpr));
   };
@@ -184,14 +200,13 @@ void World::step(double dt) {
   sensors_.wheel_counts[1] = counts(truth_.wheel_right, m.wheel_encoder_cpr);
   sensors_.joint_counts[0] = std::llround(truth_.arm.theta1 / kTwoPi * m.joint_encoder_cpr);
   sensors_.joint_counts[1] = std::llround(truth_.arm.theta2 / kTwoPi * m.joint_encoder_cpr);
-  sensors_.arm.theta1 = double(sensors_.joint_counts[0]) * kTwoPi / m.joint_encoder_cpr;
-  sensors_.arm.theta2 = double(sensors_.joint_counts[1]) * kTwoPi / m.joint_encoder_cpr;
-  const double per_count = kTwoPi / m.wheel_encoder_cpr * m.wheel_radius;
+  sensors_.arm = jointReading(m, r, truth_.arm);
+  const double per_count = kTwoPi / r.wheel_encoder_cpr * r.wheel_radius;
   const double dl = double(sensors_.wheel_counts[0] - last_wheel_counts_[0]) * per_count;
   const double dr = double(sensors_.wheel_counts[1] - last_wheel_counts_[1]) * per_count;
   last_wheel_counts_[0] = sensors_.wheel_counts[0];
   last_wheel_counts_[1] = sensors_.wheel_counts[1];
-  const double dpsi = (dl - dr) / m.wheel_base;
+  const double dpsi = (dl - dr) / r.wheel_base;
   sensors_.odometry = integrateUnicycle(sensors_.odometry, 0.5 * (dl + dr), dpsi, 1.0);
 
   if (holding_)

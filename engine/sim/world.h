@@ -3,6 +3,7 @@
 // Deterministic; time comes in as an argument. The simulated robot behind the in-process and the
 // serial robot interfaces, and the ground truth for the camera.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "config/models.h"
@@ -35,7 +36,10 @@ struct GripperGeometry {
 };
 
 struct WorldConfig {
-  RobotModel robot;
+  RobotModel robot;  // the true robot: what moves
+  // What the robot's counts are read with (the configured profile: wheel radius and track,
+  // counts per revolution): joint angles and odometry as the robot reports them. Unset: `robot`.
+  std::optional<RobotModel> reading;
   BasePose start_base;
   ArmState start_arm;
   TargetSpec target;
@@ -96,6 +100,10 @@ class World {
   RobotSensors sensors_;
   long long last_wheel_counts_[2] = {0, 0};
 };
+
+// The joint angles an arm at `arm` reports: counts of the true encoders (`robot`), read with
+// the counts per revolution of `reading`.
+ArmState jointReading(const RobotModel& robot, const RobotModel& reading, const ArmState& arm);
 
 // Exact unicycle motion for constant (v, w) over time t (an arc; a line when w = 0).
 BasePose integrateUnicycle(const BasePose& p, double v, double w, double t);

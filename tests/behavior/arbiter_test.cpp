@@ -238,5 +238,29 @@ TEST(GraspEndToEnd, AMovingTargetIsTrackedAndGrasped) {
   EXPECT_NE(runScenario(sc).summary.outcome, "grasped");
 }
 
+// Issue 16: at the thesis's 7.5 frames/s with 0.4 to 0.8 s from capture to the motors, a forward
+// drive by odometry alone overshoots the can (the commands on their way keep driving after it
+// stopped: 2 to 4 cm against a 2 cm capture radius). The grasp measures the latency from the
+// drive's onset and counts what is still on its way, so it holds without being told the latency.
+TEST(GraspEndToEnd, TheGraspHoldsAtTheThesisFrameRateWithItsLatency) {
+  for (const double latency : {0.4, 0.8}) {
+    Scenario sc = loadScenario(scenarioPath("demo"));
+    sc.params.setFromText("sim.camera", "ideal", "test");
+    sc.params.set("sim.frame_rate", 7.5);
+    sc.params.set("world.latency", latency);
+    finalizeScenario(sc);
+    ASSERT_DOUBLE_EQ(sc.frame_rate, 7.5);
+    const RunResult r = runScenario(sc);
+    EXPECT_EQ(r.summary.outcome, "grasped") << latency;
+    bool measured = false;
+    for (const auto& e : r.events)
+      if (e.message.args.size() == 1 && e.text().find("(the latency)") != std::string::npos) {
+        EXPECT_NEAR(std::stod(e.message.args[0]), latency, 0.05) << e.text();
+        measured = true;
+      }
+    EXPECT_TRUE(measured) << latency;
+  }
+}
+
 }  // namespace
 }  // namespace visgrasp

@@ -193,5 +193,23 @@ TEST(ForwardKinematics, AtZeroAnglesTheCameraLooksForwardAtTheArmTip) {
   EXPECT_LT(up.R.col(2).y(), 0.0);
 }
 
+// A camera mounting pitch (the simulated world's world.mount_pitch) turns the optical axis up by
+// that angle on top of the arm's tilt and moves the camera centre nowhere.
+TEST(Kinematics, MountingPitchTiltsOnlyTheCamera) {
+  RobotModel m;
+  const ArmState arm{0.2, -0.35};
+  RobotModel pitched = m;
+  pitched.mount_pitch = 0.05;
+  const Pose a = cameraInBase(m, arm), b = cameraInBase(pitched, arm);
+  EXPECT_LT((a.t - b.t).norm(), 1e-15);
+  auto elevation = [](const Pose& p) {  // of the optical axis, positive up (y down)
+    const Eigen::Vector3d z = p.R.col(2);
+    return std::atan2(-z.y(), z.z());
+  };
+  EXPECT_NEAR(elevation(a), arm.tilt(), 1e-12);
+  EXPECT_NEAR(elevation(b), arm.tilt() + 0.05, 1e-12);
+  EXPECT_NEAR((b.R.transpose() * b.R - Eigen::Matrix3d::Identity()).norm(), 0, 1e-12);
+}
+
 }  // namespace
 }  // namespace visgrasp

@@ -10,6 +10,7 @@
 
 #include "runtime/engine.h"
 #include "runtime/frame_source.h"
+#include "sim/sim_run.h"
 #include "visgrasp_paths.h"
 
 namespace visgrasp {
@@ -50,6 +51,53 @@ TEST_F(EngineTest, TicksOnTheSimulatorAndApproaches) {
   EXPECT_TRUE(s->truth.has_value());
   EXPECT_TRUE(s->record.far_found || s->record.near_found);
   EXPECT_NE(s->record.behavior, Behavior::Idle);
+}
+
+// Equal as numbers, NaN equal to NaN (features not seen).
+template <typename V>
+bool same(const V& a, const V& b) {
+  for (int i = 0; i < a.size(); ++i)
+    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+  return true;
+}
+
+// One closed loop (issue 16): the engine on sim:demo ticks exactly as `simulate demo` does,
+// tick for tick, record for record, event for event, to the grasp.
+TEST_F(EngineTest, ASimSourceTicksAsSimulateDoes) {
+  const Scenario sc = loadScenario(std::string(VISGRASP_RESOURCE_DIR) + "/scenarios/demo.yaml");
+  const RunResult sim = runScenario(sc);
+  ASSERT_EQ(sim.summary.outcome, "grasped");
+  ASSERT_TRUE(engine_.open(scenario("demo"), "sim", Pace::Fast));
+  size_t event = 0;
+  for (const TickRecord& want : sim.ticks) {
+    ASSERT_TRUE(engine_.tickOnce()) << want.frame;
+    const SnapshotPtr s = engine_.latest();
+    const TickRecord& got = s->record;
+    ASSERT_EQ(got.frame, want.frame);
+    ASSERT_EQ(got.time, want.time) << want.frame;
+    ASSERT_EQ(got.far_found, want.far_found) << want.frame;
+    ASSERT_EQ(got.near_found, want.near_found) << want.frame;
+    ASSERT_TRUE(same(got.far, want.far)) << want.frame;
+    ASSERT_TRUE(same(got.near, want.near)) << want.frame;
+    ASSERT_TRUE(same(got.features, want.features)) << want.frame;
+    ASSERT_TRUE(same(got.desired, want.desired)) << want.frame;
+    ASSERT_TRUE(same(got.depth_est, want.depth_est)) << want.frame;
+    ASSERT_TRUE(same(got.depth_true, want.depth_true)) << want.frame;
+    ASSERT_EQ(got.u, want.u) << want.frame;
+    ASSERT_EQ(got.arm.theta1, want.arm.theta1) << want.frame;
+    ASSERT_EQ(got.arm.theta2, want.arm.theta2) << want.frame;
+    ASSERT_EQ(got.base.x, want.base.x) << want.frame;
+    ASSERT_EQ(got.base.z, want.base.z) << want.frame;
+    ASSERT_EQ(got.base.heading, want.base.heading) << want.frame;
+    ASSERT_EQ(got.behavior, want.behavior) << want.frame;
+    for (const auto& e : s->events) {
+      ASSERT_LT(event, sim.events.size());
+      EXPECT_EQ(e.text(), sim.events[event].text());
+      ++event;
+    }
+  }
+  EXPECT_EQ(event, sim.events.size());
+  EXPECT_EQ(engine_.latest()->record.behavior, Behavior::Done);
 }
 
 TEST_F(EngineTest, ParametersChangeAtTheNextTickBoundary) {

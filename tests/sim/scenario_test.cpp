@@ -94,27 +94,51 @@ INSTANTIATE_TEST_SUITE_P(Docs, DocumentedThesisFigures,
                          caseName);
 
 // The batch at a small N, as docs/behaviours.md gives it (`visgrasp-cli simulate --batch 20
-// --seed 1 --camera ideal --law augmented --law thesis`): pinned, so a change that moves it
-// fails until the docs move too.
-TEST(DocumentedBatch, TwentyIdealGraspsPerLawAsTheDocsSay) {
+// --seed 1 --camera ideal [--mismatch M] --law augmented --law thesis`): pinned, so a change that
+// moves it fails until the docs move too.
+int batchGrasped(const char* law, Mismatch mismatch) {
   Scenario base = loadScenario(scenarioPath("demo"));
   base.params.setFromText("sim.camera", "ideal", "test");
   finalizeScenario(base);
   BatchOptions opt;
   opt.count = 20;
   opt.seed = 1;
-  const std::vector<Scenario> cases = makeBatch(base, opt);
-  auto grasped = [&](const char* law) {
-    std::vector<BatchRun> runs;
-    for (Scenario sc : cases) {
-      sc.params.setFromText("far.law", law, "test");
-      sc.params.setFromText("near.law", law, "test");
-      runs.push_back({sc.world.motion.kind != TargetMotion::Kind::Static, runScenario(sc).summary});
-    }
-    return summarizeBatch(law, runs).grasped;
-  };
-  EXPECT_EQ(grasped("augmented"), 20);
-  EXPECT_EQ(grasped("thesis"), 1);
+  opt.mismatch = mismatch;
+  std::vector<BatchRun> runs;
+  for (Scenario sc : makeBatch(base, opt)) {
+    sc.params.setFromText("far.law", law, "test");
+    sc.params.setFromText("near.law", law, "test");
+    BatchRun r;
+    r.moving = sc.world.motion.kind != TargetMotion::Kind::Static;
+    r.summary = runScenario(sc).summary;
+    runs.push_back(r);
+  }
+  return summarizeBatch(law, runs).grasped;
+}
+
+TEST(DocumentedBatch, TwentyIdealGraspsPerLawAsTheDocsSay) {
+  EXPECT_EQ(batchGrasped("augmented", Mismatch::None), 20);
+  EXPECT_EQ(batchGrasped("thesis", Mismatch::None), 2);
+  EXPECT_EQ(batchGrasped("augmented", Mismatch::Realistic), 20);
+  EXPECT_EQ(batchGrasped("thesis", Mismatch::Realistic), 2);
+  EXPECT_EQ(batchGrasped("augmented", Mismatch::Harsh), 19);
+  EXPECT_EQ(batchGrasped("thesis", Mismatch::Harsh), 1);
+}
+
+// The arm starts anywhere over its range (issue 16): it travels, and its start angles spread.
+TEST(DocumentedBatch, TheArmStartsAwayFromItsGoal) {
+  Scenario base = loadScenario(scenarioPath("demo"));
+  BatchOptions opt;
+  opt.count = 20;
+  double lo = 1e9, hi = -1e9;
+  int far_from_goal = 0;
+  for (const Scenario& sc : makeBatch(base, opt)) {
+    lo = std::min(lo, sc.world.start_arm.theta1);
+    hi = std::max(hi, sc.world.start_arm.theta1);
+    far_from_goal += std::abs(sc.world.start_arm.theta1 - sc.far.arm.theta1) > 0.1;
+  }
+  EXPECT_GT(hi - lo, 0.5);  // of the shoulder's 1.05 rad range
+  EXPECT_GE(far_from_goal, 10);
 }
 
 TEST(ThesisSimulations, TrueDepthsReduceTheThesisOvershoot) {

@@ -69,6 +69,7 @@ TEST(World, BaseRespectsSpeedAndAccelerationLimits) {
 TEST(World, ACommandBeyondTheLimitsKeepsItsDirection) {
   WorldConfig c = config();
   c.robot.v_accel_max = c.robot.w_accel_max = 1e9;  // speeds reached within one step
+  c.robot.joint_accel_max = 1e9;
   c.robot.joint_time_constant = 0;
   World w(c);
   const Command u(1.2, 0.5, -0.4, 0.3);  // v is 4x its limit, w half of its own
@@ -84,6 +85,7 @@ TEST(World, ACommandBeyondTheLimitsKeepsItsDirection) {
 TEST(World, JointsFollowAFirstOrderLagWithinTheirSpeedLimit) {
   WorldConfig c = config();
   c.robot.joint_time_constant = 0.1;
+  c.robot.joint_accel_max = 1e9;  // the lag alone
   World w(c);
   // theta2 asks 5x its limit: the whole command is scaled by 1/5 (direction kept).
   w.command(Command(0, 0, 0.2, -5.0 * c.robot.dtheta2_max));
@@ -92,6 +94,47 @@ TEST(World, JointsFollowAFirstOrderLagWithinTheirSpeedLimit) {
   EXPECT_NEAR(w.truth().dtheta2, -c.robot.dtheta2_max * (1 - std::exp(-1.0)), 1e-12);
   // Angle is the exact integral of the lagged rate: cmd * (t - tau (1 - e^{-t/tau})).
   EXPECT_NEAR(w.truth().arm.theta1, 0.04 * (0.1 - 0.1 * (1 - std::exp(-1.0))), 1e-12);
+}
+
+// robot.joint_accel_max: a joint's rate rises at that acceleration, its angle as 1/2 a t^2, until
+// the lag's own (slower) approach takes over; then it holds the commanded rate.
+TEST(World, JointsAccelerateAtMostAtTheirLimit) {
+  WorldConfig c = config();
+  c.robot.joint_time_constant = 0;  // the servo would follow at once
+  c.robot.joint_accel_max = 2.0;
+  World w(c);
+  w.command(Command(0, 0, 0.5, -0.5));
+  for (int i = 0; i < 24; ++i) {
+    w.step(0.01);
+    const double t = 0.01 * (i + 1);
+    ASSERT_NEAR(w.truth().dtheta1, 2.0 * t, 1e-12) << t;
+    ASSERT_NEAR(w.truth().dtheta2, -2.0 * t, 1e-12) << t;
+    ASSERT_NEAR(w.truth().arm.theta1, 0.5 * 2.0 * t * t, 1e-12) << t;
+  }
+  w.step(0.01);
+  EXPECT_NEAR(w.truth().dtheta1, 0.5, 1e-12);  // reached after 0.25 s, then held
+  const double at = w.truth().arm.theta1;
+  w.step(0.01);
+  EXPECT_NEAR(w.truth().dtheta1, 0.5, 1e-12);
+  EXPECT_NEAR(w.truth().arm.theta1 - at, 0.5 * 0.01, 1e-12);
+}
+
+// The world is not the model (issue 16): counts of the true wheels and encoders read with the
+// profile's radius, track and counts per revolution report a scaled motion.
+TEST(World, CountsReadWithTheModelScaleTheReportedMotion) {
+  WorldConfig c = config();
+  c.robot.v_accel_max = 1e9;
+  RobotModel model = c.robot;
+  c.robot.wheel_radius = model.wheel_radius * 1.04;       // true wheels 4 % larger
+  c.robot.joint_encoder_cpr = 4505;                      // true encoders, the model says 4096
+  c.reading = model;
+  World w(c);
+  w.command(Command(0.2, 0, 0.3, 0));
+  for (int i = 0; i < 100; ++i) w.step(0.01);
+  // Odometry: the wheels turn as the true radius says, read with the model's.
+  EXPECT_NEAR(w.sensors().odometry.z / w.truth().base.z, 1 / 1.04, 2e-3);
+  EXPECT_NEAR(w.sensors().arm.theta1 / w.truth().arm.theta1, 4505.0 / 4096.0, 2e-3);
+  EXPECT_EQ(jointReading(c.robot, model, w.truth().arm).theta1, w.sensors().arm.theta1);
 }
 
 TEST(World, EncodersQuantiseAndOdometryFollowsTheWheels) {

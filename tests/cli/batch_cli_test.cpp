@@ -1,0 +1,88 @@
+// simulate --batch through the real binary: the mismatch drawn and reported per run, and a batch
+// cut into shards and merged again is the unsharded batch, exactly (issue 16).
+#include <gtest/gtest.h>
+
+#include <QJsonArray>
+#include <QTemporaryDir>
+
+#include "cli_fixture.h"
+
+namespace visgrasp {
+namespace {
+
+using test::runCli;
+
+QStringList batchArgs(int n) {
+  return {"simulate", "--batch", QString::number(n), "--seed", "3", "--camera", "ideal",
+          "--mismatch", "realistic", "--law", "augmented", "--law", "thesis", "--json"};
+}
+
+TEST(BatchCli, FourShardsMergedAreTheUnshardedBatch) {
+  const auto whole = runCli(batchArgs(12));
+  ASSERT_EQ(whole.exit_code, 0) << whole.err.toStdString();
+  QTemporaryDir dir;
+  QStringList files;
+  for (int k = 1; k <= 4; ++k) {
+    const auto shard = runCli(batchArgs(12) << "--shard" << QString("%1/4").arg(k));
+    ASSERT_EQ(shard.exit_code, 0) << shard.err.toStdString();
+    EXPECT_EQ(shard.json()["shard"].toString(), QString("%1/4").arg(k));
+    // Its runs are every fourth of the batch's, from the k-th on.
+    for (const auto& run : shard.json()["laws"].toArray()[0].toObject()["per_run"].toArray())
+      EXPECT_EQ(run.toObject()["index"].toInt() % 4, k - 1);
+    const QString file = dir.filePath(QString("shard%1.json").arg(k));
+    QFile f(file);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(shard.out);
+    files << file;
+  }
+  std::swap(files[0], files[2]);  // in any order
+  const auto merged = runCli(QStringList{"batch-merge", "--json"} + files);
+  ASSERT_EQ(merged.exit_code, 0) << merged.err.toStdString();
+  EXPECT_EQ(merged.out, whole.out);
+  const auto table = runCli(QStringList{"batch-merge"} + files);
+  QStringList unsharded = batchArgs(12);
+  unsharded.removeLast();  // the table
+  EXPECT_EQ(table.out, runCli(unsharded).out);
+}
+
+TEST(BatchCli, EveryRunReportsTheWorldItDrewWithinTheMismatchBounds) {
+  const auto r = runCli(batchArgs(6));
+  ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
+  EXPECT_EQ(r.json()["mismatch"].toString(), "realistic");
+  const QJsonArray runs = r.json()["laws"].toArray()[0].toObject()["per_run"].toArray();
+  ASSERT_EQ(runs.size(), 6);
+  double spread = 0;
+  for (const auto& v : runs) {
+    const QJsonObject w = v.toObject()["world"].toObject();
+    EXPECT_LE(std::abs(w["world.focal_error"].toDouble()), 0.05);
+    EXPECT_LE(std::abs(w["world.principal_dx"].toDouble()), 10.0);
+    EXPECT_LE(std::abs(w["world.L2_error"].toDouble()), 0.02);
+    EXPECT_LE(std::abs(w["world.mount_pitch"].toDouble()), 2.0 * M_PI / 180 + 1e-12);
+    EXPECT_GE(w["world.latency"].toDouble(), 1.0 / 30 - 1e-12);
+    EXPECT_LE(w["world.latency"].toDouble(), 3.0 / 30 + 1e-12);
+    EXPECT_EQ(w["world.frame_drop"].toDouble(), 0.05);
+    EXPECT_EQ(w["sim.frame_rate"].toDouble(), 30.0);
+    spread += std::abs(w["world.focal_error"].toDouble());
+  }
+  EXPECT_GT(spread, 0.0);  // drawn, not left at zero
+}
+
+TEST(BatchCli, BadShardsAndMergesAreRefusedClearly) {
+  auto r = runCli({"simulate", "--batch", "4", "--shard", "5/4", "--json"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.indexOf("--shard"), -1);
+  r = runCli({"simulate", "--batch", "4", "--mismatch", "awful"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.indexOf("--mismatch"), -1);
+  QTemporaryDir dir;
+  QFile f(dir.filePath("bad.json"));
+  ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+  f.write("{\"not\": 1}");
+  f.close();
+  r = runCli({"batch-merge", dir.filePath("bad.json")});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.indexOf("bad.json"), -1);
+}
+
+}  // namespace
+}  // namespace visgrasp
