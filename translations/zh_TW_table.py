@@ -325,6 +325,7 @@ T = {
 'stale camera frame': '攝影機影像過時',
 'obstacle at %1 m': '障礙物在 %1 公尺處',
 'drove %1 m: closing the gripper': '已前進 %1 公尺：關閉夾爪',
+'the drive began %1 s after its command (the latency)': '前進在指令後 %1 秒才開始（延遲）',
 'gripper closed on the target: grasped': '夾爪夾住目標物：夾取成功',
 'gripper closed empty: missed': '夾爪空夾：未夾到',
 'gripper did not close in time': '夾爪未能及時關閉',

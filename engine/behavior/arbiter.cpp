@@ -302,7 +302,6 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
       const double to = k + 1 < sent_v_.size() ? sent_v_[k + 1].first : time;
       if (to > from) on_the_way += sent_v_[k].second * (to - from);
     }
-    const double driven = odometry + on_the_way;
     Command steer = Command::Zero();
     if (seen.near_found) {
       const Decision n = approach(true, seen, robot, time, dt);
@@ -311,7 +310,16 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
       d.desired = n.desired;
       d.depths = n.depths;
       d.control = n.control;
+      // The drive as the near features say (the can's depth since the grasp began: a target
+      // that moves is followed, the odometry's errors do not count), else by the odometry since.
+      const double depth = 0.5 * (seen.near_depths[0] + seen.near_depths[1]);
+      if (std::isnan(grasp_depth_)) grasp_depth_ = depth;
+      if (std::isfinite(depth)) {
+        grasp_seen_driven_ = grasp_depth_ - depth;
+        grasp_seen_odometry_ = odometry;
+      }
     }
+    const double driven = grasp_seen_driven_ + (odometry - grasp_seen_odometry_) + on_the_way;
     if (!grasp_closing_) {
       if (driven + 0.5 * speed * dt < config_.grasp_distance) {  // stop on the nearest tick
         d.u = Command(speed, steer[1], steer[2], steer[3]);
@@ -377,6 +385,8 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
       grasp_closing_ = false;
       grasp_drive_start_ = grasp_latency_ = -1;
       grasp_was_still_ = false;
+      grasp_depth_ = 0.5 * (seen.near_depths[0] + seen.near_depths[1]);
+      grasp_seen_driven_ = grasp_seen_odometry_ = 0;
       d.u = Command::Zero();
     } else if (found && !near_mode_ && !desired_.hasNear() &&
                d.control.error_norm1 < config_.far_threshold) {

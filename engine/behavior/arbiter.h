@@ -1,5 +1,5 @@
 #pragma once
-// Subsumption arbitration of the grasp (thesis 4.3, method.md 7), highest layer first:
+// Subsumption arbitration of the grasp (thesis 4.3, docs/behaviours.md), highest layer first:
 // Safety > Avoid > Grasp > Approach_near > Approach_far > Search > Idle. One tick per frame;
 // plain values in, one command out; every switch is an event with its reason.
 #include <Eigen/Core>
@@ -10,8 +10,8 @@
 
 #include "behavior/tick_record.h"
 #include "config/params.h"
+#include "config/types.h"
 #include "control/control_law.h"
-#include "sim/world.h"
 
 namespace visgrasp {
 
@@ -23,16 +23,6 @@ struct Perception {
   Eigen::Vector2d near_depths = Eigen::Vector2d::Zero();                          // m
   int id = -1;
   double frame_age = 0.0;  // s between the frame's capture and this tick
-};
-
-// What the robot reported (encoders, gripper, range sensors, link state).
-struct RobotFeedback {
-  ArmState arm;
-  BasePose odometry;
-  GripperState gripper = GripperState::Open;
-  std::vector<double> ranges;  // m, front range sensors (empty: none)
-  bool link_ok = true;
-  bool joint_fault = false;
 };
 
 // The desired features of both behaviours with the camera tilt at capture.
@@ -167,6 +157,9 @@ class Arbiter {
   bool grasp_closing_ = false;
   double grasp_drive_start_ = -1;  // s: the grasp's first forward command (-1: not yet)
   double grasp_latency_ = -1;      // s: measured from the drive's onset (-1: not yet)
+  double grasp_depth_ = NAN;       // m: the near features' depth when the grasp began
+  double grasp_seen_driven_ = 0;   // m: the drive as the near features last showed it
+  double grasp_seen_odometry_ = 0;  // m: the odometry then
   bool grasp_was_still_ = false;   // the odometry showed less than half the drive's speed
   double search_dir_ = 1.0;
 };

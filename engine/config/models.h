@@ -4,7 +4,7 @@
 
 namespace visgrasp {
 
-// Two-wheel base, 2-joint arm in the vertical plane, camera on the last link (method.md 1-2).
+// Two-wheel base, 2-joint arm in the vertical plane, camera on the last link (docs/control.md, frames and kinematics).
 struct RobotModel {
   double L1 = 0.40, L2 = 0.25, L3 = 0.15;            // m
   double theta_x = 0.0;                              // camera mounting yaw about its Y axis, rad

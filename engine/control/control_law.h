@@ -12,7 +12,7 @@ namespace visgrasp {
 enum class Law {
   Thesis,     // u = K J^-1 (f_d - f), (2.32), with a slow-down band and a stop on the condition
   Dls,        // u = K J^T (J J^T + l^2 I)^-1 (f_d - f), damping l from the smallest singular value
-  Augmented,  // the camera-tilt row of method.md section 5 appended, solved by damped least squares
+  Augmented,  // the camera-tilt row (docs/control.md) appended, solved by damped least squares
 };
 const char* lawName(Law law);  // "thesis", "dls", "augmented"
 

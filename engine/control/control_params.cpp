@@ -34,7 +34,7 @@ void addBehaviour(std::vector<ParamDef>& t, const std::string& p, const std::str
 std::vector<ParamDef> controlParams() {
   std::vector<ParamDef> t;
   t.push_back(choice("control.model", {"exact", "thesis"}, 0,
-                     "Twist transform: exact (method.md 4) or as printed in the thesis (2.27)"));
+                     "Twist transform: exact (docs/control.md) or as printed in the thesis (2.27)"));
   t.push_back(real("control.cond_slow", "", 1e6, 1.0, 1e15,
                    "Thesis law: slow down above this condition number"));
   t.push_back(real("control.cond_stop", "", 1e9, 1.0, 1e16,

@@ -1,5 +1,5 @@
 #pragma once
-// Forward kinematics and Jacobians of the mobile manipulator (thesis ch. 2, method.md 2-4).
+// Forward kinematics and Jacobians of the mobile manipulator (thesis ch. 2, docs/control.md).
 //
 // Frames (all right-handed, y pointing down):
 //  {W} world: the base frame at the start of a run, origin on the shoulder axis.
@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "config/models.h"
+#include "config/types.h"
 
 namespace visgrasp {
 
@@ -18,31 +19,6 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix64 = Eigen::Matrix<double, 6, 4>;
 using Matrix46 = Eigen::Matrix<double, 4, 6>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
-
-// A rigid transform: p_parent = R * p_child + t.
-struct Pose {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d t = Eigen::Vector3d::Zero();
-
-  Pose operator*(const Pose& o) const { return {R * o.R, R * o.t + t}; }
-  Eigen::Vector3d operator*(const Eigen::Vector3d& p) const { return R * p + t; }
-  Pose inverse() const { return {R.transpose(), -R.transpose() * t}; }
-  bool operator==(const Pose&) const = default;
-};
-
-// Planar pose of the base in {W}: position on the floor plane and heading (rotation about y,
-// turning the forward axis z towards x). v_B moves it along (sin h, 0, cos h).
-struct BasePose {
-  double x = 0, z = 0, heading = 0;
-};
-
-struct ArmState {
-  double theta1 = 0, theta2 = 0;                   // rad
-  double tilt() const { return theta1 + theta2; }  // camera pitch, positive looks up
-};
-
-// Control vector u = [v_B, w_B, dtheta1, dtheta2] (m/s, rad/s, rad/s, rad/s).
-using Command = Eigen::Vector4d;
 
 // The robot's speed limits in the order of Command: (v_max, w_max, dtheta1_max, dtheta2_max).
 Eigen::Vector4d speedLimits(const RobotModel& m);
@@ -75,7 +51,7 @@ Matrix46 imageJacobian(const Eigen::Vector4d& f, const Eigen::Vector2d& depths,
                        const CameraModel& cam);
 
 enum class JacobianModel {
-  Exact,   // cVb = blockdiag(bRc^T, bRc^T): the correction of method.md section 4 (default)
+  Exact,   // cVb = blockdiag(bRc^T, bRc^T): the correction in docs/control.md (default)
   Thesis,  // cVb = bMc^-1 with bMc = [[R, sk(r) R], [0, R]] as printed in (2.27)
 };
 

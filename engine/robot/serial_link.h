@@ -17,7 +17,7 @@
 #include <optional>
 
 #include "config/params.h"
-#include "control/kinematics.h"
+#include "config/types.h"
 #include "robot/protocol.h"
 
 namespace visgrasp::robot {

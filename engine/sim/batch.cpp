@@ -89,7 +89,7 @@ std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& o) {
     s.world.start_base = {};
     s.support_y = floor_y - table;
     // The arm anywhere over its range, the target ahead of the camera at a distance and bearing,
-    // wholly in view.
+    // wholly in view over the table top.
     const double d = in(o.min_distance, o.max_distance);
     const double bearing = in(-o.max_bearing, o.max_bearing);
     const double yaw = in(-M_PI, M_PI);
@@ -101,7 +101,8 @@ std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& o) {
       const double x = wMc.t.x() + d * std::sin(bearing), z = wMc.t.z() + d * std::cos(bearing);
       s.world.target_start = placeOnSupport(spec, x, z, s.support_y, yaw);
       const TargetTruth t = targetTruth(spec, s.world.target_start, wMc, s.camera);
-      in_view = t.valid && t.far.allVisible();
+      // Above the table top (y down): from below it the top hides the can.
+      in_view = t.valid && t.far.allVisible() && wMc.t.y() < s.support_y - 0.02;
     }
     if (!in_view) continue;
     s.world.motion = {};

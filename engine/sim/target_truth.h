@@ -1,5 +1,5 @@
 #pragma once
-// Ground truth of the simulated camera: exact image features of the target (method.md 6).
+// Ground truth of the simulated camera: exact image features of the target (docs/rendering.md).
 //
 // The target is the upright cylinder of vision/target_spec.h, its frame {T} placed in {W} by a
 // TargetPlacement. A far corner (thesis 3.2: top-left and bottom-right of the whole pattern) is

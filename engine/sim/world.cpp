@@ -15,22 +15,6 @@ double slew(double current, double target, double max_step) {
 }
 }  // namespace
 
-const char* gripperStateName(GripperState s) {
-  switch (s) {
-    case GripperState::Open:
-      return "open";
-    case GripperState::Closing:
-      return "closing";
-    case GripperState::Closed:
-      return "closed";
-    case GripperState::Holding:
-      return "holding";
-    case GripperState::Opening:
-      return "opening";
-  }
-  return "?";
-}
-
 ArmState jointReading(const RobotModel& robot, const RobotModel& reading, const ArmState& arm) {
   auto one = [&](double angle) {
     const double counts = double(std::llround(angle / kTwoPi * robot.joint_encoder_cpr));

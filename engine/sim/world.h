@@ -13,9 +13,6 @@
 
 namespace visgrasp {
 
-enum class GripperState { Open, Closing, Closed, Holding, Opening };
-const char* gripperStateName(GripperState s);  // "open", "closing", "closed", "holding", "opening"
-
 // How the target moves on the floor plane (x, z of its axis; its height never changes).
 struct TargetMotion {
   enum class Kind { Static, Velocity, Path } kind = Kind::Static;

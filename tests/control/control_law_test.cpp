@@ -34,7 +34,7 @@ struct LoopWorld {
 };
 
 // A target centred on the optical axis at the goal pose: the two corners are symmetric about the
-// principal point at equal depth, where J is exactly singular (method.md section 5).
+// principal point at equal depth, where J is exactly singular (docs/control.md, why the tilt row).
 LoopWorld centredGoal(double distance) {
   LoopWorld w;
   w.arm = {0.1, -0.1};

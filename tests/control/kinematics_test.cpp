@@ -163,7 +163,7 @@ TEST(ThesisModel, ReproducesEquation227AsPrinted) {
 }
 
 TEST(ThesisModel, DiffersFromFiniteDifferencesWhereTheExactModelAgrees) {
-  // The lever arm counted twice: the thesis's J is visibly wrong (method.md section 4).
+  // The lever arm counted twice: the thesis's J is visibly wrong (docs/control.md, twist transform).
   Fixture fx;
   fx.m.L1 = 0.30;
   fx.m.L2 = 0.25;

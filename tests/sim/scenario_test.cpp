@@ -118,11 +118,11 @@ int batchGrasped(const char* law, Mismatch mismatch) {
 
 TEST(DocumentedBatch, TwentyIdealGraspsPerLawAsTheDocsSay) {
   EXPECT_EQ(batchGrasped("augmented", Mismatch::None), 20);
-  EXPECT_EQ(batchGrasped("thesis", Mismatch::None), 2);
+  EXPECT_EQ(batchGrasped("thesis", Mismatch::None), 0);
   EXPECT_EQ(batchGrasped("augmented", Mismatch::Realistic), 20);
-  EXPECT_EQ(batchGrasped("thesis", Mismatch::Realistic), 2);
-  EXPECT_EQ(batchGrasped("augmented", Mismatch::Harsh), 19);
-  EXPECT_EQ(batchGrasped("thesis", Mismatch::Harsh), 1);
+  EXPECT_EQ(batchGrasped("thesis", Mismatch::Realistic), 0);
+  EXPECT_EQ(batchGrasped("augmented", Mismatch::Harsh), 18);
+  EXPECT_EQ(batchGrasped("thesis", Mismatch::Harsh), 0);
 }
 
 // The arm starts anywhere over its range (issue 16): it travels, and its start angles spread.
