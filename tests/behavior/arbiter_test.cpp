@@ -158,15 +158,26 @@ TEST_F(ArbiterFixture, GraspDrivesTheSetDistanceClosesAndConfirms) {
   Decision d = step(a, at_goal);
   EXPECT_EQ(d.behavior, Behavior::Grasp);
   RobotFeedback fb;
-  // Driving: forward until the odometry says 5 cm.
-  for (double z = 0; z < 0.05; z += 0.01) {
-    fb.odometry.z = z;
-    d = step(a, at_goal, fb);
-    EXPECT_GT(d.u[0], 0.0);
-    EXPECT_FALSE(d.close_gripper);
+  // Driving: forward until the near features' depth says 5 cm (the odometry counts only while
+  // they are not seen: here 1 cm of it after they were lost at 3 cm).
+  auto closer = [&](double z) {
+    Perception p = at_goal;
+    p.near_depths -= Eigen::Vector2d::Constant(z);
+    return p;
+  };
+  for (double z = 0; z < 0.035; z += 0.01) {
+    fb.odometry.z = 2 * z;  // the odometry says otherwise: the features win
+    d = step(a, closer(z), fb);
+    EXPECT_GT(d.u[0], 0.0) << z;
+    EXPECT_FALSE(d.close_gripper) << z;
   }
-  fb.odometry.z = 0.051;
-  d = step(a, at_goal, fb);
+  Perception lost = closer(0.03);
+  lost.near_found = false;
+  fb.odometry.z = 0.06 + 0.01;  // 1 cm since the features last showed 3 cm
+  d = step(a, lost, fb);
+  EXPECT_FALSE(d.close_gripper);
+  fb.odometry.z = 0.061;
+  d = step(a, closer(0.051), fb);
   EXPECT_TRUE(d.close_gripper);
   fb.gripper = GripperState::Closing;
   EXPECT_EQ(step(a, at_goal, fb).outcome, Outcome::Running);
