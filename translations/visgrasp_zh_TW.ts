@@ -1352,6 +1352,10 @@ Ctrl+S	儲存調校設定檔</translation>
       <source>held until Start</source>
       <translation>保持靜止直到按下「開始」</translation>
     </message>
+    <message>
+      <source>the drive began %1 s after its command (the latency)</source>
+      <translation>前進在指令後 %1 秒才開始（延遲）</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::plot</name>
