@@ -1,16 +1,17 @@
 #pragma once
-// Subsumption arbitration of the grasp (thesis 4.3, method.md 7), highest layer first:
+// Subsumption arbitration of the grasp (thesis 4.3, docs/behaviours.md), highest layer first:
 // Safety > Avoid > Grasp > Approach_near > Approach_far > Search > Idle. One tick per frame;
 // plain values in, one command out; every switch is an event with its reason.
 #include <Eigen/Core>
+#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "behavior/tick_record.h"
 #include "config/params.h"
+#include "config/types.h"
 #include "control/control_law.h"
-#include "sim/world.h"
 
 namespace visgrasp {
 
@@ -22,16 +23,6 @@ struct Perception {
   Eigen::Vector2d near_depths = Eigen::Vector2d::Zero();                          // m
   int id = -1;
   double frame_age = 0.0;  // s between the frame's capture and this tick
-};
-
-// What the robot reported (encoders, gripper, range sensors, link state).
-struct RobotFeedback {
-  ArmState arm;
-  BasePose odometry;
-  GripperState gripper = GripperState::Open;
-  std::vector<double> ranges;  // m, front range sensors (empty: none)
-  bool link_ok = true;
-  bool joint_fault = false;
 };
 
 // The desired features of both behaviours with the camera tilt at capture.
@@ -50,6 +41,7 @@ struct BehaviorConfig {
   bool search = false;                               // turn in place to find the target when lost
   double search_rate = 0.3;                          // rad/s
   double stale_frame_age = 0.3;                      // s: older frames mean Safety stops the robot
+  double latency = 0.0;                              // s, known capture-to-motors time
   double avoid_distance = 0.0;                       // m: a range reading below stops (0 = off)
   bool avoid_turn = false;                           // turn away instead of stopping
   double avoid_turn_rate = 0.4;                      // rad/s
@@ -112,8 +104,11 @@ class Arbiter {
  public:
   Arbiter(const RobotModel& robot, const CameraModel& camera, const BehaviorConfig& config);
 
-  // Parameters and desired features change here, between ticks.
+  // Parameters, models and desired features change here, between ticks.
   void setConfig(const BehaviorConfig& config);
+  // The robot and camera model the laws, the prediction and the feedforward use (a profile or
+  // camera file loaded while running).
+  void setModels(const RobotModel& robot, const CameraModel& camera);
   void setDesired(const DesiredFeatures& desired) { desired_ = desired; }
   const DesiredFeatures& desired() const { return desired_; }
   const BehaviorConfig& config() const { return config_; }
@@ -152,11 +147,20 @@ class Arbiter {
   Eigen::Vector4d target_rate_ = Eigen::Vector4d::Zero();  // px/s, the target's own motion
   Command last_u_ = Command::Zero();
   RobotFeedback last_robot_;
+  double last_robot_time_ = 0.0;
   bool have_last_robot_ = false;
+  // Forward speeds sent in the last 2 s (time, v): those within the latency are on their way.
+  std::deque<std::pair<double, double>> sent_v_;
   // Grasp.
   BasePose grasp_start_;
   double grasp_close_time_ = 0.0;
   bool grasp_closing_ = false;
+  double grasp_drive_start_ = -1;  // s: the grasp's first forward command (-1: not yet)
+  double grasp_latency_ = -1;      // s: measured from the drive's onset (-1: not yet)
+  double grasp_depth_ = NAN;       // m: the near features' depth when the grasp began
+  double grasp_seen_driven_ = 0;   // m: the drive as the near features last showed it
+  double grasp_seen_odometry_ = 0;  // m: the odometry then
+  bool grasp_was_still_ = false;   // the odometry showed less than half the drive's speed
   double search_dir_ = 1.0;
 };
 

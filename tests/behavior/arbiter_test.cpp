@@ -158,15 +158,26 @@ TEST_F(ArbiterFixture, GraspDrivesTheSetDistanceClosesAndConfirms) {
   Decision d = step(a, at_goal);
   EXPECT_EQ(d.behavior, Behavior::Grasp);
   RobotFeedback fb;
-  // Driving: forward until the odometry says 5 cm.
-  for (double z = 0; z < 0.05; z += 0.01) {
-    fb.odometry.z = z;
-    d = step(a, at_goal, fb);
-    EXPECT_GT(d.u[0], 0.0);
-    EXPECT_FALSE(d.close_gripper);
+  // Driving: forward until the near features' depth says 5 cm (the odometry counts only while
+  // they are not seen: here 1 cm of it after they were lost at 3 cm).
+  auto closer = [&](double z) {
+    Perception p = at_goal;
+    p.near_depths -= Eigen::Vector2d::Constant(z);
+    return p;
+  };
+  for (double z = 0; z < 0.035; z += 0.01) {
+    fb.odometry.z = 2 * z;  // the odometry says otherwise: the features win
+    d = step(a, closer(z), fb);
+    EXPECT_GT(d.u[0], 0.0) << z;
+    EXPECT_FALSE(d.close_gripper) << z;
   }
-  fb.odometry.z = 0.051;
-  d = step(a, at_goal, fb);
+  Perception lost = closer(0.03);
+  lost.near_found = false;
+  fb.odometry.z = 0.06 + 0.01;  // 1 cm since the features last showed 3 cm
+  d = step(a, lost, fb);
+  EXPECT_FALSE(d.close_gripper);
+  fb.odometry.z = 0.061;
+  d = step(a, closer(0.051), fb);
   EXPECT_TRUE(d.close_gripper);
   fb.gripper = GripperState::Closing;
   EXPECT_EQ(step(a, at_goal, fb).outcome, Outcome::Running);
@@ -236,6 +247,30 @@ TEST(GraspEndToEnd, AMovingTargetIsTrackedAndGrasped) {
   // Without the moving-target feedforward the same run misses.
   sc.params.set("behavior.track_moving", 0.0);
   EXPECT_NE(runScenario(sc).summary.outcome, "grasped");
+}
+
+// Issue 16: at the thesis's 7.5 frames/s with 0.4 to 0.8 s from capture to the motors, a forward
+// drive by odometry alone overshoots the can (the commands on their way keep driving after it
+// stopped: 2 to 4 cm against a 2 cm capture radius). The grasp measures the latency from the
+// drive's onset and counts what is still on its way, so it holds without being told the latency.
+TEST(GraspEndToEnd, TheGraspHoldsAtTheThesisFrameRateWithItsLatency) {
+  for (const double latency : {0.4, 0.8}) {
+    Scenario sc = loadScenario(scenarioPath("demo"));
+    sc.params.setFromText("sim.camera", "ideal", "test");
+    sc.params.set("sim.frame_rate", 7.5);
+    sc.params.set("world.latency", latency);
+    finalizeScenario(sc);
+    ASSERT_DOUBLE_EQ(sc.frame_rate, 7.5);
+    const RunResult r = runScenario(sc);
+    EXPECT_EQ(r.summary.outcome, "grasped") << latency;
+    bool measured = false;
+    for (const auto& e : r.events)
+      if (e.message.args.size() == 1 && e.text().find("(the latency)") != std::string::npos) {
+        EXPECT_NEAR(std::stod(e.message.args[0]), latency, 0.05) << e.text();
+        measured = true;
+      }
+    EXPECT_TRUE(measured) << latency;
+  }
 }
 
 }  // namespace

@@ -163,7 +163,7 @@ TEST(ThesisModel, ReproducesEquation227AsPrinted) {
 }
 
 TEST(ThesisModel, DiffersFromFiniteDifferencesWhereTheExactModelAgrees) {
-  // The lever arm counted twice: the thesis's J is visibly wrong (method.md section 4).
+  // The lever arm counted twice: the thesis's J is visibly wrong (docs/control.md, twist transform).
   Fixture fx;
   fx.m.L1 = 0.30;
   fx.m.L2 = 0.25;
@@ -191,6 +191,24 @@ TEST(ForwardKinematics, AtZeroAnglesTheCameraLooksForwardAtTheArmTip) {
   // Positive tilt raises the optical axis (y points down).
   const Pose up = cameraInBase(m, {0.1, 0.2});
   EXPECT_LT(up.R.col(2).y(), 0.0);
+}
+
+// A camera mounting pitch (the simulated world's world.mount_pitch) turns the optical axis up by
+// that angle on top of the arm's tilt and moves the camera centre nowhere.
+TEST(Kinematics, MountingPitchTiltsOnlyTheCamera) {
+  RobotModel m;
+  const ArmState arm{0.2, -0.35};
+  RobotModel pitched = m;
+  pitched.mount_pitch = 0.05;
+  const Pose a = cameraInBase(m, arm), b = cameraInBase(pitched, arm);
+  EXPECT_LT((a.t - b.t).norm(), 1e-15);
+  auto elevation = [](const Pose& p) {  // of the optical axis, positive up (y down)
+    const Eigen::Vector3d z = p.R.col(2);
+    return std::atan2(-z.y(), z.z());
+  };
+  EXPECT_NEAR(elevation(a), arm.tilt(), 1e-12);
+  EXPECT_NEAR(elevation(b), arm.tilt() + 0.05, 1e-12);
+  EXPECT_NEAR((b.R.transpose() * b.R - Eigen::Matrix3d::Identity()).norm(), 0, 1e-12);
 }
 
 }  // namespace

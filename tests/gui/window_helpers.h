@@ -1,8 +1,13 @@
 #pragma once
 // What the window tests share: the demo's options (paused, fast pace, no settings), ticking the
 // window's engine from the test, finding the window's actions and shown dialogs.
+#include <gtest/gtest.h>
+
 #include <QAction>
 #include <QApplication>
+#include <QDialog>
+#include <QSettings>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include "app/main_window.h"
@@ -73,5 +78,19 @@ T* shownDialog(app::MainWindow& w) {
       5000);
   return shown ? d : nullptr;
 }
+
+// A window test's fixture: settings kept in a temporary folder (windows that persist theirs,
+// e.g. the recording folder), every dialog left open closed afterwards.
+class WindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+  }
+  void TearDown() override {
+    for (QWidget* t : QApplication::topLevelWidgets())
+      if (qobject_cast<QDialog*>(t)) t->close();
+  }
+  QTemporaryDir settings_;
+};
 
 }  // namespace visgrasp::testing

@@ -38,16 +38,8 @@ using namespace visgrasp::testing;
 
 namespace {
 
-class Legibility : public ::testing::Test {
+class Legibility : public WindowTest {
  protected:
-  void SetUp() override {
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
-  }
-  void TearDown() override {
-    for (QWidget* t : QApplication::topLevelWidgets())
-      if (qobject_cast<QDialog*>(t)) t->close();
-  }
-  QTemporaryDir settings_;
   QTemporaryDir tmp_;
 };
 

@@ -74,18 +74,7 @@ void expectEscStops(MainWindow& w, QWidget* target, const char* what) {
   EXPECT_EQ(s->record.u, visgrasp::Command::Zero());
 }
 
-class WindowSafety : public ::testing::Test {
- protected:
-  void SetUp() override {
-    // Windows that persist (the Record dialog's) keep their settings in a temporary folder.
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
-  }
-  void TearDown() override {
-    for (QWidget* t : QApplication::topLevelWidgets())
-      if (qobject_cast<QDialog*>(t)) t->close();
-  }
-  QTemporaryDir settings_;
-};
+using WindowSafety = visgrasp::testing::WindowTest;
 
 }  // namespace
 

@@ -14,8 +14,8 @@
 
 #include "config/params.h"
 #include "outside_set.h"
-#include "vision/detector.h"
 #include "visgrasp_test_paths.h"
+#include "vision/detector.h"
 
 namespace visgrasp {
 namespace {
@@ -29,28 +29,14 @@ vision::DetectorConfig configFor(const std::string& camera_file) {
 using outside::point;
 using outside::quantile;
 
-// The figures reached on the subset (far 18/18, near 9/12, corner error median 0.96 px, p90
-// 6.92 px; docs/vision.md), with a tolerance: one image fewer, errors 25 % higher.
-constexpr int kFarDetected = 17, kNearDetected = 8;
-constexpr double kMedianError = 1.2, kP90Error = 8.7;
+// The figures reached on the subset (far 18/18, near 11/12, corner error median 0.59 px, p90
+// 3.03 px; docs/vision.md), with a tolerance: one image fewer, errors 25 % higher.
+constexpr int kFarDetected = 17, kNearDetected = 10;
+constexpr double kMedianError = 0.74, kP90Error = 3.8;
 
 TEST(DevSet, DetectsTheTargetAgainstGroundTruth) {
-  outside::SetScore s;
-  std::string error;
-  ASSERT_TRUE(outside::scoreSet(kDev, &s, &error)) << error;
-  for (const std::string& f : s.missed) std::printf("  missed: %s\n", f.c_str());
-  outside::printHeadline("outside set subset", s);
-  const std::vector<double> all = s.allErrors();
-  ASSERT_GE(s.far.n, 15);
-  ASSERT_GE(s.near.n, 10);
-  ASSERT_GE(s.negatives, 4);
-  EXPECT_GE(s.far.detected, kFarDetected);
-  EXPECT_GE(s.near.detected, kNearDetected);
-  EXPECT_LE(quantile(all, 0.5), kMedianError);
-  EXPECT_LE(quantile(all, 0.9), kP90Error);
-  EXPECT_EQ(s.wrong_id, 0);
-  EXPECT_EQ(s.off_can, 0);
-  EXPECT_EQ(s.false_pos, 0);
+  outside::expectSubsetHolds("outside set subset", kDev, kFarDetected, kNearDetected, kMedianError,
+                             kP90Error);
 }
 
 // An OpenCV calibration file's distortion_coefficients reach the detector: on the set's lens

@@ -8,6 +8,8 @@
 // negative image with any box is a false positive.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -83,7 +85,8 @@ inline bool scoreSet(const fs::path& folder, SetScore* s, std::string* error) {
   if (text.empty()) return *error = "cannot read " + (folder / "truth.json").string(), false;
   if (text[text.find_first_not_of(" \t\r\n")] == '[') text = "{\"images\": " + text + "}";
   text = std::regex_replace(text, std::regex(":\\s*null"), ": \"null\"");
-  cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_JSON);
+  cv::FileStorage fs(
+      text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_JSON);
   const cv::FileNode list = fs["images"];
   std::map<std::string, vision::Detector> detectors;
   for (const cv::FileNode& r : list) {
@@ -158,8 +161,8 @@ inline void printTable(const SetScore& s) {
   for (const std::string kind : {"far", "near"}) {
     std::vector<std::pair<double, double>> bins;
     for (const Row& r : s.rows)
-      if (r.kind == kind && std::find(bins.begin(), bins.end(), std::make_pair(r.bin_lo, r.bin_hi)) ==
-                                bins.end())
+      if (r.kind == kind &&
+          std::find(bins.begin(), bins.end(), std::make_pair(r.bin_lo, r.bin_hi)) == bins.end())
         bins.emplace_back(r.bin_lo, r.bin_hi);
     std::sort(bins.begin(), bins.end());
     std::printf("\n| %s |", kind.c_str());
@@ -193,6 +196,29 @@ inline void printTable(const SetScore& s) {
       std::printf("\n");
     }
   }
+}
+
+// Scores the committed subset in `folder` and holds its pinned figures: at least `far` and
+// `near` boxes detected, corner error median and p90 at most those given, no wrong ID, no box
+// off the can, no false positive (and enough images of each kind to mean something).
+inline void expectSubsetHolds(const char* name, const fs::path& folder, int far, int near,
+                              double median, double p90) {
+  SetScore s;
+  std::string error;
+  ASSERT_TRUE(scoreSet(folder, &s, &error)) << error;
+  for (const std::string& f : s.missed) std::printf("  missed: %s\n", f.c_str());
+  printHeadline(name, s);
+  const std::vector<double> all = s.allErrors();
+  ASSERT_GE(s.far.n, 15);
+  ASSERT_GE(s.near.n, 10);
+  ASSERT_GE(s.negatives, 4);
+  EXPECT_GE(s.far.detected, far);
+  EXPECT_GE(s.near.detected, near);
+  EXPECT_LE(quantile(all, 0.5), median);
+  EXPECT_LE(quantile(all, 0.9), p90);
+  EXPECT_EQ(s.wrong_id, 0);
+  EXPECT_EQ(s.off_can, 0);
+  EXPECT_EQ(s.false_pos, 0);
 }
 
 }  // namespace visgrasp::outside

@@ -21,33 +21,16 @@ namespace visgrasp {
 namespace {
 
 namespace fs = std::filesystem;
-using outside::quantile;
 
-// What the detector does on the subset at this branch's start (main at 6193f2b; docs/vision.md:
-// far 15/18, near 8/12, corner error median 0.65 px, p90 3.23 px), pinned with a tolerance (one
-// image fewer per kind, errors 25 % higher). Not a goal: the detector is being improved in
-// parallel, and these pins are to be raised with it.
-constexpr int kFarDetected = 14, kNearDetected = 7;
-constexpr double kMedianError = 0.81, kP90Error = 4.04;
+// What the detector does on the subset (docs/vision.md: far 16/18, near 8/12, corner error
+// median 0.52 px, p90 2.42 px), pinned with a tolerance (one image fewer per kind, errors 25 %
+// higher).
+constexpr int kFarDetected = 15, kNearDetected = 7;
+constexpr double kMedianError = 0.65, kP90Error = 3.03;
 
 TEST(SecondSet, DetectsTheTargetAgainstGroundTruth) {
-  outside::SetScore s;
-  std::string error;
-  ASSERT_TRUE(outside::scoreSet(fs::path(VISGRASP_TEST_DATA_DIR) / "second_set", &s, &error))
-      << error;
-  for (const std::string& f : s.missed) std::printf("  missed: %s\n", f.c_str());
-  outside::printHeadline("second set subset", s);
-  const std::vector<double> all = s.allErrors();
-  ASSERT_GE(s.far.n, 15);
-  ASSERT_GE(s.near.n, 10);
-  ASSERT_GE(s.negatives, 4);
-  EXPECT_GE(s.far.detected, kFarDetected);
-  EXPECT_GE(s.near.detected, kNearDetected);
-  EXPECT_LE(quantile(all, 0.5), kMedianError);
-  EXPECT_LE(quantile(all, 0.9), kP90Error);
-  EXPECT_EQ(s.wrong_id, 0);
-  EXPECT_EQ(s.off_can, 0);
-  EXPECT_EQ(s.false_pos, 0);
+  outside::expectSubsetHolds("second set subset", fs::path(VISGRASP_TEST_DATA_DIR) / "second_set",
+                             kFarDetected, kNearDetected, kMedianError, kP90Error);
 }
 
 // The set's truth is the project's geometry too: for every image's camera pose (recorded in
@@ -56,8 +39,8 @@ TEST(SecondSet, DetectsTheTargetAgainstGroundTruth) {
 // depths, for every ID.
 TEST(SecondSet, TruthAgreesWithTheProjectsGeometry) {
   const fs::path dir = fs::path(VISGRASP_TEST_DATA_DIR) / "second_set";
-  const TargetFamily family = loadTargetFamily(std::string(VISGRASP_RESOURCE_DIR) +
-                                               "/targets/family.yaml");
+  const TargetFamily family =
+      loadTargetFamily(std::string(VISGRASP_RESOURCE_DIR) + "/targets/family.yaml");
   ParamSet p;
   p.loadFile((dir / "camera.yaml").string(), {"camera."});
   const CameraModel cam = CameraModel::fromParams(p);
@@ -79,7 +62,9 @@ TEST(SecondSet, TruthAgreesWithTheProjectsGeometry) {
       const CornerSet& c = box == "far" ? t.far : t.near;
       const cv::FileNode b = r[box];
       for (const auto& [name, tp] : {std::pair<const char*, const TruthPoint*>{"tl", &c.tl},
-                                     {"tr", &c.tr}, {"bl", &c.bl}, {"br", &c.br}}) {
+                                     {"tr", &c.tr},
+                                     {"bl", &c.bl},
+                                     {"br", &c.br}}) {
         const cv::Point2d q = outside::point(b[name]["ideal"]);
         worst_px = std::max({worst_px, std::abs(q.x - tp->px.x()), std::abs(q.y - tp->px.y())});
         worst_z = std::max(worst_z, std::abs(static_cast<double>(b[name]["z"]) - tp->depth));
@@ -87,8 +72,10 @@ TEST(SecondSet, TruthAgreesWithTheProjectsGeometry) {
     }
     ++n;
   }
-  std::printf("second set truth against sim/target_truth: %d images, largest corner difference "
-              "%.2g px, depth %.2g m\n", n, worst_px, worst_z);
+  std::printf(
+      "second set truth against sim/target_truth: %d images, largest corner difference "
+      "%.2g px, depth %.2g m\n",
+      n, worst_px, worst_z);
   EXPECT_GE(n, 30);
   EXPECT_LT(worst_px, 1e-6);
   EXPECT_LT(worst_z, 1e-9);
