@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <numbers>
+#include <tuple>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -1055,9 +1056,9 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
           {Candidate::FarBottomRight, {double(b[0]), double(b[1])}, cfg_.family.targets[fam].id});
     }
   }
-  // Of all TL/BR pairs, the aspect ratio closest to the expected one, within tolerance (3.3.1).
-  double best_err = cfg_.aspect_tolerance;
-  int bi = -1, bj = -1;
+  // Of all TL/BR pairs within the aspect tolerance (3.3.1), the closest to the expected ratio
+  // first; the first whose refined box is a can's is the target.
+  std::vector<std::tuple<double, int, int>> pairs;
   for (int i = 0; i < static_cast<int>(tls.size()); ++i)
     for (int j = 0; j < static_cast<int>(brs.size()); ++j) {
       // One cluster of columns is one can: its own TL and BR make the pair.
@@ -1076,53 +1077,80 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
           h < cam_.ly * s.patternHeight() / dm)
         continue;
       const double err = aspectError(w, h, s.aspect());
-      if (err <= best_err) best_err = err, bi = i, bj = j;
+      if (err <= cfg_.aspect_tolerance) pairs.emplace_back(err, i, j);
     }
   if (!tls.empty() && !brs.empty()) reach(Stage::Corners);
-  if (bi < 0) return;
-  reach(Stage::Aspect);
-  const auto& L = hits[clusters[tls[bi].cluster].left];
-  const auto& Rh = hits[clusters[brs[bj].cluster].right];
-  Box box;
-  box.uL = tls[bi].x - 0.5;
-  box.uR = brs[bj].x + 0.5;
-  box.topL = tls[bi].y - 0.5;
-  box.botR = brs[bj].y + 0.5;
-  const auto& Lr = L;   // the left side's bottom
-  const auto& Rt = Rh;  // the right side's top
-  box.topR = Rt.edges[0] - 0.5;
-  box.botL = Lr.edges[5] - 0.5;
-  box.xTL = tls[bi].x, box.xBR = brs[bj].x, box.xTR = Rt.x, box.xBL = Lr.x;
-  // The top edge: V1 (black) below it, V2 (white) below V1; the bottom: V5 above, V4 above V5.
-  box.top_black = std::max(1, (L.edges[1] - L.edges[0]) / 2);
-  box.top_white = (L.edges[1] - L.edges[0]) + std::max(1, (L.edges[2] - L.edges[1]) / 2);
-  box.bot_black = -std::max(1, (Rh.edges[5] - Rh.edges[4]) / 2) - 1;
-  box.bot_white = -(Rh.edges[5] - Rh.edges[4]) - std::max(1, (Rh.edges[4] - Rh.edges[3]) / 2) - 1;
-  for (const ColumnHit* h : {&L, &Rh}) {
-    std::vector<int>& rows = (h == &L) ? box.rowsL : box.rowsR;
-    for (int band : {0, 1, 3, 4}) {
-      const int y0 = h->edges[band], y1 = h->edges[band + 1];
-      const int stride = std::max(1, (y1 - y0) / 6);
-      for (int y = y0 + 1; y < y1 - 1; y += stride) rows.push_back(y);
+  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [err, bi, bj] : pairs) {
+    const auto& L = hits[clusters[tls[bi].cluster].left];
+    const auto& Rh = hits[clusters[brs[bj].cluster].right];
+    Box box;
+    box.uL = tls[bi].x - 0.5;
+    box.uR = brs[bj].x + 0.5;
+    box.topL = tls[bi].y - 0.5;
+    box.botR = brs[bj].y + 0.5;
+    const auto& Lr = L;   // the left side's bottom
+    const auto& Rt = Rh;  // the right side's top
+    box.topR = Rt.edges[0] - 0.5;
+    box.botL = Lr.edges[5] - 0.5;
+    box.xTL = tls[bi].x, box.xBR = brs[bj].x, box.xTR = Rt.x, box.xBL = Lr.x;
+    // The top edge: V1 (black) below it, V2 (white) below V1; the bottom: V5 above, V4 above.
+    box.top_black = std::max(1, (L.edges[1] - L.edges[0]) / 2);
+    box.top_white = (L.edges[1] - L.edges[0]) + std::max(1, (L.edges[2] - L.edges[1]) / 2);
+    box.bot_black = -std::max(1, (Rh.edges[5] - Rh.edges[4]) / 2) - 1;
+    box.bot_white =
+        -(Rh.edges[5] - Rh.edges[4]) - std::max(1, (Rh.edges[4] - Rh.edges[3]) / 2) - 1;
+    for (const ColumnHit* h : {&L, &Rh}) {
+      std::vector<int>& rows = (h == &L) ? box.rowsL : box.rowsR;
+      for (int band : {0, 1, 3, 4}) {
+        const int y0 = h->edges[band], y1 = h->edges[band + 1];
+        const int stride = std::max(1, (y1 - y0) / 6);
+        for (int y = y0 + 1; y < y1 - 1; y += stride) rows.push_back(y);
+      }
     }
+    // A corner that could not be refined keeps its template position (all four when none was).
+    const int refined = cfg_.subpixel ? refineBox(box) : 0;
+    if (cfg_.subpixel && !canShaped(box, refined)) continue;
+    if (!(refined & 1)) box.tl = ideal({double(tls[bi].x), double(tls[bi].y)});
+    if (!(refined & 2)) box.br = ideal({double(brs[bj].x), double(brs[bj].y)});
+    if (!refined) {
+      box.tr = ideal({double(brs[bj].x), double(Rt.edges[0])});
+      box.bl = ideal({double(tls[bi].x), double(Lr.edges[5] - 1)});
+      box.has_tr = box.has_bl = true;
+    }
+    reach(Stage::Aspect);
+    Features f;
+    setFound(box, f);
+    f.id = cfg_.family.targets[tls[bi].fam].id;
+    f.aspect_error = err;
+    const double code_err = std::max(L.error, Rh.error);
+    f.confidence = std::clamp(
+        1 - 0.5 * (err / cfg_.aspect_tolerance + code_err / cfg_.code.ratio), 0.0, 1.0);
+    out.far = f;
+    return;
   }
-  Features f;
-  // A corner that could not be refined keeps its template position (all four when none was).
-  const int refined = cfg_.subpixel ? refineBox(box) : 0;
-  if (!(refined & 1)) box.tl = ideal({double(tls[bi].x), double(tls[bi].y)});
-  if (!(refined & 2)) box.br = ideal({double(brs[bj].x), double(brs[bj].y)});
-  if (!refined) {
-    box.tr = ideal({double(brs[bj].x), double(Rt.edges[0])});
-    box.bl = ideal({double(tls[bi].x), double(Lr.edges[5] - 1)});
-    box.has_tr = box.has_bl = true;
-  }
-  setFound(box, f);
-  f.id = cfg_.family.targets[tls[bi].fam].id;
-  f.aspect_error = best_err;
-  const double code_err = std::max(L.error, Rh.error);
-  f.confidence = std::clamp(
-      1 - 0.5 * (best_err / cfg_.aspect_tolerance + code_err / cfg_.code.ratio), 0.0, 1.0);
-  out.far = f;
+}
+
+bool Detector::canShaped(const Box& box, int refined) const {
+  // Every edge of the pattern was seen at both sides (a window grid or a diagram that reads as
+  // the code rarely continues it at both), and the box is what a can shows: its two sides are
+  // the silhouettes, at one distance from the camera, so of one length, and its top and bottom
+  // are the images of two parallel circles seen alike, so they rise alike across it
+  // (perspective changes either by a few per cent). Half the height (width) is the margin: a
+  // box that misses it has a corner on another edge (15-40 px off on the outside sets).
+  // (Not where the edge runs off the image: a corner within 4 px of its border.)
+  const int W = grey_.cols, H = grey_.rows;
+  auto border = [&](double u, double v) { return u < 4 || v < 4 || u > W - 5 || v > H - 5; };
+  if (!((refined & 1) || border(box.uL, box.topL)) || !((refined & 2) || border(box.uR, box.botR)) ||
+      !(box.has_tr || border(box.uR, box.topR)) || !(box.has_bl || border(box.uL, box.botL)))
+    return false;
+  if (refined != 3 || !box.has_tr || !box.has_bl) return true;
+  const double hL = std::hypot(box.bl.x - box.tl.x, box.bl.y - box.tl.y);
+  const double hR = std::hypot(box.br.x - box.tr.x, box.br.y - box.tr.y);
+  const double w = 0.5 * ((box.tr.x - box.tl.x) + (box.br.x - box.bl.x));
+  if (!(w > 0) || !(hL + hR > 0)) return false;
+  return std::abs(hL - hR) <= 0.5 * 0.5 * (hL + hR) &&
+         std::abs((box.tr.y - box.tl.y) - (box.br.y - box.bl.y)) <= 0.5 * w;
 }
 
 void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {

@@ -98,7 +98,8 @@ enum class Stage {
   Cluster,  // a candidate formed, but its code is too sparse, its sides not straight (far) or
             // its size cannot give the aspect ratio
   Sides,    // straight sides, but no corner passed the SSD template (3.1) and code check
-  Corners,  // corners found, but the pair's aspect ratio (far) / the row codes (near) failed
+  Corners,  // corners found, but the pair's aspect ratio or the refined box's shape (far) / the
+            // row codes (near) failed
   Codes,    // near only: row codes agree, but the stripe count, margins, ends or aspect failed
   Aspect,   // aspect ratio within tolerance (found)
 };
@@ -167,6 +168,8 @@ class Detector {
   // Refines the box's corners; returns which of tl (bit 0) and br (bit 1) it could place (the
   // others keep the silhouette line at their approximate row).
   int refineBox(Box& box) const;
+  // Far: the refined box (refineBox's result `refined`) is the image of a can's pattern.
+  bool canShaped(const Box& box, int refined) const;
   // f found, with the box's corners (ideal) and their raw positions.
   void setFound(const Box& box, Features& f) const;
   // A point of the processed image (raw) in the ideal pinhole image, and back.
