@@ -628,6 +628,30 @@ std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int 
 
 namespace {
 
+// A row per column x0 .. x0 + w - 1 of a candidate: value(hit) at its member hits' columns (those
+// `use` takes), linear between them (rounded), held before the first and after the last;
+// `fallback` everywhere when no member is taken.
+template <class Hit, class Value, class Use>
+void columnProfile(const std::vector<Hit>& hits, const std::vector<int>& members, int x0,
+                   int w, int fallback, Value value, Use use, std::vector<int>& out) {
+  out.assign(w, fallback);
+  int prev = -1;
+  for (int q : members) {
+    const Hit& c = hits[q];
+    const int i = c.x - x0;
+    if (i < 0 || i >= w || !use(c)) continue;
+    out[i] = value(c);
+    if (prev < 0)
+      std::fill(out.begin(), out.begin() + i, out[i]);
+    else
+      for (int j = prev + 1; j < i; ++j)
+        out[j] = static_cast<int>(
+            std::lround(out[prev] + double(j - prev) / (i - prev) * (out[i] - out[prev])));
+    prev = i;
+  }
+  if (prev >= 0) std::fill(out.begin() + prev, out.end(), out[prev]);
+}
+
 // Sub-pixel step-edge position along samples g[0..3] (stride apart) that run from a pixel fully
 // at level `from` to one fully at level `to`: the box-filtered step puts the edge where the
 // summed coverage says (exact for an area-sampled edge, and the noise of four pixels averages).
@@ -947,21 +971,10 @@ bool Detector::farStripesAgree(const std::vector<ColumnHit>& hits, const std::ve
       0.5 * w * (2 * std::numbers::pi / spec.stripe_count) * spec.stripe_white_fraction;
   if (stripe_px < 4) return true;
   // The row: V3's middle in each scanned column, interpolated between them.
-  rowTop_.assign(w, (L.edges[2] + L.edges[3]) / 2);
-  int prev = -1;
-  for (int q : members) {
-    const ColumnHit& c = hits[q];
-    const int i = c.x - L.x;
-    if (i < 0 || i >= w) continue;
-    rowTop_[i] = (c.edges[2] + c.edges[3]) / 2;
-    if (prev < 0)
-      std::fill(rowTop_.begin(), rowTop_.begin() + i, rowTop_[i]);
-    else
-      for (int j = prev + 1; j < i; ++j)
-        rowTop_[j] = rowTop_[prev] + (rowTop_[i] - rowTop_[prev]) * (j - prev) / (i - prev);
-    prev = i;
-  }
-  if (prev >= 0) std::fill(rowTop_.begin() + prev, rowTop_.end(), rowTop_[prev]);
+  columnProfile(
+      hits, members, L.x, w, (L.edges[2] + L.edges[3]) / 2,
+      [](const ColumnHit& c) { return (c.edges[2] + c.edges[3]) / 2; },
+      [](const ColumnHit&) { return true; }, rowTop_);
   samples_.resize(w);
   for (int i = 0; i < w; ++i)
     samples_[i] = bin_.at<unsigned char>(std::clamp(rowTop_[i], 0, bin_.rows - 1), L.x + i);
@@ -1206,31 +1219,13 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     // (Trimmed by w/25 at each end: the limb's mixed pixels; a stripe touching the trimmed span
     // is dropped. A tenth dropped the outer stripes of an 8-stripe can up close, leaving one.)
     const int trim = std::max(1, w / 25);
-    rowTop_.assign(w, vT);
-    rowBot_.assign(w, vB);
-    {
-      int prev = -1;  // last column (offset from uL) with both edges seen
-      for (int q : cl.members) {
-        const ColumnHit& c = hits[q];
-        const int i = c.x - uL;
-        if (c.cut_top || c.cut_bottom || i < 0 || i >= w) continue;
-        rowTop_[i] = c.edges[0];
-        rowBot_[i] = c.edges[1] - 1;
-        if (prev < 0)
-          for (int j = 0; j < i; ++j) rowTop_[j] = rowTop_[i], rowBot_[j] = rowBot_[i];
-        else
-          for (int j = prev + 1; j < i; ++j) {
-            const double a = double(j - prev) / (i - prev);
-            rowTop_[j] =
-                static_cast<int>(std::lround(rowTop_[prev] + a * (rowTop_[i] - rowTop_[prev])));
-            rowBot_[j] =
-                static_cast<int>(std::lround(rowBot_[prev] + a * (rowBot_[i] - rowBot_[prev])));
-          }
-        prev = i;
-      }
-      for (int j = std::max(0, prev + 1); prev >= 0 && j < w; ++j)
-        rowTop_[j] = rowTop_[prev], rowBot_[j] = rowBot_[prev];
-    }
+    // (Columns with both edges seen.)
+    auto seen = [](const ColumnHit& c) { return !c.cut_top && !c.cut_bottom; };
+    columnProfile(
+        hits, cl.members, uL, w, vT, [](const ColumnHit& c) { return c.edges[0]; }, seen, rowTop_);
+    columnProfile(
+        hits, cl.members, uL, w, vB, [](const ColumnHit& c) { return c.edges[1] - 1; }, seen,
+        rowBot_);
     for (int c = 0; c < 3; ++c) {
       samples_.resize(w);
       for (int i = 0; i < w; ++i) {
