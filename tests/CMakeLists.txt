@@ -54,3 +54,23 @@ target_compile_options(firmware_fuzz_tests PRIVATE -fsanitize=address,undefined
 target_link_options(firmware_fuzz_tests PRIVATE -fsanitize=address,undefined)
 target_link_libraries(firmware_fuzz_tests PRIVATE GTest::gtest_main visgrasp::warnings)
 gtest_discover_tests(firmware_fuzz_tests DISCOVERY_TIMEOUT 60)
+
+# The algorithm layers (engine/CMakeLists.txt): no library calls one above or beside it. The
+# second test gives control no dependency at all and must find its calls into config: the check
+# can fail.
+set(VISGRASP_LAYERS
+    "config=$<TARGET_FILE:visgrasp_config>"
+    "control=$<TARGET_FILE:visgrasp_control>:config"
+    "vision=$<TARGET_FILE:visgrasp_vision>:config"
+    "behavior=$<TARGET_FILE:visgrasp_behavior>:control,vision,config"
+    "sim=$<TARGET_FILE:visgrasp_sim>:behavior,control,vision,config")
+list(JOIN VISGRASP_LAYERS "|" VISGRASP_LAYERS)
+add_test(NAME Layers.NoLibraryCallsOneAboveOrBesideIt
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLAYERS=${VISGRASP_LAYERS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+string(REPLACE "control=$<TARGET_FILE:visgrasp_control>:config"
+       "control=$<TARGET_FILE:visgrasp_control>" VISGRASP_LAYERS_BROKEN "${VISGRASP_LAYERS}")
+add_test(NAME Layers.ACallAgainstTheOrderIsFound
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLAYERS=${VISGRASP_LAYERS_BROKEN}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+set_tests_properties(Layers.ACallAgainstTheOrderIsFound PROPERTIES WILL_FAIL TRUE)
