@@ -104,7 +104,7 @@ void Arbiter::reset() {
   near_seen_ = near_missed_ = 0;
   near_mode_ = false;
   have_last_ = have_last_robot_ = false;
-  sent_v_.clear();
+  sent_.clear();
   grasp_closing_ = false;
   target_rate_.setZero();
   last_u_.setZero();
@@ -128,6 +128,16 @@ void Arbiter::switchTo(Behavior b, double time, const EventMessage& reason) {
 
 void Arbiter::note(double time, const char* kind, const EventMessage& message) {
   events_.push_back({time, kind, message, Behavior::Idle, Behavior::Idle});
+}
+
+Command Arbiter::sentMotion(double from, double to, double now) const {
+  Command w = Command::Zero();
+  for (size_t k = 0; k < sent_.size(); ++k) {
+    const double a = std::max(sent_[k].first, from);
+    const double b = std::min(k + 1 < sent_.size() ? sent_[k + 1].first : now, to);
+    if (b > a) w += sent_[k].second * (b - a);
+  }
+  return w;
 }
 
 Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedback& robot,
@@ -165,7 +175,15 @@ Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedbac
       const auto fj =
           featureJacobian(robot_, camera_, last_robot_.arm, centerFeatures(last_features_, camera_),
                           last_depths_, law.config().model);
-      const Eigen::Vector4d rate = (f - last_features_) / (time - last_seen_time_) - fj.J * moved;
+      // (With a latency the image shows the motion the commands made a latency ago.)
+      const double span = time - last_seen_time_;
+      const Command caused =
+          config_.latency > 0
+              ? Command(sentMotion(last_seen_time_ - config_.latency, time - config_.latency,
+                                   time) /
+                        span)
+              : moved;
+      const Eigen::Vector4d rate = (f - last_features_) / span - fj.J * caused;
       const double a = dt / (config_.track_filter + dt);
       if (rate.allFinite()) target_rate_ += a * (rate - target_rate_);
     } else if (!have_last_ || last_near_ != near) {
@@ -188,6 +206,17 @@ Decision Arbiter::approach(bool near, const Perception& seen, const RobotFeedbac
   }
   ControlInput in;
   in.features = f;
+  // The frame is behavior.latency old by the time this command acts: the commands still on
+  // their way move the image on by J times their motion, a moving target by its rate times the
+  // latency; the law servos from where the features will be (a Smith predictor; without it the
+  // approach overshoots at the thesis's 7.5 frames/s).
+  if (config_.latency > 0) {
+    const auto fj = featureJacobian(robot_, camera_, robot.arm, centerFeatures(f, camera_), z,
+                                    law.config().model);
+    Eigen::Vector4d ahead = f + fj.J * sentMotion(time - config_.latency, time, time);
+    if (config_.track_moving) ahead += target_rate_ * config_.latency;  // and the target's own
+    if (ahead.allFinite()) in.features = ahead;
+  }
   in.desired = d.desired;
   in.depths = z;
   in.arm = robot.arm;
@@ -216,9 +245,8 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
     last_robot_ = robot;
     last_robot_time_ = time;
     have_last_robot_ = true;
-    sent_v_.emplace_back(time, out.u[0]);
-    while (!sent_v_.empty() && sent_v_.front().first <= time - kLatencyWindow)
-      sent_v_.pop_front();
+    sent_.emplace_back(time, out.u);
+    while (!sent_.empty() && sent_.front().first <= time - kLatencyWindow) sent_.pop_front();
     return out;
   };
 
@@ -294,14 +322,8 @@ Decision Arbiter::tick(const Perception& seen_in, const RobotFeedback& robot,
       latency = grasp_latency_;
     else if (grasp_drive_start_ >= 0 && odometry < 1e-3)
       latency = std::max(latency, time - grasp_drive_start_);
-    // What the commands of the last `latency` s will still drive: each holds until the next
-    // (a lost frame sends none), the last until now.
-    double on_the_way = 0;
-    for (size_t k = 0; k < sent_v_.size(); ++k) {
-      const double from = std::max(sent_v_[k].first, time - latency);
-      const double to = k + 1 < sent_v_.size() ? sent_v_[k + 1].first : time;
-      if (to > from) on_the_way += sent_v_[k].second * (to - from);
-    }
+    // What the commands of the last `latency` s will still drive.
+    const double on_the_way = sentMotion(time - latency, time, time)[0];
     Command steer = Command::Zero();
     if (seen.near_found) {
       const Decision n = approach(true, seen, robot, time, dt);

@@ -149,8 +149,11 @@ class Arbiter {
   RobotFeedback last_robot_;
   double last_robot_time_ = 0.0;
   bool have_last_robot_ = false;
-  // Forward speeds sent in the last 2 s (time, v): those within the latency are on their way.
-  std::deque<std::pair<double, double>> sent_v_;
+  // Commands sent in the last 2 s (time, u): those within the latency are on their way.
+  std::deque<std::pair<double, Command>> sent_;
+  // What the commands sent in [from, to] move (each holds until the next, a lost frame sends
+  // none, the last until `now`), integrated: m, rad.
+  Command sentMotion(double from, double to, double now) const;
   // Grasp.
   BasePose grasp_start_;
   double grasp_close_time_ = 0.0;

@@ -27,8 +27,9 @@ std::vector<ParamDef> behaviorParams() {
            "Time constant of the target image-motion estimate"),
       integer("behavior.target_id", "", -1, -1, 1000, "Servo to this target ID only (-1: any)"),
       real("behavior.latency", "s", 0.0, 0.0, 2.0,
-           "Known time from a frame's capture to its command reaching the motors: the grasp "
-           "counts the forward drive still on its way", "ms", 1000),
+           "Known time from a frame's capture to its command reaching the motors: the approach "
+           "servos from where the features will be by then, the grasp counts the forward drive "
+           "still on its way", "ms", 1000),
       real("grasp.forward_distance", "m", 0.05, 0.0, 1.0,
            "Grasp: drive forward this far (odometry and the commands on their way) before "
            "closing", "cm", 100),

@@ -222,6 +222,39 @@ TEST_F(ArbiterFixture, ParametersChangeOnlyBetweenTicks) {
               0.05 * before.control.u.norm());
 }
 
+// With a known latency the law servos from where the features will be when its command acts:
+// the measured ones moved on by the image Jacobian times what the commands sent within the
+// latency still drive (each held until the next). The expectation is built here from the
+// commands the arbiter returned and the Jacobian of an arbiter without latency.
+TEST_F(ArbiterFixture, WithALatencyTheLawServosFromWhereTheFeaturesWillBe) {
+  config.track_moving = false;
+  config.latency = 0.2;
+  Arbiter a = make();
+  config.latency = 0;
+  Arbiter b = make();
+  std::vector<std::pair<double, Command>> sent;
+  Decision da, db;
+  for (int i = 0; i < 12; ++i) {
+    da = a.tick(far(), {}, {}, time, dt);
+    db = b.tick(far(), {}, {}, time, dt);
+    if (i < 11) sent.emplace_back(time, da.u);
+    time += dt;
+  }
+  const double now = time - dt;
+  Command on_the_way = Command::Zero();
+  for (size_t k = 0; k < sent.size(); ++k) {
+    const double from = std::max(sent[k].first, now - 0.2);
+    const double to = k + 1 < sent.size() ? sent[k + 1].first : now;
+    if (to > from) on_the_way += sent[k].second * (to - from);
+  }
+  ASSERT_GT(on_the_way.norm(), 1e-3);  // the robot was commanded to move
+  const Eigen::Vector4d expected = db.control.error - db.control.J * on_the_way;
+  EXPECT_LT((da.control.error - expected).norm(), 1e-6 * expected.norm())
+      << da.control.error.transpose() << " vs " << expected.transpose();
+  // Without a latency the law sees the measured features.
+  EXPECT_LT((db.control.error - (desired.far - far().far)).norm(), 1e-9);
+}
+
 std::string scenarioPath(const std::string& name) {
   return std::string(VISGRASP_RESOURCE_DIR) + "/scenarios/" + name + ".yaml";
 }

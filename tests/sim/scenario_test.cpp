@@ -120,9 +120,9 @@ TEST(DocumentedBatch, TwentyIdealGraspsPerLawAsTheDocsSay) {
   EXPECT_EQ(batchGrasped("augmented", Mismatch::None), 20);
   EXPECT_EQ(batchGrasped("thesis", Mismatch::None), 0);
   EXPECT_EQ(batchGrasped("augmented", Mismatch::Realistic), 20);
-  EXPECT_EQ(batchGrasped("thesis", Mismatch::Realistic), 0);
-  EXPECT_EQ(batchGrasped("augmented", Mismatch::Harsh), 18);
-  EXPECT_EQ(batchGrasped("thesis", Mismatch::Harsh), 0);
+  EXPECT_EQ(batchGrasped("thesis", Mismatch::Realistic), 1);
+  EXPECT_EQ(batchGrasped("augmented", Mismatch::Harsh), 17);
+  EXPECT_EQ(batchGrasped("thesis", Mismatch::Harsh), 2);
 }
 
 // The arm starts anywhere over its range (issue 16): it travels, and its start angles spread.
