@@ -7,7 +7,7 @@ option(VISGRASP_WERROR "Treat warnings in our own targets as errors" OFF)
 option(VISGRASP_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d aruco)
 find_package(Qt6 REQUIRED COMPONENTS Core SerialPort Gui Widgets Charts LinguistTools Test)
 find_package(GTest REQUIRED)
 

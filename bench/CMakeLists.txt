@@ -14,16 +14,15 @@ foreach(t link_bench link_gap_bench)
   endif()
 endforeach()
 
-# vision_bench compares the detector with AprilTag 3 (Debian libapriltag-dev) and OpenCV ArUco
-# (opencv_aruco from libopencv-contrib-dev), linked to this benchmark only.
+# vision_bench compares the detector with AprilTag 3 (Debian libapriltag-dev, linked to this
+# benchmark only) and OpenCV ArUco (opencv_aruco, which the board calibration uses too).
 if(TARGET vision_bench)
   find_library(APRILTAG_LIBRARY apriltag REQUIRED)
   find_path(APRILTAG_INCLUDE_DIR apriltag/apriltag.h REQUIRED)
-  find_package(OpenCV 4 REQUIRED COMPONENTS aruco)
   target_include_directories(vision_bench SYSTEM PRIVATE ${APRILTAG_INCLUDE_DIR})
-  target_link_libraries(vision_bench PRIVATE ${APRILTAG_LIBRARY} opencv_aruco)
+  target_link_libraries(vision_bench PRIVATE ${APRILTAG_LIBRARY})
   target_compile_definitions(vision_bench PRIVATE
-    VISGRASP_DEV_IMAGES="${PROJECT_SOURCE_DIR}/tests/data/vision_dev/img")
+    VISGRASP_OUTSIDE_SUBSETS="${PROJECT_SOURCE_DIR}/tests/data/vision_dev:${PROJECT_SOURCE_DIR}/tests/data/second_set")
 endif()
 
 # window_bench: the window's CPU per second of the demo (docs/gui.md), needs the window library.

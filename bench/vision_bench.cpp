@@ -1,6 +1,7 @@
 // The whole target detector on one 640x480 frame rendered by the simulator, and on the same
 // frames the detectors a user would otherwise pick (AprilTag 3 tag36h11, OpenCV ArUco
-// DICT_4X4_50, default settings) and a plain threshold pass. Single thread; report medians.
+// DICT_4X4_50, default settings) and a plain threshold pass; then all three on the outside sets'
+// images, frames no code of the project made. Single thread; report medians.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -8,10 +9,12 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <sstream>
 
 #include "config/params.h"
 #include "sim/render.h"
@@ -59,44 +62,6 @@ void BM_VisgraspDetector(benchmark::State& state) {
 }
 BENCHMARK(BM_VisgraspDetector)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
-// The images of an outside set, one frame per iteration in turn: the committed subset of the
-// first (tests/data/vision_dev/img: every condition and distance, the negatives too), or the
-// whole of a set whose folder is in VISGRASP_OUTSIDE_SET (its img/; docs/vision.md). The median
-// and 99th percentile of the per-frame times are the counters.
-void BM_VisgraspDetectorOutsideSet(benchmark::State& state) {
-  static const std::string dir = [] {
-    const char* set = std::getenv("VISGRASP_OUTSIDE_SET");
-    return set ? (std::filesystem::path(set) / "img").string() : std::string(VISGRASP_DEV_IMAGES);
-  }();
-  static const std::vector<cv::Mat> frames = [] {
-    std::vector<std::filesystem::path> files;
-    std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    std::vector<cv::Mat> out;
-    for (const auto& f : files) {
-      cv::Mat g = cv::imread(f.string(), cv::IMREAD_GRAYSCALE);
-      if (!g.empty()) out.push_back(g);
-    }
-    return out;
-  }();
-  if (frames.empty()) return state.SkipWithError(("no images in " + dir).c_str());
-  vision::Detector det;
-  std::vector<double> us;
-  size_t i = 0;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(det.detect(frames[i++ % frames.size()]));
-    us.push_back(
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(us.begin(), us.end());
-  state.counters["frames"] = static_cast<double>(frames.size());
-  state.counters["median_us"] = us[us.size() / 2];
-  state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
-}
-BENCHMARK(BM_VisgraspDetectorOutsideSet)->Unit(benchmark::kMicrosecond);
-
 void BM_VisgraspDetectorThesisMode(benchmark::State& state) {
   const cv::Mat& img = frame(static_cast<int>(state.range(0)));
   vision::DetectorConfig cfg;
@@ -106,35 +71,53 @@ void BM_VisgraspDetectorThesisMode(benchmark::State& state) {
 }
 BENCHMARK(BM_VisgraspDetectorThesisMode)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
+// AprilTag 3, tag36h11, one thread, everything else default.
+struct AprilTag {
+  apriltag_family_t* family = tag36h11_create();
+  apriltag_detector_t* detector = apriltag_detector_create();
+  AprilTag() {
+    apriltag_detector_add_family(detector, family);
+    detector->nthreads = 1;
+  }
+  ~AprilTag() {
+    apriltag_detector_destroy(detector);
+    tag36h11_destroy(family);
+  }
+  AprilTag(const AprilTag&) = delete;
+  AprilTag& operator=(const AprilTag&) = delete;
+  int detect(const cv::Mat& img) {
+    image_u8_t im{img.cols, img.rows, static_cast<int32_t>(img.step[0]),
+                  const_cast<uint8_t*>(img.ptr<uint8_t>(0))};
+    zarray_t* dets = apriltag_detector_detect(detector, &im);
+    const int n = zarray_size(dets);
+    apriltag_detections_destroy(dets);
+    return n;
+  }
+};
+
+// OpenCV ArUco, DICT_4X4_50, default parameters.
+struct Aruco {
+  cv::Ptr<cv::aruco::Dictionary> dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  cv::Ptr<cv::aruco::DetectorParameters> params = cv::aruco::DetectorParameters::create();
+  std::vector<std::vector<cv::Point2f>> corners;
+  std::vector<int> ids;
+  int detect(const cv::Mat& img) {
+    cv::aruco::detectMarkers(img, dict, corners, ids, params);
+    return static_cast<int>(ids.size());
+  }
+};
+
 void BM_AprilTag36h11(benchmark::State& state) {
   const cv::Mat& img = frame(static_cast<int>(state.range(0)));
-  apriltag_family_t* tf = tag36h11_create();
-  apriltag_detector_t* td = apriltag_detector_create();
-  apriltag_detector_add_family(td, tf);
-  td->nthreads = 1;  // single thread; everything else default
-  image_u8_t im{img.cols, img.rows, static_cast<int32_t>(img.step[0]),
-                const_cast<uint8_t*>(img.ptr<uint8_t>(0))};
-  for (auto _ : state) {
-    zarray_t* dets = apriltag_detector_detect(td, &im);
-    benchmark::DoNotOptimize(dets);
-    apriltag_detections_destroy(dets);
-  }
-  apriltag_detector_destroy(td);
-  tag36h11_destroy(tf);
+  AprilTag tag;
+  for (auto _ : state) benchmark::DoNotOptimize(tag.detect(img));
 }
 BENCHMARK(BM_AprilTag36h11)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 void BM_ArucoDict4x4_50(benchmark::State& state) {
   const cv::Mat& img = frame(static_cast<int>(state.range(0)));
-  const cv::Ptr<cv::aruco::Dictionary> dict =
-      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
-  const cv::Ptr<cv::aruco::DetectorParameters> params = cv::aruco::DetectorParameters::create();
-  std::vector<std::vector<cv::Point2f>> corners;
-  std::vector<int> ids;
-  for (auto _ : state) {
-    cv::aruco::detectMarkers(img, dict, corners, ids, params);
-    benchmark::DoNotOptimize(ids);
-  }
+  Aruco aruco;
+  for (auto _ : state) benchmark::DoNotOptimize(aruco.detect(img));
 }
 BENCHMARK(BM_ArucoDict4x4_50)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
@@ -148,10 +131,91 @@ void BM_PlainThreshold(benchmark::State& state) {
 }
 BENCHMARK(BM_PlainThreshold)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
+// The images of an outside set's img/ folder, grey, in name order (loaded once, when first run).
+const std::vector<cv::Mat>& outsideFrames(const std::string& set) {
+  static std::map<std::string, std::vector<cv::Mat>> cache;
+  auto [it, added] = cache.try_emplace(set);
+  if (added) {
+    std::vector<std::filesystem::path> files;
+    std::error_code ec;
+    for (const auto& e :
+         std::filesystem::directory_iterator(std::filesystem::path(set) / "img", ec))
+      files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      cv::Mat g = cv::imread(f.string(), cv::IMREAD_GRAYSCALE);
+      if (!g.empty()) it->second.push_back(g);
+    }
+  }
+  return it->second;
+}
+
+// One frame of the set per iteration, in turn; the median and 99th percentile of the per-frame
+// wall times are the counters, and what the detector reported over one pass of the set
+// (`detections`: the frames whose far pattern the detector found, or the tags and markers
+// reported; the outside sets hold no AprilTag and no ArUco marker, so those two measure the cost
+// of their search on such frames).
+template <class Detect>
+void runOutsideSet(benchmark::State& state, const std::string& set, Detect detect) {
+  const std::vector<cv::Mat>& frames = outsideFrames(set);
+  if (frames.empty()) return state.SkipWithError(("no images in " + set + "/img").c_str());
+  int detections = 0;
+  for (const cv::Mat& f : frames) detections += detect(f);
+  std::vector<double> us;
+  size_t i = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(detect(frames[i++ % frames.size()]));
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(us.begin(), us.end());
+  state.counters["frames"] = static_cast<double>(frames.size());
+  state.counters["detections"] = detections;
+  state.counters["median_us"] = us[us.size() / 2];
+  state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+}
+
+// The outside sets: the folders in VISGRASP_OUTSIDE_SET (':'-separated; each with an img/), or
+// the committed subsets of both (tests/data/vision_dev, tests/data/second_set; docs/vision.md).
+// Each set's benchmarks are named by its folder: BM_VisgraspDetectorOutsideSet/second_set ...
+void registerOutsideSets() {
+  const char* env = std::getenv("VISGRASP_OUTSIDE_SET");
+  std::stringstream list(env ? env : VISGRASP_OUTSIDE_SUBSETS);
+  for (std::string set; std::getline(list, set, ':');) {
+    if (set.empty()) continue;
+    std::filesystem::path folder = std::filesystem::path(set).lexically_normal();
+    if (folder.filename().empty()) folder = folder.parent_path();  // a trailing '/'
+    const std::string name = folder.filename().string();
+    benchmark::RegisterBenchmark(
+        ("BM_VisgraspDetectorOutsideSet/" + name).c_str(),
+        [set](benchmark::State& state) {
+          vision::Detector det;
+          runOutsideSet(state, set, [&](const cv::Mat& f) { return int(det.detect(f).far.found); });
+        })
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_AprilTag36h11OutsideSet/" + name).c_str(),
+                                 [set](benchmark::State& state) {
+                                   AprilTag tag;
+                                   runOutsideSet(state, set,
+                                                 [&](const cv::Mat& f) { return tag.detect(f); });
+                                 })
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("BM_ArucoDict4x4_50OutsideSet/" + name).c_str(),
+                                 [set](benchmark::State& state) {
+                                   Aruco aruco;
+                                   runOutsideSet(state, set,
+                                                 [&](const cv::Mat& f) { return aruco.detect(f); });
+                                 })
+        ->Unit(benchmark::kMicrosecond);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   cv::setNumThreads(1);  // single thread for every detector
+  registerOutsideSets();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -1,11 +1,13 @@
 // visgrasp-cli calibrate: camera lambda_x, lambda_y from one view of the target at a known
 // distance (thesis 3.4, 3.5), written as a camera file; or, with --board, the standard
-// calibration from views of a chessboard (docs/calibration.md), written as an OpenCV
-// calibration file.
+// calibration from views of a chessboard or a ChArUco board (docs/calibration.md), written as an
+// OpenCV calibration file; or, with --print-board, the board's image to print.
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTextStream>
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli_common.h"
@@ -16,7 +18,50 @@
 namespace visgrasp::cli {
 namespace {
 
-// --board: intrinsics and distortion from chessboard views (docs/calibration.md).
+// --print-board: the board as a PNG at --dpi (default 300), the resolution in the file so that
+// it prints at its size.
+int printBoard(const QCommandLineParser& parser, const QString& name) {
+  std::string why;
+  const auto board = vision::parseBoard(parser.value("print-board").toStdString(), &why);
+  if (!board)
+    return usageError(name, QString::fromStdString(why).replace("--board", "--print-board"));
+  if (!parser.isSet("out")) return usageError(name, "--out board.png is required");
+  if (parser.isSet("board") || !parser.positionalArguments().isEmpty() || parser.isSet("image"))
+    return usageError(name, "--print-board writes a board; it takes no images");
+  bool ok = true;
+  const double dpi = parser.isSet("dpi") ? parser.value("dpi").toDouble(&ok) : 300.0;
+  if (!ok || !(dpi >= 50 && dpi <= 1200)) return usageError(name, "--dpi: 50 to 1200");
+  const int square_px = int(std::lround(board->square / 0.0254 * dpi));
+  if (square_px < (board->kind == vision::BoardKind::Charuco ? 24 : 4))
+    return usageError(name, QString("--dpi %1: a square of %2 px is too small to print; a higher "
+                                    "--dpi or larger squares")
+                                .arg(dpi)
+                                .arg(square_px));
+  const cv::Mat img = vision::drawBoard(*board, square_px);
+  QImage q(img.data, img.cols, img.rows, int(img.step), QImage::Format_Grayscale8);
+  q.setDotsPerMeterX(int(std::lround(dpi / 0.0254)));
+  q.setDotsPerMeterY(int(std::lround(dpi / 0.0254)));
+  const QString file = parser.value("out");
+  if (!q.save(file, "PNG")) {
+    QTextStream(stderr) << "visgrasp-cli calibrate: " << file << ": cannot write\n";
+    return 1;
+  }
+  const double px_mm = 25.4 / dpi;
+  QTextStream(stdout) << QString(
+                             "wrote %1: %2, %3x%4 px at %5 dpi = %6 x %7 mm, squares %8 mm; print "
+                             "at 100 % (no fit to page), then measure a square\n")
+                             .arg(file, QString::fromStdString(board->text()))
+                             .arg(img.cols)
+                             .arg(img.rows)
+                             .arg(dpi)
+                             .arg(img.cols * px_mm, 0, 'f', 1)
+                             .arg(img.rows * px_mm, 0, 'f', 1)
+                             .arg(square_px * px_mm, 0, 'f', 2);
+  return 0;
+}
+
+// --board: intrinsics and distortion from views of a chessboard or a ChArUco board
+// (docs/calibration.md).
 int runBoardCalibration(const QCommandLineParser& parser, const QString& name) {
   std::string why;
   const auto board = vision::parseBoard(parser.value("board").toStdString(), &why);
@@ -28,7 +73,7 @@ int runBoardCalibration(const QCommandLineParser& parser, const QString& name) {
     return usageError(name, "--image and --distance are the one-view method's, not --board's");
   QTextStream out(stdout), err(stderr);
   const bool json = parser.isSet("json");
-  std::vector<std::vector<cv::Point2f>> views;
+  std::vector<vision::BoardView> views;
   QStringList used, no_board, skipped;
   cv::Size size;
   for (const QString& path : images) {
@@ -45,13 +90,17 @@ int runBoardCalibration(const QCommandLineParser& parser, const QString& name) {
       skipped << path;
       continue;
     }
-    auto corners = vision::findBoardCorners(grey, *board);
-    if (corners.empty()) {
-      err << "visgrasp-cli calibrate: " << path << ": no board found (skipped)\n";
+    vision::BoardView view = vision::findBoardCorners(grey, *board);
+    if (view.empty()) {
+      err << "visgrasp-cli calibrate: " << path << ": no board found"
+          << (board->kind == vision::BoardKind::Charuco
+                  ? QString(" (at least %1 corners off one line)").arg(vision::kMinViewCorners)
+                  : QString())
+          << " (skipped)\n";
       no_board << path;
       continue;
     }
-    views.push_back(std::move(corners));
+    views.push_back(std::move(view));
     used << path;
   }
   const vision::BoardCalibration c = vision::calibrateFromBoard(views, *board, size);
@@ -71,7 +120,9 @@ int runBoardCalibration(const QCommandLineParser& parser, const QString& name) {
   if (json) {
     QJsonArray per_view;
     for (int i = 0; i < used.size(); ++i)
-      per_view.append(QJsonObject{{"image", used[i]}, {"rms_px", c.view_rms[size_t(i)]}});
+      per_view.append(QJsonObject{{"image", used[i]},
+                                  {"corners", int(views[size_t(i)].corners.size())},
+                                  {"rms_px", c.view_rms[size_t(i)]}});
     QJsonObject o{{"board", QString::fromStdString(board->text())},
                   {"image_width", size.width},
                   {"image_height", size.height},
@@ -96,9 +147,12 @@ int runBoardCalibration(const QCommandLineParser& parser, const QString& name) {
       << images.size() << " images used, " << size.width << "x" << size.height << "\n";
   if (!no_board.isEmpty()) out << "no board found in: " << no_board.join(", ") << "\n";
   if (!skipped.isEmpty()) out << "skipped: " << skipped.join(", ") << "\n";
-  out << "per-view reprojection error (RMS, px):\n";
+  out << "per view: corners of " << board->cornerCount() << ", reprojection error (RMS, px):\n";
   for (int i = 0; i < used.size(); ++i)
-    out << QString("  %1  %2\n").arg(c.view_rms[size_t(i)], 6, 'f', 3).arg(used[i]);
+    out << QString("  %1  %2  %3\n")
+               .arg(views[size_t(i)].corners.size(), 4)
+               .arg(c.view_rms[size_t(i)], 6, 'f', 3)
+               .arg(used[i]);
   out << QString("RMS reprojection error %1 px\n").arg(c.rms, 0, 'f', 3);
   out << QString("lx %1  ly %2  cx %3  cy %4 px\n")
              .arg(k.at<double>(0, 0), 0, 'f', 2)
@@ -122,10 +176,13 @@ int runCalibrate(const QStringList& args) {
       "Calibrates lambda_x = z (u2-u1)/W and lambda_y = z (v2-v1)/H (thesis 3.4, 3.5) from one "
       "image of the target, camera level and facing it; --distance is the camera-to-axis "
       "distance of the can (m). Writes camera.* as YAML.\n"
-      "With --board chessboard:COLSxROWS:SIZEmm IMAGES...: the standard calibration (OpenCV's "
-      "calibrateCamera, k1 k2 p1 p2 k3) from at least 8 views of a printed chessboard that "
-      "together reach every cell of a 3x3 grid over the image; prints the RMS and per-view "
-      "reprojection errors and writes an OpenCV calibration file (docs/calibration.md).");
+      "With --board chessboard:COLSxROWS:SIZEmm IMAGES... (inner corners) or --board "
+      "charuco:COLSxROWS:SQUAREmm:MARKERmm[:DICT] IMAGES... (squares; DICT default "
+      "DICT_5X5_100): the standard calibration (OpenCV's calibrateCamera, k1 k2 p1 p2 k3) from at "
+      "least 8 views of a printed board that together reach every cell of a 3x3 grid over the "
+      "image; prints the RMS and per-view reprojection errors and writes an OpenCV calibration "
+      "file (docs/calibration.md).\n"
+      "With --print-board SPEC --out board.png [--dpi N]: writes the board to print.");
   parser.addPositionalArgument("IMAGES", "With --board: the images of the board.", "[IMAGES...]");
   parser.addOption({"image", "Image of the target (far features visible).", "FILE"});
   parser.addOption({"distance", "Camera centre to the can's axis, m.", "M"});
@@ -133,13 +190,17 @@ int runCalibrate(const QStringList& args) {
   parser.addOption(
       {"target", "Target spec file (default: resources/targets/family.yaml).", "FILE"});
   parser.addOption({"board",
-                    "Chessboard calibration: inner corners and square size, e.g. "
-                    "chessboard:9x6:25mm.",
+                    "Board calibration: chessboard:9x6:25mm (inner corners, square size) or "
+                    "charuco:7x5:30mm:22mm[:DICT] (squares, square and marker size).",
                     "SPEC"});
+  parser.addOption({"print-board", "Write the board SPEC as a PNG to print (--out).", "SPEC"});
+  parser.addOption({"dpi", "With --print-board: printer resolution (default 300).", "N"});
   parser.addOption({"json", "With --board: print the result as one JSON object."});
   addModelOptions(parser);
   int code = 0;
   if (!parseArgs(parser, name, args, code)) return code;
+  if (parser.isSet("print-board")) return printBoard(parser, name);
+  if (parser.isSet("dpi")) return usageError(name, "--dpi goes with --print-board");
   if (parser.isSet("board")) return runBoardCalibration(parser, name);
   if (!parser.positionalArguments().isEmpty())
     return usageError(name, "unexpected argument '" + parser.positionalArguments().first() + "'");

@@ -1,6 +1,7 @@
 #include "app/calibration_dialog.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -13,6 +14,7 @@
 #include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "app/dialogs.h"
@@ -24,7 +26,7 @@ namespace visgrasp::app {
 class CoverageView : public QWidget {
  public:
   explicit CoverageView(QWidget* parent) : QWidget(parent) { setMinimumSize(240, 180); }
-  void set(const std::vector<std::vector<cv::Point2f>>* views, cv::Size size) {
+  void set(const std::vector<vision::BoardView>* views, cv::Size size) {
     views_ = views;
     size_ = size;
     update();
@@ -47,8 +49,8 @@ class CoverageView : public QWidget {
         if (c.cells[size_t(i)])
           p.fillRect(QRectF(w * (i % 3) / 3, h * (i / 3) / 3, w / 3, h / 3), QColor(46, 125, 50));
       p.setPen(QColor(255, 235, 59));
-      for (const auto& v : *views_)
-        for (const cv::Point2f& q : v)
+      for (const vision::BoardView& v : *views_)
+        for (const cv::Point2f& q : v.corners)
           p.drawPoint(QPointF(q.x * w / size_.width, q.y * h / size_.height));
     }
     p.setPen(Qt::white);
@@ -60,7 +62,7 @@ class CoverageView : public QWidget {
   }
 
  private:
-  const std::vector<std::vector<cv::Point2f>>* views_ = nullptr;
+  const std::vector<vision::BoardView>* views_ = nullptr;
   cv::Size size_;
 };
 
@@ -110,14 +112,16 @@ CalibrationDialog::CalibrationDialog(std::function<SnapshotPtr()> latest,
 
   // Board mode.
   auto* board_page = new QWidget(this);
-  tabs_->addTab(board_page, tr("Chessboard"));
+  tabs_->addTab(board_page, tr("Board"));
   auto* bl = new QVBoxLayout(board_page);
   auto* board_steps = new QLabel(
       tr("<ol>"
-         "<li>Print a chessboard, glue it flat, and enter its inner corners and square size.</li>"
-         "<li>Hold it whole in view, near and far, tilted each way, and in every part of the "
-         "image: press <b>Add view</b>, or let the views be collected automatically while you "
-         "move it.</li>"
+         "<li>Print a chessboard or a ChArUco board (<tt>visgrasp-cli calibrate "
+         "--print-board</tt>), "
+         "glue it flat, and enter its kind and size.</li>"
+         "<li>Hold it in view (a chessboard whole, a ChArUco board may leave the image), near "
+         "and far, tilted each way, and in every part of the image: press <b>Add view</b>, or let "
+         "the views be collected automatically while you move it.</li>"
          "<li>At least %1 views whose corners reach every cell of the grid below: the "
          "calibration and its RMS reprojection error (under 0.5 px is good) follow each new "
          "view.</li>"
@@ -126,7 +130,10 @@ CalibrationDialog::CalibrationDialog(std::function<SnapshotPtr()> latest,
       this);
   board_steps->setWordWrap(true);
   bl->addWidget(board_steps);
-  auto* board_form = new QFormLayout;
+  board_form_ = new QFormLayout;
+  kind_ = new QComboBox(this);
+  kind_->addItem(tr("Chessboard"));
+  kind_->addItem(tr("ChArUco"));
   cols_ = new QSpinBox(this);
   cols_->setRange(3, 50);
   cols_->setValue(9);
@@ -138,10 +145,22 @@ CalibrationDialog::CalibrationDialog(std::function<SnapshotPtr()> latest,
   square_->setDecimals(1);
   square_->setSuffix(tr(" mm"));
   square_->setValue(25.0);
-  board_form->addRow(tr("Inner corners across"), cols_);
-  board_form->addRow(tr("Inner corners down"), rows_);
-  board_form->addRow(tr("Square size"), square_);
-  bl->addLayout(board_form);
+  marker_ = new QDoubleSpinBox(this);
+  marker_->setRange(1.0, 1000.0);
+  marker_->setDecimals(1);
+  marker_->setSuffix(tr(" mm"));
+  marker_->setValue(22.0);
+  dictionary_ = new QComboBox(this);
+  for (const std::string& name : vision::charucoDictionaries())
+    dictionary_->addItem(QString::fromStdString(name));
+  dictionary_->setCurrentText(vision::BoardSpec::kDefaultDictionary);
+  board_form_->addRow(tr("Board"), kind_);
+  board_form_->addRow(tr("Inner corners across"), cols_);
+  board_form_->addRow(tr("Inner corners down"), rows_);
+  board_form_->addRow(tr("Square size"), square_);
+  board_form_->addRow(tr("Marker size"), marker_);
+  board_form_->addRow(tr("Dictionary"), dictionary_);
+  bl->addLayout(board_form_);
   auto* collect = new QHBoxLayout;
   auto* add = new QPushButton(tr("Add view"), this);
   auto_ = new QCheckBox(tr("Collect automatically"), this);
@@ -181,7 +200,11 @@ CalibrationDialog::CalibrationDialog(std::function<SnapshotPtr()> latest,
   connect(auto_timer_, &QTimer::timeout, this, [this] { addView(true); });
   for (QSpinBox* b : {cols_, rows_})
     connect(b, &QSpinBox::valueChanged, this, &CalibrationDialog::clearViews);
-  connect(square_, &QDoubleSpinBox::valueChanged, this, &CalibrationDialog::clearViews);
+  for (QDoubleSpinBox* b : {square_, marker_})
+    connect(b, &QDoubleSpinBox::valueChanged, this, &CalibrationDialog::clearViews);
+  for (QComboBox* b : {kind_, dictionary_})
+    connect(b, &QComboBox::currentIndexChanged, this, &CalibrationDialog::clearViews);
+  connect(kind_, &QComboBox::currentIndexChanged, this, &CalibrationDialog::showBoardKind);
   connect(board_apply_, &QPushButton::clicked, this, [this] {
     try {
       emit apply(boardCalibrated());
@@ -204,7 +227,21 @@ CalibrationDialog::CalibrationDialog(std::function<SnapshotPtr()> latest,
               }
             });
   });
+  showBoardKind();
   clearViews();
+}
+
+void CalibrationDialog::showBoardKind() {
+  const bool charuco = kind_->currentIndex() == 1;
+  // A chessboard is given by its inner corners, a ChArUco board by its squares (as OpenCV's
+  // functions take them).
+  auto label = [this](QWidget* field) {
+    return static_cast<QLabel*>(board_form_->labelForField(field));
+  };
+  label(cols_)->setText(charuco ? tr("Squares across") : tr("Inner corners across"));
+  label(rows_)->setText(charuco ? tr("Squares down") : tr("Inner corners down"));
+  board_form_->setRowVisible(marker_, charuco);
+  board_form_->setRowVisible(dictionary_, charuco);
 }
 
 void CalibrationDialog::setDistance(double metres) {
@@ -261,14 +298,28 @@ void CalibrationDialog::showBoardMode() {
   tabs_->setCurrentIndex(1);
 }
 
-vision::ChessboardSpec CalibrationDialog::board() const {
-  return {cols_->value(), rows_->value(), square_->value() / 1e3};
+vision::BoardSpec CalibrationDialog::board() const {
+  vision::BoardSpec b;
+  b.kind = kind_->currentIndex() == 1 ? vision::BoardKind::Charuco : vision::BoardKind::Chessboard;
+  b.cols = cols_->value();
+  b.rows = rows_->value();
+  b.square = square_->value() / 1e3;
+  if (b.kind == vision::BoardKind::Charuco) {
+    b.marker = marker_->value() / 1e3;
+    b.dictionary = dictionary_->currentText().toStdString();
+  }
+  return b;
 }
 
-void CalibrationDialog::setBoard(const vision::ChessboardSpec& b) {
+void CalibrationDialog::setBoard(const vision::BoardSpec& b) {
+  kind_->setCurrentIndex(b.kind == vision::BoardKind::Charuco ? 1 : 0);
   cols_->setValue(b.cols);
   rows_->setValue(b.rows);
   square_->setValue(b.square * 1e3);
+  if (b.kind == vision::BoardKind::Charuco) {
+    marker_->setValue(b.marker * 1e3);
+    dictionary_->setCurrentText(QString::fromStdString(b.dictionary));
+  }
   clearViews();
 }
 
@@ -293,11 +344,19 @@ bool CalibrationDialog::addView(bool only_new) {
     return false;
   };
   if (!s || s->frame.empty()) return fail(tr("No frame yet: start the source first."));
-  const vision::ChessboardSpec b = board();
-  if (b.cols == b.rows)
-    return fail(
-        tr("The inner corners across and down must differ (the board's orientation "
-           "must be unambiguous)."));
+  const vision::BoardSpec b = board();
+  // The command line's checks of a board (parseBoard), on the fields' values.
+  std::string why;
+  if (!vision::parseBoard(b.text(), &why)) {
+    if (b.kind == vision::BoardKind::Chessboard)
+      return fail(
+          tr("The inner corners across and down must differ (the board's orientation "
+             "must be unambiguous)."));
+    if (b.marker >= b.square) return fail(tr("The marker must be smaller than the square."));
+    return fail(tr("The dictionary has fewer markers than the board needs (%1): choose a larger "
+                   "one.")
+                    .arg(b.cols * b.rows / 2));
+  }
   const cv::Size size = s->frame.size();
   if (!view_size_.empty() && size != view_size_)
     return fail(tr("The frame is %1x%2, the views so far %3x%4: clear the views first.")
@@ -305,21 +364,33 @@ bool CalibrationDialog::addView(bool only_new) {
                     .arg(size.height)
                     .arg(view_size_.width)
                     .arg(view_size_.height));
-  std::vector<cv::Point2f> corners = vision::findBoardCorners(s->frame, b);
-  if (corners.empty())
-    return fail(tr("No %1x%2 chessboard found in the current frame (the whole board must be "
-                   "in view).")
-                    .arg(b.cols)
-                    .arg(b.rows));
+  vision::BoardView view = vision::findBoardCorners(s->frame, b);
+  if (view.empty()) {
+    if (b.kind == vision::BoardKind::Chessboard)
+      return fail(tr("No %1x%2 chessboard found in the current frame (the whole board must be "
+                     "in view).")
+                      .arg(b.cols)
+                      .arg(b.rows));
+    return fail(tr("No ChArUco board found in the current frame (at least %1 of its corners, "
+                   "not all on one line).")
+                    .arg(vision::kMinViewCorners));
+  }
   if (only_new) {
-    // A new view: the corners moved by 5 % of the image width on average from every view.
-    for (const auto& v : views_) {
+    // A new view: the corners it shares with every view so far moved by 5 % of the image width
+    // on average (a view sharing none is new).
+    for (const vision::BoardView& v : views_) {
       double sum = 0;
-      for (size_t i = 0; i < v.size(); ++i) sum += cv::norm(v[i] - corners[i]);
-      if (sum / double(v.size()) < 0.05 * size.width) return false;
+      int shared = 0;
+      for (size_t i = 0; i < view.ids.size(); ++i) {
+        const auto it = std::find(v.ids.begin(), v.ids.end(), view.ids[i]);
+        if (it == v.ids.end()) continue;
+        sum += cv::norm(v.corners[size_t(it - v.ids.begin())] - view.corners[i]);
+        ++shared;
+      }
+      if (shared > 0 && sum / shared < 0.05 * size.width) return false;
     }
   }
-  views_.push_back(std::move(corners));
+  views_.push_back(std::move(view));
   view_size_ = size;
   recalibrate();
   return true;

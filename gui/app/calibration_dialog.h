@@ -2,10 +2,10 @@
 // Guided camera calibration and depth reference from one view (thesis 3.4, 3.5): the target at a
 // known distance, capture, lx and ly from vision::calibrateFromView, the detected depth checked
 // against the distance, then apply to the engine or save a camera YAML ("camera." keys).
-// Board mode: the standard calibration (docs/calibration.md) from views of a chessboard
-// collected from the live source (by hand or automatically when the board has moved), with the
-// image's coverage and the running RMS reprojection error shown, then apply or save an OpenCV
-// calibration file.
+// Board mode: the standard calibration (docs/calibration.md) from views of a chessboard or a
+// ChArUco board collected from the live source (by hand or automatically when the board has moved),
+// with the image's coverage and the running RMS reprojection error shown, then apply or save an
+// OpenCV calibration file.
 #include <QDialog>
 #include <functional>
 
@@ -13,7 +13,9 @@
 #include "vision/board_calibration.h"
 
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -45,7 +47,8 @@ class CalibrationDialog : public QDialog {
   // shown. Recalibrates once there are enough views covering the image.
   bool addView(bool only_new = false);
   void clearViews();
-  void setBoard(const vision::ChessboardSpec& board);
+  void setBoard(const vision::BoardSpec& board);
+  vision::BoardSpec board() const;
   int viewCount() const { return int(views_.size()); }
   vision::Coverage coverage() const;
   const vision::BoardCalibration& boardCalibration() const { return board_result_; }
@@ -68,19 +71,23 @@ class CalibrationDialog : public QDialog {
   QPushButton* save_ = nullptr;
   double lx_ = 0, ly_ = 0;
 
-  vision::ChessboardSpec board() const;
   void recalibrate();
+  void showBoardKind();
   QTabWidget* tabs_ = nullptr;
+  QFormLayout* board_form_ = nullptr;
+  QComboBox* kind_ = nullptr;
   QSpinBox* cols_ = nullptr;
   QSpinBox* rows_ = nullptr;
   QDoubleSpinBox* square_ = nullptr;
+  QDoubleSpinBox* marker_ = nullptr;
+  QComboBox* dictionary_ = nullptr;
   QCheckBox* auto_ = nullptr;
   QTimer* auto_timer_ = nullptr;
   CoverageView* coverage_ = nullptr;
   QLabel* board_status_ = nullptr;
   QPushButton* board_apply_ = nullptr;
   QPushButton* board_save_ = nullptr;
-  std::vector<std::vector<cv::Point2f>> views_;
+  std::vector<vision::BoardView> views_;
   cv::Size view_size_;
   vision::BoardCalibration board_result_;
 };
