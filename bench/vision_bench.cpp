@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <opencv2/aruco.hpp>
@@ -150,30 +151,44 @@ const std::vector<cv::Mat>& outsideFrames(const std::string& set) {
   return it->second;
 }
 
-// One frame of the set per iteration, in turn; the median and 99th percentile of the per-frame
-// wall times are the counters, and what the detector reported over one pass of the set
-// (`detections`: the frames whose far pattern the detector found, or the tags and markers
-// reported; the outside sets hold no AprilTag and no ArUco marker, so those two measure the cost
-// of their search on such frames).
+// This thread's CPU time, us (what one frame costs one core, whatever else the machine runs).
+double threadCpuMicros() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e6 + double(t.tv_nsec) * 1e-3;
+}
+
+// One frame of the set per iteration, in turn. Counters: the median and 99th percentile of the
+// per-frame wall times (median_us, p99_us) and thread CPU times (median_cpu_us, p99_cpu_us), and
+// what the detector reported over one pass of the set (`detections`: the frames whose far pattern
+// the detector found, or the tags and markers reported; the outside sets hold no AprilTag and no
+// ArUco marker, so those two measure the cost of their search on such frames).
 template <class Detect>
 void runOutsideSet(benchmark::State& state, const std::string& set, Detect detect) {
   const std::vector<cv::Mat>& frames = outsideFrames(set);
   if (frames.empty()) return state.SkipWithError(("no images in " + set + "/img").c_str());
   int detections = 0;
   for (const cv::Mat& f : frames) detections += detect(f);
-  std::vector<double> us;
+  std::vector<double> wall_us, cpu_us;
   size_t i = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = threadCpuMicros();
     benchmark::DoNotOptimize(detect(frames[i++ % frames.size()]));
-    us.push_back(
+    cpu_us.push_back(threadCpuMicros() - c0);
+    wall_us.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
-  std::sort(us.begin(), us.end());
   state.counters["frames"] = static_cast<double>(frames.size());
   state.counters["detections"] = detections;
-  state.counters["median_us"] = us[us.size() / 2];
-  state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+  auto quantile = [](std::vector<double>& v, int percent) {
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, v.size() * size_t(percent) / 100)];
+  };
+  state.counters["median_us"] = quantile(wall_us, 50);
+  state.counters["p99_us"] = quantile(wall_us, 99);
+  state.counters["median_cpu_us"] = quantile(cpu_us, 50);
+  state.counters["p99_cpu_us"] = quantile(cpu_us, 99);
 }
 
 // The outside sets: the folders in VISGRASP_OUTSIDE_SET (':'-separated; each with an img/), or
