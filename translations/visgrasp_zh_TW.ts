@@ -244,10 +244,6 @@
       <translation>棋盤格</translation>
     </message>
     <message>
-      <source>&lt;ol&gt;&lt;li&gt;Print a chessboard, glue it flat, and enter its inner corners and square size.&lt;/li&gt;&lt;li&gt;Hold it whole in view, near and far, tilted each way, and in every part of the image: press &lt;b&gt;Add view&lt;/b&gt;, or let the views be collected automatically while you move it.&lt;/li&gt;&lt;li&gt;At least %1 views whose corners reach every cell of the grid below: the calibration and its RMS reprojection error (under 0.5 px is good) follow each new view.&lt;/li&gt;&lt;li&gt;Apply to the engine, or save an OpenCV calibration file.&lt;/li&gt;&lt;/ol&gt;</source>
-      <translation>&lt;ol&gt;&lt;li&gt;列印棋盤格，平整黏貼，並輸入其內角點數與方格大小。&lt;/li&gt;&lt;li&gt;讓整個棋盤格保持在視野中，遠近、各方向傾斜，並涵蓋影像各處：按&lt;b&gt;加入視角&lt;/b&gt;，或在移動時讓視角自動收集。&lt;/li&gt;&lt;li&gt;至少 %1 個視角，且其角點涵蓋下方格網的每一格：每加入一個視角就會更新校正及其 RMS 重投影誤差（低於 0.5 px 為佳）。&lt;/li&gt;&lt;li&gt;套用至引擎，或儲存 OpenCV 校正檔。&lt;/li&gt;&lt;/ol&gt;</translation>
-    </message>
-    <message>
       <source> mm</source>
       <translation> 公釐</translation>
     </message>
@@ -328,6 +324,46 @@
     <message>
       <source>No calibration yet: add views first.</source>
       <translation>尚無校正：請先加入視角。</translation>
+    </message>
+    <message>
+      <source>Board</source>
+      <translation>校正板</translation>
+    </message>
+    <message>
+      <source>&lt;ol&gt;&lt;li&gt;Print a chessboard or a ChArUco board (&lt;tt&gt;visgrasp-cli calibrate --print-board&lt;/tt&gt;), glue it flat, and enter its kind and size.&lt;/li&gt;&lt;li&gt;Hold it in view (a chessboard whole, a ChArUco board may leave the image), near and far, tilted each way, and in every part of the image: press &lt;b&gt;Add view&lt;/b&gt;, or let the views be collected automatically while you move it.&lt;/li&gt;&lt;li&gt;At least %1 views whose corners reach every cell of the grid below: the calibration and its RMS reprojection error (under 0.5 px is good) follow each new view.&lt;/li&gt;&lt;li&gt;Apply to the engine, or save an OpenCV calibration file.&lt;/li&gt;&lt;/ol&gt;</source>
+      <translation>&lt;ol&gt;&lt;li&gt;列印棋盤格或 ChArUco 校正板（&lt;tt&gt;visgrasp-cli calibrate --print-board&lt;/tt&gt;），平整黏貼，並輸入其種類與大小。&lt;/li&gt;&lt;li&gt;讓校正板保持在視野中（棋盤格須完整入鏡，ChArUco 校正板可超出影像），遠近、各方向傾斜，並涵蓋影像各處：按&lt;b&gt;加入視角&lt;/b&gt;，或在移動時讓視角自動收集。&lt;/li&gt;&lt;li&gt;至少 %1 個視角，且其角點涵蓋下方格網的每一格：每加入一個視角就會更新校正及其 RMS 重投影誤差（低於 0.5 px 為佳）。&lt;/li&gt;&lt;li&gt;套用至引擎，或儲存 OpenCV 校正檔。&lt;/li&gt;&lt;/ol&gt;</translation>
+    </message>
+    <message>
+      <source>ChArUco</source>
+      <translation>ChArUco</translation>
+    </message>
+    <message>
+      <source>Marker size</source>
+      <translation>標記大小</translation>
+    </message>
+    <message>
+      <source>Dictionary</source>
+      <translation>字典</translation>
+    </message>
+    <message>
+      <source>Squares across</source>
+      <translation>橫向方格數</translation>
+    </message>
+    <message>
+      <source>Squares down</source>
+      <translation>縱向方格數</translation>
+    </message>
+    <message>
+      <source>The marker must be smaller than the square.</source>
+      <translation>標記必須小於方格。</translation>
+    </message>
+    <message>
+      <source>The dictionary has fewer markers than the board needs (%1): choose a larger one.</source>
+      <translation>字典的標記數少於校正板所需（%1）：請選擇較大的字典。</translation>
+    </message>
+    <message>
+      <source>No ChArUco board found in the current frame (at least %1 of its corners, not all on one line).</source>
+      <translation>目前影像中找不到 ChArUco 校正板（至少需要 %1 個角點，且不可全在一直線上）。</translation>
     </message>
   </context>
   <context>
