@@ -151,6 +151,14 @@ const std::vector<cv::Mat>& outsideFrames(const std::string& set) {
   return it->second;
 }
 
+// The detector configured for the set's camera (its camera.yaml, when there is one).
+vision::DetectorConfig outsideConfig(const std::string& set) {
+  ParamSet p;
+  const std::filesystem::path camera = std::filesystem::path(set) / "camera.yaml";
+  if (std::filesystem::exists(camera)) p.loadFile(camera.string(), {"camera."});
+  return vision::DetectorConfig::fromParams(p);
+}
+
 // This thread's CPU time, us (what one frame costs one core, whatever else the machine runs).
 double threadCpuMicros() {
   timespec t{};
@@ -205,7 +213,7 @@ void registerOutsideSets() {
     benchmark::RegisterBenchmark(
         ("BM_VisgraspDetectorOutsideSet/" + name).c_str(),
         [set](benchmark::State& state) {
-          vision::Detector det;
+          vision::Detector det(outsideConfig(set));
           runOutsideSet(state, set, [&](const cv::Mat& f) { return int(det.detect(f).far.found); });
         })
         ->Unit(benchmark::kMicrosecond);
