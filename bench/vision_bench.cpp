@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -201,36 +202,41 @@ void runOutsideSet(benchmark::State& state, const std::string& set, Detect detec
 
 // The outside sets: the folders in VISGRASP_OUTSIDE_SET (':'-separated; each with an img/), or
 // the committed subsets of both (tests/data/vision_dev, tests/data/second_set; docs/vision.md).
-// Each set's benchmarks are named by its folder: BM_VisgraspDetectorOutsideSet/second_set ...
+// Each set's benchmarks are named by its folder (BM_VisgraspDetectorOutsideSet/second_set ...)
+// and run five passes over its images, so that every frame counts alike.
 void registerOutsideSets() {
+  constexpr int kPasses = 5;
   const char* env = std::getenv("VISGRASP_OUTSIDE_SET");
   std::stringstream list(env ? env : VISGRASP_OUTSIDE_SUBSETS);
   for (std::string set; std::getline(list, set, ':');) {
     if (set.empty()) continue;
     std::filesystem::path folder = std::filesystem::path(set).lexically_normal();
     if (folder.filename().empty()) folder = folder.parent_path();  // a trailing '/'
-    const std::string name = folder.filename().string();
-    benchmark::RegisterBenchmark(
-        ("BM_VisgraspDetectorOutsideSet/" + name).c_str(),
-        [set](benchmark::State& state) {
-          vision::Detector det(outsideConfig(set));
-          runOutsideSet(state, set, [&](const cv::Mat& f) { return int(det.detect(f).far.found); });
-        })
-        ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("BM_AprilTag36h11OutsideSet/" + name).c_str(),
-                                 [set](benchmark::State& state) {
-                                   AprilTag tag;
-                                   runOutsideSet(state, set,
-                                                 [&](const cv::Mat& f) { return tag.detect(f); });
-                                 })
-        ->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("BM_ArucoDict4x4_50OutsideSet/" + name).c_str(),
-                                 [set](benchmark::State& state) {
-                                   Aruco aruco;
-                                   runOutsideSet(state, set,
-                                                 [&](const cv::Mat& f) { return aruco.detect(f); });
-                                 })
-        ->Unit(benchmark::kMicrosecond);
+    std::error_code ec;
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(folder / "img", ec))
+      files += e.is_regular_file();
+    using Run = std::function<void(benchmark::State&, const std::string&)>;
+    const std::pair<const char*, Run> detectors[] = {
+        {"BM_VisgraspDetectorOutsideSet",
+         [](benchmark::State& state, const std::string& s) {
+           vision::Detector det(outsideConfig(s));
+           runOutsideSet(state, s, [&](const cv::Mat& f) { return int(det.detect(f).far.found); });
+         }},
+        {"BM_AprilTag36h11OutsideSet",
+         [](benchmark::State& state, const std::string& s) {
+           AprilTag tag;
+           runOutsideSet(state, s, [&](const cv::Mat& f) { return tag.detect(f); });
+         }},
+        {"BM_ArucoDict4x4_50OutsideSet", [](benchmark::State& state, const std::string& s) {
+           Aruco aruco;
+           runOutsideSet(state, s, [&](const cv::Mat& f) { return aruco.detect(f); });
+         }}};
+    for (const auto& [bench, run] : detectors)
+      benchmark::RegisterBenchmark((std::string(bench) + "/" + folder.filename().string()).c_str(),
+                                   [set, run](benchmark::State& state) { run(state, set); })
+          ->Iterations(std::max(1, kPasses * files))
+          ->Unit(benchmark::kMicrosecond);
   }
 }
 
