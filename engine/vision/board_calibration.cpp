@@ -133,7 +133,9 @@ std::optional<BoardSpec> parseBoard(const std::string& text, std::string* error)
   return b;
 }
 
-BoardView findBoardCorners(const cv::Mat& grey, const BoardSpec& board) {
+namespace {
+
+BoardView findCorners(const cv::Mat& grey, const BoardSpec& board) {
   BoardView v;
   if (board.kind == BoardKind::Chessboard) {
     const cv::Size pattern(board.cols, board.rows);
@@ -156,6 +158,17 @@ BoardView findBoardCorners(const cv::Mat& grey, const BoardSpec& board) {
   if (int(v.ids.size()) < kMinViewCorners || cv::aruco::testCharucoCornersCollinear(b, v.ids))
     return {};
   return v;
+}
+
+}  // namespace
+
+BoardView findBoardCorners(const cv::Mat& grey, const BoardSpec& board) {
+  if (grey.empty() || grey.type() != CV_8UC1) return {};
+  try {
+    return findCorners(grey, board);
+  } catch (const cv::Exception&) {  // an image OpenCV's finders cannot take: no board in it
+    return {};
+  }
 }
 
 int Coverage::reached() const {

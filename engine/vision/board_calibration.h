@@ -48,7 +48,7 @@ struct BoardView {
 
 inline constexpr int kMinViewCorners = 6;  // a ChArUco view with fewer corners is not used
 
-// The board's inner corners in a grey image: a chessboard's all or none; a ChArUco board's
+// The board's inner corners in a grey 8-bit image: a chessboard's all or none; a ChArUco board's
 // visible ones when there are at least kMinViewCorners of them, not all on one line; otherwise
 // an empty view.
 BoardView findBoardCorners(const cv::Mat& grey, const BoardSpec& board);
