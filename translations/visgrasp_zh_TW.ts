@@ -827,6 +827,10 @@ Ctrl+S	儲存調校設定檔</translation>
       <source>Runs</source>
       <translation>執行紀錄</translation>
     </message>
+    <message>
+      <source>run %1</source>
+      <translation>第 %1 次</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::app::PlotsPanel</name>
@@ -893,6 +897,18 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>cannot create the folder %1</source>
       <translation>無法建立資料夾 %1</translation>
+    </message>
+    <message>
+      <source>Back to live</source>
+      <translation>回到即時</translation>
+    </message>
+    <message>
+      <source>The plots show the live run again</source>
+      <translation>圖表再次顯示目前的執行</translation>
+    </message>
+    <message>
+      <source>Comparing %1 (time from each run's start; the image and path plots show the live run)</source>
+      <translation>比較 %1（時間自各次執行開始起算；影像與路徑圖顯示目前的執行）</translation>
     </message>
   </context>
   <context>
@@ -999,6 +1015,10 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>cannot write %1 (%2)</source>
       <translation>無法寫入 %1（%2）</translation>
+    </message>
+    <message>
+      <source>Select two or more runs (Ctrl+click) to compare their curves in the plots.</source>
+      <translation>選取兩次以上的執行（Ctrl+點選），即可在圖表中比較其曲線。</translation>
     </message>
   </context>
   <context>
@@ -1367,6 +1387,18 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>undo to start</source>
       <translation>復原至開始時</translation>
+    </message>
+    <message>
+      <source>on or off</source>
+      <translation>開或關</translation>
+    </message>
+    <message>
+      <source>one of: %1</source>
+      <translation>其中之一：%1</translation>
+    </message>
+    <message>
+      <source>%1 to %2 %3</source>
+      <translation>%1 至 %2 %3</translation>
     </message>
   </context>
   <context>
@@ -1745,6 +1777,10 @@ Ctrl+S	儲存調校設定檔</translation>
       <source>dθ2</source>
       <translation>dθ2</translation>
     </message>
+    <message>
+      <source>time from the run's start (s)</source>
+      <translation>自該次執行開始的時間（秒）</translation>
+    </message>
   </context>
   <context>
     <name>visgrasp::plot::TickChartView</name>
@@ -1966,6 +2002,293 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>OK</source>
       <translation>正常</translation>
+    </message>
+  </context>
+  <context>
+    <name>visgrasp::params</name>
+    <message>
+      <source>Twist transform: exact (docs/control.md) or as printed in the thesis (2.27)</source>
+      <translation>速度旋量轉換：精確（docs/control.md）或依論文所印（2.27）</translation>
+    </message>
+    <message>
+      <source>Thesis law: slow down above this condition number</source>
+      <translation>論文控制律：條件數高於此值時減速</translation>
+    </message>
+    <message>
+      <source>Thesis law: stop above this condition number</source>
+      <translation>論文控制律：條件數高於此值時停止</translation>
+    </message>
+    <message>
+      <source>Approach far: control law (thesis = K J^-1 e, eq. 2.32)</source>
+      <translation>遠距接近：控制律（thesis = K J^-1 e，式 2.32）</translation>
+    </message>
+    <message>
+      <source>Approach far: gain on the base speed v_B</source>
+      <translation>遠距接近：底盤速度 v_B 的增益</translation>
+    </message>
+    <message>
+      <source>Approach far: gain on the base yaw rate w_B</source>
+      <translation>遠距接近：底盤偏航角速度 w_B 的增益</translation>
+    </message>
+    <message>
+      <source>Approach far: gain on the shoulder rate</source>
+      <translation>遠距接近：肩關節角速度的增益</translation>
+    </message>
+    <message>
+      <source>Approach far: gain on the elbow rate</source>
+      <translation>遠距接近：肘關節角速度的增益</translation>
+    </message>
+    <message>
+      <source>Approach far: adaptive gain, higher near convergence (vpAdaptiveGain)</source>
+      <translation>遠距接近：自適應增益，接近收斂時較高（vpAdaptiveGain）</translation>
+    </message>
+    <message>
+      <source>Approach far: adaptive gain at zero error over gain far from it</source>
+      <translation>遠距接近：誤差為零時的自適應增益與遠離零時增益之比</translation>
+    </message>
+    <message>
+      <source>Approach far: slope of the adaptive gain at zero error</source>
+      <translation>遠距接近：誤差為零處自適應增益的斜率</translation>
+    </message>
+    <message>
+      <source>Approach far: smooth start rate mu (0 = off): commands start at zero</source>
+      <translation>遠距接近：平滑起步速率 mu（0 = 關閉）：命令由零開始</translation>
+    </message>
+    <message>
+      <source>Approach far: largest damping, relative to the largest singular value</source>
+      <translation>遠距接近：最大阻尼，相對於最大奇異值</translation>
+    </message>
+    <message>
+      <source>Approach far: damping starts below this smallest-to-largest singular value ratio</source>
+      <translation>遠距接近：最小與最大奇異值之比低於此值時開始阻尼</translation>
+    </message>
+    <message>
+      <source>Approach far: weight of the camera-tilt row (augmented law)</source>
+      <translation>遠距接近：攝影機俯仰列的權重（擴增控制律）</translation>
+    </message>
+    <message>
+      <source>Approach far: feature error 1-norm at which the goal counts as reached</source>
+      <translation>遠距接近：特徵誤差 1-範數低於此值即視為到達目標</translation>
+    </message>
+    <message>
+      <source>Approach near: control law (thesis = K J^-1 e, eq. 2.32)</source>
+      <translation>近距接近：控制律（thesis = K J^-1 e，式 2.32）</translation>
+    </message>
+    <message>
+      <source>Approach near: gain on the base speed v_B</source>
+      <translation>近距接近：底盤速度 v_B 的增益</translation>
+    </message>
+    <message>
+      <source>Approach near: gain on the base yaw rate w_B</source>
+      <translation>近距接近：底盤偏航角速度 w_B 的增益</translation>
+    </message>
+    <message>
+      <source>Approach near: gain on the shoulder rate</source>
+      <translation>近距接近：肩關節角速度的增益</translation>
+    </message>
+    <message>
+      <source>Approach near: gain on the elbow rate</source>
+      <translation>近距接近：肘關節角速度的增益</translation>
+    </message>
+    <message>
+      <source>Approach near: adaptive gain, higher near convergence (vpAdaptiveGain)</source>
+      <translation>近距接近：自適應增益，接近收斂時較高（vpAdaptiveGain）</translation>
+    </message>
+    <message>
+      <source>Approach near: adaptive gain at zero error over gain far from it</source>
+      <translation>近距接近：誤差為零時的自適應增益與遠離零時增益之比</translation>
+    </message>
+    <message>
+      <source>Approach near: slope of the adaptive gain at zero error</source>
+      <translation>近距接近：誤差為零處自適應增益的斜率</translation>
+    </message>
+    <message>
+      <source>Approach near: smooth start rate mu (0 = off): commands start at zero</source>
+      <translation>近距接近：平滑起步速率 mu（0 = 關閉）：命令由零開始</translation>
+    </message>
+    <message>
+      <source>Approach near: largest damping, relative to the largest singular value</source>
+      <translation>近距接近：最大阻尼，相對於最大奇異值</translation>
+    </message>
+    <message>
+      <source>Approach near: damping starts below this smallest-to-largest singular value ratio</source>
+      <translation>近距接近：最小與最大奇異值之比低於此值時開始阻尼</translation>
+    </message>
+    <message>
+      <source>Approach near: weight of the camera-tilt row (augmented law)</source>
+      <translation>近距接近：攝影機俯仰列的權重（擴增控制律）</translation>
+    </message>
+    <message>
+      <source>Approach near: feature error 1-norm at which the goal counts as reached</source>
+      <translation>近距接近：特徵誤差 1-範數低於此值即視為到達目標</translation>
+    </message>
+    <message>
+      <source>Detector resolution: full (as given, 640x480) or thesis (downsampled to 160x120)</source>
+      <translation>偵測器解析度：full（原樣，640x480）或 thesis（降取樣至 160x120）</translation>
+    </message>
+    <message>
+      <source>Processing width in thesis mode</source>
+      <translation>thesis 模式下的處理寬度</translation>
+    </message>
+    <message>
+      <source>Binarisation: adaptive (local tile min/max) or global (one Otsu threshold)</source>
+      <translation>二值化：adaptive（區塊局部最小/最大值）或 global（單一 Otsu 閾值）</translation>
+    </message>
+    <message>
+      <source>Adaptive threshold tile size (input pixels; scaled down in thesis mode)</source>
+      <translation>自適應閾值的區塊大小（輸入像素；thesis 模式下按比例縮小）</translation>
+    </message>
+    <message>
+      <source>Adaptive threshold: a neighbourhood holds black and white when min &lt;= ratio x max</source>
+      <translation>自適應閾值：當 min &lt;= ratio x max 時，鄰域同時含有黑與白</translation>
+    </message>
+    <message>
+      <source>Least max-min grey range of a tile neighbourhood to set its own threshold</source>
+      <translation>區塊鄰域自行設定閾值所需的最小灰階範圍（最大減最小）</translation>
+    </message>
+    <message>
+      <source>Column step of the vertical code scans</source>
+      <translation>垂直編碼掃描的行間距</translation>
+    </message>
+    <message>
+      <source>Far code (3.3.1): allowed relative error of the ratio (V1+V2)/(V3+V4)</source>
+      <translation>遠距編碼（3.3.1）：比值 (V1+V2)/(V3+V4) 容許的相對誤差</translation>
+    </message>
+    <message>
+      <source>Far code: allowed relative difference between V1 and V5</source>
+      <translation>遠距編碼：V1 與 V5 之間容許的相對差異</translation>
+    </message>
+    <message>
+      <source>Corner SSD (3.1) on the 0/1 image: most mismatching pixels of 25 for a corner</source>
+      <translation>二值影像上的角點 SSD（3.1）：25 個像素中角點最多容許的不符像素數</translation>
+    </message>
+    <message>
+      <source>Near corners: most mismatching pixels of 25 (the bar's edges curve up close)</source>
+      <translation>近距角點：25 個像素中最多容許的不符像素數（近看時條紋邊緣會彎曲）</translation>
+    </message>
+    <message>
+      <source>Corner SSD search radius around a scanned edge</source>
+      <translation>在掃描到的邊緣周圍進行角點 SSD 搜尋的半徑</translation>
+    </message>
+    <message>
+      <source>Straight-side check: a band ends where the grey leaves its level by this fraction of the pattern's black-white contrast</source>
+      <translation>直邊檢查：灰階偏離其水準超過圖樣黑白對比的此一比例時，色帶即結束</translation>
+    </message>
+    <message>
+      <source>Near: the bar's end columns must be black within this fraction of the way from the bar's middle black to the threshold</source>
+      <translation>近距：條紋兩端的行必須為黑，容許範圍為由條紋中段黑色到閾值之間的此一比例</translation>
+    </message>
+    <message>
+      <source>Far pair choice (3.3.1): allowed relative error of width/height</source>
+      <translation>遠距配對選擇（3.3.1）：寬/高容許的相對誤差</translation>
+    </message>
+    <message>
+      <source>Near pair choice (3.3.2): allowed relative error of the V3 box's width/height</source>
+      <translation>近距配對選擇（3.3.2）：V3 方框寬/高容許的相對誤差</translation>
+    </message>
+    <message>
+      <source>Far features are searched up to this camera-to-can distance (wider patterns only)</source>
+      <translation>攝影機到罐子的距離在此值以內才搜尋遠距特徵（僅較寬的圖樣）</translation>
+    </message>
+    <message>
+      <source>Near features are searched up to this camera-to-can distance (wider bars only)</source>
+      <translation>攝影機到罐子的距離在此值以內才搜尋近距特徵（僅較寬的條紋）</translation>
+    </message>
+    <message>
+      <source>Near check (3.3.2): stripe edges of two row codes agree within this x bar width</source>
+      <translation>近距檢查（3.3.2）：兩列編碼的條紋邊緣須在此值 x 條紋寬度內一致</translation>
+    </message>
+    <message>
+      <source>Near ID: allowed relative error of the measured stripe count</source>
+      <translation>近距 ID：量得條紋數容許的相對誤差</translation>
+    </message>
+    <message>
+      <source>Smallest pattern height searched</source>
+      <translation>搜尋的最小圖樣高度</translation>
+    </message>
+    <message>
+      <source>Smallest V3 bar height searched</source>
+      <translation>搜尋的最小 V3 條紋高度</translation>
+    </message>
+    <message>
+      <source>Scanned columns a pattern must span</source>
+      <translation>圖樣必須跨越的掃描行數</translation>
+    </message>
+    <message>
+      <source>Sub-pixel corner refinement</source>
+      <translation>次像素角點精修</translation>
+    </message>
+    <message>
+      <source>Depth from width: exact cylinder silhouettes, or the thesis's x' = x d / d' (3.2)</source>
+      <translation>由寬度求深度：精確的圓柱輪廓，或論文的 x' = x d / d'（3.2）</translation>
+    </message>
+    <message>
+      <source>Target ID to servo to (-1: any ID)</source>
+      <translation>要伺服追蹤的目標物 ID（-1：任一 ID）</translation>
+    </message>
+    <message>
+      <source>Approach near takes over after the near features are seen this many frames</source>
+      <translation>近距特徵連續出現此幀數後，由近距接近接手</translation>
+    </message>
+    <message>
+      <source>Approach far takes back over after the near features are missed this many frames</source>
+      <translation>近距特徵連續遺失此幀數後，由遠距接近收回</translation>
+    </message>
+    <message>
+      <source>When the features are lost, keep servoing on predicted features this long</source>
+      <translation>特徵遺失時，以預測的特徵繼續伺服此段時間</translation>
+    </message>
+    <message>
+      <source>When the target is lost, turn in place to find it</source>
+      <translation>目標物遺失時，原地旋轉尋找</translation>
+    </message>
+    <message>
+      <source>Turn rate while searching</source>
+      <translation>搜尋時的旋轉角速度</translation>
+    </message>
+    <message>
+      <source>Safety stops the robot when the newest frame is older than this</source>
+      <translation>最新影像早於此時間時，安全機制停止機器人</translation>
+    </message>
+    <message>
+      <source>Avoid: a range reading below this stops the robot (0 = off)</source>
+      <translation>避障：距離讀值低於此值時停止機器人（0 = 關閉）</translation>
+    </message>
+    <message>
+      <source>Avoid: stop, or turn away in place</source>
+      <translation>避障：停止，或原地轉開</translation>
+    </message>
+    <message>
+      <source>Avoid: turn rate</source>
+      <translation>避障：旋轉角速度</translation>
+    </message>
+    <message>
+      <source>Feed the target's own image motion forward (tracks a moving target)</source>
+      <translation>將目標物自身的影像運動前饋（追蹤移動的目標物）</translation>
+    </message>
+    <message>
+      <source>Time constant of the target image-motion estimate</source>
+      <translation>目標物影像運動估計的時間常數</translation>
+    </message>
+    <message>
+      <source>Servo to this target ID only (-1: any)</source>
+      <translation>只伺服追蹤此目標物 ID（-1：任一）</translation>
+    </message>
+    <message>
+      <source>Known time from a frame's capture to its command reaching the motors: the grasp counts the forward drive still on its way</source>
+      <translation>已知的從影像擷取到其命令到達馬達的時間：抓取時會計入仍在途中的前進量</translation>
+    </message>
+    <message>
+      <source>Grasp: drive forward this far (odometry and the commands on their way) before closing</source>
+      <translation>抓取：閉合前先前進此距離（里程計加上途中的命令）</translation>
+    </message>
+    <message>
+      <source>Grasp: forward speed</source>
+      <translation>抓取：前進速度</translation>
+    </message>
+    <message>
+      <source>Grasp: the gripper must report closed within this time</source>
+      <translation>抓取：夾爪必須在此時間內回報已閉合</translation>
     </message>
   </context>
 </TS>

@@ -197,6 +197,16 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
   connect(desired_, &DesiredPanel::message, this, &MainWindow::showMessage);
   connect(serial_, &SerialPanel::linkStateChanged, this, &MainWindow::showLink);
   connect(runs_, &RunList::message, this, &MainWindow::showMessage);
+  // Two or more runs selected: the plots overlay their curves; "Back to live" clears the choice.
+  connect(runs_, &RunList::comparisonChanged, this, [this] {
+    std::vector<plot::OverlayRun> overlay;
+    const std::vector<size_t> rows = runs_->compared();
+    if (rows.size() >= 2)
+      for (size_t i : rows)
+        overlay.push_back({tr("run %1").arg(i + 1), RunList::colour(i), runs_->runs()[i].curve});
+    plots_->compare(overlay);
+  });
+  connect(plots_, &PlotsPanel::liveRequested, runs_, &RunList::clearComparison);
   connect(runs_, &RunList::rerunRequested, this, [this](const QString& dir) {
     play_when_open_ = true;  // the recorded frames again, with the gains as they are now
     openSource(QStringLiteral("run:") + dir, QStringLiteral("none"), false);

@@ -10,6 +10,7 @@
 #include <QLegendMarker>
 #include <QScatterSeries>
 #include <QMenu>
+#include <QPushButton>
 #include <QPointer>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -115,6 +116,22 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   bar_->setSpacing(0);
   layout->addLayout(bar_);
   layoutBar();
+  // While runs are compared: which, and the way back to the live run.
+  compare_bar_ = new QWidget(this);
+  compare_bar_->setObjectName("compare_bar");
+  compare_bar_->setAttribute(Qt::WA_StyledBackground);
+  compare_bar_->setStyleSheet("QWidget#compare_bar { background: #fff4d6; }");
+  auto* cb = new QHBoxLayout(compare_bar_);
+  cb->setContentsMargins(6, 2, 4, 2);
+  compare_text_ = new QLabel(compare_bar_);
+  compare_text_->setWordWrap(true);
+  live_ = new QPushButton(tr("Back to live"), compare_bar_);
+  live_->setToolTip(tr("The plots show the live run again"));
+  cb->addWidget(compare_text_, 1);
+  cb->addWidget(live_);
+  compare_bar_->setVisible(false);
+  layout->addWidget(compare_bar_);
+  connect(live_, &QPushButton::clicked, this, &PlotsPanel::liveRequested);
 
   // The charts scroll when the panel is shorter than their minimum (a 1024x700 window).
   auto* scroll = new QScrollArea(this);
@@ -266,6 +283,20 @@ void PlotsPanel::setImageSize(QSize size) {
 
 void PlotsPanel::setTarget(std::optional<QPointF> target_xz) {
   chart(plot::ChartKind::Path)->setTarget(target_xz);
+}
+
+void PlotsPanel::compare(const std::vector<plot::OverlayRun>& runs) {
+  flush();
+  QStringList names;
+  for (const plot::OverlayRun& r : runs) names << r.label;
+  const QString compared = names.join(QStringLiteral(", "));
+  if (compared == compared_) return;
+  compared_ = compared;
+  for (auto* c : charts_) c->setOverlay(runs);
+  compare_text_->setText(
+      tr("Comparing %1 (time from each run's start; the image and path plots show the live run)")
+          .arg(compared));
+  compare_bar_->setVisible(!runs.empty());
 }
 
 plot::TickChart* PlotsPanel::chart(plot::ChartKind kind) const {

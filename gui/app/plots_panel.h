@@ -9,6 +9,8 @@
 
 class QDoubleSpinBox;
 class QGridLayout;
+class QLabel;
+class QPushButton;
 class QToolButton;
 
 namespace visgrasp::app {
@@ -34,6 +36,11 @@ class PlotsPanel : public QWidget {
   double timeWindow() const;
   void setImageSize(QSize size);
   void setTarget(std::optional<QPointF> target_xz);
+  // Compares finished runs: the time charts draw them (plot::TickChart::setOverlay) and a bar
+  // says which, with "Back to live"; empty: the live run again.
+  void compare(const std::vector<plot::OverlayRun>& runs);
+  bool comparing() const { return !compared_.isEmpty(); }
+  QPushButton* liveButton() const { return live_; }
 
   plot::TickChart* chart(plot::ChartKind kind) const;
   const std::vector<plot::TickChart*>& charts() const { return charts_; }
@@ -45,6 +52,8 @@ class PlotsPanel : public QWidget {
  signals:
   // What an export did: "6 plots written into DIR", or the error.
   void exported(const QString& text, bool error);
+  // "Back to live" was clicked.
+  void liveRequested();
 
  protected:
   void resizeEvent(QResizeEvent* e) override;
@@ -61,6 +70,10 @@ class PlotsPanel : public QWidget {
   QWidget *head_ = nullptr, *tail_ = nullptr;
   QGridLayout* bar_ = nullptr;
   bool one_row_ = true;
+  QWidget* compare_bar_ = nullptr;
+  QLabel* compare_text_ = nullptr;
+  QPushButton* live_ = nullptr;
+  QString compared_;  // "1, 3": the runs compared (empty: live)
 };
 
 }  // namespace visgrasp::app

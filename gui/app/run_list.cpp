@@ -4,10 +4,15 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QIcon>
+#include <QLabel>
+#include <QPixmap>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTextStream>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <iterator>
 
 #include "app/dialogs.h"
 #include "app/profile.h"
@@ -29,6 +34,14 @@ bool tuned(const std::string& name) {
 }  // namespace
 
 void RunSummary::add(const TickRecord& r) {
+  curve.push_back(r);
+  if (curve.size() > kCurveTicks) {
+    std::vector<TickRecord> kept;
+    kept.reserve(kCurveTicks / 2 + 1);
+    for (size_t i = 0; i < curve.size(); ++i)
+      if (i % 2 == 0 || i + 1 == curve.size()) kept.push_back(curve[i]);
+    curve.swap(kept);
+  }
   ++ticks;
   last_time = r.time;
   if (std::isfinite(r.error_norm1)) final_error = r.error_norm1;
@@ -59,7 +72,12 @@ RunList::RunList(QWidget* parent) : QWidget(parent) {
   rerun_->setEnabled(false);
   auto* csv = new QPushButton(tr("Export CSV…"), this);
   h->addWidget(rerun_);
-  h->addStretch(1);
+  auto* hint = new QLabel(tr("Select two or more runs (Ctrl+click) to compare their curves in "
+                             "the plots."),
+                          this);
+  hint->setWordWrap(true);
+  hint->setStyleSheet("color: #555;");
+  h->addWidget(hint, 1);
   h->addWidget(csv);
   v->addLayout(h);
   connect(table_, &QTableWidget::itemSelectionChanged, this, &RunList::selectionChanged);
@@ -107,13 +125,44 @@ void RunList::add(RunSummary run) {
                              number(run.final_error, 1),
                              QString::number(run.lost_frames)};
   for (int c = 0; c < cells.size(); ++c) table_->setItem(row, c, new QTableWidgetItem(cells[c]));
+  // The run's colour, as its curves have it when compared.
+  QPixmap swatch(12, 12);
+  swatch.fill(colour(size_t(row)));
+  table_->item(row, 0)->setIcon(QIcon(swatch));
   runs_.push_back(std::move(run));
+  if (runs_.size() > kCurveRuns) {
+    std::vector<TickRecord>& old = runs_[runs_.size() - kCurveRuns - 1].curve;
+    old.clear();
+    old.shrink_to_fit();
+  }
+}
+
+QColor RunList::colour(size_t index) {
+  // Tableau's ten: distinct on white, in the order the plots use them.
+  static const QColor kColours[] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
+                                    {148, 103, 189}, {140, 86, 75}, {227, 119, 194},
+                                    {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
+  return kColours[index % std::size(kColours)];
+}
+
+std::vector<size_t> RunList::compared() const {
+  std::vector<size_t> rows;
+  for (const QModelIndex& i : table_->selectionModel()->selectedRows())
+    if (size_t(i.row()) < runs_.size() && !runs_[size_t(i.row())].curve.empty())
+      rows.push_back(size_t(i.row()));
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+void RunList::clearComparison() {
+  table_->clearSelection();
 }
 
 void RunList::selectionChanged() {
   const int row = table_->currentRow();
   rerun_->setEnabled(row >= 0 && row < int(runs_.size()) &&
                      !runs_[size_t(row)].recording.isEmpty());
+  emit comparisonChanged();
 }
 
 bool RunList::exportCsv(const QString& path, QString* error) const {

@@ -3,6 +3,7 @@
 // the gains that differ from the run before, the outcome, the time to the grasp, the largest
 // overshoot of the camera tilt past its goal, the final feature error and the frames without
 // the target. Exported as CSV; a run with a recording can be re-run with the current gains.
+#include <QColor>
 #include <QWidget>
 #include <cmath>
 #include <vector>
@@ -15,8 +16,11 @@ class QTableWidget;
 
 namespace visgrasp::app {
 
-// One run's figures, accumulated tick by tick (nothing of the run is kept but these).
+// One run's figures, accumulated tick by tick, and its ticks for overlaying its curves on other
+// runs' (bounded: beyond kCurveTicks every second one goes, so a long run keeps its whole
+// length at a lower resolution).
 struct RunSummary {
+  static constexpr size_t kCurveTicks = 1500;
   QString source;       // the engine URI
   QString recording;    // its recording folder, if it was recorded
   ParamSet params;      // the values it ran with
@@ -28,6 +32,7 @@ struct RunSummary {
   long lost_frames = 0;      // ticks without the target detected
   long ticks = 0;
   double last_time = 0.0;
+  std::vector<TickRecord> curve;  // the ticks (bounded); emptied for runs long past
   void add(const TickRecord& r);  // one tick of the run
  private:
   int start_side_ = 0;  // sign of tilt − goal at the first tick with both
@@ -40,8 +45,15 @@ class RunList : public QWidget {
  public:
   explicit RunList(QWidget* parent = nullptr);
 
-  // Adds a finished run (its gains column is filled against the run before).
+  // Adds a finished run (its gains column is filled against the run before). The last kCurveRuns
+  // runs keep their curves for comparing; older ones keep their row only.
   void add(RunSummary run);
+  static constexpr size_t kCurveRuns = 20;
+  // A run's colour in the table and in the plots' comparison.
+  static QColor colour(size_t index);
+  // The selected runs with curves, in table order (the plots overlay them when two or more).
+  std::vector<size_t> compared() const;
+  void clearComparison();  // back to the live run (the selection goes)
   const std::vector<RunSummary>& runs() const { return runs_; }
   QTableWidget* table() const { return table_; }
   // The table as CSV (a header line, one line per run); false with a message.
@@ -51,6 +63,8 @@ class RunList : public QWidget {
   // "Re-run on this recording with the current gains": the recording's folder.
   void rerunRequested(const QString& recording);
   void message(const QString& text, bool error);
+  // The selection of runs to compare changed (compared()).
+  void comparisonChanged();
 
  private:
   void selectionChanged();

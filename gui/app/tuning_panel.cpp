@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -49,7 +50,32 @@ bool isGain(const ParamDef& d) {
 
 constexpr int kSliderSteps = 1000;
 
+QString number(double v) {
+  return QString::number(v, 'g', 6);
+}
+
 }  // namespace
+
+QString paramDescription(const ParamDef& d) {
+  // The table's descriptions are translated as they are (translations/fill_zh_TW.py).
+  return QCoreApplication::translate("visgrasp::params", d.description.c_str());
+}
+
+QString TuningPanel::rangeText(const ParamDef& d) {
+  switch (d.type) {
+    case ParamType::Bool:
+      return tr("on or off");
+    case ParamType::Choice: {
+      QStringList c;
+      for (const std::string& s : d.choices) c << QString::fromStdString(s);
+      return tr("one of: %1").arg(c.join(QStringLiteral(", ")));
+    }
+    default:
+      break;
+  }
+  const double scale = displayScale(d);
+  return tr("%1 to %2 %3").arg(number(d.min * scale), number(d.max * scale), displayUnit(d)).trimmed();
+}
 
 std::vector<TuningPanel::Page> TuningPanel::defaultPages() {
   return {
@@ -113,9 +139,10 @@ void TuningPanel::addRow(QGridLayout* grid, int r, const ParamDef& d) {
   row.def = &d;
   const std::string name = d.name;
   const QString key = QString::fromStdString(name);
+  // The key as it is (profiles and the CLI use it), its description in the window's language.
   QString tip = QStringLiteral("<b>%1</b><br>%2<br><i>%3</i>")
-                    .arg(key.toHtmlEscaped(), QString::fromStdString(d.description).toHtmlEscaped(),
-                         QString::fromStdString(describeRange(d)).toHtmlEscaped());
+                    .arg(key.toHtmlEscaped(), paramDescription(d).toHtmlEscaped(),
+                         rangeText(d).toHtmlEscaped());
   row.label = new QLabel(QString::fromStdString(name.substr(name.find('.') + 1)));
   row.label->setToolTip(tip);
   grid->addWidget(row.label, r, 0);

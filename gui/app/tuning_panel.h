@@ -19,6 +19,10 @@ class QToolButton;
 
 namespace visgrasp::app {
 
+// A parameter's description from the table, in the window's language (context
+// "visgrasp::params"); its key stays as it is.
+QString paramDescription(const ParamDef& d);
+
 class TuningPanel : public QWidget {
   Q_OBJECT
 
@@ -59,6 +63,7 @@ class TuningPanel : public QWidget {
   void changed(const QString& what);
 
  private:
+  static QString rangeText(const ParamDef& d);  // "0 to 20 1/s", in the display unit
   struct Row {
     const ParamDef* def = nullptr;
     QLabel* label = nullptr;

@@ -11,6 +11,7 @@
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 namespace visgrasp::plot {
@@ -158,6 +159,7 @@ struct TickChart::Channel {
   std::function<int(const TickRecord&)> key;
   std::deque<Segment> segments;
   bool dirty = true;
+  bool overlay = false;  // a compared run's curve (setOverlay), not the live run's
 };
 
 TickChart::TickChart(ChartKind kind, QGraphicsItem* parent) : QChart(parent), kind_(kind) {
@@ -408,6 +410,7 @@ void TickChart::setRecords(const std::vector<TickRecord>& run) {
 
 void TickChart::clear() {
   for (auto& c : channels_) {
+    if (c->overlay) continue;
     if (c->key) {
       for (auto& s : c->segments) {
         removeSeries(s.series);
@@ -480,7 +483,7 @@ void TickChart::ingest(const TickRecord& r) {
 
 void TickChart::bound() {
   for (auto& c : channels_) {
-    if (c->mode != Channel::Mode::Trace) continue;
+    if (c->mode != Channel::Mode::Trace || c->overlay) continue;
     size_t n = 0;
     for (const auto& seg : c->segments) n += seg.points.size();
     if (n <= kMaxPoints) continue;
@@ -496,7 +499,7 @@ void TickChart::bound() {
 
 std::pair<double, double> TickChart::shownTimes() const {
   const double inf = std::numeric_limits<double>::infinity();
-  if (!(window_ > 0.0) || !t_last_) return {-inf, inf};
+  if (!(window_ > 0.0) || !t_last_ || overlaid_) return {-inf, inf};
   return {*t_last_ - window_ - 1e-9, inf};
 }
 
@@ -521,6 +524,7 @@ void TickChart::replot() {
   // About two points per pixel column of the plot area: more cannot be seen.
   const int columns = std::max(100, int(plotArea().width()));
   for (auto& c : channels_) {
+    if (c->overlay != overlaid_) continue;  // hidden: drawn when shown again (still dirty)
     if (!c->dirty && !window_moved_) continue;
     c->dirty = false;
     const bool log_y = kind_ == ChartKind::Error && log_;
@@ -650,6 +654,64 @@ void TickChart::setLogScale(bool log) {
   scheduleReplot();
 }
 
+void TickChart::setOverlay(const std::vector<OverlayRun>& runs) {
+  if (!timeAxis()) return;
+  // The compared runs' curves of before go.
+  for (auto it = channels_.begin(); it != channels_.end();) {
+    if (!(*it)->overlay) {
+      ++it;
+      continue;
+    }
+    removeSeries((*it)->segments.front().series);
+    delete (*it)->segments.front().series;
+    it = channels_.erase(it);
+  }
+  overlaid_ = !runs.empty();
+  overlay_end_ = 0.0;
+  std::vector<Channel*> live;
+  for (auto& c : channels_) {
+    for (auto& s : c->segments) s.series->setVisible(!overlaid_);
+    c->dirty = true;
+    if (c->mode == Channel::Mode::Trace && !c->key && c->values) live.push_back(c.get());
+  }
+  // Colour says the run, the line style says the curve.
+  constexpr Qt::PenStyle kStyles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine,
+                                      Qt::DashDotDotLine};
+  for (const OverlayRun& run : runs) {
+    if (run.ticks.empty()) continue;
+    const double t0 = run.ticks.front().time;
+    overlay_end_ = std::max(overlay_end_, run.ticks.back().time - t0);
+    for (size_t i = 0; i < live.size(); ++i) {
+      auto c = std::make_unique<Channel>();
+      c->name = QStringLiteral("%1 %2").arg(run.label, live[i]->name);
+      c->color = run.color;
+      c->style = kStyles[i % std::size(kStyles)];
+      c->right_axis = live[i]->right_axis;
+      c->overlay = true;
+      Segment s;
+      for (const TickRecord& r : run.ticks) {
+        const QList<QPointF> v = live[i]->values(r);
+        if (v.isEmpty() || !finitePoint(v.front())) continue;
+        s.points.emplace_back(r.time - t0, QPointF(r.time - t0, v.front().y()));
+      }
+      auto* line = new QLineSeries(this);
+      line->setPen(QPen(c->color, 2.0, c->style));
+      line->setName(c->name);
+      addSeries(line);
+      line->attachAxis(x_axis_);
+      line->attachAxis(c->right_axis ? y_axis_right_ : y_axis_);
+      s.series = line;
+      c->segments.push_back(std::move(s));
+      channels_.push_back(std::move(c));
+    }
+  }
+  static_cast<QValueAxis*>(x_axis_)->setTitleText(overlaid_ ? tr("time from the run's start (s)")
+                                                            : tr("time (s)"));
+  window_moved_ = true;
+  dirty_ = true;
+  replot();
+}
+
 int TickChart::pointCount(const QString& channel) const {
   const auto [lo, hi] = shownTimes();
   for (const auto& c : channels_) {
@@ -684,7 +746,9 @@ void TickChart::fitAxes() {
   }
   // Time on x: the window [lo, lo + window] scrolling with the data, or the whole run.
   double t0 = t_first_.value_or(0.0), t1 = t_last_.value_or(0.0);
-  if (window_ > 0.0) {
+  if (overlaid_) {
+    t0 = 0.0, t1 = std::max(overlay_end_, 1.0);
+  } else if (window_ > 0.0) {
     t0 = std::max(t0, t1 - window_);
     t1 = t0 + window_;
   } else if (t1 - t0 < 1e-6) {
@@ -708,7 +772,7 @@ void TickChart::fitAxes() {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     const double shown_from = shownTimes().first;
     for (const auto& c : channels_) {
-      if (c->right_axis != right) continue;
+      if (c->right_axis != right || c->overlay != overlaid_) continue;
       for (const auto& s : c->segments)
         for (const auto& [t, p] : s.points) {
           if (t < shown_from || !finitePoint(p) || (log_y && p.y() <= 0.0)) continue;

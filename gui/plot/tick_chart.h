@@ -42,6 +42,14 @@ inline constexpr ChartKind kAllChartKinds[] = {ChartKind::Features, ChartKind::V
                                                ChartKind::Path,     ChartKind::Joints,
                                                ChartKind::Depth,    ChartKind::Error};
 
+// A finished run drawn over the others in the time charts (the run list's comparison): its ticks
+// (time from the run's start), its name in the legend and its colour.
+struct OverlayRun {
+  QString label;  // "run 2"
+  QColor color;
+  std::vector<TickRecord> ticks;
+};
+
 // One chart of a run. Lives in the GUI thread (the thread that appends).
 class TickChart : public QChart {
   Q_OBJECT
@@ -82,6 +90,15 @@ class TickChart : public QChart {
   void setLogScale(bool log);
   bool logScale() const { return log_; }
 
+  // The time charts (all but Features and Path) draw these runs instead of the live one, each
+  // run in its colour, each curve of the chart in a line style of its own, time from each
+  // run's start; empty: the live run again (its data kept coming meanwhile). Legend and series
+  // names: "LABEL CHANNEL" ("run 2 θ1").
+  void setOverlay(const std::vector<OverlayRun>& runs);
+  bool overlaid() const { return overlaid_; }
+  // Whether the chart has a time axis (the kinds setOverlay applies to).
+  bool timeAxis() const { return kind_ != ChartKind::Features && kind_ != ChartKind::Path; }
+
   // Number of points of a channel within the window (for tests and status lines);
   // channel names are the legend names.
   int pointCount(const QString& channel) const;
@@ -117,6 +134,8 @@ class TickChart : public QChart {
   bool dirty_ = false;
   bool window_moved_ = false;
   bool fitting_ = false;
+  bool overlaid_ = false;
+  double overlay_end_ = 0.0;  // s: the longest overlaid run
   std::optional<double> t_first_, t_last_;
   std::optional<QPointF> target_;
   QSize image_size_{640, 480};

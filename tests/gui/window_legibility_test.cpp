@@ -222,3 +222,35 @@ TEST_F(Legibility, ExportAllCreatesTheFolderAndConfirms) {
 }
 
 #endif  // VISGRASP_HAVE_APP
+
+#ifdef VISGRASP_HAVE_APP
+// zh_TW: a tuning row keeps its key (profiles and the CLI use it) and shows the parameter
+// table's description translated; every row of every page has its translation.
+TEST_F(Legibility, TuningTooltipsKeepTheKeyAndTranslateTheDescription) {
+  QTranslator zh;
+  ASSERT_TRUE(visgrasp::app::loadTranslation(zh, "zh_TW"));
+  QCoreApplication::installTranslator(&zh);
+  visgrasp::app::TuningPanel panel;
+  QCoreApplication::removeTranslator(&zh);
+  QLabel* k_v = nullptr;
+  int rows = 0;
+  for (QLabel* l : panel.findChildren<QLabel*>()) {
+    const QString tip = l->toolTip();
+    if (!tip.startsWith("<b>")) continue;
+    const QString key = tip.mid(3, tip.indexOf("</b>") - 3);
+    const visgrasp::ParamDef* d = visgrasp::findParam(key.toStdString());
+    ASSERT_NE(d, nullptr) << "the tooltip's key is not the parameter's: " << tip.toStdString();
+    EXPECT_EQ(l->text(), key.mid(key.indexOf('.') + 1)) << "the key is translated";
+    EXPECT_FALSE(tip.contains(QString::fromStdString(d->description).toHtmlEscaped()))
+        << "untranslated: " << tip.toStdString();
+    if (key == "far.k_v") k_v = l;
+    ++rows;
+  }
+  EXPECT_GT(rows, 60);
+  ASSERT_NE(k_v, nullptr);
+  EXPECT_TRUE(k_v->toolTip().contains(QStringLiteral("遠距接近：底盤速度 v_B 的增益")))
+      << k_v->toolTip().toStdString();
+  EXPECT_TRUE(k_v->toolTip().contains(QStringLiteral("0 至 20 1/s")))
+      << k_v->toolTip().toStdString();
+}
+#endif  // VISGRASP_HAVE_APP

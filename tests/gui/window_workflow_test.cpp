@@ -412,3 +412,107 @@ TEST_F(Workflow, TheRunListComparesRunsAndReRunsARecordingWithTheCurrentGains) {
   EXPECT_DOUBLE_EQ(w.engine()->params().get("far.k_v"), 0.9);
 }
 #endif  // VISGRASP_HAVE_APP
+
+#ifdef VISGRASP_HAVE_APP
+#include <QDockWidget>
+
+// Two runs made in the window with different gains, both selected in the Runs tab: the time
+// plots draw both runs' curves (time from each run's start, a colour per run), equal to what
+// each run's recording holds; "Back to live" shows the live run again.
+TEST_F(Workflow, TwoSelectedRunsOverlayTheirCurvesEqualToEachRunsTelemetry) {
+  using visgrasp::plot::ChartKind;
+  MainWindow w(demoOptions());
+  w.resize(1600, 1000);
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  const QString dirs[] = {tmp_.filePath("run1"), tmp_.filePath("run2")};
+  for (int run = 0; run < 2; ++run) {
+    if (run == 1) {
+      ASSERT_TRUE(w.tuningPanel()->setValue("far.k_v", 0.9));
+      w.openSource("sim:" + visgrasp::app::demoScenario(), "sim", false);
+      ASSERT_TRUE(waitOpened(w));
+    }
+    w.startRecording(dirs[run]);
+    ASSERT_TRUE(ticksShown(w, 45));
+    actionNamed(w, "Stop")->trigger();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !w.host().recording(); }, 5000));
+  }
+  auto* runs = w.runList();
+  ASSERT_EQ(runs->runs().size(), 2u);
+  EXPECT_TRUE(runs->runs()[1].gains.contains("far.k_v 0.5 → 0.9"));
+
+  // Both rows selected with the mouse (Ctrl+click the second) in the Runs tab.
+  for (auto* d : w.findChildren<QDockWidget*>())
+    if (d->objectName() == "dock_runs") d->raise();
+  QTableWidget* table = runs->table();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return table->isVisible(); }, 2000));
+  const QRect r0 = table->visualItemRect(table->item(0, 1));
+  const QRect r1 = table->visualItemRect(table->item(1, 1));
+  QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, r0.center());
+  EXPECT_FALSE(w.plotsPanel()->comparing()) << "one run is no comparison";
+  QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::ControlModifier, r1.center());
+  ASSERT_TRUE(w.plotsPanel()->comparing());
+  EXPECT_TRUE(w.plotsPanel()->liveButton()->isVisible());
+
+  struct Curve {
+    ChartKind kind;
+    QString channel;
+    std::function<double(const visgrasp::TickRecord&)> value;
+  };
+  const double deg = 180.0 / M_PI;
+  const Curve curves[] = {
+      {ChartKind::Error, kErrorChannel, [](auto& r) { return r.error_norm1; }},
+      {ChartKind::Joints, "θ1", [deg](auto& r) { return r.arm.theta1 * deg; }},
+      {ChartKind::Joints, "tilt", [deg](auto& r) { return r.arm.tilt() * deg; }},
+      {ChartKind::Velocities, "v_B", [](auto& r) { return r.u[0]; }},
+      {ChartKind::Velocities, "dθ2", [](auto& r) { return r.u[3]; }},
+  };
+  std::vector<double> v_b[2];
+  for (int run = 0; run < 2; ++run) {
+    visgrasp::runtime::RunSource source(dirs[run]);
+    QString error;
+    ASSERT_TRUE(source.open(&error)) << error.toStdString();
+    const auto& ticks = source.recordedTicks();
+    ASSERT_EQ(ticks.size(), 45u);
+    const double t0 = ticks.front().time;
+    for (const Curve& c : curves) {
+      auto* chart = w.plotsPanel()->chart(c.kind);
+      const QString name = QStringLiteral("run %1 %2").arg(run + 1).arg(c.channel);
+      QXYSeries* series = chart->seriesOf(name);
+      ASSERT_NE(series, nullptr) << name.toStdString();
+      EXPECT_TRUE(series->isVisible());
+      EXPECT_EQ(series->pen().color(), visgrasp::app::RunList::colour(size_t(run)));
+      std::vector<QPointF> expected;
+      for (const auto& r : ticks) {
+        const double v = c.value(r);
+        if (std::isfinite(v) && (c.kind != ChartKind::Error || v > 0))
+          expected.emplace_back(r.time - t0, v);
+      }
+      const QList<QPointF> drawn = series->points();
+      ASSERT_FALSE(expected.empty());
+      ASSERT_EQ(size_t(drawn.size()), expected.size()) << name.toStdString();
+      for (size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_NEAR(drawn[qsizetype(i)].x(), expected[i].x(), 1e-9) << name.toStdString() << i;
+        EXPECT_NEAR(drawn[qsizetype(i)].y(), expected[i].y(), 1e-9) << name.toStdString() << i;
+      }
+      if (c.channel == "v_B")
+        for (const QPointF& p : expected) v_b[run].push_back(p.y());
+    }
+  }
+  EXPECT_NE(v_b[0], v_b[1]) << "the two runs' commands are the same: the gain changed nothing";
+  // The live run's curves are hidden meanwhile, and the legend names both runs.
+  auto* error_chart = w.plotsPanel()->chart(ChartKind::Error);
+  EXPECT_FALSE(error_chart->seriesOf(kErrorChannel)->isVisible());
+  auto* legend = w.plotsPanel()->findChild<QLabel*>("legend_error");
+  ASSERT_NE(legend, nullptr);
+  EXPECT_TRUE(legend->text().contains("run&nbsp;1") && legend->text().contains("run&nbsp;2"))
+      << legend->text().toStdString();
+
+  // Back to live with a click.
+  QTest::mouseClick(w.plotsPanel()->liveButton(), Qt::LeftButton);
+  EXPECT_FALSE(w.plotsPanel()->comparing());
+  EXPECT_TRUE(table->selectionModel()->selectedRows().isEmpty());
+  EXPECT_EQ(error_chart->seriesOf("run 1 " + kErrorChannel), nullptr);
+  EXPECT_TRUE(error_chart->seriesOf(kErrorChannel)->isVisible());
+}
+#endif  // VISGRASP_HAVE_APP
