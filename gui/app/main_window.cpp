@@ -59,6 +59,18 @@ bool isRun(const QString& uri) {
   return uri.startsWith(QStringLiteral("run:"));
 }
 
+// What the video says while a source opens.
+QString openingText(const QString& source) {
+  const QString what = source.mid(source.indexOf(':') + 1);
+  if (source.startsWith(QStringLiteral("sim:")))
+    return MainWindow::tr("Starting the simulator (%1)…").arg(QFileInfo(what).baseName());
+  if (isRun(source))
+    return MainWindow::tr("Opening the recorded run %1…").arg(QFileInfo(what).fileName());
+  if (source.startsWith(QStringLiteral("camera:")))
+    return MainWindow::tr("Opening camera %1…").arg(what);
+  return MainWindow::tr("Opening %1…").arg(source);
+}
+
 }  // namespace
 
 QSize initialWindowSize(const QSize& available) {
@@ -577,6 +589,7 @@ void MainWindow::openSource(const QString& source, const QString& requested_robo
   target_set_ = false;
   plots_->clear();
   video_->setFrame({});
+  video_->setPlaceholder(openingText(source));  // the first paint says what is coming
   replay_->unload();
   replay_->setVisible(isRun(source));
   if (isRun(source)) {
@@ -606,6 +619,7 @@ void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) 
     return;
   }
   clearError();  // an earlier failure is over
+  video_->setPlaceholder(tr("Waiting for the first frame…"));
   current_run_ = RunSummary{};
   current_run_->source = source;
   current_run_->params = engine()->params();
@@ -839,6 +853,7 @@ void MainWindow::showNothingOpen() {
   latest_.reset();
   video_->setFrame({});
   video_->setOverlay({});
+  video_->setPlaceholder(tr("Nothing open: choose a source with Source and robot… (Ctrl+O)"));
   status_->clearRun(tr("nothing open"));
   source_label_->setText(
       QStringLiteral("<span style=\"color:#a02020\">%1</span>").arg(tr("nothing open")));

@@ -299,6 +299,12 @@ QRect VideoView::drawTextBox(QPainter& p, const QStringList& lines, Qt::Alignmen
   return box;
 }
 
+void VideoView::setPlaceholder(const QString& text) {
+  if (text == placeholder_) return;
+  placeholder_ = text;
+  if (frame_.isNull()) update();
+}
+
 void VideoView::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), QColor(32, 32, 32));  // letterbox bars
@@ -306,8 +312,12 @@ void VideoView::paintEvent(QPaintEvent*) {
   f.setPointSizeF(std::max(8.0, f.pointSizeF()));
   p.setFont(f);
   if (frame_.isNull()) {
-    p.setPen(QColor(200, 200, 200));
-    p.drawText(rect(), Qt::AlignCenter, tr("No video"));
+    QFont big = f;
+    big.setPointSizeF(f.pointSizeF() * 1.4);
+    p.setFont(big);
+    p.setPen(QColor(225, 225, 225));
+    p.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+               placeholder_.isEmpty() ? tr("No video") : placeholder_);
     return;
   }
   const QRectF target = imageRect();

@@ -65,6 +65,10 @@ class VideoView : public QWidget {
 
   void setFrame(const QImage& frame);
   const QImage& frame() const { return frame_; }
+  // What the view says while it has no frame ("Starting the simulator…", "Nothing open…");
+  // default "No video".
+  void setPlaceholder(const QString& text);
+  const QString& placeholder() const { return placeholder_; }
   void setOverlay(const VideoOverlay& overlay);
   const VideoOverlay& overlay() const { return overlay_; }
   void setLayers(Layers layers);
@@ -117,6 +121,7 @@ class VideoView : public QWidget {
                     const QRect& avoid = {}) const;
 
   QImage frame_;
+  QString placeholder_;
   VideoOverlay overlay_;
   Layers layers_ = AllLayers;
   std::optional<FeatureSet> picking_;

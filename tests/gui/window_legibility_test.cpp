@@ -254,3 +254,44 @@ TEST_F(Legibility, TuningTooltipsKeepTheKeyAndTranslateTheDescription) {
       << k_v->toolTip().toStdString();
 }
 #endif  // VISGRASP_HAVE_APP
+
+#ifdef VISGRASP_HAVE_APP
+// The first picture of the window (before any event, the source still opening) is the layout
+// with the video saying what is coming, not a black area; a failed source says nothing is open.
+TEST_F(Legibility, TheFirstPictureShowsTheLayoutAndWhatTheVideoIsWaitingFor) {
+  MainWindow w(demoOptions(true));
+  w.resize(1600, 1000);
+  EXPECT_EQ(w.videoView()->placeholder(), "Starting the simulator (demo)…");
+  EXPECT_TRUE(w.videoView()->frame().isNull());
+  const QImage first = w.grab().toImage();  // painted as the first show paints it
+  // Light pixels (the placeholder's text) in the middle of the video's dark area.
+  const QRect video(w.videoView()->mapTo(&w, QPoint(0, 0)), w.videoView()->size());
+  ASSERT_GT(video.width(), 200);
+  const QRect middle(video.center() - QPoint(video.width() / 3, 20),
+                     QSize(2 * video.width() / 3, 40));
+  int text = 0, dark = 0;
+  for (int y = middle.top(); y <= middle.bottom(); ++y)
+    for (int x = middle.left(); x <= middle.right(); ++x) {
+      const int g = qGray(first.pixel(x, y));
+      text += g > 150;
+      dark += g < 60;
+    }
+  EXPECT_GT(text, 100) << "no placeholder text in the video's first picture";
+  EXPECT_GT(dark, text) << "the video's area is not the letterbox's dark grey";
+  // The rest of the layout is painted too: the toolbar and the tuning dock are light.
+  int light = 0;
+  for (int y = 0; y < first.height(); y += 10)
+    for (int x = 0; x < first.width(); x += 10) light += qGray(first.pixel(x, y)) > 200;
+  EXPECT_GT(light, first.width() * first.height() / 100 / 3) << "the window is mostly dark";
+
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.videoView()->frame().isNull(); }, 10000));
+  w.openSource("sim:" + tmp_.filePath("no-such.yaml"), "sim", true);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.videoView()->frame().isNull() &&
+                                           w.videoView()->placeholder().startsWith("Nothing open");
+                              },
+                              5000))
+      << w.videoView()->placeholder().toStdString();
+}
+#endif  // VISGRASP_HAVE_APP
