@@ -224,5 +224,53 @@ TEST_F(VideoViewTest, GrabWithOverlays) {
   EXPECT_TRUE(view.grab().save(dir + "/view.png"));
 }
 
+
+// The pick prompt (top right) never covers the info box (top left): in a view too narrow for
+// both side by side it goes below it. Drawn over a uniform grey frame, each translucent box
+// darkens the grey once: a pixel darkened twice would be where they overlap.
+TEST(VideoViewPrompt, ThePickPromptIsNeverDrawnOverTheInfoBox) {
+  VideoView view;
+  view.resize(520, 420);
+  QImage grey(640, 480, QImage::Format_Grayscale8);
+  grey.fill(128);
+  view.setFrame(grey);
+  VideoOverlay o;
+  o.detected_id = 3;
+  o.depth = 1.234;
+  o.behavior = "approach far";
+  o.status = "ok";
+  view.setOverlay(o);
+  view.setLayerVisible(VideoView::InfoText, true);
+  view.beginPick(FeatureSet::Far);
+  const QImage img = view.grab().toImage().convertToFormat(QImage::Format_RGB32);
+  const QRectF frame = view.imageRect();
+  int once = 0, twice = 0, once_left = 0, once_right = 0;
+  for (int y = int(frame.top()) + 1; y < int(frame.bottom()) - 1; ++y)
+    for (int x = int(frame.left()) + 1; x < int(frame.right()) - 1; ++x) {
+      const int g = qGray(img.pixel(x, y));
+      if (g < 25) ++twice;  // 128 x 85/255 = 43 once; 14 twice
+      if (g >= 35 && g <= 50) {
+        ++once;
+        (x < view.width() / 4 ? once_left : once_right) += y < 40;
+      }
+    }
+  EXPECT_EQ(twice, 0) << "the prompt is drawn over the info box";
+  EXPECT_GT(once_left, 200) << "no info box at the top left";
+  EXPECT_GT(once, 4000) << "the prompt box is missing";
+  // Where the prompt went instead: the right part of the top rows is the info box's height
+  // free, the prompt below (its box starts under the info box's bottom).
+  int info_bottom = 0;
+  for (int y = 0; y < img.height(); ++y) {
+    const int g = qGray(img.pixel(int(frame.left()) + 10, y));
+    if (g >= 35 && g <= 50) info_bottom = y;
+    else if (info_bottom > 0) break;
+  }
+  ASSERT_GT(info_bottom, 20);
+  for (int y = 0; y <= info_bottom; ++y) {
+    const int g = qGray(img.pixel(view.width() - 20, y));
+    EXPECT_FALSE(g >= 35 && g <= 50) << "the prompt's box beside the info box at row " << y;
+  }
+}
+
 }  // namespace
 }  // namespace visgrasp::plot
