@@ -162,6 +162,10 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
         // The engine reports an e-stop at once and its behaviour layer again at the next tick:
         // a safety event repeating the last one is not logged twice.
         if (kind == "safety" && text == last_safety_) return;
+        // Nor is the switch into safety that the e-stop causes: one e-stop, one line.
+        if (kind == "switch" && engine()->emergencyStopped() && !last_safety_.isEmpty() &&
+            text.endsWith(last_safety_))
+          return;
         if (kind == "safety") last_safety_ = text;
         log(label, QStringLiteral("t=%1 s  %2").arg(t, 0, 'f', 2).arg(text));
         last_event_ = text;  // an outcome's reason is the event just before it

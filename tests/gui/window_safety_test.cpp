@@ -328,11 +328,12 @@ TEST_F(WindowSafety, TheEmergencyStopIsLoggedOnce) {
   w.show();
   ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
   moving(w);
-  // The log's safety entries about the e-stop (a behaviour switch may name it as its reason).
+  // The log's lines about the e-stop, of any kind (the engine's at once, the behaviour layer's
+  // at the next tick, its switch into safety).
   auto entries = [&] {
     int n = 0;
     for (const QString& line : w.eventLog()->toPlainText().split('\n'))
-      n += line.contains("  safety  ") && line.contains("emergency stop", Qt::CaseInsensitive);
+      n += line.contains("emergency stop", Qt::CaseInsensitive);
     return n;
   };
   ASSERT_EQ(entries(), 0);
@@ -340,7 +341,9 @@ TEST_F(WindowSafety, TheEmergencyStopIsLoggedOnce) {
   ASSERT_TRUE(w.engine()->emergencyStopped());
   w.host().sync();  // the engine has handled the stop and emitted its event
   ASSERT_TRUE(QTest::qWaitFor([&] { return entries() >= 1; }, 5000));
-  tick(w);
+  // The next ticks: the behaviour layer sees the stop and switches into safety.
+  for (int i = 0; i < 3; ++i) ASSERT_NE(shownTick(w), nullptr);
+  ASSERT_EQ(w.shownSnapshot()->record.behavior, visgrasp::Behavior::Safety);
   QCoreApplication::processEvents();
   EXPECT_EQ(entries(), 1) << w.eventLog()->toPlainText().toStdString();
 }
