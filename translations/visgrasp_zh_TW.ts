@@ -361,10 +361,6 @@
       <translation>近距（近距接近、夾取）</translation>
     </message>
     <message>
-      <source>Desired features are the image positions of the target's top-left and bottom-right corners when the robot is where it should stop. They are saved with the tuning profile.</source>
-      <translation>期望特徵是機器人停在目標位置時，目標物左上角與右下角在影像中的位置。它們會與調校設定檔一起儲存。</translation>
-    </message>
-    <message>
       <source>Capture: no far features detected in the current frame</source>
       <translation>擷取：目前影像中未偵測到遠距特徵</translation>
     </message>
@@ -373,12 +369,18 @@
       <translation>擷取：目前影像中未偵測到近距特徵</translation>
     </message>
     <message>
-      <source>&lt;i&gt;not set&lt;/i&gt;</source>
-      <translation>&lt;i&gt;未設定&lt;/i&gt;</translation>
+      <source>The target's top-left and bottom-right corners in the image when the robot is where it should stop; saved with the profile.</source>
+      <translation>機器人應停止位置時，目標物左上角與右下角在影像中的位置；隨設定檔儲存。</translation>
     </message>
     <message>
-      <source>(%1, %2) – (%3, %4) px&lt;br&gt;camera tilt %5°</source>
-      <translation>(%1, %2) – (%3, %4) px&lt;br&gt;攝影機俯仰角 %5°</translation>
+      <source>not set</source>
+      <translation>未設定</translation>
+    </message>
+    <message>
+      <source>(%1, %2) – (%3, %4) px
+camera tilt %5°</source>
+      <translation>(%1, %2) – (%3, %4) px
+攝影機俯仰角 %5°</translation>
     </message>
   </context>
   <context>
@@ -830,6 +832,30 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>run %1</source>
       <translation>第 %1 次</translation>
+    </message>
+    <message>
+      <source>Starting the simulator (%1)…</source>
+      <translation>正在啟動模擬器（%1）…</translation>
+    </message>
+    <message>
+      <source>Opening the recorded run %1…</source>
+      <translation>正在開啟錄製的執行 %1…</translation>
+    </message>
+    <message>
+      <source>Opening camera %1…</source>
+      <translation>正在開啟攝影機 %1…</translation>
+    </message>
+    <message>
+      <source>Opening %1…</source>
+      <translation>正在開啟 %1…</translation>
+    </message>
+    <message>
+      <source>Waiting for the first frame…</source>
+      <translation>等待第一張影像…</translation>
+    </message>
+    <message>
+      <source>Nothing open: choose a source with Source and robot… (Ctrl+O)</source>
+      <translation>未開啟任何來源：請用「來源與機器人…」（Ctrl+O）選擇</translation>
     </message>
   </context>
   <context>
@@ -1618,10 +1644,6 @@ Ctrl+S	儲存調校設定檔</translation>
   <context>
     <name>visgrasp::plot::TickChart</name>
     <message>
-      <source>Feature trajectories (image plane)</source>
-      <translation>特徵軌跡（影像平面）</translation>
-    </message>
-    <message>
       <source>Velocity commands</source>
       <translation>速度命令</translation>
     </message>
@@ -1630,24 +1652,8 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>機器人路徑（俯視）</translation>
     </message>
     <message>
-      <source>Arm joints and camera tilt</source>
-      <translation>手臂關節與攝影機俯仰角</translation>
-    </message>
-    <message>
-      <source>Target depth: estimated and true</source>
-      <translation>目標深度：估測與真實</translation>
-    </message>
-    <message>
       <source>Feature error</source>
       <translation>特徵誤差</translation>
-    </message>
-    <message>
-      <source>u (px, right)</source>
-      <translation>u（px，向右）</translation>
-    </message>
-    <message>
-      <source>v (px, down)</source>
-      <translation>v（px，向下）</translation>
     </message>
     <message>
       <source>start</source>
@@ -1662,10 +1668,6 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>x，橫向（m）</translation>
     </message>
     <message>
-      <source>z, forward (m)</source>
-      <translation>z，前向（m）</translation>
-    </message>
-    <message>
       <source>path</source>
       <translation>路徑</translation>
     </message>
@@ -1676,10 +1678,6 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>angle (°)</source>
       <translation>角度（°）</translation>
-    </message>
-    <message>
-      <source>error (px, log scale)</source>
-      <translation>誤差（px，對數刻度）</translation>
     </message>
     <message>
       <source>error (px)</source>
@@ -1766,10 +1764,6 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>‖f_d − f‖₁</translation>
     </message>
     <message>
-      <source>ω_B, dθ1, dθ2 (rad/s)</source>
-      <translation>ω_B, dθ1, dθ2 (rad/s)</translation>
-    </message>
-    <message>
       <source>dθ1</source>
       <translation>dθ1</translation>
     </message>
@@ -1780,6 +1774,34 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>time from the run's start (s)</source>
       <translation>自該次執行開始的時間（秒）</translation>
+    </message>
+    <message>
+      <source>Features in the image</source>
+      <translation>影像中的特徵</translation>
+    </message>
+    <message>
+      <source>Arm joints and tilt</source>
+      <translation>手臂關節與俯仰</translation>
+    </message>
+    <message>
+      <source>Target depth</source>
+      <translation>目標深度</translation>
+    </message>
+    <message>
+      <source>u (px)</source>
+      <translation>u（px）</translation>
+    </message>
+    <message>
+      <source>v (px)</source>
+      <translation>v（px）</translation>
+    </message>
+    <message>
+      <source>ω, dθ (rad/s)</source>
+      <translation>ω, dθ (rad/s)</translation>
+    </message>
+    <message>
+      <source>z (m)</source>
+      <translation>z（m）</translation>
     </message>
   </context>
   <context>

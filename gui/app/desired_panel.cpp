@@ -16,8 +16,11 @@ DesiredPanel::DesiredPanel(plot::VideoView* view, QWidget* parent) : QWidget(par
     auto* g = new QGridLayout(box);
     *text = new QLabel(box);
     (*text)->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    (*text)->setTextFormat(Qt::RichText);
-    (*text)->setWordWrap(true);
+    // Two plain lines that never wrap, and room for both even while not set: the dock is at
+    // least as tall as they are (the tilt line is never cut off).
+    (*text)->setTextFormat(Qt::PlainText);
+    (*text)->setWordWrap(false);
+    (*text)->setMinimumHeight(2 * (*text)->fontMetrics().lineSpacing() + 2);
     g->addWidget(*text, 0, 0, 1, 3);
     *pick = new QPushButton(tr("Pick on image"), box);
     (*pick)->setCheckable(true);
@@ -46,17 +49,17 @@ DesiredPanel::DesiredPanel(plot::VideoView* view, QWidget* parent) : QWidget(par
       set(d);
     });
     layout->addWidget(box);
+    sets_ << box;
   };
   makeGroup(tr("Far (approach far)"), FeatureSet::Far, &far_text_, &pick_far_);
   makeGroup(tr("Near (approach near, grasp)"), FeatureSet::Near, &near_text_, &pick_near_);
-  auto* hint = new QLabel(
-      tr("Desired features are the image positions of the target's top-left and bottom-right "
-         "corners when the robot is where it should stop. They are saved with the tuning "
-         "profile."),
+  hint_ = new QLabel(
+      tr("The target's top-left and bottom-right corners in the image when the robot is where "
+         "it should stop; saved with the profile."),
       this);
-  hint->setWordWrap(true);
-  hint->setStyleSheet("color: palette(mid);");
-  layout->addWidget(hint);
+  hint_->setWordWrap(true);
+  hint_->setStyleSheet("color: palette(mid);");
+  layout->addWidget(hint_);
   layout->addStretch(1);
 
   connect(view_, &plot::VideoView::desiredPicked, this, &DesiredPanel::picked);
@@ -126,10 +129,20 @@ void DesiredPanel::set(const DesiredFeatures& d) {
   emit desiredEdited(desired_);
 }
 
+void DesiredPanel::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  // The hint only where the sets (their tilt line included) have their room and it fits whole.
+  const QMargins m = layout()->contentsMargins();
+  int needed = m.top() + m.bottom();
+  for (QWidget* box : sets_) needed += box->minimumSizeHint().height() + layout()->spacing();
+  needed += hint_->heightForWidth(width() - m.left() - m.right());
+  hint_->setVisible(height() >= needed);
+}
+
 void DesiredPanel::refresh() {
   auto text = [](const Eigen::Vector4d& f, double tilt) {
-    if (!f.allFinite()) return tr("<i>not set</i>");
-    return tr("(%1, %2) – (%3, %4) px<br>camera tilt %5°")
+    if (!f.allFinite()) return tr("not set");
+    return tr("(%1, %2) – (%3, %4) px\ncamera tilt %5°")
         .arg(f[0], 0, 'f', 1)
         .arg(f[1], 0, 'f', 1)
         .arg(f[2], 0, 'f', 1)

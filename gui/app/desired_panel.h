@@ -34,6 +34,9 @@ class DesiredPanel : public QWidget {
   void desiredEdited(const visgrasp::DesiredFeatures& desired);
   void message(const QString& text, bool error);
 
+ protected:
+  void resizeEvent(QResizeEvent* e) override;  // the hint shows only where there is room
+
  private:
   void picked(QRectF rect, FeatureSet which);
   void refresh();
@@ -44,6 +47,8 @@ class DesiredPanel : public QWidget {
   SnapshotPtr snapshot_;
   QLabel* far_text_ = nullptr;
   QLabel* near_text_ = nullptr;
+  QLabel* hint_ = nullptr;
+  QList<QWidget*> sets_;  // the far and near group boxes
   QPushButton* pick_far_ = nullptr;
   QPushButton* pick_near_ = nullptr;
 };

@@ -194,15 +194,15 @@ TickChart::~TickChart() = default;
 QString TickChart::defaultTitle(ChartKind kind) {
   switch (kind) {
     case ChartKind::Features:
-      return tr("Feature trajectories (image plane)");
+      return tr("Features in the image");
     case ChartKind::Velocities:
       return tr("Velocity commands");
     case ChartKind::Path:
       return tr("Robot path (top view)");
     case ChartKind::Joints:
-      return tr("Arm joints and camera tilt");
+      return tr("Arm joints and tilt");
     case ChartKind::Depth:
-      return tr("Target depth: estimated and true");
+      return tr("Target depth");
     case ChartKind::Error:
       return tr("Feature error");
   }
@@ -247,8 +247,8 @@ void TickChart::build() {
   };
   switch (kind_) {
     case ChartKind::Features: {
-      auto* u = valueAxis(Qt::AlignTop, tr("u (px, right)"));
-      auto* v = valueAxis(Qt::AlignLeft, tr("v (px, down)"));
+      auto* u = valueAxis(Qt::AlignTop, tr("u (px)"));
+      auto* v = valueAxis(Qt::AlignLeft, tr("v (px)"));
       v->setReverse(true);  // image rows grow downwards
       x_axis_ = u;
       y_axis_ = v;
@@ -296,7 +296,7 @@ void TickChart::build() {
     case ChartKind::Velocities: {
       x_axis_ = valueAxis(Qt::AlignBottom, tr("time (s)"));
       y_axis_ = valueAxis(Qt::AlignLeft, tr("v_B (m/s)"));
-      y_axis_right_ = valueAxis(Qt::AlignRight, tr("ω_B, dθ1, dθ2 (rad/s)"));
+      y_axis_right_ = valueAxis(Qt::AlignRight, tr("ω, dθ (rad/s)"));
       addChannel(tr("v_B"), Qt::black, timeValue([](auto& r) { return r.u[0]; }));
       const QString names[] = {tr("ω_B"), tr("dθ1"), tr("dθ2")};
       const QColor colors[] = {kBlue, kRed, kGreen};
@@ -309,7 +309,7 @@ void TickChart::build() {
     }
     case ChartKind::Path: {
       x_axis_ = valueAxis(Qt::AlignBottom, tr("x, lateral (m)"));
-      y_axis_ = valueAxis(Qt::AlignLeft, tr("z, forward (m)"));
+      y_axis_ = valueAxis(Qt::AlignLeft, tr("z (m)"));
       Channel& path = addChannel(tr("path"), kBlue, [](const TickRecord& r) {
         return std::optional<QPointF>(QPointF(r.base.x, r.base.z));
       });
@@ -630,7 +630,7 @@ void TickChart::setLogScale(bool log) {
     axis->setMinorTickCount(8);
     axis->setMinorGridLineColor(QColor(240, 240, 240));
     axis->setGridLineColor(QColor(210, 210, 210));
-    axis->setTitleText(tr("error (px, log scale)"));
+    axis->setTitleText(tr("error (px)"));
     QFont f = axis->titleFont();
     f.setPointSizeF(10.0);
     f.setBold(false);

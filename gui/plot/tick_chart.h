@@ -59,7 +59,7 @@ class TickChart : public QChart {
   ~TickChart() override;
 
   ChartKind kind() const { return kind_; }
-  // The translated default title of a kind ("Feature trajectories", ...).
+  // The translated default title of a kind ("Features in the image", ...).
   static QString defaultTitle(ChartKind kind);
 
   // Adds one record; the display follows within 40 ms (unless paused).

@@ -22,6 +22,7 @@
 #include <QTest>
 #include <QTranslator>
 
+#include "app/desired_panel.h"
 #include "app/main_window.h"
 #include "app/plots_panel.h"
 #include "app/replay_bar.h"
@@ -293,5 +294,46 @@ TEST_F(Legibility, TheFirstPictureShowsTheLayoutAndWhatTheVideoIsWaitingFor) {
                               },
                               5000))
       << w.videoView()->placeholder().toStdString();
+}
+#endif  // VISGRASP_HAVE_APP
+
+#ifdef VISGRASP_HAVE_APP
+#include <QValueAxis>
+
+// At 1024x700: the Desired features dock shows both lines of each set (corners, camera tilt),
+// and no vertical axis title of the small charts is elided (Qt Charts cuts a title longer than
+// its axis).
+TEST_F(Legibility, TheDesiredDockAndTheChartsAxisTitlesAreWholeAt1024x700) {
+  MainWindow w(demoOptions());
+  smallWindow(w);
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(ticksShown(w, 30));
+  w.plotsPanel()->flush();
+  QApplication::processEvents();
+  int sets = 0;
+  for (QLabel* l : w.desiredPanel()->findChildren<QLabel*>()) {
+    if (!l->text().contains("camera tilt")) continue;
+    ++sets;
+    // Two lines (its text's height), both within what the dock shows of the label.
+    const int text_height = l->sizeHint().height();
+    EXPECT_GT(text_height, 1.5 * l->fontMetrics().height()) << l->text().toStdString();
+    EXPECT_GE(l->visibleRegion().boundingRect().height(), text_height) << l->text().toStdString();
+    EXPECT_GE(l->height(), text_height) << l->text().toStdString();
+    for (auto* b : l->parentWidget()->findChildren<QPushButton*>())
+      EXPECT_LE(l->geometry().bottom(), b->geometry().top())
+          << "the " << b->text().toStdString() << " button covers " << l->text().toStdString();
+  }
+  EXPECT_EQ(sets, 2);
+  for (auto* chart : w.plotsPanel()->charts()) {
+    chart->replot();
+    const double room = chart->plotArea().height();
+    ASSERT_GT(room, 40) << visgrasp::plot::chartKindName(chart->kind());
+    for (QAbstractAxis* axis : chart->axes(Qt::Vertical)) {
+      const QFontMetrics fm(axis->titleFont());
+      EXPECT_LE(fm.horizontalAdvance(axis->titleText()), room)
+          << visgrasp::plot::chartKindName(chart->kind()) << ": '"
+          << axis->titleText().toStdString() << "' in " << room << " px";
+    }
+  }
 }
 #endif  // VISGRASP_HAVE_APP
