@@ -614,10 +614,6 @@ camera tilt %5°</source>
       <translation>連線</translation>
     </message>
     <message>
-      <source>serial panel disconnected: the engine takes the port</source>
-      <translation>序列埠面板已中斷連線：由引擎接管該埠</translation>
-    </message>
-    <message>
       <source>open</source>
       <translation>開啟</translation>
     </message>
@@ -856,6 +852,14 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>Nothing open: choose a source with Source and robot… (Ctrl+O)</source>
       <translation>未開啟任何來源：請用「來源與機器人…」（Ctrl+O）選擇</translation>
+    </message>
+    <message>
+      <source>the run's robot on %1 (nothing moves until Start)</source>
+      <translation>本次執行的機器人在 %1（按「開始」前不會移動）</translation>
+    </message>
+    <message>
+      <source>the run's robot link closed</source>
+      <translation>本次執行的機器人連線已關閉</translation>
     </message>
   </context>
   <context>
@@ -1120,10 +1124,6 @@ Ctrl+S	儲存調校設定檔</translation>
     <message>
       <source>Robot: %1, protocol v%2, %3 range sensors, state every %4 ms</source>
       <translation>機器人：%1，協定 v%2，%3 個測距感測器，每 %4 毫秒回報狀態</translation>
-    </message>
-    <message>
-      <source>robot error %1: %2</source>
-      <translation>機器人錯誤 %1：%2</translation>
     </message>
     <message>
       <source>Connect: choose a port and a baud rate first</source>

@@ -595,4 +595,7 @@ T = {
 'Opening %1…': '正在開啟 %1…',
 'Waiting for the first frame…': '等待第一張影像…',
 'Nothing open: choose a source with Source and robot… (Ctrl+O)': '未開啟任何來源：請用「來源與機器人…」（Ctrl+O）選擇',
+# The serial panel drives the run's robot link.
+"the run's robot on %1 (nothing moves until Start)": '本次執行的機器人在 %1（按「開始」前不會移動）',
+"the run's robot link closed": '本次執行的機器人連線已關閉',
 }

@@ -289,7 +289,12 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
       if (has_line && state != link_state_)
         emit engineEvent(time_, "link", tr("robot link %1").arg(state));
       link_state_ = state;
+      emit linkStateChanged(state);
     });
+    connect(robot_.get(), &Robot::lineTraffic, this, &Engine::linkTraffic);
+    connect(robot_.get(), &Robot::lineHello, this, &Engine::linkHello);
+    connect(robot_.get(), &Robot::linePortError, this, &Engine::linkPortError);
+    connect(robot_.get(), &Robot::lineStats, this, &Engine::linkStats);
     if (!robot_->start(&error)) {
       emit failed(tr("Cannot start the robot %1: %2").arg(robot_uri_, error));
       close();

@@ -134,6 +134,13 @@ class Engine : public QObject {
   void stopped();                    // pause(), stopRun(), close() or the source ended
   // A recording started (into dir) or ended (stopRecording, close, or a write failure).
   void recordingChanged(bool recording, const QString& dir);
+  // The robot's line as it goes, also while no tick runs (a paused run): its state
+  // (SerialLink::stateName), decoded traffic, Hello, port errors and statistics.
+  void linkStateChanged(const QString& state);
+  void linkTraffic(const QString& line);
+  void linkHello(const visgrasp::robot::HelloAck& hello);
+  void linkPortError(const QString& message);
+  void linkStats(const visgrasp::robot::LinkStats& stats);
 
  private:
   bool tick();

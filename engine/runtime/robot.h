@@ -36,6 +36,13 @@ class Robot : public QObject, public RobotPort {
   void holdRequested(const QString& reason);
   // The robot's own E-stop: the engine latches its E-stop.
   void estopRequested(const QString& reason);
+  // The line to the robot, for the window's link panel (a robot without one sends none): the
+  // decoded traffic, one line per frame; the robot's Hello; a port error in the operator's
+  // words; the statistics (at most every 100 ms).
+  void lineTraffic(const QString& line);
+  void lineHello(const visgrasp::robot::HelloAck& hello);
+  void linePortError(const QString& message);
+  void lineStats(const visgrasp::robot::LinkStats& stats);
 };
 
 // The in-process simulated robot: the simulator's world driven directly.

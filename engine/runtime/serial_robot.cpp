@@ -44,6 +44,12 @@ SerialRobot::SerialRobot(const QString& port, const ParamSet& params, QObject* p
     emit holdRequested(why);
   });
   connect(link_, &robot::SerialLink::portError, this, &Robot::problem);
+  // The line as it goes, for the window's link panel (the one connection to the robot).
+  connect(link_, &robot::SerialLink::trafficLine, this, &Robot::lineTraffic);
+  connect(link_, &robot::SerialLink::portError, this, &Robot::linePortError);
+  connect(link_, &robot::SerialLink::statsChanged, this, &Robot::lineStats);
+  connect(link_, &robot::SerialLink::helloReceived, this,
+          [this](const robot::HelloAck& h, bool) { emit lineHello(h); });
   connect(link_, &robot::SerialLink::errorReceived, this, [this](int code, const QString& text) {
     if (code >= 1 && code <= 7)
       emit problem(tr("robot error %1: %2").arg(code).arg(text));

@@ -201,7 +201,6 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
 
   connect(tuning_, &TuningPanel::paramsEdited, this, [this](const ParamSet& p) {
     engine()->setParams(p);
-    serial_->setParams(p);
   });
   connect(tuning_, &TuningPanel::message, this, &MainWindow::showMessage);
   connect(tuning_, &TuningPanel::changed, this,
@@ -211,7 +210,24 @@ MainWindow::MainWindow(const WindowOptions& options, QWidget* parent)
     log(tr("desired"), tr("desired features sent to the engine"));
   });
   connect(desired_, &DesiredPanel::message, this, &MainWindow::showMessage);
-  connect(serial_, &SerialPanel::linkStateChanged, this, &MainWindow::showLink);
+  // The serial panel drives the run's robot link, the one connection to the robot.
+  connect(serial_, &SerialPanel::connectRequested, this, [this] {
+    const QString robot = QStringLiteral("serial:") + serial_->port();
+    log(tr("link"), tr("the run's robot on %1 (nothing moves until Start)").arg(serial_->port()));
+    openSource(host_.source(), robot, false);
+  });
+  connect(serial_, &SerialPanel::disconnectRequested, this, [this] {
+    log(tr("link"), tr("the run's robot link closed"));
+    openSource(host_.source(), host_.source().startsWith("sim:") ? "sim" : "none", false);
+  });
+  connect(e, &Engine::linkStateChanged, this, [this](const QString& state) {
+    link_state_ = state;
+    showLink();
+  }, Qt::QueuedConnection);
+  connect(e, &Engine::linkTraffic, serial_, &SerialPanel::addTraffic, Qt::QueuedConnection);
+  connect(e, &Engine::linkHello, serial_, &SerialPanel::showHello, Qt::QueuedConnection);
+  connect(e, &Engine::linkPortError, serial_, &SerialPanel::showPortError, Qt::QueuedConnection);
+  connect(e, &Engine::linkStats, serial_, &SerialPanel::showStats, Qt::QueuedConnection);
   connect(runs_, &RunList::message, this, &MainWindow::showMessage);
   // Two or more runs selected: the plots overlay their curves; "Back to live" clears the choice.
   connect(runs_, &RunList::comparisonChanged, this, [this] {
@@ -576,18 +592,15 @@ void MainWindow::openSource(const QString& source, const QString& requested_robo
   const QString robot = !source.startsWith("sim:") && requested_robot == "sim"
                             ? QStringLiteral("none")
                             : requested_robot;
-  if (robot.startsWith("serial:") && serial_->state() != robot::LinkState::Closed &&
-      QFileInfo(serial_->port()).canonicalFilePath() ==
-          QFileInfo(robot.mid(7)).canonicalFilePath()) {
-    serial_->disconnectLink();
-    log(tr("link"), tr("serial panel disconnected: the engine takes the port"));
-  }
+  // A robot on a line opens with the serial panel's line settings (baud, parity...).
+  if (robot.startsWith("serial:")) engine()->setParams(serial_->withLineSettings(tuning_->params()));
   // The operator's desired features stay: the engine opens with them (a source's own are
   // offered once it is open).
   const DesiredFeatures mine = desired_->desired();
   if (mine.hasFar() || mine.hasNear()) engine()->setDesired(mine);
   finishRun();
   latest_.reset();
+  link_state_.clear();
   last_tick_ = -1;
   ended_ = false;
   target_set_ = false;
@@ -637,7 +650,6 @@ void MainWindow::onOpened(bool ok, const QString& source, const QString& robot) 
     offerSourceDesired(own);
   const ParamSet p = engine()->params();
   tuning_->setBaseline(p);
-  serial_->setParams(p);
   plots_->setImageSize(QSize(p.getInt("camera.width"), p.getInt("camera.height")));
   showLink();
   if (options_.persist) {
@@ -713,21 +725,20 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
 }
 
 // One source of truth for the robot link, shown by the status bar and the serial panel: the
-// run's serial robot (the engine's link, from the snapshot), else the panel's own link when it
-// is open, else the run's simulated robot or none.
+// run's robot (the engine's link: its last state report, else the snapshot's), simulated or none.
 void MainWindow::showLink() {
   const QString robot = host_.robot();
   if (robot.startsWith("serial:")) {
-    const auto state =
-        linkStateFromName(latest_ ? latest_->link_state : QString()).value_or(runLinkState());
+    const QString name = !link_state_.isEmpty() ? link_state_
+                         : latest_              ? latest_->link_state
+                                                : QString();
+    const robot::LinkState state = linkStateFromName(name).value_or(runLinkState());
     serial_->setRunLink(robot.mid(7), state);
-  } else {
-    serial_->setRunLink({}, robot::LinkState::Closed);
+    status_->setLink(robot::SerialLink::stateName(state), linkStateColour(state));
+    return;
   }
-  const robot::LinkState shown = serial_->shownState();
-  if (robot.startsWith("serial:") || shown != robot::LinkState::Closed)
-    status_->setLink(robot::SerialLink::stateName(shown), linkStateColour(shown));
-  else if (robot == "sim")
+  serial_->setRunLink({}, robot::LinkState::Closed);
+  if (robot == "sim")
     status_->setLink(tr("simulated"), linkStateColour(robot::LinkState::Streaming));
   else
     status_->setLink(tr("no robot"), linkStateColour(robot::LinkState::Closed));
@@ -752,7 +763,6 @@ void MainWindow::showBanner(const EngineSnapshot& s) {
 
 void MainWindow::emergencyStop() {
   engine()->emergencyStop();  // thread-safe: reaches the robot without waiting for the queue
-  if (serial_->state() == robot::LinkState::Streaming) serial_->link().sendStop(0);
   estop_button_->setText(tr("E-STOPPED — Ctrl+Shift+E to release"));
   // The log gets the engine's own safety event (once), not a second entry from here.
   showMessage(tr("Emergency stop: the robot is stopped. Release with Run ▸ Release emergency "

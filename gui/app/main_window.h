@@ -144,6 +144,7 @@ class MainWindow : public QMainWindow {
   bool target_set_ = false;
   bool restored_state_ = false;
   QTimer redraw_timer_;
+  QString link_state_;   // the run's robot link, as the engine last reported it
   QString last_event_;   // the engine's last event text: the reason of an outcome
   QString last_safety_;  // the last safety event logged
   bool message_is_error_ = false;

@@ -68,18 +68,19 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
   baud_->setCurrentText("115200");
   form->addRow(tr("Baud"), baud_);
   parity_ = new QComboBox(this);
-  parity_->addItem(tr("none"), int(QSerialPort::NoParity));
-  parity_->addItem(tr("even"), int(QSerialPort::EvenParity));
-  parity_->addItem(tr("odd"), int(QSerialPort::OddParity));
+  // Item data: the link.* parameter's choice.
+  parity_->addItem(tr("none"), "none");
+  parity_->addItem(tr("even"), "even");
+  parity_->addItem(tr("odd"), "odd");
   form->addRow(tr("Parity"), parity_);
   stop_bits_ = new QComboBox(this);
-  stop_bits_->addItem("1", int(QSerialPort::OneStop));
-  stop_bits_->addItem("2", int(QSerialPort::TwoStop));
+  stop_bits_->addItem("1", "one");
+  stop_bits_->addItem("2", "two");
   form->addRow(tr("Stop bits"), stop_bits_);
   flow_ = new QComboBox(this);
-  flow_->addItem(tr("none"), int(QSerialPort::NoFlowControl));
-  flow_->addItem(tr("hardware (RTS/CTS)"), int(QSerialPort::HardwareControl));
-  flow_->addItem(tr("software (XON/XOFF)"), int(QSerialPort::SoftwareControl));
+  flow_->addItem(tr("none"), "none");
+  flow_->addItem(tr("hardware (RTS/CTS)"), "hardware");
+  flow_->addItem(tr("software (XON/XOFF)"), "software");
   form->addRow(tr("Flow control"), flow_);
   left->addLayout(form);
 
@@ -128,42 +129,9 @@ SerialPanel::SerialPanel(QWidget* parent) : QWidget(parent) {
     else
       disconnectLink();
   });
-  connect(&link_, &robot::SerialLink::linkStateChanged, this,
-          [this](robot::LinkState s, const QString& name) {
-            if (s == robot::LinkState::Streaming) error_->setVisible(false);
-            showState();
-            emit linkStateChanged(name, s);
-          });
-  connect(&link_, &robot::SerialLink::statsChanged, this, &SerialPanel::showStats);
-  connect(&link_, &robot::SerialLink::helloReceived, this, [this](const robot::HelloAck& h) {
-    robot_->setText(
-        tr("Robot: %1, protocol v%2, %3 range sensors, state every %4 ms")
-            .arg(QString::fromLatin1(h.firmwareName().data(), qsizetype(h.firmwareName().size())))
-            .arg(h.protocol_version)
-            .arg(h.range_sensors)
-            .arg(h.state_period_ms));
-  });
-  // The link says what happened in the operator's words (SerialLink::portErrorText), Qt's text
-  // after it.
-  connect(&link_, &robot::SerialLink::portError, this, [this](const QString& m) {
-    const QString text = tr("port error: %1").arg(m);
-    error_->setText(text);
-    error_->setVisible(true);
-    traffic_->appendPlainText(text);
-  });
-  connect(&link_, &robot::SerialLink::errorReceived, this, [this](int code, const QString& t) {
-    traffic_->appendPlainText(tr("robot error %1: %2").arg(code).arg(t));
-  });
-  connect(&link_, &robot::SerialLink::trafficLine, this, [this](const QString& line) {
-    if (monitor_->isChecked()) traffic_->appendPlainText(line);
-  });
   refreshPorts();
   showState();
   showStats({});
-}
-
-SerialPanel::~SerialPanel() {
-  link_.close();
 }
 
 QString SerialPanel::port() const {
@@ -196,35 +164,30 @@ void SerialPanel::refreshPorts() {
   port_->setCurrentText(keep);
 }
 
-robot::LinkSettings SerialPanel::settings(const ParamSet& params) const {
-  robot::LinkSettings s = robot::LinkSettings::fromParams(params, port());
-  s.baud = baud();
-  s.parity = QSerialPort::Parity(parity_->currentData().toInt());
-  s.stop_bits = QSerialPort::StopBits(stop_bits_->currentData().toInt());
-  s.flow_control = QSerialPort::FlowControl(flow_->currentData().toInt());
-  return s;
+ParamSet SerialPanel::withLineSettings(ParamSet params) const {
+  params.set("link.baud", double(baud()));
+  for (const auto& [name, box] : {std::pair<const char*, QComboBox*>{"link.parity", parity_},
+                                  {"link.stop_bits", stop_bits_},
+                                  {"link.flow_control", flow_}})
+    params.setFromText(name, box->currentData().toString().toStdString(), "serial panel");
+  return params;
 }
 
 void SerialPanel::connectLink() {
   error_->setVisible(false);
   if (port().isEmpty() || baud() <= 0) {
     traffic_->appendPlainText(tr("Connect: choose a port and a baud rate first"));
-    QSignalBlocker b(connect_);
-    connect_->setChecked(false);
+    showState();
     return;
   }
-  link_.open(settings(params_));
-  QSignalBlocker b(connect_);
-  connect_->setChecked(true);
-  connect_->setText(tr("Disconnect"));
   saveSettings();
+  traffic_->clear();
+  robot_->clear();
+  emit connectRequested();
 }
 
 void SerialPanel::disconnectLink() {
-  link_.close();
-  QSignalBlocker b(connect_);
-  connect_->setChecked(false);
-  connect_->setText(tr("Connect"));
+  emit disconnectRequested();
 }
 
 int SerialPanel::trafficLines() const {
@@ -233,23 +196,46 @@ int SerialPanel::trafficLines() const {
 
 void SerialPanel::setRunLink(const QString& port, robot::LinkState state) {
   if (port == run_port_ && state == run_state_) return;
+  if (state == robot::LinkState::Streaming) error_->setVisible(false);
   run_port_ = port;
   run_state_ = state;
   showState();
 }
 
-robot::LinkState SerialPanel::shownState() const {
-  return link_.state() == robot::LinkState::Closed && !run_port_.isEmpty() ? run_state_
-                                                                           : link_.state();
+void SerialPanel::addTraffic(const QString& line) {
+  if (monitor_->isChecked()) traffic_->appendPlainText(line);
+}
+
+void SerialPanel::showHello(const robot::HelloAck& h) {
+  robot_->setText(
+      tr("Robot: %1, protocol v%2, %3 range sensors, state every %4 ms")
+          .arg(QString::fromLatin1(h.firmwareName().data(), qsizetype(h.firmwareName().size())))
+          .arg(h.protocol_version)
+          .arg(h.range_sensors)
+          .arg(h.state_period_ms));
+}
+
+void SerialPanel::showPortError(const QString& m) {
+  // The link says what happened in the operator's words (SerialLink::portErrorText), Qt's text
+  // after it.
+  const QString text = tr("port error: %1").arg(m);
+  error_->setText(text);
+  error_->setVisible(true);
+  traffic_->appendPlainText(text);
 }
 
 void SerialPanel::showState() {
-  const robot::LinkState s = shownState();
+  const robot::LinkState s = state();
   const QString name = robot::SerialLink::stateName(s);
-  const bool run = link_.state() == robot::LinkState::Closed && !run_port_.isEmpty();
-  state_->setText(run ? tr("Link (the run's robot on %1): <b style=\"color:%2\">%3</b>")
-                            .arg(run_port_.toHtmlEscaped(), linkStateColour(s), name)
-                      : tr("Link: <b style=\"color:%1\">%2</b>").arg(linkStateColour(s), name));
+  state_->setText(run_port_.isEmpty()
+                      ? tr("Link: <b style=\"color:%1\">%2</b>").arg(linkStateColour(s), name)
+                      : tr("Link (the run's robot on %1): <b style=\"color:%2\">%3</b>")
+                            .arg(run_port_.toHtmlEscaped(), linkStateColour(s), name));
+  // Connect while the run has no robot on a line; Disconnect lets the run's robot go.
+  const bool on = !run_port_.isEmpty();
+  QSignalBlocker b(connect_);
+  connect_->setChecked(on);
+  connect_->setText(on ? tr("Disconnect") : tr("Connect"));
 }
 
 QString SerialPanel::stateText() const {

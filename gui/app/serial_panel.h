@@ -1,7 +1,8 @@
 #pragma once
 // The robot serial link panel: port list (refresh), line settings, connect/disconnect, link state
-// and statistics, and the decoded traffic monitor. It drives its own SerialLink (GUI thread) to
-// check a robot's link; when a run starts on that port the panel hands the port to the engine.
+// and statistics, and the decoded traffic monitor. It has no link of its own: Connect opens the
+// run's robot on the port (the engine's link, the one connection to the robot; nothing moves
+// until Start), and everything it shows is that link's.
 #include <QWidget>
 #include <optional>
 
@@ -25,31 +26,35 @@ class SerialPanel : public QWidget {
 
  public:
   explicit SerialPanel(QWidget* parent = nullptr);
-  ~SerialPanel() override;
 
   // The port named in the port box ("/dev/ttyUSB0", a pty symlink, ...).
   QString port() const;
   void setPort(const QString& port);
   qint32 baud() const;
-  // The line settings shown, with the link.* timing parameters of `params`.
-  robot::LinkSettings settings(const ParamSet& params) const;
-  // Uses these link.* parameters (watchdog, heartbeat...) for the next connect.
-  void setParams(const ParamSet& params) { params_ = params; }
+  // `params` with the line settings shown (link.baud, link.parity, link.stop_bits,
+  // link.flow_control): what the engine's robot link opens with.
+  ParamSet withLineSettings(ParamSet params) const;
 
+  // Connect / Disconnect: the window opens the run's robot on port() (the engine's link, the one
+  // connection to the robot) or lets it go.
   void connectLink();
   void disconnectLink();
-  robot::SerialLink& link() { return link_; }
-  robot::LinkState state() const { return link_.state(); }
-  // Number of lines in the traffic monitor (tests).
-  int trafficLines() const;
-  // The state shown: the panel's own link, or (when that is closed) the run's link on `port`
-  // (empty port: the run has no serial robot).
+  // The run's robot link as the engine reports it (empty port: the run has no serial robot).
   void setRunLink(const QString& port, robot::LinkState state);
-  robot::LinkState shownState() const;
+  robot::LinkState state() const { return run_port_.isEmpty() ? robot::LinkState::Closed : run_state_; }
+  const QString& runPort() const { return run_port_; }
   QString stateText() const;  // the link line, as shown
   QString errorText() const;  // the last port error, as shown (empty: none since connecting)
+  // Number of lines in the traffic monitor (tests).
+  int trafficLines() const;
 
-  // Persisted: last port, baud.
+  // What the engine's link says (Engine::linkTraffic, linkHello, linkPortError, linkStats).
+  void addTraffic(const QString& line);
+  void showHello(const robot::HelloAck& hello);
+  void showPortError(const QString& message);
+  void showStats(const robot::LinkStats& s);
+
+  // Persisted: last port, line settings.
   void saveSettings() const;
   void loadSettings();
 
@@ -57,14 +62,12 @@ class SerialPanel : public QWidget {
   void refreshPorts();
 
  signals:
-  void linkStateChanged(const QString& name, visgrasp::robot::LinkState state);
+  void connectRequested();
+  void disconnectRequested();
 
  private:
   void showState();
-  void showStats(const robot::LinkStats& s);
 
-  robot::SerialLink link_;
-  ParamSet params_;
   QComboBox* port_ = nullptr;
   QComboBox* baud_ = nullptr;
   QComboBox* parity_ = nullptr;

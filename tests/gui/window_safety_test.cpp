@@ -292,35 +292,39 @@ TEST_F(WindowSafety, ALostRobotLinkShowsTheBannerAndTheSameStateInPanelAndStatus
   EXPECT_EQ(w.shownSnapshot()->record.u, visgrasp::Command::Zero());
 }
 
-TEST(SerialPanelErrors, APortErrorIsSaidInTheOperatorsWords) {
-  // A device that went away (a pty whose robot side closed).
+TEST_F(WindowSafety, APortErrorIsSaidInTheOperatorsWordsInTheSerialPanel) {
+  // A device that went away (a pty whose robot side closed), under the run's robot link.
   visgrasp::test::Pty pty;
   ASSERT_FALSE(pty.slavePath().empty());
   visgrasp::robot::RobotEndpoint robot;
   ASSERT_TRUE(robot.attachFd(pty.master(), false));
-  visgrasp::app::SerialPanel panel;
-  panel.setPort(QString::fromStdString(pty.slavePath()));
-  panel.connectLink();
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
+  auto* panel = w.serialPanel();
+  panel->setPort(QString::fromStdString(pty.slavePath()));
+  panel->connectLink();
   ASSERT_TRUE(QTest::qWaitFor(
-      [&] { return panel.state() == visgrasp::robot::LinkState::Streaming; }, 5000));
-  EXPECT_TRUE(panel.errorText().isEmpty());
+      [&] { return panel->state() == visgrasp::robot::LinkState::Streaming; }, 10000));
+  EXPECT_TRUE(panel->errorText().isEmpty());
   robot.close();
   pty.closeAll();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel.errorText().isEmpty(); }, 5000));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel->errorText().isEmpty(); }, 5000));
   // In the operator's words (the port reports a resource or a read error), Qt's text after it.
-  const QString said = panel.errorText();
+  const QString said = panel->errorText();
   EXPECT_TRUE(
       said.contains(visgrasp::robot::SerialLink::portErrorText(QSerialPort::ResourceError)) ||
       said.contains(visgrasp::robot::SerialLink::portErrorText(QSerialPort::ReadError)))
       << said.toStdString();
   EXPECT_TRUE(said.contains(QString::fromStdString(pty.slavePath()) + ": ")) << said.toStdString();
-  panel.disconnectLink();
+  panel->disconnectLink();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen() && w.host().robot() == "sim"; },
+                              10000));
   // A device that does not exist.
-  panel.setPort("/dev/visgrasp-no-such-tty");
-  panel.connectLink();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel.errorText().isEmpty(); }, 5000));
-  EXPECT_TRUE(panel.errorText().contains("no such device")) << panel.errorText().toStdString();
-  panel.disconnectLink();
+  panel->setPort("/dev/visgrasp-no-such-tty");
+  panel->connectLink();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel->errorText().isEmpty(); }, 10000));
+  EXPECT_TRUE(panel->errorText().contains("no such device")) << panel->errorText().toStdString();
 }
 
 TEST_F(WindowSafety, TheEmergencyStopIsLoggedOnce) {

@@ -10,6 +10,8 @@
 #include <QPushButton>
 #include <QSlider>
 #include <QTemporaryDir>
+#include <QLabel>
+#include <QSignalSpy>
 #include <QTest>
 #include <cmath>
 
@@ -17,6 +19,7 @@
 #include "app/main_window.h"
 #include "app/replay_bar.h"
 #include "app/serial_panel.h"
+#include "app/status_panel.h"
 #include "app/source_dialog.h"
 #include "app/tuning_panel.h"
 #include "plot/video_view.h"
@@ -177,25 +180,64 @@ TEST(Window, ClickAndDragOnTheLetterboxedViewSetDesiredFeaturesInImagePixels) {
   EXPECT_DOUBLE_EQ(w.desiredPanel()->desired().far_tilt, tilt);
 }
 
-TEST(Window, SerialPanelConnectsToARobotOnAPtyAndStreams) {
+// The serial panel has no link of its own: Connect opens the run's robot on the port (the
+// engine's link, one session on the robot's side), the panel shows that link's state, Hello and
+// traffic, an Esc reaches the robot over it as a Stop, and Disconnect lets it go.
+TEST(Window, TheSerialPanelDrivesTheRunsOneRobotLinkOnAPty) {
   visgrasp::test::Pty pty;
   ASSERT_FALSE(pty.slavePath().empty());
   visgrasp::robot::EndpointSettings robot_settings;
   robot_settings.firmware = "pty-robot";
   visgrasp::robot::RobotEndpoint robot(robot_settings);
   ASSERT_TRUE(robot.attachFd(pty.master(), false));
-  visgrasp::app::SerialPanel panel;
-  panel.setPort(QString::fromStdString(pty.slavePath()));
-  EXPECT_EQ(panel.port(), QString::fromStdString(pty.slavePath()));
-  panel.connectLink();
-  EXPECT_TRUE(
-      QTest::qWaitFor([&] { return panel.state() == visgrasp::robot::LinkState::Streaming; }, 5000))
-      << visgrasp::robot::SerialLink::stateName(panel.state()).toStdString();
+  QSignalSpy sessions(&robot, &visgrasp::robot::RobotEndpoint::sessionOpened);
+  QSignalSpy stops(&robot, &visgrasp::robot::RobotEndpoint::motorsStopped);
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  auto* panel = w.serialPanel();
+  const QString port = QString::fromStdString(pty.slavePath());
+  panel->setPort(port);
+  EXPECT_EQ(panel->port(), port);
+  QPushButton* connect = nullptr;
+  for (auto* b : panel->findChildren<QPushButton*>())
+    if (b->text() == "Connect") connect = b;
+  ASSERT_NE(connect, nullptr);
+  connect->click();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
+  EXPECT_EQ(w.host().robot(), "serial:" + port) << "the panel's port is not the run's robot";
+  using visgrasp::robot::LinkState;
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->state() == LinkState::Streaming; }, 10000))
+      << panel->stateText().toStdString();
   EXPECT_TRUE(robot.sessionOpen());
-  // The traffic monitor shows the decoded frames (Hello, HelloAck, States...).
-  EXPECT_TRUE(QTest::qWaitFor([&] { return panel.trafficLines() > 3; }, 2000));
-  panel.disconnectLink();
-  EXPECT_EQ(panel.state(), visgrasp::robot::LinkState::Closed);
+  EXPECT_EQ(sessions.count(), 1) << "more than one connection to the robot";
+  EXPECT_EQ(connect->text(), "Disconnect");
+  const QString streaming = visgrasp::robot::SerialLink::stateName(LinkState::Streaming);
+  EXPECT_TRUE(w.statusPanel()->linkText().contains(streaming));
+  // The engine's link, decoded (Hello, HelloAck, States...), and the robot's Hello.
+  EXPECT_TRUE(QTest::qWaitFor([&] { return panel->trafficLines() > 3; }, 5000));
+  bool hello = false;
+  for (auto* l : panel->findChildren<QLabel*>()) hello |= l->text().contains("pty-robot");
+  EXPECT_TRUE(hello);
+  EXPECT_FALSE(w.host().running()) << "connecting started the run";
+  // The e-stop goes to the robot over that one link.
+  QTest::keyClick(&w, Qt::Key_Escape);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        for (const auto& args : stops)
+          if (args[0].value<visgrasp::robot::StopReason>() ==
+              visgrasp::robot::StopReason::StopCommand)
+            return true;
+        return false;
+      },
+      5000))
+      << "the robot got no Stop";
+  connect->click();  // Disconnect
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen() && w.host().robot() == "sim"; },
+                              10000));
+  EXPECT_EQ(panel->state(), LinkState::Closed);
+  EXPECT_EQ(connect->text(), "Connect");
+  EXPECT_EQ(sessions.count(), 1);
 }
 
 TEST(Window, ReplaySliderSeeksToTheChosenFrame) {
