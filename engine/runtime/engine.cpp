@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QLoggingCategory>
+#include <QMetaMethod>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -291,7 +292,9 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
       link_state_ = state;
       emit linkStateChanged(state);
     });
-    connect(robot_.get(), &Robot::lineTraffic, this, &Engine::linkTraffic);
+    // The decoded traffic is formatted frame by frame: only for a listener (the window).
+    if (isSignalConnected(QMetaMethod::fromSignal(&Engine::linkTraffic)))
+      connect(robot_.get(), &Robot::lineTraffic, this, &Engine::linkTraffic);
     connect(robot_.get(), &Robot::lineHello, this, &Engine::linkHello);
     connect(robot_.get(), &Robot::linePortError, this, &Engine::linkPortError);
     connect(robot_.get(), &Robot::lineStats, this, &Engine::linkStats);
