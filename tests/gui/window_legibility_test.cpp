@@ -22,6 +22,7 @@
 #include <QTest>
 #include <QTranslator>
 
+#include "app/desired_panel.h"
 #include "app/main_window.h"
 #include "app/plots_panel.h"
 #include "app/replay_bar.h"
@@ -221,4 +222,118 @@ TEST_F(Legibility, ExportAllCreatesTheFolderAndConfirms) {
   EXPECT_TRUE(w.messageLine()->isVisible());
 }
 
+#endif  // VISGRASP_HAVE_APP
+
+#ifdef VISGRASP_HAVE_APP
+// zh_TW: a tuning row keeps its key (profiles and the CLI use it) and shows the parameter
+// table's description translated; every row of every page has its translation.
+TEST_F(Legibility, TuningTooltipsKeepTheKeyAndTranslateTheDescription) {
+  QTranslator zh;
+  ASSERT_TRUE(visgrasp::app::loadTranslation(zh, "zh_TW"));
+  QCoreApplication::installTranslator(&zh);
+  visgrasp::app::TuningPanel panel;
+  QCoreApplication::removeTranslator(&zh);
+  QLabel* k_v = nullptr;
+  int rows = 0;
+  for (QLabel* l : panel.findChildren<QLabel*>()) {
+    const QString tip = l->toolTip();
+    if (!tip.startsWith("<b>")) continue;
+    const QString key = tip.mid(3, tip.indexOf("</b>") - 3);
+    const visgrasp::ParamDef* d = visgrasp::findParam(key.toStdString());
+    ASSERT_NE(d, nullptr) << "the tooltip's key is not the parameter's: " << tip.toStdString();
+    EXPECT_EQ(l->text(), key.mid(key.indexOf('.') + 1)) << "the key is translated";
+    EXPECT_FALSE(tip.contains(QString::fromStdString(d->description).toHtmlEscaped()))
+        << "untranslated: " << tip.toStdString();
+    if (key == "far.k_v") k_v = l;
+    ++rows;
+  }
+  EXPECT_GT(rows, 60);
+  ASSERT_NE(k_v, nullptr);
+  EXPECT_TRUE(k_v->toolTip().contains(QStringLiteral("遠距接近：底盤速度 v_B 的增益")))
+      << k_v->toolTip().toStdString();
+  EXPECT_TRUE(k_v->toolTip().contains(QStringLiteral("0 至 20 1/s")))
+      << k_v->toolTip().toStdString();
+}
+#endif  // VISGRASP_HAVE_APP
+
+#ifdef VISGRASP_HAVE_APP
+// The first picture of the window (before any event, the source still opening) is the layout
+// with the video saying what is coming, not a black area; a failed source says nothing is open.
+TEST_F(Legibility, TheFirstPictureShowsTheLayoutAndWhatTheVideoIsWaitingFor) {
+  MainWindow w(demoOptions(true));
+  w.resize(1600, 1000);
+  EXPECT_EQ(w.videoView()->placeholder(), "Starting the simulator (demo)…");
+  EXPECT_TRUE(w.videoView()->frame().isNull());
+  const QImage first = w.grab().toImage();  // painted as the first show paints it
+  // Light pixels (the placeholder's text) in the middle of the video's dark area.
+  const QRect video(w.videoView()->mapTo(&w, QPoint(0, 0)), w.videoView()->size());
+  ASSERT_GT(video.width(), 200);
+  const QRect middle(video.center() - QPoint(video.width() / 3, 20),
+                     QSize(2 * video.width() / 3, 40));
+  int text = 0, dark = 0;
+  for (int y = middle.top(); y <= middle.bottom(); ++y)
+    for (int x = middle.left(); x <= middle.right(); ++x) {
+      const int g = qGray(first.pixel(x, y));
+      text += g > 150;
+      dark += g < 60;
+    }
+  EXPECT_GT(text, 100) << "no placeholder text in the video's first picture";
+  EXPECT_GT(dark, text) << "the video's area is not the letterbox's dark grey";
+  // The rest of the layout is painted too: the toolbar and the tuning dock are light.
+  int light = 0;
+  for (int y = 0; y < first.height(); y += 10)
+    for (int x = 0; x < first.width(); x += 10) light += qGray(first.pixel(x, y)) > 200;
+  EXPECT_GT(light, first.width() * first.height() / 100 / 3) << "the window is mostly dark";
+
+  w.show();
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !w.videoView()->frame().isNull(); }, 10000));
+  w.openSource("sim:" + tmp_.filePath("no-such.yaml"), "sim", true);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.videoView()->frame().isNull() &&
+                                           w.videoView()->placeholder().startsWith("Nothing open");
+                              },
+                              5000))
+      << w.videoView()->placeholder().toStdString();
+}
+#endif  // VISGRASP_HAVE_APP
+
+#ifdef VISGRASP_HAVE_APP
+#include <QValueAxis>
+
+// At 1024x700: the Desired features dock shows both lines of each set (corners, camera tilt),
+// and no vertical axis title of the small charts is elided (Qt Charts cuts a title longer than
+// its axis).
+TEST_F(Legibility, TheDesiredDockAndTheChartsAxisTitlesAreWholeAt1024x700) {
+  MainWindow w(demoOptions());
+  smallWindow(w);
+  ASSERT_TRUE(waitOpened(w));
+  ASSERT_TRUE(ticksShown(w, 30));
+  w.plotsPanel()->flush();
+  QApplication::processEvents();
+  int sets = 0;
+  for (QLabel* l : w.desiredPanel()->findChildren<QLabel*>()) {
+    if (!l->text().contains("camera tilt")) continue;
+    ++sets;
+    // Two lines (its text's height), both within what the dock shows of the label.
+    const int text_height = l->sizeHint().height();
+    EXPECT_GT(text_height, 1.5 * l->fontMetrics().height()) << l->text().toStdString();
+    EXPECT_GE(l->visibleRegion().boundingRect().height(), text_height) << l->text().toStdString();
+    EXPECT_GE(l->height(), text_height) << l->text().toStdString();
+    for (auto* b : l->parentWidget()->findChildren<QPushButton*>())
+      EXPECT_LE(l->geometry().bottom(), b->geometry().top())
+          << "the " << b->text().toStdString() << " button covers " << l->text().toStdString();
+  }
+  EXPECT_EQ(sets, 2);
+  for (auto* chart : w.plotsPanel()->charts()) {
+    chart->replot();
+    const double room = chart->plotArea().height();
+    ASSERT_GT(room, 40) << visgrasp::plot::chartKindName(chart->kind());
+    for (QAbstractAxis* axis : chart->axes(Qt::Vertical)) {
+      const QFontMetrics fm(axis->titleFont());
+      EXPECT_LE(fm.horizontalAdvance(axis->titleText()), room)
+          << visgrasp::plot::chartKindName(chart->kind()) << ": '"
+          << axis->titleText().toStdString() << "' in " << room << " px";
+    }
+  }
+}
 #endif  // VISGRASP_HAVE_APP

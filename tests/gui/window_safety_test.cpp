@@ -292,35 +292,39 @@ TEST_F(WindowSafety, ALostRobotLinkShowsTheBannerAndTheSameStateInPanelAndStatus
   EXPECT_EQ(w.shownSnapshot()->record.u, visgrasp::Command::Zero());
 }
 
-TEST(SerialPanelErrors, APortErrorIsSaidInTheOperatorsWords) {
-  // A device that went away (a pty whose robot side closed).
+TEST_F(WindowSafety, APortErrorIsSaidInTheOperatorsWordsInTheSerialPanel) {
+  // A device that went away (a pty whose robot side closed), under the run's robot link.
   visgrasp::test::Pty pty;
   ASSERT_FALSE(pty.slavePath().empty());
   visgrasp::robot::RobotEndpoint robot;
   ASSERT_TRUE(robot.attachFd(pty.master(), false));
-  visgrasp::app::SerialPanel panel;
-  panel.setPort(QString::fromStdString(pty.slavePath()));
-  panel.connectLink();
+  MainWindow w(demoOptions());
+  w.show();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
+  auto* panel = w.serialPanel();
+  panel->setPort(QString::fromStdString(pty.slavePath()));
+  panel->connectLink();
   ASSERT_TRUE(QTest::qWaitFor(
-      [&] { return panel.state() == visgrasp::robot::LinkState::Streaming; }, 5000));
-  EXPECT_TRUE(panel.errorText().isEmpty());
+      [&] { return panel->state() == visgrasp::robot::LinkState::Streaming; }, 10000));
+  EXPECT_TRUE(panel->errorText().isEmpty());
   robot.close();
   pty.closeAll();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel.errorText().isEmpty(); }, 5000));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel->errorText().isEmpty(); }, 5000));
   // In the operator's words (the port reports a resource or a read error), Qt's text after it.
-  const QString said = panel.errorText();
+  const QString said = panel->errorText();
   EXPECT_TRUE(
       said.contains(visgrasp::robot::SerialLink::portErrorText(QSerialPort::ResourceError)) ||
       said.contains(visgrasp::robot::SerialLink::portErrorText(QSerialPort::ReadError)))
       << said.toStdString();
   EXPECT_TRUE(said.contains(QString::fromStdString(pty.slavePath()) + ": ")) << said.toStdString();
-  panel.disconnectLink();
+  panel->disconnectLink();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen() && w.host().robot() == "sim"; },
+                              10000));
   // A device that does not exist.
-  panel.setPort("/dev/visgrasp-no-such-tty");
-  panel.connectLink();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel.errorText().isEmpty(); }, 5000));
-  EXPECT_TRUE(panel.errorText().contains("no such device")) << panel.errorText().toStdString();
-  panel.disconnectLink();
+  panel->setPort("/dev/visgrasp-no-such-tty");
+  panel->connectLink();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel->errorText().isEmpty(); }, 10000));
+  EXPECT_TRUE(panel->errorText().contains("no such device")) << panel->errorText().toStdString();
 }
 
 TEST_F(WindowSafety, TheEmergencyStopIsLoggedOnce) {
@@ -328,11 +332,12 @@ TEST_F(WindowSafety, TheEmergencyStopIsLoggedOnce) {
   w.show();
   ASSERT_TRUE(QTest::qWaitFor([&] { return w.host().isOpen(); }, 10000));
   moving(w);
-  // The log's safety entries about the e-stop (a behaviour switch may name it as its reason).
+  // The log's lines about the e-stop, of any kind (the engine's at once, the behaviour layer's
+  // at the next tick, its switch into safety).
   auto entries = [&] {
     int n = 0;
     for (const QString& line : w.eventLog()->toPlainText().split('\n'))
-      n += line.contains("  safety  ") && line.contains("emergency stop", Qt::CaseInsensitive);
+      n += line.contains("emergency stop", Qt::CaseInsensitive);
     return n;
   };
   ASSERT_EQ(entries(), 0);
@@ -340,7 +345,9 @@ TEST_F(WindowSafety, TheEmergencyStopIsLoggedOnce) {
   ASSERT_TRUE(w.engine()->emergencyStopped());
   w.host().sync();  // the engine has handled the stop and emitted its event
   ASSERT_TRUE(QTest::qWaitFor([&] { return entries() >= 1; }, 5000));
-  tick(w);
+  // The next ticks: the behaviour layer sees the stop and switches into safety.
+  for (int i = 0; i < 3; ++i) ASSERT_NE(shownTick(w), nullptr);
+  ASSERT_EQ(w.shownSnapshot()->record.behavior, visgrasp::Behavior::Safety);
   QCoreApplication::processEvents();
   EXPECT_EQ(entries(), 1) << w.eventLog()->toPlainText().toStdString();
 }
