@@ -21,8 +21,13 @@ QJsonObject runJson(const Scenario& sc, const BatchRun& run) {
   o["start_theta1_rad"] = sc.world.start_arm.theta1;
   o["start_theta2_rad"] = sc.world.start_arm.theta2;
   QJsonObject world;
-  for (const std::string& key : mismatchKeys())
-    world[QString::fromStdString(key)] = sc.params.get(key);
+  for (const std::string& key : mismatchKeys()) {
+    const ParamDef* def = findParam(key);
+    world[QString::fromStdString(key)] =
+        def && def->type == ParamType::Text
+            ? QJsonValue(QString::fromStdString(sc.params.getText(key)))
+            : QJsonValue(sc.params.get(key));
+  }
   o["world"] = world;
   return o;
 }

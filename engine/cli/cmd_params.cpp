@@ -13,6 +13,7 @@ QString typeName(const ParamDef& d) {
     case ParamType::Int: return "integer";
     case ParamType::Bool: return "bool";
     case ParamType::Choice: return "choice";
+    case ParamType::Text: return "text";
   }
   return "";
 }
@@ -47,6 +48,7 @@ int runParams(const QStringList& args) {
     if (!selected) continue;
     QString def = d.type == ParamType::Choice ? QString::fromStdString(d.choices[size_t(d.def)])
                   : d.type == ParamType::Bool ? (d.def != 0 ? "true" : "false")
+                  : d.type == ParamType::Text ? QString("(empty)")
                                               : QString::number(d.def, 'g', 10);
     if (!d.display_unit.empty())
       def += QString(" (%1 %2)").arg(d.def * d.display_scale, 0, 'g', 6)

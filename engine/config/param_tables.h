@@ -35,6 +35,11 @@ inline ParamDef choice(std::string name, std::vector<std::string> choices, int d
                   double(choices.size() - 1), std::move(description), std::move(choices)};
 }
 
+// A free text (a file path); empty by default.
+inline ParamDef text(std::string name, std::string description) {
+  return ParamDef{std::move(name), ParamType::Text, "", 0, 0, 0, std::move(description)};
+}
+
 std::vector<ParamDef> robotParams();     // engine/config/model_params.cpp
 std::vector<ParamDef> cameraParams();    // engine/config/model_params.cpp
 std::vector<ParamDef> controlParams();   // engine/control/control_params.cpp

@@ -61,6 +61,8 @@ std::string describeRange(const ParamDef& def) {
   switch (def.type) {
     case ParamType::Bool:
       return "true or false";
+    case ParamType::Text:
+      return "a file path, or empty";
     case ParamType::Choice: {
       std::string s = "one of";
       for (const auto& c : def.choices) s += " " + c;
@@ -97,12 +99,23 @@ const std::string& ParamSet::getChoice(std::string_view name) const {
   return def->choices.at(static_cast<size_t>(get(name)));
 }
 
+const std::string& ParamSet::getText(std::string_view name) const {
+  static const std::string empty;
+  const ParamDef* def = findParam(name);
+  if (!def || def->type != ParamType::Text)
+    throw std::out_of_range("not a text parameter: " + std::string(name));
+  auto it = texts_.find(name);
+  return it == texts_.end() ? empty : it->second;
+}
+
 void ParamSet::set(std::string_view name, double value, const std::string& where) {
   const ParamDef* def = findParam(name);
   if (!def) throw ConfigError(where + ": unknown parameter '" + std::string(name) + "'");
   const std::string key = where + ": " + def->name;
   if (!std::isfinite(value)) throw ConfigError(key + " is not a finite number");
   switch (def->type) {
+    case ParamType::Text:
+      throw ConfigError(key + " takes text (" + describeRange(*def) + "), not a number");
     case ParamType::Bool:
       if (value != 0.0 && value != 1.0) throw ConfigError(key + " must be true or false");
       break;
@@ -127,6 +140,13 @@ void ParamSet::setFromText(std::string_view name, const std::string& text,
   const ParamDef* def = findParam(name);
   if (!def) throw ConfigError(where + ": unknown parameter '" + std::string(name) + "'");
   const std::string key = where + ": " + def->name;
+  if (def->type == ParamType::Text) {
+    if (text.empty())
+      texts_.erase(def->name);
+    else
+      texts_[def->name] = text;
+    return;
+  }
   if (def->type == ParamType::Choice) {
     auto it = std::find(def->choices.begin(), def->choices.end(), text);
     if (it == def->choices.end())
@@ -162,7 +182,7 @@ void ParamSet::applyOverride(const std::string& assignment) {
 std::vector<std::string> ParamSet::modified() const {
   std::vector<std::string> out;
   for (const auto& def : paramTable())
-    if (values_.at(def.name) != def.def) out.push_back(def.name);
+    if (values_.at(def.name) != def.def || texts_.count(def.name)) out.push_back(def.name);
   return out;
 }
 
@@ -275,6 +295,8 @@ void ParamSet::loadFile(const std::string& path,
         next.setFromText(name, node.string(), at(name));
       } else if (def->type == ParamType::Choice && (node.isInt() || node.isReal())) {
         next.setFromText(name, formatNumber(node.real()), at(name));  // a choice as a number
+      } else if (def->type == ParamType::Text && (node.isInt() || node.isReal())) {
+        errors.push_back(at(name) + ": " + name + " takes text (" + describeRange(*def) + ")");
       } else if (node.isInt() || node.isReal()) {
         next.set(name, node.real(), at(name));
       } else {
@@ -333,6 +355,12 @@ void ParamSet::saveFile(const std::string& path, const std::vector<std::string>&
       case ParamType::Bool:
         out << (v != 0.0 ? "true" : "false");
         break;
+      case ParamType::Text: {  // double-quoted, with \ and " escaped
+        out << '"';
+        for (char c : getText(def.name)) out << (c == '"' || c == '\\' ? "\\" : "") << c;
+        out << '"';
+        break;
+      }
       default:
         out << formatNumber(v);
         break;

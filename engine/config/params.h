@@ -10,13 +10,14 @@
 
 namespace visgrasp {
 
-enum class ParamType { Real, Int, Bool, Choice };
+enum class ParamType { Real, Int, Bool, Choice, Text };
 
 struct ParamDef {
   std::string name;         // dotted key, e.g. "robot.L1"; the YAML nesting follows the dots
   ParamType type = ParamType::Real;
   std::string unit;         // SI unit as stored ("m", "rad", "1/s", "px", "" for none)
-  double def = 0.0;         // default (Choice: index into choices; Bool: 0 or 1)
+  double def = 0.0;         // default (Choice: index into choices; Bool: 0 or 1; Text: 0, the
+                            // default text is empty)
   double min = 0.0;         // allowed range, inclusive
   double max = 0.0;
   std::string description;  // one line, shown as a tooltip and in docs/parameters.md
@@ -41,11 +42,14 @@ class ParamSet {
   ParamSet();  // all defaults
 
   double get(std::string_view name) const;  // throws std::out_of_range for an undeclared name
+                                            // (a Text parameter reads 0: use getText)
   int getInt(std::string_view name) const { return static_cast<int>(get(name)); }
   bool getBool(std::string_view name) const { return get(name) != 0.0; }
   const std::string& getChoice(std::string_view name) const;
+  const std::string& getText(std::string_view name) const;  // Text parameters (e.g. a file path)
 
-  // Sets a value after checking type and range; throws ConfigError naming `where` and the key.
+  // Sets a value after checking type and range; throws ConfigError naming `where` and the key
+  // (a Text parameter takes only text: setFromText).
   void set(std::string_view name, double value, const std::string& where = "set");
   // Parses text ("0.3", "true", "dls", "30deg" is NOT accepted: SI only) and sets it.
   void setFromText(std::string_view name, const std::string& text, const std::string& where);
@@ -54,7 +58,9 @@ class ParamSet {
 
   // Names whose value differs from the default.
   std::vector<std::string> modified() const;
-  bool operator==(const ParamSet& other) const { return values_ == other.values_; }
+  bool operator==(const ParamSet& other) const {
+    return values_ == other.values_ && texts_ == other.texts_;
+  }
 
   // Reads a YAML file (cv::FileStorage). Every key found must be declared and in range; every
   // parameter whose name starts with one of `required_prefixes` must be present. Also accepts
@@ -65,6 +71,7 @@ class ParamSet {
 
  private:
   std::map<std::string, double, std::less<>> values_;
+  std::map<std::string, std::string, std::less<>> texts_;  // Text parameters (absent: empty)
 };
 
 // "lo..hi unit" (or the choices) for messages and tooltips.

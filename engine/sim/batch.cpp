@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 namespace visgrasp {
@@ -33,8 +34,31 @@ const std::vector<std::string>& mismatchKeys() {
   static const std::vector<std::string> keys = {
       "world.focal_error", "world.principal_dx", "world.principal_dy", "world.L1_error",
       "world.L2_error",    "world.L3_error",     "world.mount_pitch",  "world.latency",
-      "world.frame_drop",  "sim.frame_rate",     "behavior.latency"};
+      "world.frame_drop",  "sim.frame_rate",     "behavior.latency",
+      // The look (rendered camera).
+      "render.floor_texture", "render.floor_texture_width", "render.wall_texture",
+      "render.wall_texture_width", "render.light_azimuth", "render.light_elevation",
+      "render.light_ambient", "render.light_diffuse", "render.gloss_metal", "render.gloss_print"};
   return keys;
+}
+
+const std::vector<std::string>& lookPhotos() {
+  static const std::vector<std::string> photos = [] {
+    // Real photographs and video frames of Debian's visp-images-data (scripts/install-deps).
+    const std::string dir = "/usr/share/visp-images-data/ViSP-images/";
+    std::vector<std::string> found;
+    for (const char* f :
+         {"Klimt/Klimt.png", "Solvay/Solvay_conference_1927_Version2_1024x705.png",
+          "mbt-depth/castel/chateau.ppm", "mbt/cube.ppm", "mbt/cube/image0001.pgm",
+          "mbt-depth/castel/castel/image_0001.pgm", "cube/image.0000.pgm",
+          "mire-2/image.0001.pgm", "ellipse-1/image.0001.pgm", "line/image.0001.pgm",
+          "calibration/grid36-01.pgm", "mbt-depth/Castle-simu/Images/Image_0001.pgm"}) {
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(dir + f, ec)) found.push_back(dir + f);
+    }
+    return found;
+  }();
+  return photos;
 }
 
 namespace {
@@ -58,6 +82,29 @@ void drawMismatch(Scenario& s, Mismatch m, std::mt19937& rng) {
   p.set("world.latency", ticks / fps, why);
   p.set("behavior.latency", 2.0 * k / fps, why);  // the middle of the range, as measured
   p.set("world.frame_drop", 0.05 * k, why);
+  // The look, drawn after the world (so the world's draws are those of a batch without it):
+  // photos on the floor and the wall, the light from any side (harsh: grazing), its share of
+  // the light (the rest ambient: harsh leaves the can's far side at a tenth of its lit side),
+  // highlights on the aluminium and the print.
+  const std::vector<std::string>& photos = lookPhotos();
+  auto photo = [&](const char* key, double lo, double hi) {
+    const size_t pick = size_t(std::floor(0.5 * (U(rng) + 1) * double(photos.size())));
+    const double width = lo + (hi - lo) * 0.5 * (U(rng) + 1);
+    if (photos.empty()) return;
+    p.setFromText(key, photos[std::min(pick, photos.size() - 1)], why);
+    p.set(std::string(key) + "_width", width, why);
+  };
+  photo("render.floor_texture", 1.0, 3.0);
+  photo("render.wall_texture", 1.5, 4.0);
+  auto in = [&](double lo, double hi) { return lo + (hi - lo) * 0.5 * (U(rng) + 1); };
+  p.set("render.light_azimuth", M_PI * U(rng), why);
+  const double deg = M_PI / 180;
+  p.set("render.light_elevation", m == Mismatch::Harsh ? in(5, 35) * deg : in(20, 70) * deg, why);
+  const double diffuse = m == Mismatch::Harsh ? in(0.75, 0.92) : in(0.45, 0.75);
+  p.set("render.light_diffuse", diffuse, why);
+  p.set("render.light_ambient", 1 - diffuse, why);
+  p.set("render.gloss_metal", m == Mismatch::Harsh ? in(0.5, 2.0) : in(0.2, 1.0), why);
+  p.set("render.gloss_print", m == Mismatch::Harsh ? in(0.1, 0.4) : in(0.0, 0.15), why);
 }
 }  // namespace
 

@@ -16,10 +16,14 @@ namespace visgrasp {
 //              latency 1-3 ticks at 30 frames/s, 5 % of the frames lost;
 //   harsh:     twice each of those (latency 2-6 ticks, 10 % lost) at 7.5 frames/s.
 // The controller knows the middle of the latency range (behavior.latency), as a measured one.
+// realistic and harsh also draw the rendered camera's look: photos on the floor and the wall
+// (lookPhotos), the light's direction and share (harsh: grazing, strongly uneven), highlights.
 enum class Mismatch { None, Realistic, Harsh };
 const char* mismatchName(Mismatch m);  // "none", "realistic", "harsh"
 // The world.* keys a mismatch draws (and sim.frame_rate, behavior.latency): what --json reports.
 const std::vector<std::string>& mismatchKeys();
+// The photographs a mismatch's look draws from: those of visp-images-data that are installed.
+const std::vector<std::string>& lookPhotos();
 
 struct BatchOptions {
   int count = 200;

@@ -7,7 +7,11 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <numbers>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -27,7 +31,8 @@ struct Sample {
   uint8_t id = kSky;
   float albedo = 0;       // planes: before the texture; side: the printed albedo
   float shade = 1;        // lighting factor
-  float radiance = 0;     // albedo * shade (planes: without the texture)
+  float radiance = 0;     // albedo * shade (+ gloss) (planes: without the texture)
+  float gloss = 0;        // side: the highlight's radiance (Gloss)
   double s = 0, t = 0;    // planes: texture coordinates; side: s = h
   double Ts = 0, Tt = 0;  // side: the hit's plan position (x, z) in {T}
   int face = -1;          // box: 6 * box index + face
@@ -248,7 +253,11 @@ struct RayFrame {
   double otx = 0, oty = 0, otz = 0;  // camera centre in {T}
   double cc = 0;                     // otx^2 + otz^2 - radius^2 (> 0: outside the cylinder)
   double half_h = 0, top = 0, bottom = 0, radius2 = 0, inv_radius = 1;  // y in {T} of lid, bottom
-  double ambient = 1, diffuse = 0, lx = 0, lz = 0;    // light (world x, z of its direction)
+  double ambient = 1, diffuse = 0, lx = 0, ly = 0, lz = 0;  // light (its direction in {W})
+  // Highlights on the side (Gloss): on when glossy; strength x diffuse and shininess of the
+  // printed sheet (h in [paper_top, paper_bottom]) and of the aluminium.
+  bool glossy = false;
+  double paper_top = 0, paper_bottom = 0, print_ks = 0, print_n = 1, metal_ks = 0, metal_n = 1;
   double inv_period = 1, period = 1, half_white = 0;  // V3 stripes (angle)
   double stripes_from = 0, stripes_to = 0;            // h of the stripe rows
   // The print's albedo off the stripes: piece[k] between cut[k] and cut[k + 1] (NaN on the stripe
@@ -369,6 +378,34 @@ struct SideRay {
   const double l = nwx * f.lx + nwz * f.lz;
   return float(f.ambient + f.diffuse * (l > 0 ? l : 0.0));
 }
+// x^n for a whole number 0 <= n < 256 (a double), by squaring: branch-free, so rows vectorise.
+[[gnu::always_inline]] inline double wholePower(double x, double n) {
+  double r = 1;
+#pragma GCC unroll 8
+  for (int k = 0; k < 8; ++k) {
+    const double half = floorSmall(0.5 * n);
+    r = n - 2 * half > 0 ? r * x : r;
+    x *= x;
+    n = half;
+  }
+  return r;
+}
+// The highlight (Blinn-Phong) at the side's plan point (px, pz) in {T}, at height h, seen along
+// the ray (dX, dY, dZ): strength x max(0, n.h)^shininess where the light is in front of the
+// surface, the sheet's or the aluminium's by the height.
+[[gnu::always_inline]] inline float sideGloss(const RayFrame& f, double px, double pz, double h,
+                                              double dX, double dY, double dZ) {
+  const double nx = px * f.inv_radius, nz = pz * f.inv_radius;
+  const double nwx = f.cyaw * nx + f.syaw * nz, nwz = -f.syaw * nx + f.cyaw * nz;  // to {W}
+  const double inv_d = 1 / std::sqrt((dX * dX + dY * dY) + dZ * dZ);
+  const double hx = f.lx - dX * inv_d, hy = f.ly - dY * inv_d, hz = f.lz - dZ * inv_d;
+  const double hh = (hx * hx + hy * hy) + hz * hz;
+  const double c = (nwx * hx + nwz * hz) / std::sqrt(hh > 1e-300 ? hh : 1e-300);
+  const bool paper = (h >= f.paper_top) & (h <= f.paper_bottom);
+  const bool lit = (nwx * f.lx + nwz * f.lz > 0) & (c > 0);
+  const double g = wholePower(c > 0 ? c : 0.0, paper ? f.print_n : f.metal_n);
+  return float(lit ? (paper ? f.print_ks : f.metal_ks) * g : 0.0);
+}
 // The print's albedo at height h strictly between two cuts (NaN on a cut, on the stripe rows and
 // off the can).
 [[gnu::always_inline]] inline double pieceAlbedo(const RayFrame& f, double h) {
@@ -417,7 +454,7 @@ struct CornerRow {
   int lo = 0, hi = -1;  // what is zero outside [lo, hi]
   // Tracer::canStretch's side geometry per corner: height, stripe margin, plan point, distance.
   std::vector<double> h, margin, px, pz, t, albedo;
-  std::vector<float> shade;
+  std::vector<float> shade, gloss;
   // n corners, what all zero (kept, with the vectors' memory, while n is).
   void resize(int n) {
     if (what.size() == size_t(n)) return;
@@ -428,6 +465,7 @@ struct CornerRow {
     key.resize(size_t(n));
     value.resize(size_t(n));
     shade.resize(size_t(n));
+    gloss.resize(size_t(n));
     for (auto* v : {&h, &margin, &px, &pz, &t, &albedo}) v->resize(size_t(n));
   }
 };
@@ -483,6 +521,17 @@ struct CornerRow {
     K[i] = sideKey(albedo);
     V[i] = albedo * S[i];
   }
+  if (f.glossy) {
+    float* __restrict G = row.gloss.data();
+#pragma omp simd
+    for (int i = a; i < b; ++i) {
+      const double x = i - 0.5;
+      const double dX = (bx + x * ax) + y * cx, dY = (by + x * ay) + y * cy,
+                   dZ = (bz + x * az) + y * cz;
+      G[i] = sideGloss(f, PX[i], PZ[i], H[i], dX, dY, dZ);
+      V[i] += G[i];
+    }
+  }
 }
 
 // The supersamples of edge pixels cast together: up to kPixels pixels of a row that test the
@@ -498,11 +547,11 @@ struct RayBatch {
   // (kSky...), a box's radiance, on the can's side h, plan point, shade, albedo and stripe
   // margin, and the radiance.
   std::vector<double> dX, dY, dZ, iX, iY, iZ, t, id, box_rad, h, px, pz, shade, albedo, margin,
-      value;
+      gloss, value;
   // Room for kPixels pixels of per_pixel rays (kept while per_pixel is).
   void resize(size_t per_pixel) {
     for (auto* v : {&dX, &dY, &dZ, &iX, &iY, &iZ, &t, &id, &box_rad, &h, &px, &pz, &shade, &albedo,
-                    &margin, &value})
+                    &margin, &gloss, &value})
       v->resize(kPixels * per_pixel);
   }
 };
@@ -575,6 +624,13 @@ struct RayBatch {
       }
     }
   }
+  double* __restrict G = b.gloss.data();
+  if (f.glossy && b.with_can && !inside_can) {
+#pragma omp simd
+    for (int i = 0; i < n; ++i) G[i] = sideGloss(f, PX[i], PZ[i], H[i], X[i], Y[i], Z[i]);
+  } else {
+    std::fill(G, G + n, 0.0);
+  }
   double* __restrict V = b.value.data();
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
@@ -582,7 +638,7 @@ struct RayBatch {
     floorCoords(f, T[i], X[i], Z[i], s, u);
     wallCoords(f, T[i], X[i], Y[i], Z[i], sw, uw);
     const double id = ID[i];
-    const double side = double(float(A[i]) * float(S[i]));  // radiance as a Sample's (float)
+    const double side = double(float(A[i]) * float(S[i]) + float(G[i]));  // as a Sample's
     V[i] = id == double(kFloor)  ? checker(f.floor_rad, f.floor_contrast, s, u)
            : id == double(kWall) ? checker(f.wall_rad, f.wall_contrast, sw, uw)
            : id == double(kBox)  ? R[i]
@@ -596,7 +652,8 @@ struct RayBatch {
 // Per-frame constants and the ray cast itself. Rays: d_w(x, y) = base + x * dx + y * dy.
 class Tracer {
  public:
-  Tracer(const RenderScene& sc, const CameraModel& cam, const Pose& wMc)
+  // aa: the edge pixels' samples per side (their photo texture is filtered over 1/aa px).
+  Tracer(const RenderScene& sc, const CameraModel& cam, const Pose& wMc, int aa)
       : sc_(sc), spec_(sc.target), o_(wMc.t) {
     dx_ = wMc.R.col(0) / cam.lx;
     dy_ = wMc.R.col(1) / cam.ly;
@@ -612,6 +669,11 @@ class Tracer {
     f.floor_rad = float(sc.floor.albedo) * cap_shade_;
     f.floor_num = o_.y() < sc.floor_y ? sc.floor_y - o_.y() : kInf;
     f.inv_floor_tile = 1.0 / sc.floor.tile, f.floor_contrast = sc.floor.contrast;
+    // A photo: texture coordinates in its texels, the checker's contrast off (castBatch's
+    // point samples are then the plain radiance, which cast() multiplies by the photo).
+    floor_photo_ = sc.floor.photo.get(), wall_photo_ = sc.wall.look.photo.get();
+    if (floor_photo_)
+      f.inv_floor_tile = floor_photo_->width() / sc.floor.photo_width, f.floor_contrast = 0;
     Eigen::Vector3d wall_n = Eigen::Vector3d::Zero();
     double wall_side = 0;
     float wall_shade = 1;
@@ -625,6 +687,9 @@ class Tracer {
     f.wall_tx = wall_n.z(), f.wall_tz = -wall_n.x();
     f.wall_rad = float(sc.wall.look.albedo) * wall_shade;
     f.inv_wall_tile = 1.0 / sc.wall.look.tile, f.wall_contrast = sc.wall.look.contrast;
+    if (wall_photo_)
+      f.inv_wall_tile = wall_photo_->width() / sc.wall.look.photo_width, f.wall_contrast = 0;
+    sample_size_ = 1.0 / (cam.lx * std::max(aa, 1));
     f.cap_rad = float(sc.cap_albedo) * cap_shade_, f.sky_rad = float(sc.background_albedo);
     // The can, in its frame {T}: rotation about y by the yaw.
     f.cyaw = std::cos(sc.placement.yaw);
@@ -639,7 +704,14 @@ class Tracer {
     f.bottom = f.top + spec_.can_height;
     f.cc = f.otx * f.otx + f.otz * f.otz - radius * radius;
     inside_can_ = f.cc <= 0 && f.oty >= f.top && f.oty <= f.bottom;
-    f.ambient = sc.light.ambient, f.diffuse = sc.light.diffuse, f.lx = l.x(), f.lz = l.z();
+    f.ambient = sc.light.ambient, f.diffuse = sc.light.diffuse;
+    f.lx = l.x(), f.ly = l.y(), f.lz = l.z();
+    f.glossy = (sc.metal_gloss.strength > 0 || sc.print_gloss.strength > 0) && sc.light.diffuse > 0;
+    f.paper_top = -spec_.quiet, f.paper_bottom = spec_.patternHeight() + spec_.quiet;
+    f.print_ks = sc.light.diffuse * sc.print_gloss.strength;
+    f.print_n = std::clamp(sc.print_gloss.shininess, 1, 255);
+    f.metal_ks = sc.light.diffuse * sc.metal_gloss.strength;
+    f.metal_n = std::clamp(sc.metal_gloss.shininess, 1, 255);
     // The print: the stripes, and the heights where its albedo changes (as targetAlbedoBox cuts)
     // with the albedo between them off the stripes (NaN on the stripe rows).
     f.period = 2 * std::numbers::pi / spec_.stripe_count;  // as inStripe
@@ -751,7 +823,7 @@ class Tracer {
         return s;
       }
       if (canHit(d, best, s)) {
-        s.radiance = s.albedo * s.shade;
+        s.radiance = s.albedo * s.shade + s.gloss;
         return s;
       }
     }
@@ -790,15 +862,27 @@ class Tracer {
       ++b.rays;
     }
   }
-  // Each ray's radiance in b.value: castBatch, then the side albedos it left to sideAlbedo.
+  // Each ray's radiance in b.value: castBatch, then the side albedos it left to sideAlbedo, and
+  // the photo textures (filtered over the sample's share of the pixel).
   void cast(RayBatch& b) const {
     castBatch(frame_, box_frames_.data(), inside_can_, b);
     for (int k = 0; k < b.rays; ++k) {
-      if (b.id[size_t(k)] != double(kSide) || b.albedo[size_t(k)] == b.albedo[size_t(k)]) continue;
-      const float albedo =
-          float(sideAlbedo(b.h[size_t(k)], b.margin[size_t(k)], b.px[size_t(k)], b.pz[size_t(k)]));
-      b.value[size_t(k)] = albedo * float(b.shade[size_t(k)]);
+      const size_t q = size_t(k);
+      const double id = b.id[q];
+      if (id == double(kSide) && b.albedo[q] != b.albedo[q]) {
+        const float albedo = float(sideAlbedo(b.h[q], b.margin[q], b.px[q], b.pz[q]));
+        b.value[q] = double(albedo * float(b.shade[q]) + float(b.gloss[q]));
+      } else if ((id == double(kFloor) && floor_photo_) || (id == double(kWall) && wall_photo_)) {
+        Sample p = planeSample({b.t[q], int(id)}, b.dX[q], b.dY[q], b.dZ[q]);
+        // The ray's footprint: t is its depth (the ray has unit z in {C}).
+        const double w = 0.5 * b.t[q] * sample_size_ *
+                         (id == double(kFloor) ? frame_.inv_floor_tile : frame_.inv_wall_tile);
+        b.value[q] = p.radiance * photoOf(p)->box(p.s - w, p.s + w, p.t - w, p.t + w);
+      }
     }
+  }
+  const PhotoTexture* photoOf(const Sample& q) const {
+    return q.id == kFloor ? floor_photo_ : q.id == kWall ? wall_photo_ : nullptr;
   }
 
   // True when no box of the mask meets the segment from the camera to p: for each box, both ends
@@ -838,6 +922,7 @@ class Tracer {
           const float albedo = float(sideAlbedo(H[i], M[i], PX[i], PZ[i]));
           row.key[i] = sideKey(albedo);
           row.value[i] = albedo * S[i];
+          if (frame_.glossy) row.value[i] += row.gloss[i];
         }
         continue;
       }
@@ -871,9 +956,9 @@ class Tracer {
       value = q.radiance;
       return;
     }
-    if ((q.id != kFloor && q.id != kWall) || !(std::abs(q.s) < kCellLimit) ||
+    if ((q.id != kFloor && q.id != kWall) || photoOf(q) || !(std::abs(q.s) < kCellLimit) ||
         !(std::abs(q.t) < kCellLimit))
-      return;
+      return;  // a photo: each corner its own key (its pixels are filtered from their corners)
     int64_t cs = int64_t(q.s), ct = int64_t(q.t);  // floor(s), floor(t)
     cs -= double(cs) > q.s;
     ct -= double(ct) > q.t;
@@ -956,7 +1041,8 @@ class Tracer {
   double sideFiltered(Sample& a, Sample& b, Sample& c, Sample& d) const {
     const double plain = plainBox(std::min(std::min(a.s, b.s), std::min(c.s, d.s)),
                                   std::max(std::max(a.s, b.s), std::max(c.s, d.s)));
-    if (!std::isnan(plain)) return plain * 0.25 * (a.shade + b.shade + c.shade + d.shade);
+    const double gloss = frame_.glossy ? 0.25 * (a.gloss + b.gloss + c.gloss + d.gloss) : 0.0;
+    if (!std::isnan(plain)) return plain * 0.25 * (a.shade + b.shade + c.shade + d.shade) + gloss;
     for (Sample* q : {&a, &b, &c, &d}) q->phi = phiOf(*q);  // once per corner
     const double phi_a = phiOf(a);
     double h0 = a.s, h1 = a.s, p0 = phi_a, p1 = phi_a;
@@ -968,18 +1054,22 @@ class Tracer {
       p1 = std::max(p1, phi);
     }
     return targetAlbedoBox(spec_, h0, h1, p0, p1, &cuts_) * 0.25 *
-           (a.shade + b.shade + c.shade + d.shade);
+               (a.shade + b.shade + c.shade + d.shade) +
+           gloss;
   }
 
-  // Radiance of a textured plane box-filtered over the texture-space bounds of four samples.
+  // Radiance of a textured plane (checker or photo) box-filtered over the texture-space bounds
+  // of four samples.
   double filtered(const Sample& a, const Sample& b, const Sample& c, const Sample& d) const {
+    const PhotoTexture* photo = photoOf(a);
     const double contrast = a.id == kFloor ? sc_.floor.contrast : sc_.wall.look.contrast;
-    if (contrast == 0) return a.radiance;
+    if (contrast == 0 && !photo) return a.radiance;
     // Texture-space bounds of the pixel's footprint (branch-free min / max).
     const double s0 = std::min(std::min(a.s, b.s), std::min(c.s, d.s));
     const double s1 = std::max(std::max(a.s, b.s), std::max(c.s, d.s));
     const double t0 = std::min(std::min(a.t, b.t), std::min(c.t, d.t));
     const double t1 = std::max(std::max(a.t, b.t), std::max(c.t, d.t));
+    if (photo) return a.radiance * photo->box(s0, s1, t0, t1);
     return a.radiance * (1 + contrast * squareAverage(s0, s1) * squareAverage(t0, t1));
   }
 
@@ -1005,6 +1095,7 @@ class Tracer {
         s.Tt = r.pz;
         s.albedo = float(sideAlbedo(s.s, stripeMargin(frame_, r.px, r.pz), r.px, r.pz));
         s.shade = sideShade(frame_, r.px, r.pz);
+        s.gloss = frame_.glossy ? sideGloss(frame_, r.px, r.pz, s.s, d.x(), d.y(), d.z()) : 0.f;
         return true;
       }
       if (r.y > frame_.top) return false;  // enters below the lid level: under the can or past it
@@ -1025,6 +1116,8 @@ class Tracer {
   std::vector<double> h_cuts_, h_albedo_;  // the print's cuts and pieces (plainBox, frame_)
   bool inside_can_ = false;
   float cap_shade_ = 1;
+  const PhotoTexture *floor_photo_ = nullptr, *wall_photo_ = nullptr;
+  double sample_size_ = 0;  // an edge pixel's sample spacing at depth 1, m
   std::vector<BoxFrame> box_frames_;
   Range can_range_;
   std::vector<Range> box_ranges_;
@@ -1056,6 +1149,7 @@ Sample sideCorner(const CornerRow& row, int i) {
   s.albedo = std::bit_cast<float>(uint32_t(row.key[size_t(i)] >> 3));
   s.shade = row.shade[size_t(i)];
   s.radiance = row.value[size_t(i)];
+  s.gloss = row.gloss[size_t(i)];  // read only when the frame is glossy
   s.s = row.h[size_t(i)];
   s.Ts = row.px[size_t(i)];
   s.Tt = row.pz[size_t(i)];
@@ -1303,6 +1397,86 @@ Pose interpolate(const Pose& a, const Pose& b, double s) {
 
 }  // namespace
 
+PhotoTexture::PhotoTexture(const cv::Mat& grey, std::string path) : path_(std::move(path)) {
+  if (grey.type() != CV_8UC1 || grey.cols < 2 || grey.rows < 2)
+    throw ConfigError("photo texture: needs an 8-bit grey image of at least 2 x 2 pixels");
+  const double mean = cv::mean(grey)[0];
+  if (!(mean > 0)) throw ConfigError("photo texture: the image is all black");
+  w_ = grey.cols, h_ = grey.rows;
+  sat_.assign(size_t(w_ + 1) * size_t(h_ + 1), 0.0);
+  for (int j = 0; j < h_; ++j) {
+    const uint8_t* row = grey.ptr<uint8_t>(j);
+    double run = 0;
+    for (int i = 0; i < w_; ++i) {
+      run += row[i] / mean;
+      sat_[size_t(j + 1) * size_t(w_ + 1) + size_t(i + 1)] =
+          sat_[size_t(j) * size_t(w_ + 1) + size_t(i + 1)] + run;
+    }
+  }
+}
+
+std::shared_ptr<const PhotoTexture> PhotoTexture::load(const std::string& path,
+                                                       const std::string& key) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const PhotoTexture>> loaded;
+  const std::lock_guard lock(mutex);
+  if (auto it = loaded.find(path); it != loaded.end()) return it->second;
+  cv::Mat grey;
+  try {
+    grey = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception&) {
+    grey.release();
+  }
+  if (grey.empty())
+    throw ConfigError(key + ": cannot read the image '" + path +
+                      "' (missing, or not an image OpenCV reads)");
+  // At most 1024 texels a side (memory: the table holds a double per texel).
+  const double shrink = 1024.0 / std::max(grey.cols, grey.rows);
+  if (shrink < 1) cv::resize(grey, grey, cv::Size(), shrink, shrink, cv::INTER_AREA);
+  try {
+    auto photo = std::make_shared<const PhotoTexture>(grey, path);
+    loaded[path] = photo;
+    return photo;
+  } catch (const ConfigError& e) {
+    throw ConfigError(key + ": '" + path + "': " + e.what());
+  }
+}
+
+double PhotoTexture::integral(double s, double t) const {
+  // The table is exact at texel corners and bilinear in between (each texel is constant).
+  const int i = std::min(int(s), w_ - 1), j = std::min(int(t), h_ - 1);
+  const double fs = s - i, ft = t - j;
+  const size_t stride = size_t(w_ + 1), k = size_t(j) * stride + size_t(i);
+  const double a = sat_[k], b = sat_[k + 1], c = sat_[k + stride], d = sat_[k + stride + 1];
+  return (a + (b - a) * fs) * (1 - ft) + (c + (d - c) * fs) * ft;
+}
+
+double PhotoTexture::box(double s0, double s1, double t0, double t1) const {
+  if (!(std::abs(s0) < 1e15 && std::abs(s1) < 1e15 && std::abs(t0) < 1e15 && std::abs(t1) < 1e15))
+    return 1.0;  // beyond any useful detail: the mean
+  auto widen = [](double& lo, double& hi) {
+    if (hi - lo < 1) {
+      const double mid = 0.5 * (lo + hi);
+      lo = mid - 0.5, hi = mid + 0.5;
+    }
+  };
+  widen(s0, s1);
+  widen(t0, t1);
+  // Start both ranges in the first period: F(s, t), the integral from the period's origin, is
+  // q_s q_t total + q_s column(t') + q_t row(s') + integral(s', t') for s = q_s w + s'.
+  const double W = w_, H = h_;
+  const double ps = std::floor(s0 / W) * W, pt = std::floor(t0 / H) * H;
+  s0 -= ps, s1 -= ps, t0 -= pt, t1 -= pt;
+  const double total = integral(W, H);
+  auto F = [&](double s, double t) {
+    const double qs = std::floor(s / W), qt = std::floor(t / H);
+    const double rs = std::clamp(s - qs * W, 0.0, W), rt = std::clamp(t - qt * H, 0.0, H);
+    return qs * qt * total + qs * integral(W, rt) + qt * integral(rs, H) + integral(rs, rt);
+  };
+  const double sum = F(s1, t1) - F(s0, t1) - F(s1, t0) + F(s0, t0);
+  return sum / ((s1 - s0) * (t1 - t0));
+}
+
 WallSpec wallBehind(const TargetPlacement& place, const Eigen::Vector3d& viewer_w, double distance,
                     const SurfaceLook& look) {
   Eigen::Vector3d dir(place.center_w.x() - viewer_w.x(), 0, place.center_w.z() - viewer_w.z());
@@ -1340,12 +1514,20 @@ RenderScene makeRenderScene(const ParamSet& p, const TargetSpec& spec, double x,
   sc.placement = placeOnSupport(spec, x, z, support_y, yaw);
   sc.support_y = support_y;
   sc.floor_y = p.get("robot.shoulder_height");
-  sc.floor = {p.get("render.floor_albedo"), p.get("render.floor_contrast"),
-              p.get("render.floor_tile")};
+  // A surface's look: its checker, or the photo its texture key names.
+  auto look = [&](const std::string& surface) {
+    SurfaceLook l{p.get("render." + surface + "_albedo"), p.get("render." + surface + "_contrast"),
+                  p.get("render." + surface + "_tile")};
+    const std::string key = "render." + surface + "_texture";
+    if (const std::string& path = p.getText(key); !path.empty()) {
+      l.photo = PhotoTexture::load(path, key);
+      l.photo_width = p.get(key + "_width");
+    }
+    return l;
+  };
+  sc.floor = look("floor");
   if (p.getBool("render.wall"))
-    sc.wall = wallBehind(
-        sc.placement, viewer_w, p.get("render.wall_distance"),
-        {p.get("render.wall_albedo"), p.get("render.wall_contrast"), p.get("render.wall_tile")});
+    sc.wall = wallBehind(sc.placement, viewer_w, p.get("render.wall_distance"), look("wall"));
   if (support_y < sc.floor_y - 1e-6)
     sc.boxes = tableBoxes(x, z, support_y, sc.floor_y, p.get("render.table_half_size"),
                           p.get("render.table_thickness"), p.get("render.table_albedo"));
@@ -1354,6 +1536,8 @@ RenderScene makeRenderScene(const ParamSet& p, const TargetSpec& spec, double x,
                               -std::cos(az) * std::cos(el)};
   sc.light.ambient = p.get("render.light_ambient");
   sc.light.diffuse = p.get("render.light_diffuse");
+  sc.metal_gloss = {p.get("render.gloss_metal"), p.getInt("render.shininess_metal")};
+  sc.print_gloss = {p.get("render.gloss_print"), p.getInt("render.shininess_print")};
   sc.cap_albedo = p.get("render.cap_albedo");
   sc.background_albedo = p.get("render.background_albedo");
   return sc;
@@ -1372,11 +1556,13 @@ std::string checkScene(const RenderScene& sc) {
   if (sc.support_y > sc.floor_y + 1e-9) return "scene: support_y is below the floor (y down)";
   auto badLook = [](const SurfaceLook& l) {
     return !(l.albedo >= 0 && l.albedo <= 1 && l.contrast >= 0 && l.contrast <= 1 && l.tile > 0 &&
-             std::isfinite(l.tile));
+             std::isfinite(l.tile) && l.photo_width > 0 && std::isfinite(l.photo_width));
   };
-  if (badLook(sc.floor)) return "scene.floor: albedo/contrast must be 0..1 and tile > 0";
+  if (badLook(sc.floor))
+    return "scene.floor: albedo/contrast must be 0..1, tile and photo_width > 0";
   if (sc.wall.enabled) {
-    if (badLook(sc.wall.look)) return "scene.wall: albedo/contrast must be 0..1 and tile > 0";
+    if (badLook(sc.wall.look))
+      return "scene.wall: albedo/contrast must be 0..1, tile and photo_width > 0";
     const Eigen::Vector3d& n = sc.wall.normal_w;
     if (!sc.wall.point_w.allFinite() || !n.allFinite() || std::abs(n.y()) > 1e-9 ||
         std::hypot(n.x(), n.z()) < 1e-9)
@@ -1391,6 +1577,10 @@ std::string checkScene(const RenderScene& sc) {
   if (!l.towards_light_w.allFinite() || l.towards_light_w.norm() < 1e-9 ||
       !(l.ambient >= 0 && l.diffuse >= 0 && std::isfinite(l.ambient + l.diffuse)))
     return "scene.light: direction must be finite and non-zero, ambient/diffuse >= 0";
+  for (const Gloss* g : {&sc.metal_gloss, &sc.print_gloss})
+    if (!(g->strength >= 0 && std::isfinite(g->strength)) || g->shininess < 1 ||
+        g->shininess > 255)
+      return "scene: gloss strength must be >= 0 and shininess 1..255";
   if (!(sc.cap_albedo >= 0 && sc.cap_albedo <= 1 && sc.background_albedo >= 0 &&
         sc.background_albedo <= 1))
     return "scene: cap_albedo and background_albedo must be 0..1";
@@ -1462,7 +1652,7 @@ RenderStatus Renderer::renderRadiance(const RenderScene& scene, const CameraMode
     // Sub-frame k at the middle of its 1/frames slice of the exposure, which ends at wMc.
     const double s = 1 - exposure + exposure * (k + 0.5) / frames;
     const Pose pose = frames == 1 ? wMc : interpolate(*wMc_prev, wMc, s);
-    accumulateFrame(Tracer(scene, cam, pose), pattern, opt.gain / frames, buffers_->top,
+    accumulateFrame(Tracer(scene, cam, pose, aa), pattern, opt.gain / frames, buffers_->top,
                     buffers_->bottom, buffers_->batch, out);
   }
   return RenderStatus::Ok;

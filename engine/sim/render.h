@@ -5,7 +5,8 @@
 // Pinhole camera of config/models.h, no distortion: pixel (u, v) (origin at the top-left pixel's
 // centre) sees the ray d_c = ((u - cx) / lx, (v - cy) / ly, 1) from the camera centre; pixel
 // (i, j) integrates the square [i - 0.5, i + 0.5] x [j - 0.5, j + 0.5]. Grey level =
-// offset + gain * radiance (+ noise), radiance = albedo * (ambient + diffuse * max(0, n.l)).
+// offset + gain * radiance (+ noise), radiance = albedo * (ambient + diffuse * max(0, n.l)) (plus
+// a highlight on the can's side: Gloss).
 #include <Eigen/Core>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -22,11 +23,40 @@
 
 namespace visgrasp {
 
-// A matte surface with a box-filtered checker texture: albedo * (1 +- contrast).
+// A photograph as a texture: its grey levels relative to their mean (so a surface keeps its
+// mean albedo), repeated across the plane, box-filtered over a pixel's footprint from its
+// summed-area table (docs/rendering.md). Immutable once loaded; shared between scenes.
+class PhotoTexture {
+ public:
+  // An 8-bit grey image of at least 2 x 2 pixels, not all black.
+  explicit PhotoTexture(const cv::Mat& grey, std::string path = {});
+  // The image at `path` (any format OpenCV reads, converted to grey), loaded once per path and
+  // process; throws ConfigError naming `key` and the path when it cannot be read or is unusable.
+  static std::shared_ptr<const PhotoTexture> load(const std::string& path, const std::string& key);
+  int width() const { return w_; }
+  int height() const { return h_; }
+  const std::string& path() const { return path_; }
+  // The mean of the texture (mean 1) over the texel box [s0, s1] x [t0, t1] (s0 <= s1, t0 <= t1;
+  // texel (i, j) covers [i, i + 1] x [j, j + 1], repeated with the image's period), the box first
+  // widened to at least one texel each way (so a magnified photo is interpolated bilinearly).
+  double box(double s0, double s1, double t0, double t1) const;
+
+ private:
+  double integral(double s, double t) const;  // over [0, s] x [0, t], 0 <= s <= w, 0 <= t <= h
+  int w_ = 0, h_ = 0;
+  std::vector<double> sat_;  // (w + 1) x (h + 1): sums of texel / mean over [0, i] x [0, j]
+  std::string path_;
+};
+
+// A matte surface with a box-filtered checker texture, albedo * (1 +- contrast), or with a
+// photograph (then `contrast` and `tile` are unused): albedo * the photo relative to its mean,
+// the photo's width covering `photo_width` metres.
 struct SurfaceLook {
   double albedo = 0.5;
   double contrast = 0.0;  // 0..1
   double tile = 0.3;      // checker square size, m
+  std::shared_ptr<const PhotoTexture> photo = nullptr;
+  double photo_width = 2.0;  // m
   bool operator==(const SurfaceLook&) const = default;
 };
 
@@ -61,6 +91,16 @@ struct LightSpec {
   bool operator==(const LightSpec&) const = default;
 };
 
+// Highlights of the light on the can's side (Blinn-Phong): radiance
+// diffuse * strength * max(0, n.h)^shininess is added where n.l > 0 (h: the half vector between
+// the directions to the light and to the camera). The aluminium above and below the printed
+// sheet, and the sheet (quiet zone and pattern), each have their own. The lid stays matte.
+struct Gloss {
+  double strength = 0.0;  // 0: matte
+  int shininess = 1;      // 1..255
+  bool operator==(const Gloss&) const = default;
+};
+
 // Everything the camera can see.
 struct RenderScene {
   TargetSpec target;
@@ -71,6 +111,7 @@ struct RenderScene {
   WallSpec wall;
   std::vector<BoxSpec> boxes;  // table (empty when the can stands on the floor)
   LightSpec light;
+  Gloss metal_gloss, print_gloss;  // the can's side: aluminium, printed sheet
   double cap_albedo = 0.7;         // the can's top lid (aluminium)
   double background_albedo = 0.8;  // rays that hit nothing (unlit)
   bool operator==(const RenderScene&) const = default;
@@ -79,6 +120,8 @@ struct RenderScene {
 // The scene of the parameters render.*: can standing on the support (placed at (x, z) with the
 // pattern centre where it falls), floor at robot.shoulder_height, a table when the support is
 // above the floor, the wall render.wall_distance behind the target as seen from viewer_w.
+// Photo textures (render.floor_texture, render.wall_texture) are loaded (once per path); throws
+// ConfigError naming the key and the path when one cannot be read.
 RenderScene makeRenderScene(const ParamSet& p, const TargetSpec& spec, double x, double z,
                             double yaw, double support_y,
                             const Eigen::Vector3d& viewer_w = Eigen::Vector3d::Zero());

@@ -109,6 +109,7 @@ QWidget* TuningPanel::buildPage(const Page& page) {
 }
 
 void TuningPanel::addRow(QGridLayout* grid, int r, const ParamDef& d) {
+  if (d.type == ParamType::Text) return;  // file paths: profiles and --param, not a slider
   Row row;
   row.def = &d;
   const std::string name = d.name;
@@ -122,6 +123,8 @@ void TuningPanel::addRow(QGridLayout* grid, int r, const ParamDef& d) {
 
   const double scale = displayScale(d);
   switch (d.type) {
+    case ParamType::Text:  // not reached (above)
+      break;
     case ParamType::Real: {
       auto* box = new QDoubleSpinBox;
       double step;

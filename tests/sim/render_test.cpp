@@ -7,9 +7,12 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
+#include <random>
 
 #include "sim/target_truth.h"
 
@@ -776,6 +779,227 @@ TEST(RenderedFrame, BadInputGivesAStatusAndABlackFrame) {
   EXPECT_EQ(renderer.render(sc, cam, level({0, 0.1, -1e6}), RenderOptions{}, rng, img),
             RenderStatus::Ok);
   EXPECT_EQ(img.rows, cam.height);
+}
+
+// A photo's box filter is the mean of the texels the box covers (each by its covered area),
+// counted here texel by texel over the repeated image; narrower boxes are widened to one texel
+// (bilinear interpolation between texel centres).
+TEST(PhotoTexture, BoxIsTheMeanOfTheTexelsItCovers) {
+  cv::Mat grey(5, 7, CV_8UC1);
+  std::mt19937 rng(3);
+  for (int j = 0; j < grey.rows; ++j)
+    for (int i = 0; i < grey.cols; ++i) grey.at<uint8_t>(j, i) = uint8_t(20 + rng() % 230);
+  const double mean = cv::mean(grey)[0];
+  const PhotoTexture photo(grey);
+  auto texel = [&](int i, int j) {
+    const int w = grey.cols, h = grey.rows;
+    return grey.at<uint8_t>(((j % h) + h) % h, ((i % w) + w) % w) / mean;
+  };
+  auto brute = [&](double s0, double s1, double t0, double t1) {
+    double sum = 0;
+    for (int j = int(std::floor(t0)); j < int(std::ceil(t1)); ++j)
+      for (int i = int(std::floor(s0)); i < int(std::ceil(s1)); ++i) {
+        const double cover_s = std::min(s1, i + 1.0) - std::max(s0, double(i));
+        const double cover_t = std::min(t1, j + 1.0) - std::max(t0, double(j));
+        sum += cover_s * cover_t * texel(i, j);
+      }
+    return sum / ((s1 - s0) * (t1 - t0));
+  };
+  std::uniform_real_distribution<double> U(-30, 30), W(1, 25);
+  for (int k = 0; k < 200; ++k) {
+    const double s0 = U(rng), t0 = U(rng), s1 = s0 + W(rng), t1 = t0 + W(rng);
+    EXPECT_NEAR(photo.box(s0, s1, t0, t1), brute(s0, s1, t0, t1), 1e-9) << k;
+  }
+  // The whole period, anywhere: the mean (1).
+  EXPECT_NEAR(photo.box(-3.5, 3.5, 11.25, 16.25), 1.0, 1e-12);
+  // A point at a texel's centre is the texel; midway between two, their mean.
+  EXPECT_NEAR(photo.box(2.5, 2.5, 1.5, 1.5), texel(2, 1), 1e-12);
+  EXPECT_NEAR(photo.box(3, 3, 1.5, 1.5), 0.5 * (texel(2, 1) + texel(3, 1)), 1e-12);
+  EXPECT_NEAR(photo.box(-0.5, -0.5, 0.5, 0.5), texel(-1, 0), 1e-12);
+}
+
+// A photo key that names no readable image refuses the scene, naming the key and the path.
+TEST(PhotoTexture, MissingOrCorruptFilesAreRefusedNamingKeyAndPath) {
+  const std::string missing = "/nonexistent/floor-photo.png";
+  const std::string corrupt = (std::filesystem::temp_directory_path() / "visgrasp-bad.png").string();
+  {
+    std::ofstream(corrupt) << "not an image";
+  }
+  for (const auto& [key, path] : {std::pair{"render.floor_texture", missing},
+                                  std::pair{"render.wall_texture", corrupt}}) {
+    ParamSet p;
+    p.setFromText(key, path, "test");
+    try {
+      makeRenderScene(p, defaultTargetSpec(), 0, 1, 0, kFloorY);
+      ADD_FAILURE() << key << " was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(corrupt);
+  EXPECT_THROW(PhotoTexture(cv::Mat::zeros(4, 4, CV_8UC1)), ConfigError);  // all black
+  EXPECT_THROW(PhotoTexture(cv::Mat(1, 9, CV_8UC1, cv::Scalar(9))), ConfigError);
+}
+
+// A photo of one grey level is the plain surface: the same image as the untextured scene.
+TEST(RenderedLooks, UniformPhotoIsThePlainSurface) {
+  const TargetPlacement place = placeOnSupport(defaultTargetSpec(), 0.05, 0.8, kFloorY, 0.3);
+  RenderScene plain = flatScene(place);
+  plain.light = LightSpec{};  // lit, so that the floor and wall differ in shade too
+  RenderScene photo = plain;
+  const auto flat = std::make_shared<const PhotoTexture>(cv::Mat(40, 60, CV_8UC1, cv::Scalar(90)));
+  photo.floor.photo = photo.wall.look.photo = flat;
+  photo.floor.contrast = photo.wall.look.contrast = 0.4;  // unused with a photo
+  const CameraModel cam;
+  const Pose wMc = lookAt({0, 0.15, 0}, place.center_w, 0.15);
+  Renderer r;
+  cv::Mat a, b;
+  ASSERT_EQ(r.renderRadiance(plain, cam, wMc, noiseless(), a), RenderStatus::Ok);
+  ASSERT_EQ(r.renderRadiance(photo, cam, wMc, noiseless(), b), RenderStatus::Ok);
+  double worst = 0;
+  cv::minMaxLoc(cv::abs(a - b), nullptr, &worst);
+  EXPECT_LT(worst, 1e-3);
+}
+
+// A photographed floor: where a pixel covers many texels it is their mean (no aliasing at a
+// distance: the box filter over the pixel's footprint, whose area is computed here from the
+// rays through the pixel's corners), where it covers less than a texel the photo's own texels
+// show (the grey levels spread as the photo's do).
+TEST(RenderedLooks, PhotoFloorIsFilteredOverEachPixel) {
+  cv::Mat grey(256, 256, CV_8UC1);
+  std::mt19937 rng(5);
+  for (int j = 0; j < grey.rows; ++j)
+    for (int i = 0; i < grey.cols; ++i) grey.at<uint8_t>(j, i) = uint8_t(40 + rng() % 180);
+  RenderScene sc = flatScene(placeOnSupport(defaultTargetSpec(), 0, 50, kFloorY, 0));  // far off
+  sc.wall.enabled = false;
+  sc.floor.photo = std::make_shared<const PhotoTexture>(grey);
+  sc.floor.photo_width = 0.5;  // 2 mm texels
+  const double texel = sc.floor.photo_width / grey.cols, flat = 10 + 230 * sc.floor.albedo;
+  const CameraModel cam;
+  const Pose wMc = level({0, 0.05, 0}, 0);  // 0.4 m above the floor: near rows to the horizon
+  const Pose pitched = lookAt({0, 0.05, 0}, {0, kFloorY, 0.2});  // looking down, close
+  Renderer r;
+  for (const Pose& pose : {wMc, pitched}) {
+    cv::Mat img;
+    ASSERT_EQ(r.renderRadiance(sc, cam, pose, noiseless(), img), RenderStatus::Ok);
+    auto floorAt = [&](double u, double v, Eigen::Vector3d& p) {
+      const Eigen::Vector3d d =
+          pose.R * Eigen::Vector3d((u - cam.cx) / cam.lx, (v - cam.cy) / cam.ly, 1);
+      if (!(d.y() > 0)) return false;
+      p = pose.t + (kFloorY - pose.t.y()) / d.y() * d;
+      return true;
+    };
+    std::vector<double> many, few;  // relative deviation from the mean
+    for (int v = 0; v < cam.height; v += 3)
+      for (int u = 0; u < cam.width; u += 5) {
+        Eigen::Vector3d c[4];
+        if (!floorAt(u - 0.5, v - 0.5, c[0]) || !floorAt(u + 0.5, v - 0.5, c[1]) ||
+            !floorAt(u - 0.5, v + 0.5, c[2]) || !floorAt(u + 0.5, v + 0.5, c[3]))
+          continue;
+        const double area =  // the footprint quadrilateral, in texels
+            0.5 * std::abs((c[3] - c[0]).cross(c[1] - c[2]).y()) / (texel * texel);
+        const double dev = img.at<float>(v, u) / flat - 1;
+        if (area > 400) many.push_back(dev);
+        if (area < 0.3) few.push_back(dev);
+      }
+    double spread_many = 0, spread_few = 0;
+    for (double d : many) spread_many = std::max(spread_many, std::abs(d));
+    for (double d : few) spread_few += d * d;
+    if (!many.empty()) {
+      EXPECT_LT(spread_many, 0.2) << many.size();  // iid texels, >= 400: sd under 2 %
+    }
+    if (!few.empty()) {
+      // The photo's relative spread (texels uniform over 40..219): sd 0.40; bilinear between
+      // texel centres lowers it.
+      EXPECT_GT(std::sqrt(spread_few / double(few.size())), 0.2) << few.size();
+    }
+    EXPECT_GT(many.size() + few.size(), 500u);
+  }
+}
+
+// Highlights: on the white band V2 (the print) and the aluminium below the print, pixels wholly
+// on the can's side have the Lambert radiance plus gain * diffuse * gloss * max(0, n.h)^n, with
+// the normal and the half vector of the ray through the pixel's centre computed here.
+TEST(RenderedLooks, HighlightsFollowBlinnPhong) {
+  TargetSpec spec = defaultTargetSpec();
+  spec.can_height = 0.16, spec.pattern_top = 0.03;  // a taller can: 2 cm of aluminium each end
+  const TargetPlacement place = placeOnSupport(spec, 0.0, 0.35, kFloorY, 0.4);
+  RenderScene sc = flatScene(place);
+  sc.target = spec;
+  sc.light.ambient = 0.3;
+  sc.light.diffuse = 0.6;
+  sc.light.towards_light_w = Eigen::Vector3d(0.3, 0, -1).normalized();  // behind the camera
+  sc.print_gloss = {0.2, 8};
+  sc.metal_gloss = {0.8, 40};
+  const CameraModel cam;
+  const RenderOptions opt = noiseless();
+  const Pose wMc = level({0, place.center_w.y() + 0.01, 0}, 0);
+  Renderer r;
+  cv::Mat img, matte;
+  ASSERT_EQ(r.renderRadiance(sc, cam, wMc, opt, img), RenderStatus::Ok);
+  const Eigen::Vector3d l = sc.light.towards_light_w;
+  // The side point seen through (u, v) and its height h below the top of V1, if any.
+  auto side = [&](double u, double v, Eigen::Vector3d& p, Eigen::Vector3d& n, double& h) {
+    const Eigen::Vector3d d =
+        wMc.R * Eigen::Vector3d((u - cam.cx) / cam.lx, (v - cam.cy) / cam.ly, 1);
+    const Eigen::Vector3d o = wMc.t - place.center_w;
+    const double a = d.x() * d.x() + d.z() * d.z(), b = o.x() * d.x() + o.z() * d.z();
+    const double disc = b * b - a * (o.x() * o.x() + o.z() * o.z() - spec.radius() * spec.radius());
+    if (disc <= 0) return false;
+    const double t = (-b - std::sqrt(disc)) / a;
+    p = wMc.t + t * d;
+    n = Eigen::Vector3d(p.x() - place.center_w.x(), 0, p.z() - place.center_w.z()).normalized();
+    h = p.y() - place.center_w.y() + 0.5 * spec.patternHeight();
+    return true;
+  };
+  const double below_print = spec.patternHeight() + spec.quiet;
+  auto region = [&](double h) {  // 0 white band V2, 1 aluminium below the print, -1 elsewhere
+    if (h > spec.bandTop(1) + 1e-3 && h < spec.bandBottom(1) - 1e-3) return 0;
+    if (h > below_print + 1e-3 && h < spec.can_height - spec.pattern_top - 1e-3) return 1;
+    return -1;
+  };
+  int counts[2] = {0, 0};
+  double peak[2] = {0, 0};
+  for (int v = 0; v < cam.height; ++v)
+    for (int u = 0; u < cam.width; ++u) {
+      Eigen::Vector3d p, n, q, m;
+      double h, hq;
+      if (!side(u, v, p, n, h) || region(h) < 0) continue;
+      bool whole = true;  // the pixel's corners on the same region, not near the silhouette
+      for (double du : {-0.5, 0.5})
+        for (double dv : {-0.5, 0.5})
+          whole = whole && side(u + du, v + dv, q, m, hq) && region(hq) == region(h) &&
+                  m.dot((wMc.t - q).normalized()) > 0.3;
+      if (!whole) continue;
+      const int k = region(h);
+      const Gloss& g = k == 0 ? sc.print_gloss : sc.metal_gloss;
+      const double albedo = k == 0 ? 1.0 : spec.can_albedo;
+      const Eigen::Vector3d half = (l + (wMc.t - p).normalized()).normalized();
+      const double gloss = n.dot(l) > 0 ? g.strength * std::pow(std::max(0.0, n.dot(half)), g.shininess) : 0;
+      const double expected = opt.offset + opt.gain * (albedo * (sc.light.ambient +
+                                                                 sc.light.diffuse * std::max(0.0, n.dot(l))) +
+                                                       sc.light.diffuse * gloss);
+      EXPECT_NEAR(img.at<float>(v, u), expected, 0.5 + 0.02 * opt.gain * sc.light.diffuse * g.strength)
+          << u << "," << v << " region " << k;
+      peak[k] = std::max(peak[k], opt.gain * sc.light.diffuse * gloss);
+      ++counts[k];
+    }
+  EXPECT_GT(counts[0], 200);
+  EXPECT_GT(counts[1], 200);
+  // The highlights' peaks are in view (the half vector leans a little out of the horizontal
+  // normals' plane: 0.8 of the strength).
+  EXPECT_GT(peak[0], 0.8 * opt.gain * sc.light.diffuse * sc.print_gloss.strength);
+  EXPECT_GT(peak[1], 0.8 * opt.gain * sc.light.diffuse * sc.metal_gloss.strength);
+  // Without gloss the frame is the matte one exactly.
+  sc.print_gloss = sc.metal_gloss = {};
+  ASSERT_EQ(r.renderRadiance(sc, cam, wMc, opt, matte), RenderStatus::Ok);
+  RenderScene plain = flatScene(place);
+  plain.target = spec;
+  plain.light = sc.light;
+  cv::Mat again;
+  ASSERT_EQ(r.renderRadiance(plain, cam, wMc, opt, again), RenderStatus::Ok);
+  EXPECT_EQ(cv::countNonZero(matte != again), 0);
 }
 
 }  // namespace
