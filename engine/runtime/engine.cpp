@@ -193,7 +193,12 @@ bool Engine::open(const QString& source_uri, const QString& robot_uri, Pace pace
       Scenario& sc = sim_->scenario;
       sc = loadScenario(source_uri.mid(4).toStdString());
       // Overrides the user set (GUI tuning) win over the scenario's own values.
-      for (const auto& name : params_.modified()) sc.params.set(name, params_.get(name), "engine");
+      for (const auto& name : params_.modified()) {
+        if (findParam(name)->type == ParamType::Text)
+          sc.params.setFromText(name, params_.getText(name), "engine");
+        else
+          sc.params.set(name, params_.get(name), "engine");
+      }
       finalizeScenario(sc);
       params_ = sc.params;
       dt_ = sc.dt();
