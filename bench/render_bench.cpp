@@ -83,7 +83,29 @@ void BM_RenderStillCamera(benchmark::State& st) {
   renderFrame(st, Setup(0.82, 0.45, &eye), 1, false);
 }
 
+// The far view with the looks of a realistic batch run: photos on the floor and the wall
+// (visp-images-data), highlights on the can. Compare with BM_RenderFar.
+void BM_RenderFarLooks(benchmark::State& st) {
+  Setup s(1.0, 0.45);
+  const std::string dir = "/usr/share/visp-images-data/ViSP-images/";
+  try {
+    s.params.setFromText("render.floor_texture", dir + "Klimt/Klimt.png", "bench");
+    s.params.setFromText("render.wall_texture", dir + "mbt-depth/castel/chateau.ppm", "bench");
+    s.params.set("render.gloss_metal", 0.6);
+    s.params.set("render.gloss_print", 0.1);
+    s.scene = makeRenderScene(s.params, defaultTargetSpec(), 0.05, 1.0, 0.3, 0.45);
+  } catch (const ConfigError& e) {
+    st.SkipWithError(e.what());  // visp-images-data not installed
+    return;
+  }
+  renderFrame(st, s, 1);
+}
+
 BENCHMARK(BM_RenderFar)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
+BENCHMARK(BM_RenderFarLooks)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly();
 BENCHMARK(BM_RenderNear)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderBlur4)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();
 BENCHMARK(BM_RenderNearCan)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly();

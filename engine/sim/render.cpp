@@ -976,12 +976,17 @@ class Tracer {
   // box face) have every corner between them on it. So the row is walked in strides, filling runs
   // between equal keys and bisecting where the key changes. The stride doubles while the key
   // holds (large checker squares far away) and starts again at kStride where it changed.
-  void stretchKeys(int j, int a, int b, uint32_t box, uint64_t* key, float* value) const {
+  // The samples it casts are kept in the row (the pixel loop needs those of the corners with a
+  // key of their own: a photo's).
+  void stretchKeys(int j, int a, int b, uint32_t box, CornerRow& row) const {
     constexpr int kStride = 16, kMaxStride = 512;
     const double y = j - 0.5;
+    uint64_t* key = row.key.data();
+    float* value = row.value.data();
     auto at = [&](int i) {
-      cornerKey(box ? trace(ray(i - 0.5, y), false, box) : background(i - 0.5, y), i, j, key[i],
-                value[i]);
+      const Sample q = box ? trace(ray(i - 0.5, y), false, box) : background(i - 0.5, y);
+      cornerKey(q, i, j, key[i], value[i]);
+      if (key[i] >> 63) row.full[i] = q, row.traced[i] = 1;
     };
     // With a box, only its faces' runs (a box in front may hide parts of a plane's run).
     auto fills = [box](uint64_t k) {
@@ -1223,7 +1228,7 @@ void accumulateFrame(const Tracer& tr, const std::vector<Eigen::Vector2d>& patte
       else
         b = runEnd(row.what.data(), row.what.data(), a, row.hi, what) + 1;
       if (std::popcount(what) <= 1 && !(what >> 32)) {
-        tr.stretchKeys(j, a, b, uint32_t(what), row.key.data(), row.value.data());
+        tr.stretchKeys(j, a, b, uint32_t(what), row);
       } else if (what >> 32) {
         tr.canStretch(j, a, b, uint32_t(what), row);
       } else {
@@ -1404,10 +1409,12 @@ PhotoTexture::PhotoTexture(const cv::Mat& grey, std::string path) : path_(std::m
   if (!(mean > 0)) throw ConfigError("photo texture: the image is all black");
   w_ = grey.cols, h_ = grey.rows;
   sat_.assign(size_t(w_ + 1) * size_t(h_ + 1), 0.0);
+  texel_.resize(size_t(w_) * size_t(h_));
   for (int j = 0; j < h_; ++j) {
     const uint8_t* row = grey.ptr<uint8_t>(j);
     double run = 0;
     for (int i = 0; i < w_; ++i) {
+      texel_[size_t(j) * size_t(w_) + size_t(i)] = row[i] / mean;
       run += row[i] / mean;
       sat_[size_t(j + 1) * size_t(w_ + 1) + size_t(i + 1)] =
           sat_[size_t(j) * size_t(w_ + 1) + size_t(i + 1)] + run;
@@ -1454,6 +1461,20 @@ double PhotoTexture::integral(double s, double t) const {
 double PhotoTexture::box(double s0, double s1, double t0, double t1) const {
   if (!(std::abs(s0) < 1e15 && std::abs(s1) < 1e15 && std::abs(t0) < 1e15 && std::abs(t1) < 1e15))
     return 1.0;  // beyond any useful detail: the mean
+  const double W = w_, H = h_;
+  if (s1 - s0 <= 1 && t1 - t0 <= 1) {
+    // Both widened to one texel: the bilinear interpolation between the texel centres around
+    // the box's middle (what the table gives, from four texels).
+    const double x = 0.5 * (s0 + s1) - 0.5, y = 0.5 * (t0 + t1) - 0.5;
+    const double fx = std::floor(x), fy = std::floor(y);
+    const double ax = x - fx, ay = y - fy;
+    const double wx = fx - std::floor(fx / W) * W, wy = fy - std::floor(fy / H) * H;
+    const int i0 = std::min(int(wx), w_ - 1), j0 = std::min(int(wy), h_ - 1);
+    const int i1 = i0 + 1 == w_ ? 0 : i0 + 1, j1 = j0 + 1 == h_ ? 0 : j0 + 1;
+    const float* r0 = texel_.data() + size_t(j0) * size_t(w_);
+    const float* r1 = texel_.data() + size_t(j1) * size_t(w_);
+    return (r0[i0] + (r0[i1] - r0[i0]) * ax) * (1 - ay) + (r1[i0] + (r1[i1] - r1[i0]) * ax) * ay;
+  }
   auto widen = [](double& lo, double& hi) {
     if (hi - lo < 1) {
       const double mid = 0.5 * (lo + hi);
@@ -1464,11 +1485,11 @@ double PhotoTexture::box(double s0, double s1, double t0, double t1) const {
   widen(t0, t1);
   // Start both ranges in the first period: F(s, t), the integral from the period's origin, is
   // q_s q_t total + q_s column(t') + q_t row(s') + integral(s', t') for s = q_s w + s'.
-  const double W = w_, H = h_;
   const double ps = std::floor(s0 / W) * W, pt = std::floor(t0 / H) * H;
   s0 -= ps, s1 -= ps, t0 -= pt, t1 -= pt;
-  const double total = integral(W, H);
   auto F = [&](double s, double t) {
+    if (s <= W && t <= H) return integral(s, t);  // within the first period: most boxes
+    const double total = sat_.back();
     const double qs = std::floor(s / W), qt = std::floor(t / H);
     const double rs = std::clamp(s - qs * W, 0.0, W), rt = std::clamp(t - qt * H, 0.0, H);
     return qs * qt * total + qs * integral(W, rt) + qt * integral(rs, H) + integral(rs, rt);

@@ -45,6 +45,7 @@ class PhotoTexture {
   double integral(double s, double t) const;  // over [0, s] x [0, t], 0 <= s <= w, 0 <= t <= h
   int w_ = 0, h_ = 0;
   std::vector<double> sat_;  // (w + 1) x (h + 1): sums of texel / mean over [0, i] x [0, j]
+  std::vector<float> texel_;  // w x h: texel / mean
   std::string path_;
 };
 

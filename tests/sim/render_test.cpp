@@ -813,9 +813,9 @@ TEST(PhotoTexture, BoxIsTheMeanOfTheTexelsItCovers) {
   // The whole period, anywhere: the mean (1).
   EXPECT_NEAR(photo.box(-3.5, 3.5, 11.25, 16.25), 1.0, 1e-12);
   // A point at a texel's centre is the texel; midway between two, their mean.
-  EXPECT_NEAR(photo.box(2.5, 2.5, 1.5, 1.5), texel(2, 1), 1e-12);
-  EXPECT_NEAR(photo.box(3, 3, 1.5, 1.5), 0.5 * (texel(2, 1) + texel(3, 1)), 1e-12);
-  EXPECT_NEAR(photo.box(-0.5, -0.5, 0.5, 0.5), texel(-1, 0), 1e-12);
+  EXPECT_NEAR(photo.box(2.5, 2.5, 1.5, 1.5), texel(2, 1), 1e-6);  // float texels
+  EXPECT_NEAR(photo.box(3, 3, 1.5, 1.5), 0.5 * (texel(2, 1) + texel(3, 1)), 1e-6);
+  EXPECT_NEAR(photo.box(-0.5, -0.5, 0.5, 0.5), texel(-1, 0), 1e-6);
 }
 
 // A photo key that names no readable image refuses the scene, naming the key and the path.
