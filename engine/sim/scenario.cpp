@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "config/yaml_file.h"
+#include "sim/render.h"
 #include "visgrasp_paths.h"
 
 namespace visgrasp {
@@ -150,6 +151,10 @@ void applyWorld(Scenario& s) {
 void finalizeScenario(Scenario& s) {
   applyWorld(s);
   const ParamSet& p = s.params;
+  // The photo textures are read now (once per path), so that a bad one stops the scenario here,
+  // with its key and path, not the rendered camera later.
+  for (const char* key : {"render.floor_texture", "render.wall_texture"})
+    if (const std::string& photo = p.getText(key); !photo.empty()) PhotoTexture::load(photo, key);
   s.world.gripper.reach = p.get("sim.gripper_reach");
   s.world.gripper.drop = p.get("sim.gripper_drop");
   s.world.gripper.capture_radius = p.get("sim.capture_radius");

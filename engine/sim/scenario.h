@@ -53,7 +53,8 @@ Scenario loadScenario(const std::string& path);
 // The true robot, camera, lens and can from the model (params, target) and world.*; the frame
 // rate from sim.frame_rate when set.
 void applyWorld(Scenario& s);
-// Rebuilds what depends on params (applyWorld, gripper, desired features) after overrides.
+// Rebuilds what depends on params (applyWorld, gripper, desired features) after overrides;
+// reads the photo textures (render.*_texture), throwing ConfigError for one it cannot read.
 void finalizeScenario(Scenario& s);
 // Takes the desired features of `capture` as an operator teaches them: in the true world (robot,
 // camera, can) at the grasp pose, the corners as the model's camera reads them, the tilt as the
