@@ -2333,8 +2333,8 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>只伺服追蹤此目標物 ID（-1：任一）</translation>
     </message>
     <message>
-      <source>Known time from a frame's capture to its command reaching the motors: the grasp counts the forward drive still on its way</source>
-      <translation>已知的從影像擷取到其命令到達馬達的時間：抓取時會計入仍在途中的前進量</translation>
+      <source>Known time from a frame's capture to its command reaching the motors: the approach servos from where the features will be by then, the grasp counts the forward drive still on its way</source>
+      <translation>已知的從影像擷取到其命令到達馬達的時間：接近時依特徵屆時的位置伺服，抓取時會計入仍在途中的前進量</translation>
     </message>
     <message>
       <source>Grasp: drive forward this far (odometry and the commands on their way) before closing</source>

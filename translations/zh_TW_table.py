@@ -584,7 +584,7 @@ T = {
 "Feed the target's own image motion forward (tracks a moving target)": '將目標物自身的影像運動前饋（追蹤移動的目標物）',
 "Time constant of the target image-motion estimate": '目標物影像運動估計的時間常數',
 'Servo to this target ID only (-1: any)': '只伺服追蹤此目標物 ID（-1：任一）',
-"Known time from a frame's capture to its command reaching the motors: the grasp counts the forward drive still on its way": '已知的從影像擷取到其命令到達馬達的時間：抓取時會計入仍在途中的前進量',
+"Known time from a frame's capture to its command reaching the motors: the approach servos from where the features will be by then, the grasp counts the forward drive still on its way": '已知的從影像擷取到其命令到達馬達的時間：接近時依特徵屆時的位置伺服，抓取時會計入仍在途中的前進量',
 'Grasp: drive forward this far (odometry and the commands on their way) before closing': '抓取：閉合前先前進此距離（里程計加上途中的命令）',
 'Grasp: forward speed': '抓取：前進速度',
 'Grasp: the gripper must report closed within this time': '抓取：夾爪必須在此時間內回報已閉合',
