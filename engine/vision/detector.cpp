@@ -52,44 +52,72 @@ std::array<int, 3> bestCorner(const cv::Mat& bin, int x0, int x1, int y0, int y1
 
 // The line u = a + b v (|b| <= 0.3: the silhouettes of an upright cylinder are near vertical)
 // through the most points: of the lines through two of them that `accept` (where the side can
-// be, from where it was seen), the one most points lie within a pixel of (a
-// background edge some rows run into, or a stripe's end, lies off it), then least squares on
-// those (twice: a few rows past a corner, where the band's edge curves into the silhouette,
-// pull the first fit over by up to a pixel).
-// Returns how many points lie on the line (0: no line).
+// be, from where it was seen), the one most points lie within a pixel of (a background edge
+// some rows run into, or a stripe's end, lies off it), then least squares on those (twice: a
+// few rows past a corner, where the band's edge curves into the silhouette, pull the first fit
+// over by up to a pixel). The first n_dark points (black-band rows) count twice and alone make
+// the least squares when they hold the line: a white band's shading falls off toward the limb
+// and can move its edge in. With a slope given (fixed_b not NaN) only the offset is fitted.
+// Returns the points' score on the line (0: no line) and the rows its points span.
 template <class Accept>
-int fitLine(const std::vector<cv::Point2d>& pts, Accept accept, double* a, double* b) {
+int fitLine(const std::vector<cv::Point2d>& pts, int n_dark, double fixed_b, Accept accept,
+            double* a, double* b, double* span) {
   const int n = static_cast<int>(pts.size());
-  if (n < 3) return 0;
+  if (n < 4) return 0;
+  const bool fixed = !std::isnan(fixed_b);
+  // The rows the points within tol of a line span, and their score.
+  auto onLine = [&](double aa, double bb, double tol, int last, double* lo_hi) {
+    int fit = 0;
+    double lo = 1e9, hi = -1e9;
+    for (int k = 0; k < last; ++k)
+      if (std::abs(pts[k].x - (aa + bb * pts[k].y)) < tol) {
+        fit += k < n_dark ? 2 : 1;
+        lo = std::min(lo, pts[k].y), hi = std::max(hi, pts[k].y);
+      }
+    *lo_hi = hi - lo;
+    return fit;
+  };
   const int stride = std::max(1, n / 32);  // (the candidate lines from at most ~32 points)
   int best = 0;
-  double best_a = 0, best_b = 0;
+  double best_a = 0, best_b = 0, extent = 0;
   for (int i = 0; i < n; i += stride)
-    for (int j = i + stride; j < n; j += stride) {
-      const double dv = pts[j].y - pts[i].y;
-      if (std::abs(dv) < 3) continue;
-      const double bb = (pts[j].x - pts[i].x) / dv;
+    for (int j = fixed ? i : i + stride; j < (fixed ? i + 1 : n); j += stride) {
+      double bb = fixed_b;
+      if (!fixed) {
+        const double dv = pts[j].y - pts[i].y;
+        if (std::abs(dv) < 3) continue;
+        bb = (pts[j].x - pts[i].x) / dv;
+      }
       if (!(std::abs(bb) <= 0.3)) continue;
       const double aa = pts[i].x - bb * pts[i].y;
       if (!accept(aa, bb)) continue;
-      int fit = 0;
-      for (const cv::Point2d& p : pts) fit += std::abs(p.x - (aa + bb * p.y)) < 1.0;
+      const int fit = onLine(aa, bb, 1.0, n, &extent);
       if (fit > best) best = fit, best_a = aa, best_b = bb;
     }
-  if (best < std::max(3, n / 3)) return 0;
+  if (best < std::max(5, (n + n_dark) / 3)) return 0;
   *a = best_a, *b = best_b;
+  double dark_extent = 0;
+  onLine(*a, *b, 1.0, n_dark, &dark_extent);
   for (int pass = 0; pass < 2; ++pass) {
+    const double tol = pass == 0 ? 1.0 : 0.75;
+    // The dark points alone when those on the line span most of what all of them span.
+    double all_extent = 0;
+    onLine(*a, *b, tol, n, &all_extent);
+    const int m_dark = onLine(*a, *b, tol, n_dark, &dark_extent) / 2;
+    const int last = m_dark >= 4 && dark_extent >= 0.5 * all_extent ? n_dark : n;
     double m = 0, sv = 0, su = 0, svv = 0, svu = 0;
-    for (const cv::Point2d& p : pts) {
-      if (std::abs(p.x - (*a + *b * p.y)) >= (pass == 0 ? 1.0 : 0.75)) continue;
+    for (int k = 0; k < last; ++k) {
+      const cv::Point2d& p = pts[k];
+      if (std::abs(p.x - (*a + *b * p.y)) >= tol) continue;
       m += 1, sv += p.y, su += p.x, svv += p.y * p.y, svu += p.y * p.x;
     }
     const double den = m * svv - sv * sv;
-    if (m < 3 || den < 1e-9) break;
-    const double bb = (m * svu - sv * su) / den, aa = (su - bb * sv) / m;
+    if (m < (fixed ? 1 : 3) || (!fixed && den < 1e-9)) break;
+    const double bb = fixed ? fixed_b : (m * svu - sv * su) / den, aa = (su - bb * sv) / m;
     if (!(std::abs(bb) <= 0.3) || !accept(aa, bb)) break;
     *b = bb, *a = aa;
   }
+  onLine(*a, *b, 0.75, n, span);
   return best;
 }
 
@@ -717,25 +745,57 @@ int Detector::refineBox(Box& box) const {
   // the limb may not read (foreshortened stripes, a shaded limb), leaving the outermost hit
   // column a few scan steps inside (one step and 4 px missed it by up to 25 px in the demo).
   const int reach = 3 * cfg_.scan_step + 6;
+  // Along a black band the silhouette is looked for farther out: a quarter of the width, or
+  // what the box lacks of the width its height gives.
+  const int far_reach = std::max({reach, static_cast<int>(0.25 * (box.uR - box.uL)),
+                                  static_cast<int>(box.width - (box.uR - box.uL)) + reach});
   const int stride = static_cast<int>(g.step[0]);
-  // Silhouette points: the strongest step going outwards from inside (u0) in each row, placed
-  // by edgeOffset between the band's level inside and the background's level outside. Rows of
-  // black bands are preferred (a white band's shading falls off toward the limb).
-  // The line's slope is held within b_tol of b_ref (b_tol infinite: free); returns how many
-  // points lie on it (0: none found).
+  // Silhouette points: in a white band's row the strongest step going outwards from inside
+  // (u0) within the reach, in a black band's row where it first leaves its black (within the
+  // reach, or far_reach when `walk`), placed by edgeOffset between the band's level inside and
+  // the background's level outside. Points of black bands weigh more (a white band's shading
+  // falls off toward the limb). The line's slope is held within b_tol of b_ref (b_tol
+  // infinite: free; 0: the slope is b_ref); returns the line's score (0: none found) and the
+  // rows its points span.
   auto silhouette = [&](const std::vector<int>& rows, double u0, double v_corner, int dir,
-                        double b_ref, double b_tol, double* a, double* b) {
+                        double b_ref, double b_tol, bool walk, double* a, double* b,
+                        double* span) {
     std::vector<cv::Point2d> dark, light;
     for (int y : rows) {
       if (y < 0 || y >= H) continue;
       const unsigned char* p = g.ptr<unsigned char>(y);
       const int x0 = static_cast<int>(std::lround(u0)) - 2 * dir;
-      int best = -1, bestd = 0;
-      for (int s = 0; s < reach + 2; ++s) {
-        const int x = x0 + dir * s, nx = x + dir;
-        if (x - 3 * dir < 0 || x - 3 * dir >= W || x + 4 * dir < 0 || x + 4 * dir >= W) break;
-        const int d = std::abs(p[nx] - p[x]);
-        if (d > bestd) bestd = d, best = x;
+      if (x0 - dir < 0 || x0 - dir >= W) continue;
+      auto inside = [&](int x) { return x - 3 * dir >= 0 && x - 3 * dir < W && x + 4 * dir >= 0 &&
+                                        x + 4 * dir < W; };
+      // The strongest step among the columns x0 + dir * [from, to).
+      auto strongest = [&](int from, int to) {
+        int best = -1, bestd = 0;
+        for (int s = from; s < to; ++s) {
+          const int x = x0 + dir * s;
+          if (!inside(x)) break;
+          const int d = std::abs(p[x + dir] - p[x]);
+          if (d > bestd) bestd = d, best = x;
+        }
+        return best;
+      };
+      int best = -1;
+      if (bin_.at<unsigned char>(y, x0) == 0 && bin_.at<unsigned char>(y, x0 - dir) == 0) {
+        // A black band keeps its printed black to the limb, whatever the shading or a bright
+        // background does to the threshold next to it: the silhouette is where the row first
+        // leaves that black (not a stronger step beyond: a background edge). Followed out to
+        // far_reach when the code's columns stopped well inside the limb.
+        const double level = 0.5 * (p[x0] + p[x0 - dir]);
+        const int to = walk ? far_reach : reach + 2;
+        for (int s = 0; s < to && inside(x0 + dir * s); ++s) {
+          const int x = x0 + dir * s;
+          if (std::abs(0.5 * (p[x] + p[x + dir]) - level) > cfg_.min_contrast) {
+            best = strongest(std::max(0, s - 2), s + 2);
+            break;
+          }
+        }
+      } else {
+        best = strongest(0, reach + 2);
       }
       if (best < 0) continue;
       const double in = 0.5 * (p[best - 2 * dir] + p[best - 3 * dir]);
@@ -752,13 +812,12 @@ int Detector::refineBox(Box& box) const {
     const double v0 = ideal({u0, box.topL}).y, v1 = ideal({u0, box.botR}).y;
     auto accept = [&](double aa, double bb) {
       const double out = dir * (aa + bb * c.y - c.x);
-      return out >= -3 && out <= reach + 2 && dir * (aa + bb * v0 - c.x) >= -3 &&
+      return out >= -3 && out <= far_reach + 2 && dir * (aa + bb * v0 - c.x) >= -3 &&
              dir * (aa + bb * v1 - c.x) >= -3 && !(std::abs(bb - b_ref) > b_tol);
     };
-    if (dark.size() >= 4)
-      if (const int n = fitLine(dark, accept, a, b)) return n;
+    const int n_dark = static_cast<int>(dark.size());
     dark.insert(dark.end(), light.begin(), light.end());
-    return fitLine(dark, accept, a, b);
+    return fitLine(dark, n_dark, b_tol == 0 ? b_ref : std::nan(""), accept, a, b, span);
   };
   // The silhouette lines u = a + b v, in the ideal (undistorted) image, where the can's sides
   // are straight; the measurements are taken in the raw image.
@@ -766,8 +825,57 @@ int Detector::refineBox(Box& box) const {
   const double uL0 = ideal({box.uL, mid_v}).x, uR0 = ideal({box.uR, mid_v}).x;
   double aL = uL0, bL = 0, aR = uR0, bR = 0;
   const double free = std::numeric_limits<double>::infinity();
-  int nL = silhouette(box.rowsL, box.uL, box.topL, -1, 0, free, &aL, &bL);
-  int nR = silhouette(box.rowsR, box.uR, box.botR, +1, 0, free, &aR, &bR);
+  // The print is on the can: just inside a silhouette the white bands' rows are lighter than
+  // the black bands' by much of the contrast they show at the code's columns (u0), at most 0.6
+  // of them black (shading scales both alike), and the white rows run to it without a step
+  // (a shaded white fades; crossing the limb into the background is a step): off the can, a
+  // background edge, nothing sets those rows apart so, or the white rows step down on the way.
+  auto printInside = [&](const std::vector<int>& rows, double u0, int dir, double a, double b) {
+    double sum[2][2] = {}, cnt[2][2] = {};  // [at u0 | inside the line][black | white row]
+    std::vector<int> steps;                 // the largest 2-px step of each white row
+    for (int y : rows) {
+      if (y < 0 || y >= H) continue;
+      const int x0 = static_cast<int>(std::lround(u0)) - 2 * dir;
+      const int x1 = static_cast<int>(std::lround(rawOf({a + b * y, double(y)}).x)) - 3 * dir;
+      if (x0 < 0 || x0 >= W || x1 - dir < 0 || x1 - dir >= W || x1 < 0 || x1 >= W) continue;
+      const int white = bin_.at<unsigned char>(y, x0);
+      const unsigned char* p = g.ptr<unsigned char>(y);
+      sum[0][white] += p[x0], cnt[0][white] += 1;
+      sum[1][white] += 0.5 * (p[x1] + p[x1 - dir]), cnt[1][white] += 1;
+      if (!white) continue;
+      int step = 0;
+      for (int x = std::min(x0, x1); x + 2 <= std::max(x0, x1); ++x)
+        step = std::max(step, std::abs(p[x + 2] - p[x]));
+      steps.push_back(step);
+    }
+    for (const auto& c : cnt)
+      if (c[0] == 0 || c[1] == 0) return false;
+    const double at_u0 = sum[0][1] / cnt[0][1] - sum[0][0] / cnt[0][0];
+    const double black_in = sum[1][0] / cnt[1][0], white_in = sum[1][1] / cnt[1][1];
+    std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+    return white_in - black_in >= std::max(0.5 * cfg_.min_contrast, 0.2 * at_u0) &&
+           black_in <= 0.6 * white_in && steps[steps.size() / 2] <= 0.5 * at_u0;
+  };
+  // Each side: the line of the steps within the reach of the code's columns, or, when the
+  // black bands followed out farther (the code's columns stopped well inside the limb: shading,
+  // or a bright background raising the threshold) give a line with the print inside it, that
+  // one.
+  auto side = [&](const std::vector<int>& rows, double u0, double v_corner, int dir, double* a,
+                  double* b, double* span) {
+    const int n = silhouette(rows, u0, v_corner, dir, 0, free, false, a, b, span);
+    double a2 = *a, b2 = *b, span2 = 0;
+    const int n2 = silhouette(rows, u0, v_corner, dir, 0, free, true, &a2, &b2, &span2);
+    const double mid = 0.5 * (box.topL + box.botR);
+    const bool farther = n == 0 || dir * ((a2 + b2 * mid) - (*a + *b * mid)) > 1.0;
+    if (n2 > 0 && farther && printInside(rows, u0, dir, a2, b2)) {
+      *a = a2, *b = b2, *span = span2;
+      return n2;
+    }
+    return n;
+  };
+  double spanL = 0, spanR = 0, ignored = 0;
+  int nL = side(box.rowsL, box.uL, box.topL, -1, &aL, &bL, &spanL);
+  int nR = side(box.rowsR, box.uR, box.botR, +1, &aR, &bR, &spanR);
   // The two sides are two vertical lines of the world close together: their slopes differ by
   // at most their distance / focal length x tan(pitch) (15 deg) and a little noise. When they
   // differ by more, one of them ran along a background edge: each is refitted with the other's
@@ -775,12 +883,23 @@ int Detector::refineBox(Box& box) const {
   const double b_tol = 0.02 + 0.3 * (uR0 - uL0) / cam_.lx;
   if (nL > 0 && nR > 0 && std::abs(bL - bR) > b_tol) {
     double aL2 = aL, bL2 = bL, aR2 = aR, bR2 = bR;
-    const int nL2 = silhouette(box.rowsL, box.uL, box.topL, -1, bR, b_tol, &aL2, &bL2);
-    const int nR2 = silhouette(box.rowsR, box.uR, box.botR, +1, bL, b_tol, &aR2, &bR2);
+    const int nL2 =
+        silhouette(box.rowsL, box.uL, box.topL, -1, bR, b_tol, false, &aL2, &bL2, &ignored);
+    const int nR2 =
+        silhouette(box.rowsR, box.uR, box.botR, +1, bL, b_tol, false, &aR2, &bR2, &ignored);
     if (nL2 + nR >= nL + nR2 && nL2 > 0)
       aL = aL2, bL = bL2, nL = nL2;
     else if (nR2 > 0)
       aR = aR2, bR = bR2, nR = nR2;
+  }
+  // A side seen over a short stretch of rows only (the background next to the rest is as dark
+  // or as light as the bands) has no slope of its own to trust: it takes the other side's.
+  const double need = 0.5 * (box.botR - box.topL);
+  if (nL > 0 && nR > 0 && (spanL < need) != (spanR < need)) {
+    if (spanL < need)
+      silhouette(box.rowsL, box.uL, box.topL, -1, bR, 0, false, &aL, &bL, &ignored);
+    else
+      silhouette(box.rowsR, box.uR, box.botR, +1, bL, 0, false, &aR, &bR, &ignored);
   }
   if (nL == 0) aL = uL0, bL = 0;
   if (nR == 0) aR = uR0, bR = 0;
@@ -1107,6 +1226,7 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     box.topR = Rt.edges[0] - 0.5;
     box.botL = Lr.edges[5] - 0.5;
     box.xTL = tls[bi].x, box.xBR = brs[bj].x, box.xTR = Rt.x, box.xBL = Lr.x;
+    box.width = (box.botR - box.topL) * cfg_.family.targets[tls[bi].fam].aspect() * cam_.lx / cam_.ly;
     // The top edge: V1 (black) below it, V2 (white) below V1; the bottom: V5 above, V4 above.
     box.top_black = std::max(1, (L.edges[1] - L.edges[0]) / 2);
     box.top_white = (L.edges[1] - L.edges[0]) + std::max(1, (L.edges[2] - L.edges[1]) / 2);
@@ -1319,6 +1439,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     box.topR = R.edges[0] - 0.5;
     box.botL = L.edges[1] - 0.5;
     box.xTL = uL, box.xBR = uR, box.xTR = R.x, box.xBL = L.x;
+    box.width = (box.botR - box.topL) * s.nearAspect() * cam_.lx / cam_.ly;
     box.tl = {double(uL), double(vT)};
     box.br = {double(uR), double(vB)};
     box.tr = {double(uR), double(R.edges[0])};

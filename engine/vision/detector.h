@@ -156,6 +156,7 @@ class Detector {
     double topL = 0, topR = 0, botL = 0, botR = 0;  // approximate top/bottom edge rows
     int xTL = 0, xTR = 0, xBL = 0, xBR = 0;         // columns where those rows were seen
     std::vector<int> rowsL, rowsR;                  // rows where the silhouettes can be measured
+    double width = 0;  // the width the target's aspect ratio gives the box's height, px
     // Rows from the top (bottom) edge where the same column shows the black and the white level.
     int top_black = 1, top_white = -2, bot_black = -2, bot_white = 1;
     cv::Point2d tl, tr, bl, br;  // ideal (undistorted) once refined
