@@ -23,10 +23,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // What the detector does on the subset (docs/vision.md: far 16/18, near 8/12, corner error
-// median 0.52 px, p90 2.42 px), pinned with a tolerance (one image fewer per kind, errors 25 %
+// median 0.52 px, p90 2.20 px), pinned with a tolerance (one image fewer per kind, errors 25 %
 // higher).
 constexpr int kFarDetected = 15, kNearDetected = 7;
-constexpr double kMedianError = 0.65, kP90Error = 3.03;
+constexpr double kMedianError = 0.65, kP90Error = 2.75;
 
 TEST(SecondSet, DetectsTheTargetAgainstGroundTruth) {
   outside::expectSubsetHolds("second set subset", fs::path(VISGRASP_TEST_DATA_DIR) / "second_set",
