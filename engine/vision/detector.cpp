@@ -1356,6 +1356,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
       }
       runLengths(samples_.data(), w, 1, uL, runs_);
       codes[c] = stripeRuns(runs_, uL + trim, uR - trim);
+      dropHairlines(codes[c]);
     }
     const double tol = std::max(2.0, cfg_.near_code_tolerance * w);
     if (codes[1].size() < 2) continue;

@@ -62,6 +62,15 @@ std::vector<Run> stripeRuns(const std::vector<Run>& row, int left, int right) {
   return s;
 }
 
+void dropHairlines(std::vector<Run>& stripes) {
+  if (stripes.size() < 2) return;
+  std::vector<int> len;
+  for (const Run& r : stripes) len.push_back(r.length);
+  std::nth_element(len.begin(), len.begin() + len.size() / 2, len.end());
+  const int median = len[len.size() / 2];
+  std::erase_if(stripes, [&](const Run& r) { return r.length <= 2 && 4 * r.length < median; });
+}
+
 bool nearCodesEqual(const std::vector<Run>& a, const std::vector<Run>& b, double tol_px) {
   if (a.size() != b.size() || a.empty()) return false;
   for (size_t i = 0; i < a.size(); ++i) {

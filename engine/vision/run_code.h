@@ -44,6 +44,11 @@ bool nearCodesEqual(const std::vector<Run>& a, const std::vector<Run>& b, double
 // The white runs of a row code strictly inside (left, right), dropping runs that touch either end.
 std::vector<Run> stripeRuns(const std::vector<Run>& row, int left, int right);
 
+// Drops hairlines from a near row's stripe runs: white runs of 1-2 px under a quarter of the
+// median stripe's width (a printed sheet's dashed glue-flap line crosses the bar's black as a
+// thin dash that one row sees and the next misses; a stripe, even foreshortened, is wider).
+void dropHairlines(std::vector<Run>& stripes);
+
 // Stripe count around the circumference from the stripe centres seen on the bar: pixel columns
 // converted to angles on the cylinder through the silhouette geometry (uL, uR silhouettes; lx, cx
 // of the camera), then 2 pi / median angular spacing. Returns 0 when fewer than 2 stripes.

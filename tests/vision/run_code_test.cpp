@@ -74,6 +74,24 @@ TEST(RunCode, NearCodesCompareStripeByStripe) {
   EXPECT_FALSE(nearCodesEqual({}, {}, 2));
 }
 
+// A dash of the glue-flap line (1-2 px) between stripes is dropped; a stripe is kept, also a
+// narrow one among narrow ones (a short bar far off), and a code of one stripe is left alone.
+TEST(RunCode, HairlinesAreDroppedStripesKept) {
+  std::vector<vision::Run> row = {{10, 30, true}, {60, 1, true}, {90, 28, true}, {140, 2, true},
+                                  {170, 9, true}};
+  vision::dropHairlines(row);
+  ASSERT_EQ(row.size(), 3u);
+  EXPECT_EQ(row[0].start, 10);
+  EXPECT_EQ(row[1].start, 90);
+  EXPECT_EQ(row[2].start, 170);
+  std::vector<vision::Run> narrow = {{10, 2, true}, {20, 2, true}, {30, 1, true}};
+  vision::dropHairlines(narrow);
+  EXPECT_EQ(narrow.size(), 3u);
+  std::vector<vision::Run> one = {{10, 1, true}};
+  vision::dropHairlines(one);
+  EXPECT_EQ(one.size(), 1u);
+}
+
 // Stripe centres projected exactly (pinhole, level camera) for a cylinder off the optical axis.
 TEST(RunCode, StripeCountFromAProjectedBar) {
   const double lx = 580, cx = 319.5, R = 0.035;

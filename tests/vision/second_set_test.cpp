@@ -22,11 +22,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// What the detector does on the subset (docs/vision.md: far 16/18, near 8/12, corner error
-// median 0.52 px, p90 2.20 px), pinned with a tolerance (one image fewer per kind, errors 25 %
+// What the detector does on the subset (docs/vision.md: far 16/18, near 9/12, corner error
+// median 0.53 px, p90 2.47 px), pinned with a tolerance (one image fewer per kind, errors 25 %
 // higher).
-constexpr int kFarDetected = 15, kNearDetected = 7;
-constexpr double kMedianError = 0.65, kP90Error = 2.75;
+constexpr int kFarDetected = 15, kNearDetected = 8;
+constexpr double kMedianError = 0.66, kP90Error = 3.1;
 
 TEST(SecondSet, DetectsTheTargetAgainstGroundTruth) {
   outside::expectSubsetHolds("second set subset", fs::path(VISGRASP_TEST_DATA_DIR) / "second_set",
