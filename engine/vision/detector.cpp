@@ -894,8 +894,10 @@ int Detector::refineBox(Box& box) const {
   }
   // A side seen over a short stretch of rows only (the background next to the rest is as dark
   // or as light as the bands) has no slope of its own to trust: it takes the other side's.
+  // (Only where perspective keeps the two slopes within 0.03 of each other: a wide box seen
+  // pitched has sides that converge.)
   const double need = 0.5 * (box.botR - box.topL);
-  if (nL > 0 && nR > 0 && (spanL < need) != (spanR < need)) {
+  if (nL > 0 && nR > 0 && (spanL < need) != (spanR < need) && b_tol - 0.02 <= 0.03) {
     if (spanL < need)
       silhouette(box.rowsL, box.uL, box.topL, -1, bR, 0, false, &aL, &bL, &ignored);
     else
@@ -974,10 +976,16 @@ int Detector::refineBox(Box& box) const {
     return true;
   };
   double vtl = box.topL, vtr = box.topR, vbl = box.botL, vbr = box.botR;
-  const bool ok_tl = edge(box.xTL, box.topL, true, -1, box.top_black, box.top_white, &vtl);
+  // (TL and BR start at the template's corner; up close that can lie off the edge, past the
+  // limb or on the curve 15-20 px away: then at the outermost hit column's own row.)
+  const bool ok_tl =
+      edge(box.xTL, box.topL, true, -1, box.top_black, box.top_white, &vtl) ||
+      (box.hxTL >= 0 && edge(box.hxTL, box.htopL, true, -1, box.top_black, box.top_white, &vtl));
   const bool ok_tr = edge(box.xTR, box.topR, true, +1, box.top_black, box.top_white, &vtr);
   const bool ok_bl = edge(box.xBL, box.botL, false, -1, box.bot_black, box.bot_white, &vbl);
-  const bool ok_br = edge(box.xBR, box.botR, false, +1, box.bot_black, box.bot_white, &vbr);
+  const bool ok_br =
+      edge(box.xBR, box.botR, false, +1, box.bot_black, box.bot_white, &vbr) ||
+      (box.hxBR >= 0 && edge(box.hxBR, box.hbotR, false, +1, box.bot_black, box.bot_white, &vbr));
   box.tl = {aL + bL * vtl, vtl};
   box.tr = {aR + bR * vtr, vtr};
   box.bl = {aL + bL * vbl, vbl};
@@ -1226,6 +1234,7 @@ void Detector::findFar(const std::vector<ColumnHit>& hits, Detection& out) {
     box.topR = Rt.edges[0] - 0.5;
     box.botL = Lr.edges[5] - 0.5;
     box.xTL = tls[bi].x, box.xBR = brs[bj].x, box.xTR = Rt.x, box.xBL = Lr.x;
+    box.hxTL = L.x, box.htopL = L.edges[0] - 0.5, box.hxBR = Rh.x, box.hbotR = Rh.edges[5] - 0.5;
     box.width = (box.botR - box.topL) * cfg_.family.targets[tls[bi].fam].aspect() * cam_.lx / cam_.ly;
     // The top edge: V1 (black) below it, V2 (white) below V1; the bottom: V5 above, V4 above.
     box.top_black = std::max(1, (L.edges[1] - L.edges[0]) / 2);
@@ -1440,6 +1449,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     box.topR = R.edges[0] - 0.5;
     box.botL = L.edges[1] - 0.5;
     box.xTL = uL, box.xBR = uR, box.xTR = R.x, box.xBL = L.x;
+    box.hxTL = L.x, box.htopL = L.edges[0] - 0.5, box.hxBR = R.x, box.hbotR = R.edges[1] - 0.5;
     box.width = (box.botR - box.topL) * s.nearAspect() * cam_.lx / cam_.ly;
     box.tl = {double(uL), double(vT)};
     box.br = {double(uR), double(vB)};

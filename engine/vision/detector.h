@@ -155,6 +155,10 @@ class Detector {
     double uL = 0, uR = 0;                          // approximate silhouettes
     double topL = 0, topR = 0, botL = 0, botR = 0;  // approximate top/bottom edge rows
     int xTL = 0, xTR = 0, xBL = 0, xBR = 0;         // columns where those rows were seen
+    // The outermost hit columns' own top-left and bottom-right rows: a second start for the
+    // edge tracking when the template's corner (topL, botR) is off the edge.
+    int hxTL = -1, hxBR = -1;
+    double htopL = 0, hbotR = 0;
     std::vector<int> rowsL, rowsR;                  // rows where the silhouettes can be measured
     double width = 0;  // the width the target's aspect ratio gives the box's height, px
     // Rows from the top (bottom) edge where the same column shows the black and the white level.
