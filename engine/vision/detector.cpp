@@ -390,29 +390,30 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
   const int W = bin_.cols, H = bin_.rows, step = std::max(1, cfg_.scan_step);
   const int ncol = (W + step - 1) / step;
   columns_.resize(ncol);
-  std::vector<int> start(ncol, 0);
+  std::vector<int>& start = scan_start_;
+  start.assign(ncol, 0);
   for (int k = 0; k < ncol; ++k) columns_[k].clear();
-  // Vertical transitions, found a machine word at a time (row y vs row y-1).
+  // Vertical transitions, found a machine word at a time (row y vs row y-1). bin_ holds 0/1, so
+  // a transition is bit 0 of its byte; a mask per word keeps the scanned columns' bytes only.
+  const int words = W / 8;
+  scan_mask_.assign(words, 0);
+  for (int x = 0; x < words * 8; x += step) scan_mask_[x / 8] |= 1ull << (x % 8 * 8);
+  const int shift = (step & (step - 1)) == 0 ? __builtin_ctz(step) : -1;  // step = 2^shift
   for (int y = 1; y < H; ++y) {
     const unsigned char* cur = bin_.ptr<unsigned char>(y);
     const unsigned char* prev = bin_.ptr<unsigned char>(y - 1);
-    int x = 0;
-    for (; x + 8 <= W; x += 8) {
+    for (int w = 0; w < words; ++w) {
       uint64_t a, b;
-      std::memcpy(&a, cur + x, 8);
-      std::memcpy(&b, prev + x, 8);
-      uint64_t d = a ^ b;
-      while (d) {
-        const int byte = __builtin_ctzll(d) >> 3;
-        d &= ~(0xFFull << (byte * 8));
-        const int xx = x + byte;
-        if (xx % step) continue;
-        const int k = xx / step;
+      std::memcpy(&a, cur + w * 8, 8);
+      std::memcpy(&b, prev + w * 8, 8);
+      for (uint64_t d = (a ^ b) & scan_mask_[w]; d; d &= d - 1) {
+        const int xx = w * 8 + (__builtin_ctzll(d) >> 3);
+        const int k = shift >= 0 ? xx >> shift : xx / step;
         columns_[k].push_back(Run{start[k], y - start[k], prev[xx] != 0});
         start[k] = y;
       }
     }
-    for (; x < W; ++x) {
+    for (int x = words * 8; x < W; ++x) {
       if (cur[x] == prev[x] || x % step) continue;
       const int k = x / step;
       columns_[k].push_back(Run{start[k], y - start[k], prev[x] != 0});

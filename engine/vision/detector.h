@@ -4,6 +4,7 @@
 // clocks: the caller measures the time. Reuses its buffers (no allocation per frame after the
 // first at a given image size).
 #include <array>
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -193,6 +194,8 @@ class Detector {
   CameraModel cam_;     // at the processing resolution
   cv::Mat small_, grey_, bin_, tmin_, tmax_, thr_, lvl_min_[3], lvl_max_[3];
   std::vector<std::vector<Run>> columns_;
+  std::vector<int> scan_start_;       // scanColumns: each column's current run start
+  std::vector<uint64_t> scan_mask_;   // scanColumns: the scanned columns' bytes per 8-px word
   std::vector<Run> runs_;
   std::vector<int> queue_;
   std::vector<std::array<double, 6>> code_expect_;  // per family member: far code ratios
