@@ -554,40 +554,66 @@ struct Cluster {
 
 constexpr int kMaxGap = 4;  // scanned columns a cluster may skip (stripe edges, noise)
 
+// Hits in column order (as scanColumns gives them). A hit joins the first-made cluster whose last
+// hit lies in one of the kMaxGap columns before its own and continues its every edge (within an
+// eighth of its height), else it starts one. One pass over the hits: each compares its top and
+// bottom edge with those of the hits of the columns before it that are still their cluster's
+// last (four at a time), and checks the rest only where these match.
 template <typename Edges>
 std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int bot_i) {
   std::vector<Cluster> clusters;
-  std::vector<int> active;
-  for (int h = 0; h < static_cast<int>(hits.size()); ++h) {
-    const auto& hit = hits[h];
-    const int height = hit.edges[bot_i] - hit.edges[top_i];
-    const int tol = std::max(2, height / 8);
-    int joined = -1;
-    for (int c : active) {
-      const auto& last = hits[clusters[c].last];
-      if (clusters[c].last_k < hit.k - kMaxGap || clusters[c].last_k == hit.k) continue;
-      if (last.family_index != hit.family_index) continue;
-      bool same = true;  // every band edge continues from the neighbouring column
-      for (int e = top_i; e <= bot_i; ++e) same &= std::abs(last.edges[e] - hit.edges[e]) <= tol;
-      if (same) {
-        joined = c;
-        break;
+  const int n = static_cast<int>(hits.size());
+  constexpr int kDone = std::numeric_limits<int>::min();  // a hit no longer its cluster's last
+  std::vector<int> of(n), tops(n), bots(n);               // each hit's cluster, top, bottom edge
+  for (int h = 0; h < n; ++h) tops[h] = hits[h].edges[top_i], bots[h] = hits[h].edges[bot_i];
+  std::vector<std::array<int, 2>> cols;  // the columns within reach: index, first hit
+  for (int b = 0, e = 0; b < n; b = e) {
+    const int k = hits[b].k;
+    while (e < n && hits[e].k == k) ++e;
+    while (!cols.empty() && cols.front()[0] < k - kMaxGap) cols.erase(cols.begin());
+    const int from = cols.empty() ? b : cols.front()[1];  // hits [from, b) are within reach
+    for (int h = b; h < e; ++h) {
+      const auto& hit = hits[h];
+      const int top = tops[h], bot = bots[h];
+      const int tol = std::max(2, (bot - top) / 8);
+      int joined = n;  // the first-made matching cluster (cluster indices are < n)
+      auto consider = [&](int q) {
+        if (of[q] >= joined || hits[q].family_index != hit.family_index) return;
+        bool same = true;  // every band edge continues from the neighbouring column
+        for (int i = top_i; i <= bot_i; ++i) same &= std::abs(hits[q].edges[i] - hit.edges[i]) <= tol;
+        if (same) joined = of[q];
+      };
+      int q = from;
+#if CV_SIMD128
+      const cv::v_int32x4 t0 = cv::v_setall_s32(top - tol), t1 = cv::v_setall_s32(top + tol);
+      const cv::v_int32x4 b0 = cv::v_setall_s32(bot - tol), b1 = cv::v_setall_s32(bot + tol);
+      for (; q + 4 <= b; q += 4) {
+        const cv::v_int32x4 vt = cv::v_load(tops.data() + q), vb = cv::v_load(bots.data() + q);
+        for (int m = cv::v_signmask((vt >= t0) & (vt <= t1) & (vb >= b0) & (vb <= b1)); m;
+             m &= m - 1)
+          consider(q + __builtin_ctz(m));
       }
+#endif
+      for (; q < b; ++q)
+        if (tops[q] >= top - tol && tops[q] <= top + tol && std::abs(bots[q] - bot) <= tol)
+          consider(q);
+      if (joined == n) {
+        clusters.push_back(Cluster{h, -1, -1, 0, hit.k, {}});
+        joined = static_cast<int>(clusters.size()) - 1;
+      }
+      Cluster& c = clusters[joined];
+      if (!hit.cut_top && c.left < 0) c.left = h;
+      if (!hit.cut_bottom) c.right = h;
+      if (c.last != h) tops[c.last] = kDone;
+      c.last = h;
+      c.last_k = hit.k;
+      c.count++;
+      of[h] = joined;
     }
-    if (joined < 0) {
-      clusters.push_back(Cluster{h, -1, -1, 0, hit.k, {}});
-      joined = static_cast<int>(clusters.size()) - 1;
-      active.push_back(joined);
-    }
-    Cluster& c = clusters[joined];
-    if (!hit.cut_top && c.left < 0) c.left = h;
-    if (!hit.cut_bottom) c.right = h;
-    c.last = h;
-    c.last_k = hit.k;
-    c.count++;
-    c.members.push_back(h);
-    std::erase_if(active, [&](int a) { return clusters[a].last_k < hit.k - kMaxGap; });
+    cols.push_back({k, b});
   }
+  for (Cluster& c : clusters) c.members.reserve(c.count);
+  for (int h = 0; h < n; ++h) clusters[of[h]].members.push_back(h);
   // A cluster's end column must continue the edges of the two columns next to it (within a
   // twentieth of the height): next to the limb a column can run into a stripe's end or the
   // background and read an edge 15-20 px off, which would seed its corner there. Up to three
