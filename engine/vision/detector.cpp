@@ -251,17 +251,42 @@ void Detector::binarise(const cv::Mat& g) {
   // The contrast a tile neighbourhood needs to count as an edge: vision.min_contrast, or 8 x
   // the image's noise when that is more (with 4-6 grey levels of noise, flat black between two
   // stripes spans min_contrast and binarised into speckles). Noise: from the median absolute
-  // difference of neighbouring pixels (every 4th row), robust to the edges.
-  int hist[256] = {};
-  int samples = 0;
+  // difference of neighbouring pixels (every 4th row), robust to the edges. The median matters
+  // only above min_contrast / 8: first count the differences up to that (16 at a time), and
+  // build their histogram only when more than half lie above it.
+  const int quiet = std::min(255, cfg_.min_contrast / 8);
+  int samples = 0, at_most_quiet = 0;
   for (int y = 0; y < H; y += 4) {
     const unsigned char* p = g.ptr<unsigned char>(y);
-    for (int x = 0; x + 1 < W; ++x) ++hist[std::abs(p[x + 1] - p[x])];
+    int x = 0;
+#if CV_SIMD128
+    const cv::v_uint8x16 lim = cv::v_setall_u8(static_cast<unsigned char>(quiet));
+    while (x + 17 <= W) {
+      cv::v_uint8x16 n = cv::v_setzero_u8();  // per-lane counts, at most 255 rounds
+      for (int r = 0; r < 255 && x + 17 <= W; ++r, x += 16)
+        n = cv::v_sub_wrap(n, cv::v_absdiff(cv::v_load(p + x + 1), cv::v_load(p + x)) <= lim);
+      at_most_quiet += static_cast<int>(cv::v_reduce_sum(n));
+    }
+#endif
+    for (; x + 1 < W; ++x) at_most_quiet += std::abs(p[x + 1] - p[x]) <= quiet;
     samples += W - 1;
   }
-  int med = 0;
-  for (int acc = 0; med < 255 && (acc += hist[med]) * 2 < samples;) ++med;
-  const int min_contrast = std::max(cfg_.min_contrast, 8 * med);
+  int min_contrast = cfg_.min_contrast;
+  if (at_most_quiet * 2 < samples) {
+    int hist[4][256] = {};  // four, so that runs of equal differences do not wait on each other
+    for (int y = 0; y < H; y += 4) {
+      const unsigned char* p = g.ptr<unsigned char>(y);
+      int x = 0;
+      for (; x + 4 < W; x += 4)
+        for (int j = 0; j < 4; ++j) ++hist[j][std::abs(p[x + j + 1] - p[x + j])];
+      for (; x + 1 < W; ++x) ++hist[0][std::abs(p[x + 1] - p[x])];
+    }
+    int med = 0;
+    for (int acc = 0; med < 255 && (acc += hist[0][med] + hist[1][med] + hist[2][med] +
+                                           hist[3][med]) * 2 < samples;)
+      ++med;
+    min_contrast = std::max(cfg_.min_contrast, 8 * med);
+  }
   const int T = tile_;
   const int tw = (W + T - 1) / T, th = (H + T - 1) / T;
   tmin_.create(th, tw, CV_8UC1);
