@@ -458,6 +458,16 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
     code_expect_[f] = {farRatio(b, true),  farRatio(b, false), (b[0] + b[1]) / t4,
                        (b[1] + b[2]) / t4, (b[2] + b[3]) / t4, (b[3] + b[4]) / t4};
   }
+  // Bounds that let a far code fail its V1/V5 and first two ratio tests without a division:
+  // outside them by a margin (1e-9, far above the rounding) the tests below refuse it too.
+  constexpr double kIn = 1 - 1e-9, kOut = 1 + 1e-9;
+  const double v15_lo = (1 - cfg_.code.v15) * kIn, v15_hi = (1 + cfg_.code.v15) * kOut;
+  double ratio_lo[2] = {HUGE_VAL, HUGE_VAL}, ratio_hi[2] = {-HUGE_VAL, -HUGE_VAL};
+  for (const auto& x : code_expect_)
+    for (int q = 0; q < 2; ++q) {
+      ratio_lo[q] = std::min(ratio_lo[q], x[q] * (1 - cfg_.code.ratio) * kIn);
+      ratio_hi[q] = std::max(ratio_hi[q], x[q] * (1 + cfg_.code.ratio) * kOut);
+    }
   for (int k = 0; k < ncol; ++k) {
     const auto& r = columns_[k];
     const int n = static_cast<int>(r.size());
@@ -534,18 +544,23 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         // Both ratios (read down and read up) must fit the same ID: each alone may fit two.
         int a = -1;
         double err = cfg_.code.ratio;
+        if (v[0] < v[4] * v15_lo || v[0] > v[4] * v15_hi) continue;
         if (std::abs(v[0] / v[4] - 1.0) > cfg_.code.v15) continue;
         const double t4 = v[0] + v[1] + v[2] + v[3];
-        const double m[6] = {(v[0] + v[1]) / (v[2] + v[3]),
-                             (v[4] + v[3]) / (v[2] + v[1]),
-                             (v[0] + v[1]) / t4,
-                             (v[1] + v[2]) / t4,
-                             (v[2] + v[3]) / t4,
-                             (v[3] + v[4]) / t4};
+        const double num[6] = {v[0] + v[1], v[4] + v[3], v[0] + v[1],
+                               v[1] + v[2], v[2] + v[3], v[3] + v[4]};
+        const double den[6] = {v[2] + v[3], v[2] + v[1], t4, t4, t4, t4};
+        if (num[0] < den[0] * ratio_lo[0] || num[0] > den[0] * ratio_hi[0] ||
+            num[1] < den[1] * ratio_lo[1] || num[1] > den[1] * ratio_hi[1])
+          continue;
+        double m[6];  // the code's ratios, each divided out when first needed
+        unsigned have = 0;
         for (int f = 0; f < static_cast<int>(fam.targets.size()); ++f) {
           double worst = 0;
-          for (int q = 0; q < 6 && worst <= err; ++q)
+          for (int q = 0; q < 6 && worst <= err; ++q) {
+            if (!(have >> q & 1)) m[q] = num[q] / den[q], have |= 1u << q;
             worst = std::max(worst, std::abs(m[q] / code_expect_[f][q] - 1.0));
+          }
           if (worst <= err) err = worst, a = f;
         }
         if (a < 0) continue;
@@ -581,61 +596,76 @@ constexpr int kMaxGap = 4;  // scanned columns a cluster may skip (stripe edges,
 
 // Hits in column order (as scanColumns gives them). A hit joins the first-made cluster whose last
 // hit lies in one of the kMaxGap columns before its own and continues its every edge (within an
-// eighth of its height), else it starts one. One pass over the hits: each compares its top and
-// bottom edge with those of the hits of the columns before it that are still their cluster's
-// last (four at a time), and checks the rest only where these match.
+// eighth of its height), else it starts one. The clusters within reach are listed once per
+// column with their last hit's top and bottom edge; a hit compares those four at a time and
+// checks the rest only where they match.
 template <typename Edges>
 std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int bot_i) {
   std::vector<Cluster> clusters;
   const int n = static_cast<int>(hits.size());
-  constexpr int kDone = std::numeric_limits<int>::min();  // a hit no longer its cluster's last
-  std::vector<int> of(n), tops(n), bots(n);               // each hit's cluster, top, bottom edge
-  for (int h = 0; h < n; ++h) tops[h] = hits[h].edges[top_i], bots[h] = hits[h].edges[bot_i];
-  std::vector<std::array<int, 2>> cols;  // the columns within reach: index, first hit
+  constexpr int kTaken = std::numeric_limits<int>::min();  // took a hit of this column already
+  std::vector<int> of(n);          // each hit's cluster
+  std::vector<int> active;         // the clusters within reach, in the order made
+  std::vector<int> atop, abot;     // their last hit's top and bottom edge, or kTaken
   for (int b = 0, e = 0; b < n; b = e) {
     const int k = hits[b].k;
     while (e < n && hits[e].k == k) ++e;
-    while (!cols.empty() && cols.front()[0] < k - kMaxGap) cols.erase(cols.begin());
-    const int from = cols.empty() ? b : cols.front()[1];  // hits [from, b) are within reach
+    size_t kept = 0;
+    for (int c : active)
+      if (clusters[c].last_k >= k - kMaxGap) active[kept++] = c;
+    active.resize(kept);
+    atop.resize(kept);
+    abot.resize(kept);
+    for (size_t j = 0; j < kept; ++j) {
+      atop[j] = hits[clusters[active[j]].last].edges[top_i];
+      abot[j] = hits[clusters[active[j]].last].edges[bot_i];
+    }
     for (int h = b; h < e; ++h) {
       const auto& hit = hits[h];
-      const int top = tops[h], bot = bots[h];
+      const int top = hit.edges[top_i], bot = hit.edges[bot_i];
       const int tol = std::max(2, (bot - top) / 8);
-      int joined = n;  // the first-made matching cluster (cluster indices are < n)
-      auto consider = [&](int q) {
-        if (of[q] >= joined || hits[q].family_index != hit.family_index) return;
+      auto joins = [&](int j) {  // hit h continues active cluster j
+        const auto& last = hits[clusters[active[j]].last];
+        if (last.family_index != hit.family_index) return false;
         bool same = true;  // every band edge continues from the neighbouring column
-        for (int i = top_i; i <= bot_i; ++i) same &= std::abs(hits[q].edges[i] - hit.edges[i]) <= tol;
-        if (same) joined = of[q];
+        for (int i = top_i; i <= bot_i; ++i) same &= std::abs(last.edges[i] - hit.edges[i]) <= tol;
+        return same;
       };
-      int q = from;
+      const int na = static_cast<int>(active.size());
+      int found = -1, j = 0;
 #if CV_SIMD128
       const cv::v_int32x4 t0 = cv::v_setall_s32(top - tol), t1 = cv::v_setall_s32(top + tol);
       const cv::v_int32x4 b0 = cv::v_setall_s32(bot - tol), b1 = cv::v_setall_s32(bot + tol);
-      for (; q + 4 <= b; q += 4) {
-        const cv::v_int32x4 vt = cv::v_load(tops.data() + q), vb = cv::v_load(bots.data() + q);
-        for (int m = cv::v_signmask((vt >= t0) & (vt <= t1) & (vb >= b0) & (vb <= b1)); m;
-             m &= m - 1)
-          consider(q + __builtin_ctz(m));
+      for (; found < 0 && j + 4 <= na; j += 4) {
+        const cv::v_int32x4 vt = cv::v_load(atop.data() + j), vb = cv::v_load(abot.data() + j);
+        for (int m = cv::v_signmask((vt >= t0) & (vt <= t1) & (vb >= b0) & (vb <= b1));
+             m && found < 0; m &= m - 1)
+          if (joins(j + __builtin_ctz(m))) found = j + __builtin_ctz(m);
       }
 #endif
-      for (; q < b; ++q)
-        if (tops[q] >= top - tol && tops[q] <= top + tol && std::abs(bots[q] - bot) <= tol)
-          consider(q);
-      if (joined == n) {
+      for (; found < 0 && j < na; ++j)
+        if (atop[j] >= top - tol && atop[j] <= top + tol && std::abs(abot[j] - bot) <= tol &&
+            joins(j))
+          found = j;
+      int joined;
+      if (found < 0) {
         clusters.push_back(Cluster{h, -1, -1, 0, hit.k, {}});
         joined = static_cast<int>(clusters.size()) - 1;
+        active.push_back(joined);
+        atop.push_back(kTaken);
+        abot.push_back(kTaken);
+      } else {
+        joined = active[found];
+        atop[found] = kTaken;
       }
       Cluster& c = clusters[joined];
       if (!hit.cut_top && c.left < 0) c.left = h;
       if (!hit.cut_bottom) c.right = h;
-      if (c.last != h) tops[c.last] = kDone;
       c.last = h;
       c.last_k = hit.k;
       c.count++;
       of[h] = joined;
     }
-    cols.push_back({k, b});
   }
   for (Cluster& c : clusters) c.members.reserve(c.count);
   for (int h = 0; h < n; ++h) clusters[of[h]].members.push_back(h);
