@@ -603,6 +603,7 @@ template <typename Edges>
 std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int bot_i) {
   std::vector<Cluster> clusters;
   const int n = static_cast<int>(hits.size());
+  clusters.reserve(n);  // at most one per hit, never moved
   constexpr int kTaken = std::numeric_limits<int>::min();  // took a hit of this column already
   std::vector<int> of(n);          // each hit's cluster
   std::vector<int> active;         // the clusters within reach, in the order made
