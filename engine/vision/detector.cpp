@@ -369,19 +369,20 @@ void Detector::binarise(const cv::Mat& g) {
     for (int ty = 0; ty < th; ++ty)
       for (int tx = 0; tx < tw; ++tx)
         if (t0[ty * tw + tx] >= 0) queue_.push_back(ty << 16 | tx);
-    for (size_t q = 0; q < queue_.size(); ++q) {
+    int flat = th * tw - valid;  // until every flat tile has one
+    for (size_t q = 0; flat > 0 && q < queue_.size(); ++q) {
       const int ty = queue_[q] >> 16, tx = queue_[q] & 0xffff;
       const short v = t0[ty * tw + tx];
-      const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
-      for (const auto& o : nb) {
-        const int yy = ty + o[0], xx = tx + o[1];
-        if (yy < 0 || xx < 0 || yy >= th || xx >= tw) continue;
-        short& n = t0[yy * tw + xx];
-        if (n < 0) {
-          n = v;
-          queue_.push_back(yy << 16 | xx);
-        }
-      }
+      auto fill = [&](bool inside, int yy, int xx) {
+        if (!inside || t0[yy * tw + xx] >= 0) return;
+        t0[yy * tw + xx] = v;
+        queue_.push_back(yy << 16 | xx);
+        --flat;
+      };
+      fill(ty > 0, ty - 1, tx);
+      fill(ty + 1 < th, ty + 1, tx);
+      fill(tx > 0, ty, tx - 1);
+      fill(tx + 1 < tw, ty, tx + 1);
     }
   }
   trow_.resize(W);
