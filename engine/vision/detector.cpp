@@ -279,17 +279,42 @@ void Detector::binarise(const cv::Mat& g) {
   // The contrast a tile neighbourhood needs to count as an edge: vision.min_contrast, or 8 x
   // the image's noise when that is more (with 4-6 grey levels of noise, flat black between two
   // stripes spans min_contrast and binarised into speckles). Noise: from the median absolute
-  // difference of neighbouring pixels (every 4th row), robust to the edges.
-  int hist[256] = {};
-  int samples = 0;
+  // difference of neighbouring pixels (every 4th row), robust to the edges. The median matters
+  // only above min_contrast / 8: first count the differences up to that (16 at a time), and
+  // build their histogram only when more than half lie above it.
+  const int quiet = std::min(255, cfg_.min_contrast / 8);
+  int samples = 0, at_most_quiet = 0;
   for (int y = 0; y < H; y += 4) {
     const unsigned char* p = g.ptr<unsigned char>(y);
-    for (int x = 0; x + 1 < W; ++x) ++hist[std::abs(p[x + 1] - p[x])];
+    int x = 0;
+#if CV_SIMD128
+    const cv::v_uint8x16 lim = cv::v_setall_u8(static_cast<unsigned char>(quiet));
+    while (x + 17 <= W) {
+      cv::v_uint8x16 n = cv::v_setzero_u8();  // per-lane counts, at most 255 rounds
+      for (int r = 0; r < 255 && x + 17 <= W; ++r, x += 16)
+        n = cv::v_sub_wrap(n, cv::v_absdiff(cv::v_load(p + x + 1), cv::v_load(p + x)) <= lim);
+      at_most_quiet += static_cast<int>(cv::v_reduce_sum(n));
+    }
+#endif
+    for (; x + 1 < W; ++x) at_most_quiet += std::abs(p[x + 1] - p[x]) <= quiet;
     samples += W - 1;
   }
-  int med = 0;
-  for (int acc = 0; med < 255 && (acc += hist[med]) * 2 < samples;) ++med;
-  const int min_contrast = std::max(cfg_.min_contrast, 8 * med);
+  int min_contrast = cfg_.min_contrast;
+  if (at_most_quiet * 2 < samples) {
+    int hist[4][256] = {};  // four, so that runs of equal differences do not wait on each other
+    for (int y = 0; y < H; y += 4) {
+      const unsigned char* p = g.ptr<unsigned char>(y);
+      int x = 0;
+      for (; x + 4 < W; x += 4)
+        for (int j = 0; j < 4; ++j) ++hist[j][std::abs(p[x + j + 1] - p[x + j])];
+      for (; x + 1 < W; ++x) ++hist[0][std::abs(p[x + 1] - p[x])];
+    }
+    int med = 0;
+    for (int acc = 0; med < 255 && (acc += hist[0][med] + hist[1][med] + hist[2][med] +
+                                           hist[3][med]) * 2 < samples;)
+      ++med;
+    min_contrast = std::max(cfg_.min_contrast, 8 * med);
+  }
   const int T = tile_;
   const int tw = (W + T - 1) / T, th = (H + T - 1) / T;
   tmin_.create(th, tw, CV_8UC1);
@@ -372,19 +397,20 @@ void Detector::binarise(const cv::Mat& g) {
     for (int ty = 0; ty < th; ++ty)
       for (int tx = 0; tx < tw; ++tx)
         if (t0[ty * tw + tx] >= 0) queue_.push_back(ty << 16 | tx);
-    for (size_t q = 0; q < queue_.size(); ++q) {
+    int flat = th * tw - valid;  // until every flat tile has one
+    for (size_t q = 0; flat > 0 && q < queue_.size(); ++q) {
       const int ty = queue_[q] >> 16, tx = queue_[q] & 0xffff;
       const short v = t0[ty * tw + tx];
-      const int nb[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
-      for (const auto& o : nb) {
-        const int yy = ty + o[0], xx = tx + o[1];
-        if (yy < 0 || xx < 0 || yy >= th || xx >= tw) continue;
-        short& n = t0[yy * tw + xx];
-        if (n < 0) {
-          n = v;
-          queue_.push_back(yy << 16 | xx);
-        }
-      }
+      auto fill = [&](bool inside, int yy, int xx) {
+        if (!inside || t0[yy * tw + xx] >= 0) return;
+        t0[yy * tw + xx] = v;
+        queue_.push_back(yy << 16 | xx);
+        --flat;
+      };
+      fill(ty > 0, ty - 1, tx);
+      fill(ty + 1 < th, ty + 1, tx);
+      fill(tx > 0, ty, tx - 1);
+      fill(tx + 1 < tw, ty, tx + 1);
     }
   }
   trow_.resize(W);
@@ -418,29 +444,30 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
   const int W = bin_.cols, H = bin_.rows, step = std::max(1, cfg_.scan_step);
   const int ncol = (W + step - 1) / step;
   columns_.resize(ncol);
-  std::vector<int> start(ncol, 0);
+  std::vector<int>& start = scan_start_;
+  start.assign(ncol, 0);
   for (int k = 0; k < ncol; ++k) columns_[k].clear();
-  // Vertical transitions, found a machine word at a time (row y vs row y-1).
+  // Vertical transitions, found a machine word at a time (row y vs row y-1). bin_ holds 0/1, so
+  // a transition is bit 0 of its byte; a mask per word keeps the scanned columns' bytes only.
+  const int words = W / 8;
+  scan_mask_.assign(words, 0);
+  for (int x = 0; x < words * 8; x += step) scan_mask_[x / 8] |= 1ull << (x % 8 * 8);
+  const int shift = (step & (step - 1)) == 0 ? __builtin_ctz(step) : -1;  // step = 2^shift
   for (int y = 1; y < H; ++y) {
     const unsigned char* cur = bin_.ptr<unsigned char>(y);
     const unsigned char* prev = bin_.ptr<unsigned char>(y - 1);
-    int x = 0;
-    for (; x + 8 <= W; x += 8) {
+    for (int w = 0; w < words; ++w) {
       uint64_t a, b;
-      std::memcpy(&a, cur + x, 8);
-      std::memcpy(&b, prev + x, 8);
-      uint64_t d = a ^ b;
-      while (d) {
-        const int byte = __builtin_ctzll(d) >> 3;
-        d &= ~(0xFFull << (byte * 8));
-        const int xx = x + byte;
-        if (xx % step) continue;
-        const int k = xx / step;
+      std::memcpy(&a, cur + w * 8, 8);
+      std::memcpy(&b, prev + w * 8, 8);
+      for (uint64_t d = (a ^ b) & scan_mask_[w]; d; d &= d - 1) {
+        const int xx = w * 8 + (__builtin_ctzll(d) >> 3);
+        const int k = shift >= 0 ? xx >> shift : xx / step;
         columns_[k].push_back(Run{start[k], y - start[k], prev[xx] != 0});
         start[k] = y;
       }
     }
-    for (; x < W; ++x) {
+    for (int x = words * 8; x < W; ++x) {
       if (cur[x] == prev[x] || x % step) continue;
       const int k = x / step;
       columns_[k].push_back(Run{start[k], y - start[k], prev[x] != 0});
@@ -460,6 +487,16 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
     code_expect_[f] = {farRatio(b, true),  farRatio(b, false), (b[0] + b[1]) / t4,
                        (b[1] + b[2]) / t4, (b[2] + b[3]) / t4, (b[3] + b[4]) / t4};
   }
+  // Bounds that let a far code fail its V1/V5 and first two ratio tests without a division:
+  // outside them by a margin (1e-9, far above the rounding) the tests below refuse it too.
+  constexpr double kIn = 1 - 1e-9, kOut = 1 + 1e-9;
+  const double v15_lo = (1 - cfg_.code.v15) * kIn, v15_hi = (1 + cfg_.code.v15) * kOut;
+  double ratio_lo[2] = {HUGE_VAL, HUGE_VAL}, ratio_hi[2] = {-HUGE_VAL, -HUGE_VAL};
+  for (const auto& x : code_expect_)
+    for (int q = 0; q < 2; ++q) {
+      ratio_lo[q] = std::min(ratio_lo[q], x[q] * (1 - cfg_.code.ratio) * kIn);
+      ratio_hi[q] = std::max(ratio_hi[q], x[q] * (1 + cfg_.code.ratio) * kOut);
+    }
   for (int k = 0; k < ncol; ++k) {
     const auto& r = columns_[k];
     const int n = static_cast<int>(r.size());
@@ -536,18 +573,23 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
         // Both ratios (read down and read up) must fit the same ID: each alone may fit two.
         int a = -1;
         double err = cfg_.code.ratio;
+        if (v[0] < v[4] * v15_lo || v[0] > v[4] * v15_hi) continue;
         if (std::abs(v[0] / v[4] - 1.0) > cfg_.code.v15) continue;
         const double t4 = v[0] + v[1] + v[2] + v[3];
-        const double m[6] = {(v[0] + v[1]) / (v[2] + v[3]),
-                             (v[4] + v[3]) / (v[2] + v[1]),
-                             (v[0] + v[1]) / t4,
-                             (v[1] + v[2]) / t4,
-                             (v[2] + v[3]) / t4,
-                             (v[3] + v[4]) / t4};
+        const double num[6] = {v[0] + v[1], v[4] + v[3], v[0] + v[1],
+                               v[1] + v[2], v[2] + v[3], v[3] + v[4]};
+        const double den[6] = {v[2] + v[3], v[2] + v[1], t4, t4, t4, t4};
+        if (num[0] < den[0] * ratio_lo[0] || num[0] > den[0] * ratio_hi[0] ||
+            num[1] < den[1] * ratio_lo[1] || num[1] > den[1] * ratio_hi[1])
+          continue;
+        double m[6];  // the code's ratios, each divided out when first needed
+        unsigned have = 0;
         for (int f = 0; f < static_cast<int>(fam.targets.size()); ++f) {
           double worst = 0;
-          for (int q = 0; q < 6 && worst <= err; ++q)
+          for (int q = 0; q < 6 && worst <= err; ++q) {
+            if (!(have >> q & 1)) m[q] = num[q] / den[q], have |= 1u << q;
             worst = std::max(worst, std::abs(m[q] / code_expect_[f][q] - 1.0));
+          }
           if (worst <= err) err = worst, a = f;
         }
         if (a < 0) continue;
@@ -581,40 +623,82 @@ struct Cluster {
 
 constexpr int kMaxGap = 4;  // scanned columns a cluster may skip (stripe edges, noise)
 
+// Hits in column order (as scanColumns gives them). A hit joins the first-made cluster whose last
+// hit lies in one of the kMaxGap columns before its own and continues its every edge (within an
+// eighth of its height), else it starts one. The clusters within reach are listed once per
+// column with their last hit's top and bottom edge; a hit compares those four at a time and
+// checks the rest only where they match.
 template <typename Edges>
 std::vector<Cluster> clusterHits(const std::vector<Edges>& hits, int top_i, int bot_i) {
   std::vector<Cluster> clusters;
-  std::vector<int> active;
-  for (int h = 0; h < static_cast<int>(hits.size()); ++h) {
-    const auto& hit = hits[h];
-    const int height = hit.edges[bot_i] - hit.edges[top_i];
-    const int tol = std::max(2, height / 8);
-    int joined = -1;
-    for (int c : active) {
-      const auto& last = hits[clusters[c].last];
-      if (clusters[c].last_k < hit.k - kMaxGap || clusters[c].last_k == hit.k) continue;
-      if (last.family_index != hit.family_index) continue;
-      bool same = true;  // every band edge continues from the neighbouring column
-      for (int e = top_i; e <= bot_i; ++e) same &= std::abs(last.edges[e] - hit.edges[e]) <= tol;
-      if (same) {
-        joined = c;
-        break;
+  const int n = static_cast<int>(hits.size());
+  clusters.reserve(n);  // at most one per hit, never moved
+  constexpr int kTaken = std::numeric_limits<int>::min();  // took a hit of this column already
+  std::vector<int> of(n);          // each hit's cluster
+  std::vector<int> active;         // the clusters within reach, in the order made
+  std::vector<int> atop, abot;     // their last hit's top and bottom edge, or kTaken
+  for (int b = 0, e = 0; b < n; b = e) {
+    const int k = hits[b].k;
+    while (e < n && hits[e].k == k) ++e;
+    size_t kept = 0;
+    for (int c : active)
+      if (clusters[c].last_k >= k - kMaxGap) active[kept++] = c;
+    active.resize(kept);
+    atop.resize(kept);
+    abot.resize(kept);
+    for (size_t j = 0; j < kept; ++j) {
+      atop[j] = hits[clusters[active[j]].last].edges[top_i];
+      abot[j] = hits[clusters[active[j]].last].edges[bot_i];
+    }
+    for (int h = b; h < e; ++h) {
+      const auto& hit = hits[h];
+      const int top = hit.edges[top_i], bot = hit.edges[bot_i];
+      const int tol = std::max(2, (bot - top) / 8);
+      auto joins = [&](int j) {  // hit h continues active cluster j
+        const auto& last = hits[clusters[active[j]].last];
+        if (last.family_index != hit.family_index) return false;
+        bool same = true;  // every band edge continues from the neighbouring column
+        for (int i = top_i; i <= bot_i; ++i) same &= std::abs(last.edges[i] - hit.edges[i]) <= tol;
+        return same;
+      };
+      const int na = static_cast<int>(active.size());
+      int found = -1, j = 0;
+#if CV_SIMD128
+      const cv::v_int32x4 t0 = cv::v_setall_s32(top - tol), t1 = cv::v_setall_s32(top + tol);
+      const cv::v_int32x4 b0 = cv::v_setall_s32(bot - tol), b1 = cv::v_setall_s32(bot + tol);
+      for (; found < 0 && j + 4 <= na; j += 4) {
+        const cv::v_int32x4 vt = cv::v_load(atop.data() + j), vb = cv::v_load(abot.data() + j);
+        for (int m = cv::v_signmask((vt >= t0) & (vt <= t1) & (vb >= b0) & (vb <= b1));
+             m && found < 0; m &= m - 1)
+          if (joins(j + __builtin_ctz(m))) found = j + __builtin_ctz(m);
       }
+#endif
+      for (; found < 0 && j < na; ++j)
+        if (atop[j] >= top - tol && atop[j] <= top + tol && std::abs(abot[j] - bot) <= tol &&
+            joins(j))
+          found = j;
+      int joined;
+      if (found < 0) {
+        clusters.push_back(Cluster{h, -1, -1, 0, hit.k, {}});
+        joined = static_cast<int>(clusters.size()) - 1;
+        active.push_back(joined);
+        atop.push_back(kTaken);
+        abot.push_back(kTaken);
+      } else {
+        joined = active[found];
+        atop[found] = kTaken;
+      }
+      Cluster& c = clusters[joined];
+      if (!hit.cut_top && c.left < 0) c.left = h;
+      if (!hit.cut_bottom) c.right = h;
+      c.last = h;
+      c.last_k = hit.k;
+      c.count++;
+      of[h] = joined;
     }
-    if (joined < 0) {
-      clusters.push_back(Cluster{h, -1, -1, 0, hit.k, {}});
-      joined = static_cast<int>(clusters.size()) - 1;
-      active.push_back(joined);
-    }
-    Cluster& c = clusters[joined];
-    if (!hit.cut_top && c.left < 0) c.left = h;
-    if (!hit.cut_bottom) c.right = h;
-    c.last = h;
-    c.last_k = hit.k;
-    c.count++;
-    c.members.push_back(h);
-    std::erase_if(active, [&](int a) { return clusters[a].last_k < hit.k - kMaxGap; });
   }
+  for (Cluster& c : clusters) c.members.reserve(c.count);
+  for (int h = 0; h < n; ++h) clusters[of[h]].members.push_back(h);
   // A cluster's end column must continue the edges of the two columns next to it (within a
   // twentieth of the height): next to the limb a column can run into a stripe's end or the
   // background and read an edge 15-20 px off, which would seed its corner there. Up to three
