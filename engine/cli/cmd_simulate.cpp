@@ -48,12 +48,12 @@ QJsonObject summaryJson(const Scenario& sc, const RunSummary& s) {
 }
 
 
-// Runs every scenario of the shard (index % shards == shard - 1; all of them for 1/1) with every
-// law on all cores; prints one table row per law, or the report as JSON (with every run).
-int runBatch(const Scenario& base, const BatchOptions& opt, QStringList laws, bool json,
-             int shard, int shards) {
+// Runs every scenario of the shard (index % shards == shard - 1; all of them for 1/1) of the batch
+// makeBatch(base, opt) drew with every law on all cores; prints one table row per law, or the
+// report as JSON (with every run).
+int runBatch(const Scenario& base, const std::vector<Scenario>& all_cases,
+             const BatchOptions& opt, QStringList laws, bool json, int shard, int shards) {
   if (laws.isEmpty()) laws << QString::fromStdString(base.params.getChoice("far.law"));
-  const std::vector<Scenario> all_cases = makeBatch(base, opt);
   std::vector<int> mine;
   for (int i = 0; i < int(all_cases.size()); ++i)
     if (i % shards == shard - 1) mine.push_back(i);
@@ -108,7 +108,8 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"camera", "Simulated camera.", "ideal|rendered"});
   parser.addOption({"law", "Control law of both behaviours.", "thesis|dls|augmented"});
   parser.addOption({"seed", "Random seed (noise, dropouts).", "N"});
-  parser.addOption({"param", "Override a declared parameter (repeatable).", "KEY=VALUE"});
+  parser.addOption({"param", "Override a declared parameter (repeatable; with --batch on every "
+                             "run, after its world is drawn).", "KEY=VALUE"});
   parser.addOption({"no-figures", "Skip the PNG figures."});
   parser.addOption({"batch", "Run N randomised scenarios built on SCENARIO (default: the demo) "
                              "and print a table per law (--law may repeat).", "N"});
@@ -158,6 +159,7 @@ int runSimulate(const QStringList& args) {
     opt.count = parser.value("batch").toInt(&ok);
     if (!ok || opt.count < 1) return usageError(name, "--batch needs a positive whole number");
     opt.seed = sc.seed;
+    for (const QString& a : parser.values("param")) opt.params.push_back(a.toStdString());
     for (const QString& law : parser.values("law"))
       if (law != "thesis" && law != "dls" && law != "augmented")
         return usageError(name, "--law must be thesis, dls or augmented");
@@ -178,10 +180,16 @@ int runSimulate(const QStringList& args) {
       if (!parser.isSet("json"))
         return usageError(name, "--shard needs --json (merge the shards with batch-merge)");
     }
+    std::vector<Scenario> cases;
+    try {
+      cases = makeBatch(sc, opt);
+    } catch (const ConfigError& e) {
+      QTextStream(stderr) << "visgrasp-cli simulate: " << e.what() << "\n";
+      return 2;
+    }
     if (!one_of_batch)
-      return runBatch(sc, opt, parser.values("law"), parser.isSet("json"), shard, shards);
+      return runBatch(sc, cases, opt, parser.values("law"), parser.isSet("json"), shard, shards);
     const int index = parser.value("run").toInt(&ok);
-    const std::vector<Scenario> cases = makeBatch(sc, opt);
     if (!ok || index < 0 || index >= int(cases.size()))
       return usageError(name, QString("--run needs a run of the batch, 0 to %1").arg(cases.size() - 1));
     sc = cases[size_t(index)];

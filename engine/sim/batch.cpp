@@ -109,6 +109,14 @@ void drawMismatch(Scenario& s, Mismatch m, std::mt19937& rng) {
 }  // namespace
 
 std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& o) {
+  for (const std::string& a : o.params) {
+    const std::string key = a.substr(0, a.find('='));
+    const auto& drawn = mismatchKeys();
+    if (o.mismatch != Mismatch::None && key != "behavior.latency" &&
+        std::find(drawn.begin(), drawn.end(), key) != drawn.end())
+      throw ConfigError("--param " + a + ": --mismatch " + mismatchName(o.mismatch) +
+                        " draws " + key + " per run (the true world); set it with --mismatch none");
+  }
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   auto in = [&](double lo, double hi) { return lo + (hi - lo) * U(rng); };
@@ -122,6 +130,7 @@ std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& o) {
     s.seed = o.seed * 100003u + unsigned(draw);
     std::mt19937 world_rng(s.seed ^ 0x5bd1e995u);
     drawMismatch(s, o.mismatch, world_rng);
+    for (const std::string& a : o.params) s.params.applyOverride(a);  // the operator's, not drawn
     applyWorld(s);  // the true robot and camera for the placement below
     const RobotModel& robot = s.world.robot;
     const TargetSpec& spec = s.world.target;

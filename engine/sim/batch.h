@@ -32,12 +32,17 @@ struct BatchOptions {
   double moving_share = 0.25;   // share of moving targets
   double min_distance = 0.3, max_distance = 2.5;  // camera to target axis at the start, m
   double max_bearing = 0.35;    // |bearing| of the target from the optical axis at the start, rad
+  // The operator's --param KEY=VALUE (gains, laws, the latency the controller knows ...): set on
+  // every run after its world is drawn, so they reach each run and leave its world as drawn. A
+  // key the mismatch draws for the true world (mismatchKeys but behavior.latency) is refused.
+  std::vector<std::string> params;
 };
 
 // N scenarios built on `base` (its robot, camera, gains, camera mode): target distance, bearing,
 // side (yaw), a table height the arm can reach, the arm's start anywhere over its range with the
 // target in view, for a share of them a sideways motion, and the mismatch's true world.
-// Deterministic for options.seed: run i is the same whatever the count beyond it.
+// Deterministic for options.seed: run i is the same whatever the count beyond it, and its world
+// the same whatever options.params. Throws ConfigError for a bad or refused options.params.
 std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& options);
 
 struct BatchRun {

@@ -10,6 +10,7 @@
 namespace visgrasp {
 namespace {
 
+using test::CliResult;
 using test::runCli;
 
 QStringList batchArgs(int n) {
@@ -65,6 +66,56 @@ TEST(BatchCli, EveryRunReportsTheWorldItDrewWithinTheMismatchBounds) {
     spread += std::abs(w["world.focal_error"].toDouble());
   }
   EXPECT_GT(spread, 0.0);  // drawn, not left at zero
+}
+
+// --param reaches a batch's runs (a gain sweep's batch differs from the batch without it) and
+// leaves their worlds as drawn; without --param the batch is the one it always was.
+TEST(BatchCli, AParamReachesEveryRunOfTheBatch) {
+  auto lawArgs = [](QStringList extra) {
+    QStringList a = batchArgs(6);
+    a.remove(a.lastIndexOf("--law"), 2);  // augmented only
+    return a + extra;
+  };
+  const auto plain = runCli(lawArgs({}));
+  ASSERT_EQ(plain.exit_code, 0) << plain.err.toStdString();
+  EXPECT_EQ(runCli(lawArgs({})).out, plain.out);
+  auto perRun = [](const CliResult& r) {
+    return r.json()["laws"].toArray()[0].toObject()["per_run"].toArray();
+  };
+  for (const QString p : {"behavior.latency=0", "near.k_v=0.3"}) {
+    const auto set = runCli(lawArgs({"--param", p}));
+    ASSERT_EQ(set.exit_code, 0) << set.err.toStdString();
+    const QJsonArray a = perRun(plain), b = perRun(set);
+    ASSERT_EQ(a.size(), b.size());
+    int changed = 0;
+    for (qsizetype i = 0; i < a.size(); ++i) {
+      const QJsonObject x = a[i].toObject(), y = b[i].toObject();
+      EXPECT_EQ(x["seed"], y["seed"]);
+      EXPECT_EQ(x["start_theta1_rad"], y["start_theta1_rad"]);
+      QJsonObject wx = x["world"].toObject(), wy = y["world"].toObject();
+      if (p.startsWith("behavior.latency")) {
+        EXPECT_EQ(wy["behavior.latency"].toDouble(), 0.0);
+        wx.remove("behavior.latency");
+        wy.remove("behavior.latency");
+      }
+      EXPECT_EQ(wx, wy) << p.toStdString();
+      changed += x["time_to_grasp_s"] != y["time_to_grasp_s"] || x["outcome"] != y["outcome"];
+    }
+    EXPECT_GT(changed, 0) << p.toStdString() << " reached no run";
+  }
+  // --run I replays the run with the parameter too.
+  QTemporaryDir dir;
+  auto one = [&](QStringList extra) {
+    const auto r = runCli(lawArgs(QStringList{"--run", "1", "--no-figures", "--out", dir.path()} + extra));
+    EXPECT_EQ(r.exit_code, 0) << r.err.toStdString();
+    return r.json().value("time_to_grasp_s").toDouble();
+  };
+  EXPECT_EQ(one({}), perRun(plain)[1].toObject().value("time_to_grasp_s").toDouble());
+  EXPECT_NE(one({"--param", "behavior.latency=0"}), one({}));
+  // A key of the world the mismatch draws is refused, naming it.
+  const auto refused = runCli(lawArgs({"--param", "world.latency=0.1"}));
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.indexOf("world.latency"), -1) << refused.err.toStdString();
 }
 
 TEST(BatchCli, BadShardsAndMergesAreRefusedClearly) {

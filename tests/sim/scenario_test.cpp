@@ -141,6 +141,52 @@ TEST(DocumentedBatch, TheArmStartsAwayFromItsGoal) {
   EXPECT_GE(far_from_goal, 10);
 }
 
+// The operator's --param reaches every run of a batch, over what the mismatch draws for the
+// controller (the latency it knows), and leaves each run's world as drawn (issue 16).
+TEST(Batch, AParamIsSetOnEveryRunAndLeavesItsWorldAsDrawn) {
+  Scenario base = loadScenario(scenarioPath("demo"));
+  BatchOptions opt;
+  opt.count = 6;
+  opt.mismatch = Mismatch::Realistic;
+  const std::vector<Scenario> drawn = makeBatch(base, opt);
+  opt.params = {"behavior.latency=0", "near.k_v=0.3"};
+  const std::vector<Scenario> set = makeBatch(base, opt);
+  ASSERT_EQ(set.size(), drawn.size());
+  for (size_t i = 0; i < set.size(); ++i) {
+    EXPECT_GT(drawn[i].params.get("behavior.latency"), 0.0);  // drawn: the middle of the range
+    EXPECT_EQ(set[i].params.get("behavior.latency"), 0.0);
+    EXPECT_EQ(set[i].params.get("near.k_v"), 0.3);
+    EXPECT_NE(drawn[i].params.get("near.k_v"), 0.3);
+    // The world: the same draw.
+    EXPECT_EQ(set[i].seed, drawn[i].seed);
+    EXPECT_EQ(set[i].world.start_arm.theta1, drawn[i].world.start_arm.theta1);
+    EXPECT_EQ(set[i].world.start_arm.theta2, drawn[i].world.start_arm.theta2);
+    EXPECT_EQ(set[i].world.target_start, drawn[i].world.target_start);
+    EXPECT_EQ(set[i].world.motion.velocity, drawn[i].world.motion.velocity);
+    EXPECT_EQ(set[i].camera, drawn[i].camera);
+    EXPECT_EQ(set[i].support_y, drawn[i].support_y);
+    for (const std::string& key : mismatchKeys()) {
+      if (key == "behavior.latency") continue;
+      if (findParam(key)->type == ParamType::Text)
+        EXPECT_EQ(set[i].params.getText(key), drawn[i].params.getText(key)) << key;
+      else
+        EXPECT_EQ(set[i].params.get(key), drawn[i].params.get(key)) << key;
+    }
+  }
+  // A key of the world the mismatch draws is refused, naming it; with --mismatch none it is set.
+  opt.params = {"world.latency=0.1"};
+  try {
+    makeBatch(base, opt);
+    ADD_FAILURE() << "world.latency was not refused";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("world.latency"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("realistic"), std::string::npos) << e.what();
+  }
+  opt.mismatch = Mismatch::None;
+  base.params.applyOverride("world.latency=0.1");  // as the command line sets it on the base
+  for (const Scenario& sc : makeBatch(base, opt)) EXPECT_EQ(sc.params.get("world.latency"), 0.1);
+}
+
 TEST(ThesisSimulations, TrueDepthsReduceTheThesisOvershoot) {
   auto run = [](const char* name) {
     Scenario sc = loadScenario(scenarioPath(name));
