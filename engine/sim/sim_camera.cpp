@@ -51,44 +51,6 @@ std::optional<CameraView> WorldPoses::view() const {
   return CameraView{world_.cameraPose(), world_.target(), world_.truth().base};
 }
 
-RenderedCamera::RenderedCamera(const Scenario& sc, const PoseProvider& poses)
-    : poses_(poses),
-      drop_(sc.params.get("world.frame_drop")),
-      drop_rng_(dropSeed(sc.seed)),
-      spec_(sc.world.target),
-      camera_(sc.camera),
-      options_(RenderOptions::fromParams(sc.params)),
-      rng_(sc.seed) {
-  const TargetPlacement& p = sc.world.target_start;
-  scene_ = makeRenderScene(sc.params, spec_, p.center_w.x(), p.center_w.z(), p.yaw, sc.support_y);
-  if (!sc.lens.none()) {
-    lens_x_.create(camera_.height, camera_.width, CV_32FC1);
-    lens_y_.create(camera_.height, camera_.width, CV_32FC1);
-    for (int v = 0; v < camera_.height; ++v)
-      for (int u = 0; u < camera_.width; ++u) {
-        const cv::Point2d q = vision::undistortPoint(camera_, sc.lens, cv::Point2d(u, v));
-        lens_x_.at<float>(v, u) = float(q.x);
-        lens_y_.at<float>(v, u) = float(q.y);
-      }
-  }
-}
-
-FrameProvider::Result RenderedCamera::next(Frame& frame) {
-  const auto view = poses_.view();
-  if (!view) return Result::Ended;
-  if (dropped(drop_, drop_rng_)) return Result::Dropped;
-  scene_.placement = view->target;
-  const bool blur = options_.blur_samples > 1 && previous_;
-  renderer_.render(scene_, camera_, view->wMc, options_, rng_, lens_x_.empty() ? frame.image : pinhole_,
-                   blur ? &*previous_ : nullptr);
-  if (!lens_x_.empty())
-    cv::remap(pinhole_, frame.image, lens_x_, lens_y_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  previous_ = view->wMc;
-  frame.truth = targetTruth(spec_, view->target, view->wMc, camera_);
-  frame.true_base = view->true_base;
-  return Result::Frame;
-}
-
 TruthCamera::TruthCamera(const Scenario& sc, const PoseProvider& poses)
     : poses_(poses),
       drop_(sc.params.get("world.frame_drop")),
@@ -96,12 +58,50 @@ TruthCamera::TruthCamera(const Scenario& sc, const PoseProvider& poses)
       spec_(sc.world.target),
       camera_(sc.camera) {}
 
-FrameProvider::Result TruthCamera::next(Frame& frame) {
-  const auto view = poses_.view();
-  if (!view) return Result::Ended;
+FrameProvider::Result TruthCamera::truthFrame(Frame& frame, CameraView& view) {
+  const auto v = poses_.view();
+  if (!v) return Result::Ended;
   if (dropped(drop_, drop_rng_)) return Result::Dropped;
-  frame.truth = targetTruth(spec_, view->target, view->wMc, camera_);
-  frame.true_base = view->true_base;
+  view = *v;
+  frame.truth = targetTruth(spec_, view.target, view.wMc, camera_);
+  frame.true_base = view.true_base;
+  return Result::Frame;
+}
+
+FrameProvider::Result TruthCamera::next(Frame& frame) {
+  CameraView view;
+  return truthFrame(frame, view);
+}
+
+RenderedCamera::RenderedCamera(const Scenario& sc, const PoseProvider& poses)
+    : TruthCamera(sc, poses), options_(RenderOptions::fromParams(sc.params)), rng_(sc.seed) {
+  const TargetPlacement& p = sc.world.target_start;
+  scene_ = makeRenderScene(sc.params, sc.world.target, p.center_w.x(), p.center_w.z(), p.yaw,
+                           sc.support_y);
+  const CameraModel& cam = camera();
+  if (!sc.lens.none()) {
+    lens_x_.create(cam.height, cam.width, CV_32FC1);
+    lens_y_.create(cam.height, cam.width, CV_32FC1);
+    for (int v = 0; v < cam.height; ++v)
+      for (int u = 0; u < cam.width; ++u) {
+        const cv::Point2d q = vision::undistortPoint(cam, sc.lens, cv::Point2d(u, v));
+        lens_x_.at<float>(v, u) = float(q.x);
+        lens_y_.at<float>(v, u) = float(q.y);
+      }
+  }
+}
+
+FrameProvider::Result RenderedCamera::next(Frame& frame) {
+  CameraView view;
+  const Result r = truthFrame(frame, view);
+  if (r != Result::Frame) return r;
+  scene_.placement = view.target;
+  const bool blur = options_.blur_samples > 1 && previous_;
+  renderer_.render(scene_, camera(), view.wMc, options_, rng_,
+                   lens_x_.empty() ? frame.image : pinhole_, blur ? &*previous_ : nullptr);
+  if (!lens_x_.empty())
+    cv::remap(pinhole_, frame.image, lens_x_, lens_y_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  previous_ = view.wMc;
   return Result::Frame;
 }
 

@@ -61,36 +61,18 @@ class WorldPoses : public PoseProvider {
   const World& world_;
 };
 
-// The rendered camera (docs/rendering.md) as a frame source: a frame of the scenario's scene
-// from each pose the provider gives, seen by the true camera (through its lens distortion), with
-// its ground truth.
-// A share world.frame_drop of the frames is lost (Dropped: no tick), drawn from a stream of
-// its own.
-class RenderedCamera : public FrameProvider {
- public:
-  RenderedCamera(const Scenario& scenario, const PoseProvider& poses);
-  Result next(Frame& frame) override;
-
- private:
-  const PoseProvider& poses_;
-  double drop_;
-  std::mt19937 drop_rng_;
-  TargetSpec spec_;
-  CameraModel camera_;  // the true camera
-  RenderScene scene_;
-  RenderOptions options_;
-  std::mt19937 rng_;
-  Renderer renderer_;
-  std::optional<Pose> previous_;  // the last frame's camera pose (motion blur)
-  cv::Mat pinhole_, lens_x_, lens_y_;  // the true lens: each image pixel's pinhole position
-};
-
-// The ideal camera's frames: no image, only the ground truth of each pose (frames dropped as
-// RenderedCamera's).
+// The ideal camera's frames: no image, only the ground truth of each pose the provider gives,
+// seen by the true camera. A share world.frame_drop of the frames is lost (Dropped: no tick),
+// drawn from a stream of its own.
 class TruthCamera : public FrameProvider {
  public:
   TruthCamera(const Scenario& scenario, const PoseProvider& poses);
   Result next(Frame& frame) override;
+
+ protected:
+  // The frame's truth and the pose it was taken from, or why there is none (Ended, Dropped).
+  Result truthFrame(Frame& frame, CameraView& view);
+  const CameraModel& camera() const { return camera_; }  // the true camera
 
  private:
   const PoseProvider& poses_;
@@ -98,6 +80,22 @@ class TruthCamera : public FrameProvider {
   std::mt19937 drop_rng_;
   TargetSpec spec_;
   CameraModel camera_;
+};
+
+// The rendered camera (docs/rendering.md): the truth camera's frames (dropped alike) with the
+// image of the scenario's scene from each pose, through the true camera's lens distortion.
+class RenderedCamera : public TruthCamera {
+ public:
+  RenderedCamera(const Scenario& scenario, const PoseProvider& poses);
+  Result next(Frame& frame) override;
+
+ private:
+  RenderScene scene_;
+  RenderOptions options_;
+  std::mt19937 rng_;
+  Renderer renderer_;
+  std::optional<Pose> previous_;  // the last frame's camera pose (motion blur)
+  cv::Mat pinhole_, lens_x_, lens_y_;  // the true lens: each image pixel's pinhole position
 };
 
 // The ideal camera (sim.camera = ideal): the exact corners of the frame's truth as the model's
