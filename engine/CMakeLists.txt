@@ -1,8 +1,8 @@
 # Algorithms layer: plain C++20 with Eigen and OpenCV, no Qt, no clocks, no threads. One library
 # per folder, each linking only those below it: config < control, vision < behavior < sim (the
 # simulator runs the closed loop of behavior/closed_loop.h), so a call against that order fails
-# to link. behavior reads sim/target_truth.h's plain structs (a frame's ground truth) and calls
-# nothing of sim. The parameter tables (*/*_params.cpp) are declared in their folders and built
+# to link. behavior includes nothing of sim: a frame's ground truth is a plain struct of
+# config/types.h (tests/layers checks the includes too). The parameter tables (*/*_params.cpp) are declared in their folders and built
 # into config: the one table every layer reads.
 function(visgrasp_algo_library name)
   add_library(visgrasp_${name} STATIC ${ARGN})

@@ -74,3 +74,17 @@ add_test(NAME Layers.ACallAgainstTheOrderIsFound
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLAYERS=${VISGRASP_LAYERS_BROKEN}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 set_tests_properties(Layers.ACallAgainstTheOrderIsFound PROPERTIES WILL_FAIL TRUE)
+# The same order for the includes: no folder includes a header of one above or beside it (a
+# header-only use links, so the symbols cannot show it). The second gives behavior no folder below
+# it and must find its includes of control, vision and config.
+set(VISGRASP_INCLUDE_LAYERS "config|control:config|vision:config|behavior:control,vision,config|sim:behavior,control,vision,config")
+add_test(NAME Layers.NoFolderIncludesOneAboveOrBesideIt
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/engine "-DLAYERS=${VISGRASP_INCLUDE_LAYERS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.cmake)
+string(REPLACE "behavior:control,vision,config" "behavior" VISGRASP_INCLUDE_LAYERS_BROKEN
+       "${VISGRASP_INCLUDE_LAYERS}")
+add_test(NAME Layers.AnIncludeAgainstTheOrderIsFound
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/engine
+                 "-DLAYERS=${VISGRASP_INCLUDE_LAYERS_BROKEN}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.cmake)
+set_tests_properties(Layers.AnIncludeAgainstTheOrderIsFound PROPERTIES WILL_FAIL TRUE)

@@ -13,7 +13,7 @@
 #include "behavior/arbiter.h"
 #include "behavior/tick_record.h"
 #include "config/params.h"
-#include "sim/target_truth.h"
+#include "config/types.h"
 #include "vision/detector.h"
 
 namespace visgrasp {

@@ -5,7 +5,7 @@
 
 #include "behavior/arbiter.h"
 #include "behavior/tick_record.h"
-#include "sim/target_truth.h"
+#include "config/types.h"
 #include "vision/detector.h"
 
 namespace visgrasp {

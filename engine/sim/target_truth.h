@@ -15,6 +15,7 @@
 #include <random>
 
 #include "config/models.h"
+#include "config/types.h"
 #include "control/kinematics.h"
 #include "vision/target_spec.h"
 
@@ -37,36 +38,8 @@ Eigen::Matrix3d targetRotation(const TargetPlacement& place);
 Eigen::Vector3d targetSurfacePoint(const TargetSpec& spec, const TargetPlacement& place, double h,
                                    double phi);
 
-// One ground-truth image point.
-struct TruthPoint {
-  Eigen::Vector2d px = Eigen::Vector2d::Zero();   // pixel, origin at the top-left pixel's centre
-  Eigen::Vector3d p_w = Eigen::Vector3d::Zero();  // the 3-D point in {W}
-  double phi = 0.0;                               // its angle on the cylinder (rad)
-  double depth = 0.0;                             // z in {C}, m
-  bool in_front = false;                          // depth > kMinDepth
-  bool in_image = false;    // px inside [-0.5, width - 0.5] x [-0.5, height - 0.5]
-  bool unoccluded = false;  // not hidden by the target itself (false: no silhouette exists)
-  bool visible() const { return in_front && in_image && unoccluded; }
-};
-
-// The four corners of a box on the cylinder (the whole pattern, or the bar V3).
-struct CornerSet {
-  TruthPoint tl, tr, bl, br;
-  bool allVisible() const { return tl.visible() && tr.visible() && bl.visible() && br.visible(); }
-  // The thesis's two-point feature [u_tl v_tl u_br v_br] (pixels, origin top-left) and depths.
-  Eigen::Vector4d tlbr() const { return {tl.px.x(), tl.px.y(), br.px.x(), br.px.y()}; }
-  Eigen::Vector2d depths() const { return {tl.depth, br.depth}; }
-};
-
-// Ground truth for one camera pose.
-struct TargetTruth {
-  bool valid = false;          // inputs finite and the camera outside the cylinder (in plan view)
-  CornerSet far;               // pattern box: top of V1 and bottom of V5
-  CornerSet near;              // bar V3: its top and bottom
-  double distance = 0.0;       // camera centre to the reference point, m
-  double axis_distance = 0.0;  // camera centre to the axis in plan view (D), m
-  double center_depth = 0.0;   // z of the reference point in {C}, m
-};
+// The ground-truth value types (TruthPoint, CornerSet, TargetTruth) are in config/types.h:
+// behaviour reads a frame's truth without including the simulator.
 
 constexpr double kMinDepth = 1e-3;  // m: points nearer the camera plane count as behind it
 
