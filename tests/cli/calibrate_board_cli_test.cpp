@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "board_views.h"
+#include "board_views_cli.h"
 #include "cli_fixture.h"
 #include "config/params.h"
 
@@ -19,15 +20,11 @@ namespace {
 
 using namespace test;  // kFx ..., Pose, BoardRenderer
 
-class CalibrateBoardCli : public testing::Test {
+class CalibrateBoardCli : public BoardViewsCli {
  protected:
   static void SetUpTestSuite() {
-    // One folder per process: ctest runs each case of this suite in a process of its own, and
-    // at the same time.
-    tmp_ = new QTemporaryDir;
-    dir_ = new QString(tmp_->path());
-    good_ = new QStringList;
-    corner_ = new QStringList;
+    makeFolder();
+    corner_ = std::make_unique<QStringList>();
     const BoardRenderer r;
     const std::vector<test::Pose> good = coveringPoses();
     for (size_t i = 0; i < good.size(); ++i) *good_ << save(r.render(good[i]), "view", int(i));
@@ -37,34 +34,12 @@ class CalibrateBoardCli : public testing::Test {
                          20.0 * ((i % 3) - 1), 20.0 * ((i / 3) - 1), 3.0 * i};
       *corner_ << save(r.render(p), "corner", i);
     }
-    blank_ = new QString(save(cv::Mat(kH, kW, CV_8U, cv::Scalar(120)), "blank", 0));
-  }
-  static void TearDownTestSuite() {
-    delete dir_;
-    delete tmp_;
-    delete good_;
-    delete corner_;
-    delete blank_;
+    blank_ = std::make_unique<QString>(save(cv::Mat(kH, kW, CV_8U, cv::Scalar(120)), "blank", 0));
   }
 
-  static QString save(const cv::Mat& img, const char* stem, int i) {
-    const QString path = *dir_ + QString("/%1-%2.png").arg(stem).arg(i, 2, 10, QChar('0'));
-    EXPECT_TRUE(cv::imwrite(path.toStdString(), img));
-    return path;
-  }
-
-  static QString* dir_;
-  static QTemporaryDir* tmp_;
-  static QStringList* good_;
-  static QStringList* corner_;
-  static QString* blank_;
+  static inline std::unique_ptr<QStringList> corner_;
+  static inline std::unique_ptr<QString> blank_;
 };
-
-QString* CalibrateBoardCli::dir_ = nullptr;
-QTemporaryDir* CalibrateBoardCli::tmp_ = nullptr;
-QStringList* CalibrateBoardCli::good_ = nullptr;
-QStringList* CalibrateBoardCli::corner_ = nullptr;
-QString* CalibrateBoardCli::blank_ = nullptr;
 
 const QString kBoard = "chessboard:9x6:25mm";
 

@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "board_views.h"
+#include "board_views_cli.h"
 #include "cli_fixture.h"
 #include "config/params.h"
 #include "vision/board_calibration.h"
@@ -36,15 +37,11 @@ std::pair<double, double> pngDotsPerMetre(const QString& path) {
   return {be32(i + 4), be32(i + 8)};
 }  // kFx ..., Pose, BoardRenderer
 
-class CalibrateCharucoCli : public testing::Test {
+class CalibrateCharucoCli : public BoardViewsCli {
  protected:
   static void SetUpTestSuite() {
-    // One folder per process: ctest runs each case of this suite in a process of its own, and
-    // at the same time.
-    tmp_ = new QTemporaryDir;
-    dir_ = new QString(tmp_->path());
-    good_ = new QStringList;
-    top_ = new QStringList;
+    makeFolder();
+    top_ = std::make_unique<QStringList>();
     const BoardRenderer r;
     const std::vector<Pose> good = charucoPoses();
     for (size_t i = 0; i < good.size(); ++i)
@@ -55,29 +52,9 @@ class CalibrateCharucoCli : public testing::Test {
       *top_ << save(r.renderCharuco(p), "top", i);
     }
   }
-  static void TearDownTestSuite() {
-    delete dir_;
-    delete tmp_;
-    delete good_;
-    delete top_;
-  }
 
-  static QString save(const cv::Mat& img, const char* stem, int i) {
-    const QString path = *dir_ + QString("/%1-%2.png").arg(stem).arg(i, 2, 10, QChar('0'));
-    EXPECT_TRUE(cv::imwrite(path.toStdString(), img));
-    return path;
-  }
-
-  static QString* dir_;
-  static QTemporaryDir* tmp_;
-  static QStringList* good_;
-  static QStringList* top_;
+  static inline std::unique_ptr<QStringList> top_;
 };
-
-QString* CalibrateCharucoCli::dir_ = nullptr;
-QTemporaryDir* CalibrateCharucoCli::tmp_ = nullptr;
-QStringList* CalibrateCharucoCli::good_ = nullptr;
-QStringList* CalibrateCharucoCli::top_ = nullptr;
 
 // Recovers the intrinsics and distortion from views of which four show part of the board only;
 // each view's corner count is reported; the written file loads through the camera-file loader.
