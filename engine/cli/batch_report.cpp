@@ -81,6 +81,7 @@ QJsonObject batchJson(const BatchInfo& info, const std::vector<LawRuns>& laws) {
   o["seed"] = info.seed;
   o["camera"] = info.camera;
   o["mismatch"] = info.mismatch;
+  if (!info.params.isEmpty()) o["params"] = QJsonArray::fromStringList(info.params);
   o["laws"] = all;
   return o;
 }

@@ -3,6 +3,7 @@
 // (what it drew and how it ended), the statistics per law from those runs, and the table.
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QStringList>
 #include <QString>
 #include <vector>
 
@@ -22,11 +23,13 @@ struct LawRuns {
   std::vector<QJsonObject> runs;
 };
 
-// What a batch ran on: count (the whole batch's, even for a shard), seed, camera, mismatch.
+// What a batch ran on: count (the whole batch's, even for a shard), seed, camera, mismatch and
+// the operator's --param KEY=VALUE (a gain sweep's gain set; in the report only when given).
 struct BatchInfo {
   int count = 0;
   double seed = 1;
   QString camera, mismatch;
+  QStringList params;
 };
 
 // The whole report: info, per law the statistics of its runs and (json) the runs themselves.

@@ -89,7 +89,8 @@ int runBatch(const Scenario& base, const std::vector<Scenario>& all_cases,
   if (json) {
     BatchInfo info{int(all_cases.size()), double(opt.seed),
                    QString::fromStdString(base.params.getChoice("sim.camera")),
-                   mismatchName(opt.mismatch)};
+                   mismatchName(opt.mismatch), {}};
+    for (const std::string& a : opt.params) info.params << QString::fromStdString(a);
     QJsonObject o = batchJson(info, reports);
     if (shards > 1) o["shard"] = QString("%1/%2").arg(shard).arg(shards);
     out << QJsonDocument(o).toJson(QJsonDocument::Compact) << "\n";

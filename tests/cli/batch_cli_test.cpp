@@ -103,6 +103,24 @@ TEST(BatchCli, AParamReachesEveryRunOfTheBatch) {
     }
     EXPECT_GT(changed, 0) << p.toStdString() << " reached no run";
   }
+  // The report names the parameters (a gain sweep's gain set); shards of another set do not merge.
+  EXPECT_FALSE(plain.json().contains("params"));
+  QTemporaryDir shards;
+  QStringList files;
+  for (const QStringList& extra : {QStringList{"--shard", "1/2"},
+                                   QStringList{"--param", "near.k_v=0.3", "--shard", "2/2"}}) {
+    const auto shard = runCli(lawArgs(extra));
+    ASSERT_EQ(shard.exit_code, 0) << shard.err.toStdString();
+    files << shards.filePath(QString("shard%1.json").arg(files.size()));
+    QFile f(files.back());
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(shard.out);
+  }
+  EXPECT_EQ(runCli(lawArgs({"--param", "near.k_v=0.3"})).json()["params"].toArray(),
+            QJsonArray{"near.k_v=0.3"});
+  const auto mixed = runCli(QStringList{"batch-merge"} + files);
+  EXPECT_EQ(mixed.exit_code, 1);
+  EXPECT_NE(mixed.err.indexOf("near.k_v=0.3"), -1) << mixed.err.toStdString();
   // --run I replays the run with the parameter too.
   QTemporaryDir dir;
   auto one = [&](QStringList extra) {
