@@ -160,7 +160,6 @@ int runSimulate(const QStringList& args) {
     opt.count = parser.value("batch").toInt(&ok);
     if (!ok || opt.count < 1) return usageError(name, "--batch needs a positive whole number");
     opt.seed = sc.seed;
-    for (const QString& a : parser.values("param")) opt.params.push_back(a.toStdString());
     for (const QString& law : parser.values("law"))
       if (law != "thesis" && law != "dls" && law != "augmented")
         return usageError(name, "--law must be thesis, dls or augmented");
@@ -171,6 +170,14 @@ int runSimulate(const QStringList& args) {
       opt.mismatch = Mismatch::Harsh;
     else if (!mismatch.isEmpty() && mismatch != "none")
       return usageError(name, "--mismatch must be none, realistic or harsh");
+    // With --run I a key of the world the mismatch draws may change that one run (a failure's
+    // cause); a whole batch refuses it (makeBatch).
+    std::vector<std::string> world_params;
+    for (const QString& a : parser.values("param")) {
+      const std::string s = a.toStdString();
+      const bool world = drawnByMismatch(s.substr(0, s.find('=')), opt.mismatch);
+      (one_of_batch && world ? world_params : opt.params).push_back(s);
+    }
     int shard = 1, shards = 1;
     if (parser.isSet("shard")) {
       const QStringList km = parser.value("shard").split('/');
@@ -194,6 +201,13 @@ int runSimulate(const QStringList& args) {
     if (!ok || index < 0 || index >= int(cases.size()))
       return usageError(name, QString("--run needs a run of the batch, 0 to %1").arg(cases.size() - 1));
     sc = cases[size_t(index)];
+    try {
+      for (const std::string& a : world_params) sc.params.applyOverride(a);
+      if (!world_params.empty()) finalizeScenario(sc);  // the changed world, its goal taught in it
+    } catch (const ConfigError& e) {
+      QTextStream(stderr) << "visgrasp-cli simulate: " << e.what() << "\n";
+      return 2;
+    }
     if (parser.isSet("law")) {
       sc.params.setFromText("far.law", parser.value("law").toStdString(), "--law");
       sc.params.setFromText("near.law", parser.value("law").toStdString(), "--law");

@@ -42,6 +42,12 @@ const std::vector<std::string>& mismatchKeys() {
   return keys;
 }
 
+bool drawnByMismatch(const std::string& key, Mismatch m) {
+  const auto& drawn = mismatchKeys();
+  return m != Mismatch::None && key != "behavior.latency" &&
+         std::find(drawn.begin(), drawn.end(), key) != drawn.end();
+}
+
 const std::vector<std::string>& lookPhotos() {
   static const std::vector<std::string> photos = [] {
     // Real photographs and video frames of Debian's visp-images-data (scripts/install-deps).
@@ -109,14 +115,11 @@ void drawMismatch(Scenario& s, Mismatch m, std::mt19937& rng) {
 }  // namespace
 
 std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& o) {
-  for (const std::string& a : o.params) {
-    const std::string key = a.substr(0, a.find('='));
-    const auto& drawn = mismatchKeys();
-    if (o.mismatch != Mismatch::None && key != "behavior.latency" &&
-        std::find(drawn.begin(), drawn.end(), key) != drawn.end())
+  for (const std::string& a : o.params)
+    if (drawnByMismatch(a.substr(0, a.find('=')), o.mismatch))
       throw ConfigError("--param " + a + ": --mismatch " + mismatchName(o.mismatch) +
-                        " draws " + key + " per run (the true world); set it with --mismatch none");
-  }
+                        " draws it per run (the true world); set it with --mismatch none, or "
+                        "for one run with --run I");
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   auto in = [&](double lo, double hi) { return lo + (hi - lo) * U(rng); };

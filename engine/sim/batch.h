@@ -22,6 +22,9 @@ enum class Mismatch { None, Realistic, Harsh };
 const char* mismatchName(Mismatch m);  // "none", "realistic", "harsh"
 // The world.* keys a mismatch draws (and sim.frame_rate, behavior.latency): what --json reports.
 const std::vector<std::string>& mismatchKeys();
+// Whether `key` is one the mismatch draws for the true world (mismatchKeys but behavior.latency,
+// which is the controller's): an operator's --param on it would change the world the batch draws.
+bool drawnByMismatch(const std::string& key, Mismatch m);
 // The photographs a mismatch's look draws from: those of visp-images-data that are installed.
 const std::vector<std::string>& lookPhotos();
 
@@ -34,7 +37,7 @@ struct BatchOptions {
   double max_bearing = 0.35;    // |bearing| of the target from the optical axis at the start, rad
   // The operator's --param KEY=VALUE (gains, laws, the latency the controller knows ...): set on
   // every run after its world is drawn, so they reach each run and leave its world as drawn. A
-  // key the mismatch draws for the true world (mismatchKeys but behavior.latency) is refused.
+  // key the mismatch draws for the true world (drawnByMismatch) is refused.
   std::vector<std::string> params;
 };
 

@@ -130,10 +130,12 @@ TEST(BatchCli, AParamReachesEveryRunOfTheBatch) {
   };
   EXPECT_EQ(one({}), perRun(plain)[1].toObject().value("time_to_grasp_s").toDouble());
   EXPECT_NE(one({"--param", "behavior.latency=0"}), one({}));
-  // A key of the world the mismatch draws is refused, naming it.
-  const auto refused = runCli(lawArgs({"--param", "world.latency=0.1"}));
+  // A key of the world the mismatch draws is refused for the batch, naming it; one run replayed
+  // with --run I takes it (the world changed on purpose: a failure's cause).
+  const auto refused = runCli(lawArgs({"--param", "world.latency=0.3"}));
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.indexOf("world.latency"), -1) << refused.err.toStdString();
+  EXPECT_NE(one({"--param", "world.latency=0.3"}), one({}));
 }
 
 TEST(BatchCli, BadShardsAndMergesAreRefusedClearly) {
