@@ -48,12 +48,12 @@ QJsonObject summaryJson(const Scenario& sc, const RunSummary& s) {
 }
 
 
-// Runs every scenario of the shard (index % shards == shard - 1; all of them for 1/1) with every
-// law on all cores; prints one table row per law, or the report as JSON (with every run).
-int runBatch(const Scenario& base, const BatchOptions& opt, QStringList laws, bool json,
-             int shard, int shards) {
+// Runs every scenario of the shard (index % shards == shard - 1; all of them for 1/1) of the batch
+// makeBatch(base, opt) drew with every law on all cores; prints one table row per law, or the
+// report as JSON (with every run).
+int runBatch(const Scenario& base, const std::vector<Scenario>& all_cases,
+             const BatchOptions& opt, QStringList laws, bool json, int shard, int shards) {
   if (laws.isEmpty()) laws << QString::fromStdString(base.params.getChoice("far.law"));
-  const std::vector<Scenario> all_cases = makeBatch(base, opt);
   std::vector<int> mine;
   for (int i = 0; i < int(all_cases.size()); ++i)
     if (i % shards == shard - 1) mine.push_back(i);
@@ -89,7 +89,8 @@ int runBatch(const Scenario& base, const BatchOptions& opt, QStringList laws, bo
   if (json) {
     BatchInfo info{int(all_cases.size()), double(opt.seed),
                    QString::fromStdString(base.params.getChoice("sim.camera")),
-                   mismatchName(opt.mismatch)};
+                   mismatchName(opt.mismatch), {}};
+    for (const std::string& a : opt.params) info.params << QString::fromStdString(a);
     QJsonObject o = batchJson(info, reports);
     if (shards > 1) o["shard"] = QString("%1/%2").arg(shard).arg(shards);
     out << QJsonDocument(o).toJson(QJsonDocument::Compact) << "\n";
@@ -108,7 +109,8 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"camera", "Simulated camera.", "ideal|rendered"});
   parser.addOption({"law", "Control law of both behaviours.", "thesis|dls|augmented"});
   parser.addOption({"seed", "Random seed (noise, dropouts).", "N"});
-  parser.addOption({"param", "Override a declared parameter (repeatable).", "KEY=VALUE"});
+  parser.addOption({"param", "Override a declared parameter (repeatable; with --batch on every "
+                             "run, after its world is drawn).", "KEY=VALUE"});
   parser.addOption({"no-figures", "Skip the PNG figures."});
   parser.addOption({"batch", "Run N randomised scenarios built on SCENARIO (default: the demo) "
                              "and print a table per law (--law may repeat).", "N"});
@@ -168,6 +170,14 @@ int runSimulate(const QStringList& args) {
       opt.mismatch = Mismatch::Harsh;
     else if (!mismatch.isEmpty() && mismatch != "none")
       return usageError(name, "--mismatch must be none, realistic or harsh");
+    // With --run I a key of the world the mismatch draws may change that one run (a failure's
+    // cause); a whole batch refuses it (makeBatch).
+    std::vector<std::string> world_params;
+    for (const QString& a : parser.values("param")) {
+      const std::string s = a.toStdString();
+      const bool world = drawnByMismatch(s.substr(0, s.find('=')), opt.mismatch);
+      (one_of_batch && world ? world_params : opt.params).push_back(s);
+    }
     int shard = 1, shards = 1;
     if (parser.isSet("shard")) {
       const QStringList km = parser.value("shard").split('/');
@@ -178,13 +188,26 @@ int runSimulate(const QStringList& args) {
       if (!parser.isSet("json"))
         return usageError(name, "--shard needs --json (merge the shards with batch-merge)");
     }
+    std::vector<Scenario> cases;
+    try {
+      cases = makeBatch(sc, opt);
+    } catch (const ConfigError& e) {
+      QTextStream(stderr) << "visgrasp-cli simulate: " << e.what() << "\n";
+      return 2;
+    }
     if (!one_of_batch)
-      return runBatch(sc, opt, parser.values("law"), parser.isSet("json"), shard, shards);
+      return runBatch(sc, cases, opt, parser.values("law"), parser.isSet("json"), shard, shards);
     const int index = parser.value("run").toInt(&ok);
-    const std::vector<Scenario> cases = makeBatch(sc, opt);
     if (!ok || index < 0 || index >= int(cases.size()))
       return usageError(name, QString("--run needs a run of the batch, 0 to %1").arg(cases.size() - 1));
     sc = cases[size_t(index)];
+    try {
+      for (const std::string& a : world_params) sc.params.applyOverride(a);
+      if (!world_params.empty()) finalizeScenario(sc);  // the changed world, its goal taught in it
+    } catch (const ConfigError& e) {
+      QTextStream(stderr) << "visgrasp-cli simulate: " << e.what() << "\n";
+      return 2;
+    }
     if (parser.isSet("law")) {
       sc.params.setFromText("far.law", parser.value("law").toStdString(), "--law");
       sc.params.setFromText("near.law", parser.value("law").toStdString(), "--law");
