@@ -268,15 +268,19 @@ TEST_F(Workflow, TheChartsKeepTheWholeRunSoAnyWindowCanBeShown) {
   w.plotsPanel()->flush();
   auto* chart = w.plotsPanel()->chart(visgrasp::plot::ChartKind::Error);
   chart->replot();
-  std::vector<double> t = drawnTimes(chart, kErrorChannel);
-  ASSERT_FALSE(t.empty());
-  EXPECT_GT(t.front(), 4.9);  // the 5 s window
+  const std::vector<double> last5 = drawnTimes(chart, kErrorChannel);
+  ASSERT_FALSE(last5.empty());
+  EXPECT_GT(last5.front(), 4.9);  // the 5 s window
+  EXPECT_LE(last5.back(), 299 / 30.0 + 1e-6);
   w.plotsPanel()->setTimeWindow(0);  // the whole run
   chart->replot();
-  t = drawnTimes(chart, kErrorChannel);
+  const std::vector<double> t = drawnTimes(chart, kErrorChannel);
   ASSERT_FALSE(t.empty());
   EXPECT_LT(t.front(), 0.1) << "the data before the window were lost";
-  EXPECT_NEAR(t.back(), 299 / 30.0, 1e-6);
+  // (The same newest point: a tick without features has no error point, so the last one need
+  // not be the last tick's.)
+  EXPECT_DOUBLE_EQ(t.back(), last5.back());
+  EXPECT_GT(t.size(), last5.size());
 }
 
 TEST_F(Workflow, AFailedSourceShowsThatNothingIsOpen) {
