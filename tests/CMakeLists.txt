@@ -55,15 +55,18 @@ target_link_options(firmware_fuzz_tests PRIVATE -fsanitize=address,undefined)
 target_link_libraries(firmware_fuzz_tests PRIVATE GTest::gtest_main visgrasp::warnings)
 gtest_discover_tests(firmware_fuzz_tests DISCOVERY_TIMEOUT 60)
 
-# The algorithm layers (engine/CMakeLists.txt): no library calls one above or beside it. The
-# second test gives control no dependency at all and must find its calls into config: the check
-# can fail.
-set(VISGRASP_LAYERS
-    "config=$<TARGET_FILE:visgrasp_config>"
-    "control=$<TARGET_FILE:visgrasp_control>:config"
-    "vision=$<TARGET_FILE:visgrasp_vision>:config"
-    "behavior=$<TARGET_FILE:visgrasp_behavior>:control,vision,config"
-    "sim=$<TARGET_FILE:visgrasp_sim>:behavior,control,vision,config")
+# The algorithm layers (engine/CMakeLists.txt), each with the folders it may use: the one order
+# both checks below hold.
+set(VISGRASP_LAYER_ORDER
+    "config" "control:config" "vision:config" "behavior:control,vision,config"
+    "sim:behavior,control,vision,config")
+# No library calls one above or beside it (each entry name=library[:allowed]). The second test
+# gives control no dependency at all and must find its calls into config: the check can fail.
+set(VISGRASP_LAYERS "")
+foreach(entry IN LISTS VISGRASP_LAYER_ORDER)
+  string(REGEX REPLACE "^([a-z]+)" "\\1=$<TARGET_FILE:visgrasp_\\1>" entry "${entry}")
+  list(APPEND VISGRASP_LAYERS "${entry}")
+endforeach()
 list(JOIN VISGRASP_LAYERS "|" VISGRASP_LAYERS)
 add_test(NAME Layers.NoLibraryCallsOneAboveOrBesideIt
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DLAYERS=${VISGRASP_LAYERS}"
@@ -77,7 +80,7 @@ set_tests_properties(Layers.ACallAgainstTheOrderIsFound PROPERTIES WILL_FAIL TRU
 # The same order for the includes: no folder includes a header of one above or beside it (a
 # header-only use links, so the symbols cannot show it). The second gives behavior no folder below
 # it and must find its includes of control, vision and config.
-set(VISGRASP_INCLUDE_LAYERS "config|control:config|vision:config|behavior:control,vision,config|sim:behavior,control,vision,config")
+list(JOIN VISGRASP_LAYER_ORDER "|" VISGRASP_INCLUDE_LAYERS)
 add_test(NAME Layers.NoFolderIncludesOneAboveOrBesideIt
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/engine "-DLAYERS=${VISGRASP_INCLUDE_LAYERS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.cmake)

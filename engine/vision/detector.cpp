@@ -65,8 +65,8 @@ int fitLine(const std::vector<cv::Point2d>& pts, int n_dark, double fixed_b, Acc
   const int n = static_cast<int>(pts.size());
   if (n < 4) return 0;
   const bool fixed = !std::isnan(fixed_b);
-  // The rows the points within tol of a line span, and their score.
-  auto onLine = [&](double aa, double bb, double tol, int last, double* lo_hi) {
+  // The score of the first `last` points within tol of a line, and the rows they span.
+  auto onLine = [&](double aa, double bb, double tol, int last, double* lo_hi = nullptr) {
     int fit = 0;
     double lo = 1e9, hi = -1e9;
     for (int k = 0; k < last; ++k)
@@ -74,12 +74,12 @@ int fitLine(const std::vector<cv::Point2d>& pts, int n_dark, double fixed_b, Acc
         fit += k < n_dark ? 2 : 1;
         lo = std::min(lo, pts[k].y), hi = std::max(hi, pts[k].y);
       }
-    *lo_hi = hi - lo;
+    if (lo_hi) *lo_hi = hi - lo;
     return fit;
   };
   const int stride = std::max(1, n / 32);  // (the candidate lines from at most ~32 points)
   int best = 0;
-  double best_a = 0, best_b = 0, extent = 0;
+  double best_a = 0, best_b = 0;
   for (int i = 0; i < n; i += stride)
     for (int j = fixed ? i : i + stride; j < (fixed ? i + 1 : n); j += stride) {
       double bb = fixed_b;
@@ -91,17 +91,15 @@ int fitLine(const std::vector<cv::Point2d>& pts, int n_dark, double fixed_b, Acc
       if (!(std::abs(bb) <= 0.3)) continue;
       const double aa = pts[i].x - bb * pts[i].y;
       if (!accept(aa, bb)) continue;
-      const int fit = onLine(aa, bb, 1.0, n, &extent);
+      const int fit = onLine(aa, bb, 1.0, n);
       if (fit > best) best = fit, best_a = aa, best_b = bb;
     }
   if (best < std::max(5, (n + n_dark) / 3)) return 0;
   *a = best_a, *b = best_b;
-  double dark_extent = 0;
-  onLine(*a, *b, 1.0, n_dark, &dark_extent);
   for (int pass = 0; pass < 2; ++pass) {
     const double tol = pass == 0 ? 1.0 : 0.75;
     // The dark points alone when those on the line span most of what all of them span.
-    double all_extent = 0;
+    double all_extent = 0, dark_extent = 0;
     onLine(*a, *b, tol, n, &all_extent);
     const int m_dark = onLine(*a, *b, tol, n_dark, &dark_extent) / 2;
     const int last = m_dark >= 4 && dark_extent >= 0.5 * all_extent ? n_dark : n;

@@ -67,17 +67,7 @@ TEST_F(CalibrateBoardCli, RecoversIntrinsicsAndDistortionAndWritesALoadableFile)
 
   // The file, through the project's camera-file loader.
   ParamSet p;
-  ASSERT_NO_THROW(p.loadFile(out.toStdString(), {"camera."}));
-  EXPECT_NEAR(p.get("camera.lx"), kFx, 0.005 * kFx);
-  EXPECT_NEAR(p.get("camera.ly"), kFy, 0.005 * kFy);
-  EXPECT_NEAR(p.get("camera.cx"), kCx, 3.0);
-  EXPECT_NEAR(p.get("camera.cy"), kCy, 3.0);
-  EXPECT_NEAR(p.get("camera.k1"), kK1, 0.02);
-  EXPECT_NEAR(p.get("camera.k2"), kK2, 0.1);
-  EXPECT_NEAR(p.get("camera.p1"), 0.0, 0.003);
-  EXPECT_NEAR(p.get("camera.p2"), 0.0, 0.003);
-  EXPECT_EQ(p.getInt("camera.width"), kW);
-  EXPECT_EQ(p.getInt("camera.height"), kH);
+  ASSERT_NO_FATAL_FAILURE(expectTheRenderedCamera(out, &p));
   EXPECT_DOUBLE_EQ(p.get("camera.lx"), o["lx"].toDouble());
   EXPECT_DOUBLE_EQ(p.get("camera.k1"), o["k1"].toDouble());
 

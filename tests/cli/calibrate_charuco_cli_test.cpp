@@ -89,17 +89,7 @@ TEST_F(CalibrateCharucoCli, RecoversIntrinsicsAndDistortionFromPartialViews) {
   EXPECT_LT(o["rms_px"].toDouble(), 0.5);
 
   ParamSet p;
-  ASSERT_NO_THROW(p.loadFile(out.toStdString(), {"camera."}));
-  EXPECT_NEAR(p.get("camera.lx"), kFx, 0.005 * kFx);
-  EXPECT_NEAR(p.get("camera.ly"), kFy, 0.005 * kFy);
-  EXPECT_NEAR(p.get("camera.cx"), kCx, 3.0);
-  EXPECT_NEAR(p.get("camera.cy"), kCy, 3.0);
-  EXPECT_NEAR(p.get("camera.k1"), kK1, 0.02);
-  EXPECT_NEAR(p.get("camera.k2"), kK2, 0.1);
-  EXPECT_NEAR(p.get("camera.p1"), 0.0, 0.003);
-  EXPECT_NEAR(p.get("camera.p2"), 0.0, 0.003);
-  EXPECT_EQ(p.getInt("camera.width"), kW);
-  EXPECT_EQ(p.getInt("camera.height"), kH);
+  ASSERT_NO_FATAL_FAILURE(expectTheRenderedCamera(out, &p));
 
   // The text report names the corner count of each view.
   const auto t =
