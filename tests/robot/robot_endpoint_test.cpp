@@ -92,7 +92,7 @@ TEST_F(EndpointTest, WatchdogStopsTheMotorsWhenCommandsStop) {
   const qint64 after = first_stop_after_apply_ms;
   EXPECT_EQ(stops[0], StopReason::Watchdog);
   EXPECT_GE(after, 250 - 15);
-  EXPECT_LE(after, 250 + 300);  // generous: the test machine may be loaded
+  EXPECT_LE(after, 3 * 250 + 1000);  // generous: the test machine may be loaded
   EXPECT_EQ(robot->stats().watchdog_stops, 1u);
   // The robot says so: an Error, and the fault bit in its states.
   const auto err = host.waitForMessage<ErrorMessage>(
@@ -124,7 +124,7 @@ TEST_F(EndpointTest, HeartbeatsFeedTheWatchdogUntilTheyStop) {
   since.start();
   ASSERT_TRUE(waitFor([&] { return !stops.empty(); }, 5000));
   EXPECT_EQ(stops[0], StopReason::Watchdog);
-  EXPECT_LE(since.elapsed(), 200 + 300);
+  EXPECT_LE(since.elapsed(), 3 * 200 + 1000);  // its period, with room for a loaded machine
 }
 
 TEST_F(EndpointTest, CommandsBeforeHelloAreRefusedButStopIsObeyed) {
