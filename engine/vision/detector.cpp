@@ -148,6 +148,7 @@ DetectorConfig DetectorConfig::fromParams(const ParamSet& p) {
   c.min_near_height = p.getInt("vision.min_near_height");
   c.min_columns = p.getInt("vision.min_columns");
   c.subpixel = p.getBool("vision.subpixel");
+  c.second_look = p.getBool("vision.second_look");
   c.depth_model =
       p.getChoice("vision.depth_model") == "thesis" ? DepthModel::Thesis : DepthModel::Cylinder;
   c.target_id = p.getInt("vision.target_id");
@@ -267,7 +268,6 @@ double Detector::threshAt(int x, int y) const {
 
 void Detector::binarise(const cv::Mat& g) {
   const int W = g.cols, H = g.rows;
-  bin_.create(H, W, CV_8UC1);
   if (cfg_.threshold == Threshold::Global) {
     const double t = cv::threshold(g, bin_, 0, 1, cv::THRESH_BINARY | cv::THRESH_OTSU);
     thr_.create(1, 1, CV_16S);
@@ -351,6 +351,15 @@ void Detector::binarise(const cv::Mat& g) {
       mx[tx] = b;
     }
   }
+  min_contrast_ = min_contrast;
+  thresholdTiles(g, false);
+}
+
+void Detector::thresholdTiles(const cv::Mat& g, bool columns) {
+  const int W = g.cols, H = g.rows, T = tile_;
+  const int tw = tmin_.cols, th = tmin_.rows;
+  const int min_contrast = min_contrast_;
+  bin_.create(H, W, CV_8UC1);
   // Threshold per tile = (min + max) / 2 over the smallest neighbourhood (3x3, 7x7, 15x15
   // tiles) that holds both a real black and a real white (min <= ratio * max, and twice the
   // contrast a tile needs for an edge of its own): shading that varies across a wide white band
@@ -359,8 +368,15 @@ void Detector::binarise(const cv::Mat& g) {
   // inside the black that turns its flat tiles white.
   cv::Mat* mn = lvl_min_;
   cv::Mat* mx = lvl_max_;
-  cv::erode(tmin_, mn[0], cv::Mat());
-  cv::dilate(tmax_, mx[0], cv::Mat());
+  // The second look (columns) starts with the tile's own column, 3 tiles tall: a can lit from
+  // one side is lit alike along its axis, so the column's black and white share their light
+  // (across the can a lit half, a highlight or a bright background beside the shaded half puts
+  // the 3x3 midpoint above the shaded white). There the black at most half the white is the
+  // print's evidence and the contrast need be a tile's own only: the shaded half of a can lit
+  // from the side (ambient 0.15) is white 45 over black 10.
+  const cv::Mat first = columns ? cv::Mat::ones(3, 1, CV_8U) : cv::Mat();
+  cv::erode(tmin_, mn[0], first);
+  cv::dilate(tmax_, mx[0], first);
   cv::erode(mn[0], mn[1], cv::Mat(), cv::Point(-1, -1), 2);
   cv::dilate(mx[0], mx[1], cv::Mat(), cv::Point(-1, -1), 2);
   cv::erode(mn[1], mn[2], cv::Mat(), cv::Point(-1, -1), 4);
@@ -376,7 +392,7 @@ void Detector::binarise(const cv::Mat& g) {
       short t = -1;
       for (int lv = 0; lv < 3 && t < 0; ++lv) {
         const int a = lo[lv][tx], b = hi[lv][tx];
-        if (b - a >= 2 * min_contrast && a * 256 <= ratio256 * b)
+        if (b - a >= (columns ? 1 : 2) * min_contrast && a * 256 <= ratio256 * b)
           t = static_cast<short>((a + b) / 2);
       }
       row[tx] = t;
@@ -1654,6 +1670,22 @@ Detection Detector::detect(const cv::Mat& grey8) {
   scanColumns(far_hits_, near_hits_);
   findFar(far_hits_, out);
   findNear(near_hits_, out);
+  if (cfg_.second_look && !out.far.found && !out.near.found &&
+      cfg_.threshold == Threshold::Adaptive) {
+    // Nothing found: a second look for the far pattern with the column neighbourhood first
+    // (thresholdTiles), for a can lit from one side. Near codes are read only in the first
+    // (their stripes run across the light's gradient). A second look is a second chance for a texture to read as the
+    // code: it must read it within one tolerance, the code's and the aspect's errors together
+    // (confidence >= 0.5). The window shows the binary image the features came from.
+    std::swap(bin_, bin_first_);
+    thresholdTiles(grey_, true);
+    far_hits_.clear();
+    near_hits_.clear();
+    scanColumns(far_hits_, near_hits_);
+    findFar(far_hits_, out);
+    if (out.far.found && out.far.confidence < 0.5) out.far = Features{};
+    if (!out.far.found) std::swap(bin_, bin_first_);
+  }
   toInput(out.far);
   toInput(out.near);
   for (Candidate& c : out.candidates) {

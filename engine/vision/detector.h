@@ -51,6 +51,7 @@ struct DetectorConfig {
   int min_near_height = 8;  // smallest V3 height searched, px
   int min_columns = 3;      // scanned columns a pattern must span
   bool subpixel = true;     // sub-pixel refinement of the corners
+  bool second_look = true;  // nothing found: the far pattern again, column thresholds first
   DepthModel depth_model = DepthModel::Cylinder;
   int target_id = -1;  // the ID to servo to; -1 accepts any ID of the family
   TargetFamily family = defaultTargetFamily();
@@ -167,7 +168,11 @@ class Detector {
     cv::Point2d tl, tr, bl, br;  // ideal (undistorted) once refined
     bool has_tr = false, has_bl = false;
   };
+  // Binarises g: the noise, the tiles' min and max, then thresholdTiles(g, false).
   void binarise(const cv::Mat& g);
+  // bin_ from the tiles' min and max: each tile's threshold from the smallest neighbourhood
+  // holding a real black and white (3x3 tiles and up; columns: first the tile's column, 1x3).
+  void thresholdTiles(const cv::Mat& g, bool columns);
   void scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits);
   void findFar(const std::vector<ColumnHit>& hits, Detection& out);
   void findNear(const std::vector<ColumnHit>& hits, Detection& out);
@@ -196,8 +201,9 @@ class Detector {
   DetectorConfig cfg_;
   double scale_ = 1.0;  // input pixels per processing pixel
   int tile_ = 8;        // threshold tile at the processing resolution
+  int min_contrast_ = 0;  // binarise: the contrast a tile needs for an edge (noise-aware)
   CameraModel cam_;     // at the processing resolution
-  cv::Mat small_, grey_, bin_, tmin_, tmax_, thr_, lvl_min_[3], lvl_max_[3];
+  cv::Mat small_, grey_, bin_, bin_first_, tmin_, tmax_, thr_, lvl_min_[3], lvl_max_[3];
   std::vector<std::vector<Run>> columns_;
   std::vector<int> scan_start_;       // scanColumns: each column's current run start
   std::vector<uint64_t> scan_mask_;   // scanColumns: the scanned columns' bytes per 8-px word

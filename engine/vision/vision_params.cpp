@@ -48,6 +48,9 @@ std::vector<ParamDef> visionParams() {
       integer("vision.min_far_height", "px", 12, 5, 4096, "Smallest pattern height searched"),
       integer("vision.min_near_height", "px", 8, 5, 4096, "Smallest V3 bar height searched"),
       integer("vision.min_columns", "", 3, 1, 64, "Scanned columns a pattern must span"),
+      boolean("vision.second_look", true,
+              "Far: when nothing is found, look again with each tile's threshold from its own "
+              "column first (a can lit from one side)"),
       boolean("vision.subpixel", true, "Sub-pixel corner refinement"),
       choice("vision.depth_model", {"cylinder", "thesis"}, 0,
              "Depth from width: exact cylinder silhouettes, or the thesis's x' = x d / d' (3.2)"),

@@ -271,20 +271,51 @@ TEST(DetectorLooks, HighlightsOnTheCan) {
   });
 }
 
+void sideLight(ParamSet& p) {
+  p.set("render.light_azimuth", 1.0);  // from the front right, low
+  p.set("render.light_elevation", 0.3);
+  p.set("render.light_ambient", 0.15);
+  p.set("render.light_diffuse", 0.85);
+}
+
 TEST(DetectorLooks, UnevenLight) {
   ASSERT_FALSE(lookPhotos().empty()) << "visp-images-data is not installed (scripts/install-deps)";
-  // Measured: far 5/40 (0.3 and 0.5 m: 1 of 8 each, 1.2 m: 3/8, 0.8 and 1.8 m: none), corner
-  // error median 1.40 px, 30 % of corners over 2 px (before the shadowed side's silhouette was
-  // followed along the black bands: the boxes up to 0.8 m were 11-38 px off at that side, median
-  // 0.43 px of TL and BR, 40 % over 2 px); near 10/32 with 7 wrong IDs (0.2 m ID 2: 2, 0.3 m
+  // Measured: far 14/40 (0.3 m: 1/8, 0.5 m: 2/8, 0.8 m: 3/8, 1.2 m: 8/8, 1.8 m: none), corner
+  // error median 0.24 px, 18 % of corners over 2 px (before the second look: 5/40, 1.40 px,
+  // 30 %; before the shadowed side's silhouette was followed along the black bands the boxes up
+  // to 0.8 m were 11-38 px off at that side); near 10/32 with 7 wrong IDs (0.2 m ID 2: 2, 0.3 m
   // ID 3: 5), 0.23 px. The detector's weakest condition, as on the outside set; the goal is the
   // photos' figures.
-  sweepLooks({"uneven", 0.12, 0.25, 1.5, 0.5, 0, 7}, [](ParamSet& p) {
-    p.set("render.light_azimuth", 1.0);  // from the front right, low
-    p.set("render.light_elevation", 0.3);
-    p.set("render.light_ambient", 0.15);
-    p.set("render.light_diffuse", 0.85);
-  });
+  sweepLooks({"uneven", 0.3, 0.25, 0.5, 0.5, 0, 7}, sideLight);
+}
+
+// The second look (vision.second_look) on the same side-lit views as without it: the far
+// pattern found where the first look's 3x3-tile thresholds, lifted by the lit half, turned the
+// shaded half's white black; no wrong ID, corners as precise.
+TEST(DetectorLooks, SecondLookFindsTheSideLitCan) {
+  const std::vector<std::string>& photos = lookPhotos();
+  ASSERT_FALSE(photos.empty()) << "visp-images-data is not installed (scripts/install-deps)";
+  ParamSet p;
+  p.setFromText("render.floor_texture", photos[0], "test");
+  p.setFromText("render.wall_texture", photos[photos.size() / 2], "test");
+  sideLight(p);
+  DetectorConfig first_only;
+  first_only.second_look = false;
+  SweepResult with, without;
+  for (double d : {0.5, 0.8, 1.2}) {
+    std::mt19937 a(33), b(33);  // the same views
+    const SweepResult r0 = sweep(p, defaultTargetSpec(), d, false, 10, a, first_only);
+    const SweepResult r1 = sweep(p, defaultTargetSpec(), d, false, 10, b);
+    std::printf("side light far d=%.2f m: first look %d/%d, with the second %d/%d (%.2f px)\n", d,
+                r0.found, r0.seen, r1.found, r1.seen, median(r1.corner_err));
+    without.seen += r0.seen, without.found += r0.found;
+    with.seen += r1.seen, with.found += r1.found, with.wrong_id += r1.wrong_id;
+    with.corner_err.insert(with.corner_err.end(), r1.corner_err.begin(), r1.corner_err.end());
+  }
+  ASSERT_EQ(with.seen, without.seen);
+  EXPECT_GE(with.found, without.found + with.seen / 5);  // measured: 3 -> 10 of 30
+  EXPECT_EQ(with.wrong_id, 0);
+  EXPECT_LE(median(with.corner_err), 0.5);
 }
 
 // Thesis mode: 160x120 processing, as the thesis's DSP; coordinates still in input pixels.
