@@ -454,7 +454,8 @@ void Detector::thresholdTiles(const cv::Mat& g, bool columns) {
   }
 }
 
-void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits) {
+void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits,
+                           const std::vector<char>* only) {
   const int W = bin_.cols, H = bin_.rows, step = std::max(1, cfg_.scan_step);
   const int ncol = (W + step - 1) / step;
   columns_.resize(ncol);
@@ -465,7 +466,8 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
   // a transition is bit 0 of its byte; a mask per word keeps the scanned columns' bytes only.
   const int words = W / 8;
   scan_mask_.assign(words, 0);
-  for (int x = 0; x < words * 8; x += step) scan_mask_[x / 8] |= 1ull << (x % 8 * 8);
+  for (int x = 0; x < words * 8; x += step)
+    if (!only || (*only)[x / step]) scan_mask_[x / 8] |= 1ull << (x % 8 * 8);
   const int shift = (step & (step - 1)) == 0 ? __builtin_ctz(step) : -1;  // step = 2^shift
   for (int y = 1; y < H; ++y) {
     const unsigned char* cur = bin_.ptr<unsigned char>(y);
@@ -482,7 +484,7 @@ void Detector::scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnH
       }
     }
     for (int x = words * 8; x < W; ++x) {
-      if (cur[x] == prev[x] || x % step) continue;
+      if (cur[x] == prev[x] || x % step || (only && !(*only)[x / step])) continue;
       const int k = x / step;
       columns_[k].push_back(Run{start[k], y - start[k], prev[x] != 0});
       start[k] = y;
@@ -1677,14 +1679,28 @@ Detection Detector::detect(const cv::Mat& grey8) {
     // (their stripes run across the light's gradient). A second look is a second chance for a texture to read as the
     // code: it must read it within one tolerance, the code's and the aspect's errors together
     // (confidence >= 0.5). The window shows the binary image the features came from.
-    std::swap(bin_, bin_first_);
-    thresholdTiles(grey_, true);
-    far_hits_.clear();
-    near_hits_.clear();
-    scanColumns(far_hits_, near_hits_);
-    findFar(far_hits_, out);
-    if (out.far.found && out.far.confidence < 0.5) out.far = Features{};
-    if (!out.far.found) std::swap(bin_, bin_first_);
+    // Only the columns near the first look's far hits are scanned again (the lit half read the
+    // code there): each hit's column, out to 1.5 widths of the can its height gives, each side.
+    const int step = std::max(1, cfg_.scan_step);
+    second_cols_.assign((grey_.cols + step - 1) / step, 0);
+    for (const ColumnHit& h : far_hits_) {
+      const double w = (h.edges[5] - h.edges[0]) *
+                       cfg_.family.targets[size_t(h.family_index)].aspect() * cam_.lx / cam_.ly;
+      const int reach = static_cast<int>(std::lround(1.5 * w)) + 8;
+      const int k0 = std::max(0, (h.x - reach) / step);
+      const int k1 = std::min(int(second_cols_.size()) - 1, (h.x + reach) / step);
+      std::fill(second_cols_.begin() + k0, second_cols_.begin() + k1 + 1, 1);
+    }
+    if (!far_hits_.empty()) {
+      std::swap(bin_, bin_first_);
+      thresholdTiles(grey_, true);
+      far_hits_.clear();
+      near_hits_.clear();
+      scanColumns(far_hits_, near_hits_, &second_cols_);
+      findFar(far_hits_, out);
+      if (out.far.found && out.far.confidence < 0.5) out.far = Features{};
+      if (!out.far.found) std::swap(bin_, bin_first_);
+    }
   }
   toInput(out.far);
   toInput(out.near);

@@ -173,7 +173,9 @@ class Detector {
   // bin_ from the tiles' min and max: each tile's threshold from the smallest neighbourhood
   // holding a real black and white (3x3 tiles and up; columns: first the tile's column, 1x3).
   void thresholdTiles(const cv::Mat& g, bool columns);
-  void scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits);
+  // only: the scanned columns (index x / scan_step) to read, all when null.
+  void scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits,
+                   const std::vector<char>* only = nullptr);
   void findFar(const std::vector<ColumnHit>& hits, Detection& out);
   void findNear(const std::vector<ColumnHit>& hits, Detection& out);
   // Refines the box's corners; returns which of tl (bit 0) and br (bit 1) it could place (the
@@ -212,6 +214,7 @@ class Detector {
   std::vector<std::array<double, 6>> code_expect_;  // per family member: far code ratios
   std::vector<unsigned char> cmin_, cmax_, trow_;
   std::vector<ColumnHit> far_hits_, near_hits_;
+  std::vector<char> second_cols_;  // the second look's columns (scanColumns' only)
   std::vector<int> rowTop_, rowBot_;    // the bar's top and bottom row per column (far: V3's middle)
   std::vector<unsigned char> samples_;  // one row code's binary samples
 };
