@@ -1171,26 +1171,45 @@ bool Detector::straightSide(const int* edges, int nbands, int x0, int dir,
 
 bool Detector::farStripesAgree(const std::vector<ColumnHit>& hits, const std::vector<int>& members,
                                const ColumnHit& L, const ColumnHit& R, const TargetSpec& spec) {
-  // V3 carries the ID's white stripes. Where they are wide enough to be
-  // seen (4 px at the can's middle), V3's middle row across the can must show them at the ID's
-  // spacing: the stripe count estimated as the near features do (a band code of V1..V5 read off
-  // a window grid or a rotated checkerboard has no such stripes).
-  const int w = R.x - L.x + 1;
+  // V3 carries the ID's white stripes, a fraction (stripe_white_fraction, 35 %) of every period
+  // around the can. Resolved or not, they lift V3's middle row off the print's black: in each
+  // column between the sides (less the limb's mixed pixels), toward the white of V2 and V4 of
+  // the same column, from the black of V1 and V5 (shading and highlights scale or add to a
+  // column's bands alike), by the stripes' share or more (the sRGB curve raises a mix of black
+  // and white above its linear share; blur at 2 m mixes the black margins in). The row's mean
+  // must reach half that share. A solid black V3 -- a diagram's box, a grid's black cell, or
+  // other bands that read as the code -- stays at black (outside sets' cans: 0.31 or more; the
+  // opencv-doc diagrams that read as far codes: 0.002 or less).
+  const int w = R.x - L.x + 1, trim = std::max(1, w / 25);
+  if (w - 2 * trim < 2) return false;
+  std::vector<int> mid[5];  // each band's middle row per column, interpolated between hits
+  for (int b = 0; b < 5; ++b)
+    columnProfile(
+        hits, members, L.x, w, (L.edges[b] + L.edges[b + 1]) / 2,
+        [b](const ColumnHit& c) { return (c.edges[b] + c.edges[b + 1]) / 2; },
+        [](const ColumnHit&) { return true; }, mid[b]);
+  double lifted = 0, contrast = 0;
+  for (int i = trim; i < w - trim; ++i) {
+    double g[5];
+    for (int b = 0; b < 5; ++b)
+      g[b] = grey_.at<unsigned char>(std::clamp(mid[b][i], 0, grey_.rows - 1), L.x + i);
+    lifted += g[2] - 0.5 * (g[0] + g[4]);
+    contrast += 0.5 * (g[1] + g[3]) - 0.5 * (g[0] + g[4]);
+  }
+  if (!(contrast > 0) || lifted < 0.5 * spec.stripe_white_fraction * contrast) return false;
+  // Where they are wide enough to be seen (4 px at the can's middle), V3's middle row across the
+  // can must show them at the ID's spacing: the stripe count estimated as the near features do
+  // (a band code of V1..V5 read off a window grid or a rotated checkerboard has no such
+  // stripes).
   const double stripe_px =
       0.5 * w * (2 * std::numbers::pi / spec.stripe_count) * spec.stripe_white_fraction;
   if (stripe_px < 4) return true;
-  // The row: V3's middle in each scanned column, interpolated between them.
-  columnProfile(
-      hits, members, L.x, w, (L.edges[2] + L.edges[3]) / 2,
-      [](const ColumnHit& c) { return (c.edges[2] + c.edges[3]) / 2; },
-      [](const ColumnHit&) { return true; }, rowTop_);
   samples_.resize(w);
   for (int i = 0; i < w; ++i)
-    samples_[i] = bin_.at<unsigned char>(std::clamp(rowTop_[i], 0, bin_.rows - 1), L.x + i);
+    samples_[i] = bin_.at<unsigned char>(std::clamp(mid[2][i], 0, bin_.rows - 1), L.x + i);
   runLengths(samples_.data(), w, 1, L.x, runs_);
-  const int trim = std::max(1, w / 25);
   const std::vector<Run> stripes = stripeRuns(runs_, L.x + trim, R.x - trim);
-  const double yc = 0.5 * (rowTop_.front() + rowTop_.back());
+  const double yc = 0.5 * (mid[2].front() + mid[2].back());
   std::vector<double> centres;
   for (const Run& r : stripes) centres.push_back(ideal({r.start + 0.5 * (r.length - 1), yc}).x);
   const double step = std::max(1, cfg_.scan_step);
