@@ -1493,6 +1493,8 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     // The black margins above and below the stripes: black in (nearly) every scanned column,
     // measured from that column's own bar edges (the edges curve up close).
     const int margin = static_cast<int>(std::floor(h * s.stripe_margin / s.bands[2]));
+    const int v2 = static_cast<int>(h * s.bands[1] / s.bands[2]);  // V2, V4 at the bar's scale
+    const int v4 = static_cast<int>(h * s.bands[3] / s.bands[2]);
     int checked = 0, black = 0;
     for (int q : cl.members) {
       const ColumnHit& c = hits[q];
@@ -1533,6 +1535,50 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
             pts[i][1] >= 0 && pts[i][1] < H && grey_.at<unsigned char>(pts[i][1], pts[i][0]) <= lim;
       const bool same = (dark[0] || dark[2]) && (dark[1] || dark[3]);  // each end, top or bottom
       if (!same) continue;
+      // V2 and V4 are white paper across the bar, and the stripes are the same paper printed
+      // inside V3's black margins: the median of V2's and V4's middle rows (where in view) is
+      // white (min_contrast over the bar's black); at least half the stripes peak (along the
+      // centre row) past halfway from the bar's black to the brightest of those rows over the
+      // stripe's own columns (the same shading and highlight), and end up or down their column
+      // (within the bar's height) in a margin as black as the bar's ends must be. Refused so:
+      // text strokes and a histogram's bars without white bands around them (their median
+      // 2 grey levels or less over the black), a grey grid line that runs on between black
+      // cells where the margins would be (opencv-doc's MatBasicContainerOut1,
+      // Histogram_Equalization, bitsextraction). The outside sets' cans: median 82 or more
+      // over the black, 80 % of the stripes or more pass.
+      auto paperRows = [&](int x, auto&& use) {
+        for (int y : {rowTop_[x - uL] - v2 / 2, rowBot_[x - uL] + 1 + v4 / 2})
+          if (y >= 0 && y < H) use(grey_.at<unsigned char>(y, x));
+      };
+      samples_.clear();
+      for (int x = uL + trim; x <= uR - trim; ++x)
+        paperRows(x, [&](unsigned char v) { samples_.push_back(v); });
+      if (!samples_.empty()) {
+        std::nth_element(samples_.begin(), samples_.begin() + samples_.size() / 2, samples_.end());
+        if (samples_[samples_.size() / 2] - bk < cfg_.min_contrast) continue;
+      }
+      int judged = 0, white = 0;
+      for (const Run& st : codes[1]) {
+        double peak = -1, paper = -1;
+        int xp = st.start, yp = 0;
+        for (int x = st.start; x < st.end(); ++x) {
+          const int i = x - uL;
+          const int y = std::clamp(
+              static_cast<int>(std::lround(rowTop_[i] + 0.5 * (rowBot_[i] - rowTop_[i]))), 0,
+              H - 1);
+          if (grey_.at<unsigned char>(y, x) > peak)
+            peak = grey_.at<unsigned char>(y, x), xp = x, yp = y;
+          paperRows(x, [&](unsigned char v) { paper = std::max<double>(paper, v); });
+        }
+        if (paper < 0) continue;  // V2 and V4 out of view
+        ++judged;
+        bool ends = false;  // up or down its column, within the bar's height
+        for (int dir : {-1, 1})
+          for (int y = yp, n = 0; !ends && n <= h && y >= 0 && y < H; y += dir, ++n)
+            ends = grey_.at<unsigned char>(y, xp) <= lim;
+        white += ends && peak - bk >= 0.5 * (paper - bk);
+      }
+      if (2 * white < judged) continue;
     }
     // Aspect ratio of the V3 box against the expected one (3.3.2 step 2).
     // (Less the rise of the bar from its left end to its right: a rolled or skewed view.)
@@ -1557,8 +1603,6 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     box.tr = {double(uR), double(R.edges[0])};
     box.bl = {double(uL), double(L.edges[1] - 1)};
     const int gap = std::max(1, margin - 1);
-    const int v2 = static_cast<int>(h * s.bands[1] / s.bands[2]);
-    const int v4 = static_cast<int>(h * s.bands[3] / s.bands[2]);
     // V3's top: its black margin below, V2 (white) above; its bottom: margin above, V4 below.
     // (Sampled near the edge: up close V2 or V4 may leave the image.)
     box.top_black = std::clamp(margin / 2, 1, 6);
