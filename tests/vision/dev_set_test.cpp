@@ -158,7 +158,8 @@ TEST(DevSet, CameraFileWithAnUnknownKeyIsRefused) {
 // Real photos without the target (a few of Debian's visp-images-data: an AprilTag, a calibration
 // grid, a textured scene, a painting; three of Debian's opencv-doc that read as far ID 3 before
 // the far box had to be a can's: a facade whose window columns miss an edge at one side, two
-// whose boxes were skewed): no detection.
+// whose boxes were skewed; seven opencv-doc diagrams and screenshots that read as the code,
+// RealNegatives.DiagramsAndScreenshotsThatReadAsTheCode): no detection.
 TEST(DevSet, NoDetectionOnRealPhotos) {
   const fs::path dir = fs::path(VISGRASP_TEST_DATA_DIR) / "real_negatives";
   vision::Detector det;
@@ -170,7 +171,7 @@ TEST(DevSet, NoDetectionOnRealPhotos) {
     const vision::Detection d = det.detect(g);
     EXPECT_FALSE(d.far.found || d.near.found) << e.path();
   }
-  EXPECT_GE(n, 8);
+  EXPECT_GE(n, 15);
 }
 
 }  // namespace
