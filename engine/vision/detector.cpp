@@ -1189,26 +1189,45 @@ bool Detector::straightSide(const int* edges, int nbands, int x0, int dir,
 
 bool Detector::farStripesAgree(const std::vector<ColumnHit>& hits, const std::vector<int>& members,
                                const ColumnHit& L, const ColumnHit& R, const TargetSpec& spec) {
-  // V3 carries the ID's white stripes. Where they are wide enough to be
-  // seen (4 px at the can's middle), V3's middle row across the can must show them at the ID's
-  // spacing: the stripe count estimated as the near features do (a band code of V1..V5 read off
-  // a window grid or a rotated checkerboard has no such stripes).
-  const int w = R.x - L.x + 1;
+  // V3 carries the ID's white stripes, a fraction (stripe_white_fraction, 35 %) of every period
+  // around the can. Resolved or not, they lift V3's middle row off the print's black: in each
+  // column between the sides (less the limb's mixed pixels), toward the white of V2 and V4 of
+  // the same column, from the black of V1 and V5 (shading and highlights scale or add to a
+  // column's bands alike), by the stripes' share or more (the sRGB curve raises a mix of black
+  // and white above its linear share; blur at 2 m mixes the black margins in). The row's mean
+  // must reach half that share. A solid black V3 -- a diagram's box, a grid's black cell, or
+  // other bands that read as the code -- stays at black (outside sets' cans: 0.31 or more; the
+  // opencv-doc diagrams that read as far codes: 0.002 or less).
+  const int w = R.x - L.x + 1, trim = std::max(1, w / 25);
+  if (w - 2 * trim < 2) return false;
+  std::vector<int> mid[5];  // each band's middle row per column, interpolated between hits
+  for (int b = 0; b < 5; ++b)
+    columnProfile(
+        hits, members, L.x, w, (L.edges[b] + L.edges[b + 1]) / 2,
+        [b](const ColumnHit& c) { return (c.edges[b] + c.edges[b + 1]) / 2; },
+        [](const ColumnHit&) { return true; }, mid[b]);
+  double lifted = 0, contrast = 0;
+  for (int i = trim; i < w - trim; ++i) {
+    double g[5];
+    for (int b = 0; b < 5; ++b)
+      g[b] = grey_.at<unsigned char>(std::clamp(mid[b][i], 0, grey_.rows - 1), L.x + i);
+    lifted += g[2] - 0.5 * (g[0] + g[4]);
+    contrast += 0.5 * (g[1] + g[3]) - 0.5 * (g[0] + g[4]);
+  }
+  if (!(contrast > 0) || lifted < 0.5 * spec.stripe_white_fraction * contrast) return false;
+  // Where they are wide enough to be seen (4 px at the can's middle), V3's middle row across the
+  // can must show them at the ID's spacing: the stripe count estimated as the near features do
+  // (a band code of V1..V5 read off a window grid or a rotated checkerboard has no such
+  // stripes).
   const double stripe_px =
       0.5 * w * (2 * std::numbers::pi / spec.stripe_count) * spec.stripe_white_fraction;
   if (stripe_px < 4) return true;
-  // The row: V3's middle in each scanned column, interpolated between them.
-  columnProfile(
-      hits, members, L.x, w, (L.edges[2] + L.edges[3]) / 2,
-      [](const ColumnHit& c) { return (c.edges[2] + c.edges[3]) / 2; },
-      [](const ColumnHit&) { return true; }, rowTop_);
   samples_.resize(w);
   for (int i = 0; i < w; ++i)
-    samples_[i] = bin_.at<unsigned char>(std::clamp(rowTop_[i], 0, bin_.rows - 1), L.x + i);
+    samples_[i] = bin_.at<unsigned char>(std::clamp(mid[2][i], 0, bin_.rows - 1), L.x + i);
   runLengths(samples_.data(), w, 1, L.x, runs_);
-  const int trim = std::max(1, w / 25);
   const std::vector<Run> stripes = stripeRuns(runs_, L.x + trim, R.x - trim);
-  const double yc = 0.5 * (rowTop_.front() + rowTop_.back());
+  const double yc = 0.5 * (mid[2].front() + mid[2].back());
   std::vector<double> centres;
   for (const Run& r : stripes) centres.push_back(ideal({r.start + 0.5 * (r.length - 1), yc}).x);
   const double step = std::max(1, cfg_.scan_step);
@@ -1492,6 +1511,8 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     // The black margins above and below the stripes: black in (nearly) every scanned column,
     // measured from that column's own bar edges (the edges curve up close).
     const int margin = static_cast<int>(std::floor(h * s.stripe_margin / s.bands[2]));
+    const int v2 = static_cast<int>(h * s.bands[1] / s.bands[2]);  // V2, V4 at the bar's scale
+    const int v4 = static_cast<int>(h * s.bands[3] / s.bands[2]);
     int checked = 0, black = 0;
     for (int q : cl.members) {
       const ColumnHit& c = hits[q];
@@ -1532,6 +1553,50 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
             pts[i][1] >= 0 && pts[i][1] < H && grey_.at<unsigned char>(pts[i][1], pts[i][0]) <= lim;
       const bool same = (dark[0] || dark[2]) && (dark[1] || dark[3]);  // each end, top or bottom
       if (!same) continue;
+      // V2 and V4 are white paper across the bar, and the stripes are the same paper printed
+      // inside V3's black margins: the median of V2's and V4's middle rows (where in view) is
+      // white (min_contrast over the bar's black); at least half the stripes peak (along the
+      // centre row) past halfway from the bar's black to the brightest of those rows over the
+      // stripe's own columns (the same shading and highlight), and end up or down their column
+      // (within the bar's height) in a margin as black as the bar's ends must be. Refused so:
+      // text strokes and a histogram's bars without white bands around them (their median
+      // 2 grey levels or less over the black), a grey grid line that runs on between black
+      // cells where the margins would be (opencv-doc's MatBasicContainerOut1,
+      // Histogram_Equalization, bitsextraction). The outside sets' cans: median 82 or more
+      // over the black, 80 % of the stripes or more pass.
+      auto paperRows = [&](int x, auto&& use) {
+        for (int y : {rowTop_[x - uL] - v2 / 2, rowBot_[x - uL] + 1 + v4 / 2})
+          if (y >= 0 && y < H) use(grey_.at<unsigned char>(y, x));
+      };
+      samples_.clear();
+      for (int x = uL + trim; x <= uR - trim; ++x)
+        paperRows(x, [&](unsigned char v) { samples_.push_back(v); });
+      if (!samples_.empty()) {
+        std::nth_element(samples_.begin(), samples_.begin() + samples_.size() / 2, samples_.end());
+        if (samples_[samples_.size() / 2] - bk < cfg_.min_contrast) continue;
+      }
+      int judged = 0, white = 0;
+      for (const Run& st : codes[1]) {
+        double peak = -1, paper = -1;
+        int xp = st.start, yp = 0;
+        for (int x = st.start; x < st.end(); ++x) {
+          const int i = x - uL;
+          const int y = std::clamp(
+              static_cast<int>(std::lround(rowTop_[i] + 0.5 * (rowBot_[i] - rowTop_[i]))), 0,
+              H - 1);
+          if (grey_.at<unsigned char>(y, x) > peak)
+            peak = grey_.at<unsigned char>(y, x), xp = x, yp = y;
+          paperRows(x, [&](unsigned char v) { paper = std::max<double>(paper, v); });
+        }
+        if (paper < 0) continue;  // V2 and V4 out of view
+        ++judged;
+        bool ends = false;  // up or down its column, within the bar's height
+        for (int dir : {-1, 1})
+          for (int y = yp, n = 0; !ends && n <= h && y >= 0 && y < H; y += dir, ++n)
+            ends = grey_.at<unsigned char>(y, xp) <= lim;
+        white += ends && peak - bk >= 0.5 * (paper - bk);
+      }
+      if (2 * white < judged) continue;
     }
     // Aspect ratio of the V3 box against the expected one (3.3.2 step 2).
     // (Less the rise of the bar from its left end to its right: a rolled or skewed view.)
@@ -1556,8 +1621,6 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     box.tr = {double(uR), double(R.edges[0])};
     box.bl = {double(uL), double(L.edges[1] - 1)};
     const int gap = std::max(1, margin - 1);
-    const int v2 = static_cast<int>(h * s.bands[1] / s.bands[2]);
-    const int v4 = static_cast<int>(h * s.bands[3] / s.bands[2]);
     // V3's top: its black margin below, V2 (white) above; its bottom: margin above, V4 below.
     // (Sampled near the edge: up close V2 or V4 may leave the image.)
     box.top_black = std::clamp(margin / 2, 1, 6);
