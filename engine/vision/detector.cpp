@@ -991,17 +991,16 @@ int Detector::refineBox(Box& box) const {
   // it -- inwards to 0.6 of the half width and outwards to the silhouette, predicting each
   // column's row from the last two (the edge steepens toward the silhouette, where the ellipse
   // touches it); in each column the edge lies between the black level (black_off rows from it)
-  // and the white level (white_off rows); fitted with the ellipse
-  // v = v_t + s sqrt(delta (2 half - delta)) (+ k delta for its tilt); v_t is the corner's row.
-  // The tracking runs in the raw image, the fit in the ideal one.
-  auto edge = [&](int x0, double v0, bool top, int side, int black_off, int white_off, double* vt) {
+  // and the white level (white_off rows). The tracking runs in the raw image; the points are
+  // appended to `pts` in the ideal one. Returns how many it found.
+  auto track = [&](int x0, double v0, bool top, int side, int black_off, int white_off,
+                   std::vector<cv::Point2d>& pts) {
     const double vi = ideal({double(x0), v0}).y;  // the seed's row in the ideal image
     const double uSi = side < 0 ? aL + bL * vi : aR + bR * vi;
     const double halfi = 0.5 * ((aR + bR * vi) - (aL + bL * vi));
     const double uS = rawOf({uSi, vi}).x;
     const double half = 0.5 * (rawOf({aR + bR * vi, vi}).x - rawOf({aL + bL * vi, vi}).x);
-    if (!(half > 2) || !(halfi > 2)) return false;
-    std::vector<cv::Point2d> raw_pts;
+    if (!(half > 2) || !(halfi > 2)) return 0;
     // The sub-pixel edge row in column x near the prediction vp (NaN if none).
     auto measure = [&](int x, double vp, double reach_px) {
       int best = -1;
@@ -1025,6 +1024,7 @@ int Detector::refineBox(Box& box) const {
       return best - 2 +
              (top ? edgeOffset(col, stride, white, black) : edgeOffset(col, stride, black, white));
     };
+    int found = 0;
     for (int dir : {-side, side}) {  // inwards, then outwards
       double v = v0, slope = 0;
       int misses = 0;
@@ -1042,32 +1042,81 @@ int Detector::refineBox(Box& box) const {
         misses = 0;
         if (x != x0) slope = std::clamp(ve - v, -20.0, 20.0);
         v = ve;
-        if (delta >= 1.0) raw_pts.push_back({double(x), ve});
+        if (delta >= 1.0) pts.push_back(ideal({double(x), ve})), ++found;
       }
     }
-    if (raw_pts.size() < 3) return false;
-    std::vector<std::array<double, 3>> pts;
-    for (const cv::Point2d& q : raw_pts) {
-      const cv::Point2d p = ideal(q);
-      const double d = (p.x - uSi) * -side;
-      pts.push_back({std::sqrt(std::max(0.0, d * (2 * halfi - d))), d, p.y});
+    return found;
+  };
+  // One edge (the pattern's top or bottom, the bar's top or bottom) is the image of one circle,
+  // an ellipse that touches both silhouette lines: with t = dL / (dL + dR), dL and dR a point's
+  // horizontal distances to the left and right line in its row (t is the exact projective
+  // coordinate across the two lines, which meet at the vertical's vanishing point),
+  // v = v_L + s sqrt(t (1 - t)) + k t, the corners' rows v_L (t = 0) and v_L + k (t = 1).
+  // Fitted to pts[lo, hi) (s and k from 8 points on, or when `three`); returns the RMS
+  // residual (NaN: no fit) and the two ends' rows.
+  auto fitEdge = [&](const std::vector<cv::Point2d>& pts, size_t lo, size_t hi, bool three,
+                     double* vl, double* vr) {
+    std::vector<std::array<double, 3>> f;
+    for (size_t i = lo; i < hi; ++i) {
+      const cv::Point2d& p = pts[i];
+      const double dl = p.x - (aL + bL * p.y), dr = (aR + bR * p.y) - p.x;
+      if (!(dl > 0) || !(dr > 0)) continue;
+      const double t = dl / (dl + dr);
+      f.push_back({std::sqrt(t * (1 - t)), t, p.y});
     }
     double c[3];
-    if (!fitCurve(pts, pts.size() >= 8, c)) return false;
-    *vt = c[0];
-    return true;
+    if (f.size() < 3 || !fitCurve(f, three || f.size() >= 8, c)) return std::nan("");
+    double ss = 0;
+    for (const auto& q : f) ss += std::pow(q[2] - (c[0] + c[1] * q[0] + c[2] * q[1]), 2);
+    *vl = c[0], *vr = c[0] + c[2];
+    return std::sqrt(ss / f.size());
+  };
+  // Each edge from both sides' points in one fit, where they lie on one curve: the whole width
+  // fixes the curve's shape, where one side's points (t up to 0.3) left it to an extrapolation
+  // that missed by pixels at 1-2 m. Where they do not (the joint fit's residual well above each
+  // side's own: two edges that are no circle's image, as on a checkerboard), each side's own.
+  // own_l, own_r: each side's own fit (the shape check's evidence: independent of each other).
+  auto fitBoth = [&](const std::vector<cv::Point2d>& pts, size_t n_left, bool& ok_l, bool& ok_r,
+                     double* vl, double* vr, double* own_l, double* own_r) {
+    double l = *vl, r = *vr, l2 = *vl, r2 = *vr;
+    const double rms_l = ok_l ? fitEdge(pts, 0, n_left, false, &l, &r2) : 0;
+    const double rms_r = ok_r ? fitEdge(pts, n_left, pts.size(), false, &l2, &r) : 0;
+    ok_l = ok_l && !std::isnan(rms_l), ok_r = ok_r && !std::isnan(rms_r);
+    if (ok_l) *vl = *own_l = l;
+    if (ok_r) *vr = *own_r = r;
+    if (ok_l && ok_r) {
+      double jl = 0, jr = 0;
+      const double rms = fitEdge(pts, 0, pts.size(), true, &jl, &jr);
+      if (rms <= 2 * std::max(rms_l, rms_r) + 0.1) *vl = jl, *vr = jr;
+    }
   };
   double vtl = box.topL, vtr = box.topR, vbl = box.botL, vbr = box.botR;
+  std::vector<cv::Point2d> top_pts, bot_pts;
   // (TL and BR start at the template's corner; up close that can lie off the edge, past the
   // limb or on the curve 15-20 px away: then at the outermost hit column's own row.)
-  const bool ok_tl =
-      edge(box.xTL, box.topL, true, -1, box.top_black, box.top_white, &vtl) ||
-      (box.hxTL >= 0 && edge(box.hxTL, box.htopL, true, -1, box.top_black, box.top_white, &vtl));
-  const bool ok_tr = edge(box.xTR, box.topR, true, +1, box.top_black, box.top_white, &vtr);
-  const bool ok_bl = edge(box.xBL, box.botL, false, -1, box.bot_black, box.bot_white, &vbl);
-  const bool ok_br =
-      edge(box.xBR, box.botR, false, +1, box.bot_black, box.bot_white, &vbr) ||
-      (box.hxBR >= 0 && edge(box.hxBR, box.hbotR, false, +1, box.bot_black, box.bot_white, &vbr));
+  bool ok_tl = track(box.xTL, box.topL, true, -1, box.top_black, box.top_white, top_pts) >= 3;
+  if (!ok_tl && box.hxTL >= 0) {
+    top_pts.clear();
+    ok_tl = track(box.hxTL, box.htopL, true, -1, box.top_black, box.top_white, top_pts) >= 3;
+  }
+  if (!ok_tl) top_pts.clear();
+  const size_t n_tl = top_pts.size();
+  bool ok_tr = track(box.xTR, box.topR, true, +1, box.top_black, box.top_white, top_pts) >= 3;
+  if (!ok_tr) top_pts.resize(n_tl);
+  bool ok_bl = track(box.xBL, box.botL, false, -1, box.bot_black, box.bot_white, bot_pts) >= 3;
+  if (!ok_bl) bot_pts.clear();
+  const size_t n_bl = bot_pts.size();
+  bool ok_br = track(box.xBR, box.botR, false, +1, box.bot_black, box.bot_white, bot_pts) >= 3;
+  if (!ok_br && box.hxBR >= 0) {
+    bot_pts.resize(n_bl);
+    ok_br = track(box.hxBR, box.hbotR, false, +1, box.bot_black, box.bot_white, bot_pts) >= 3;
+  }
+  if (!ok_br) bot_pts.resize(n_bl);
+  double own[4] = {vtl, vtr, vbl, vbr};
+  fitBoth(top_pts, n_tl, ok_tl, ok_tr, &vtl, &vtr, &own[0], &own[1]);
+  fitBoth(bot_pts, n_bl, ok_bl, ok_br, &vbl, &vbr, &own[2], &own[3]);
+  box.own = {cv::Point2d{aL + bL * own[0], own[0]}, {aR + bR * own[1], own[1]},
+             {aL + bL * own[2], own[2]}, {aR + bR * own[3], own[3]}};
   box.tl = {aL + bL * vtl, vtl};
   box.tr = {aR + bR * vtr, vtr};
   box.bl = {aL + bL * vbl, vbl};
@@ -1369,12 +1418,13 @@ bool Detector::canShaped(const Box& box, int refined) const {
       !(box.has_tr || border(box.uR, box.topR)) || !(box.has_bl || border(box.uL, box.botL)))
     return false;
   if (refined != 3 || !box.has_tr || !box.has_bl) return true;
-  const double hL = std::hypot(box.bl.x - box.tl.x, box.bl.y - box.tl.y);
-  const double hR = std::hypot(box.br.x - box.tr.x, box.br.y - box.tr.y);
-  const double w = 0.5 * ((box.tr.x - box.tl.x) + (box.br.x - box.bl.x));
+  const auto& [o_tl, o_tr, o_bl, o_br] = box.own;
+  const double hL = std::hypot(o_bl.x - o_tl.x, o_bl.y - o_tl.y);
+  const double hR = std::hypot(o_br.x - o_tr.x, o_br.y - o_tr.y);
+  const double w = 0.5 * ((o_tr.x - o_tl.x) + (o_br.x - o_bl.x));
   if (!(w > 0) || !(hL + hR > 0)) return false;
   return std::abs(hL - hR) <= 0.5 * 0.5 * (hL + hR) &&
-         std::abs((box.tr.y - box.tl.y) - (box.br.y - box.bl.y)) <= 0.5 * w;
+         std::abs((o_tr.y - o_tl.y) - (o_br.y - o_bl.y)) <= 0.5 * w;
 }
 
 void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {

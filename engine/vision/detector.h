@@ -165,6 +165,9 @@ class Detector {
     // Rows from the top (bottom) edge where the same column shows the black and the white level.
     int top_black = 1, top_white = -2, bot_black = -2, bot_white = 1;
     cv::Point2d tl, tr, bl, br;  // ideal (undistorted) once refined
+    // The corners as each side's own edge fit places them (tl, tr, bl, br): the shape check's
+    // evidence, one side's independent of the other's.
+    std::array<cv::Point2d, 4> own;
     bool has_tr = false, has_bl = false;
   };
   void binarise(const cv::Mat& g);
