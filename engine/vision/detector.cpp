@@ -1066,8 +1066,21 @@ int Detector::refineBox(Box& box) const {
     }
     double c[3];
     if (f.size() < 3 || !fitCurve(f, three || f.size() >= 8, c)) return std::nan("");
+    // Once more without the points 2 px off that curve (a column whose edge search caught a
+    // stripe's end or a background edge; the edge's own noise is a few tenths), if 8 remain.
+    auto off = [&](const std::array<double, 3>& q) {
+      return std::abs(q[2] - (c[0] + c[1] * q[0] + c[2] * q[1]));
+    };
+    std::vector<std::array<double, 3>> kept;
+    for (const auto& q : f)
+      if (off(q) <= 2.0) kept.push_back(q);
+    double c2[3];
+    if (kept.size() >= 8 && kept.size() < f.size() && fitCurve(kept, true, c2)) {
+      f.swap(kept);
+      std::copy(c2, c2 + 3, c);
+    }
     double ss = 0;
-    for (const auto& q : f) ss += std::pow(q[2] - (c[0] + c[1] * q[0] + c[2] * q[1]), 2);
+    for (const auto& q : f) ss += off(q) * off(q);
     *vl = c[0], *vr = c[0] + c[2];
     return std::sqrt(ss / f.size());
   };
