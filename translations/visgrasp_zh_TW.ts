@@ -2273,6 +2273,10 @@ Ctrl+S	儲存調校設定檔</translation>
       <translation>圖樣必須跨越的掃描行數</translation>
     </message>
     <message>
+      <source>Far: when nothing is found, look again with each tile's threshold from its own column first (a can lit from one side)</source>
+      <translation>遠距：一無所獲時再看一次，每個分塊的門檻先取自其所在的直行（側光照射的罐子）</translation>
+    </message>
+    <message>
       <source>Sub-pixel corner refinement</source>
       <translation>次像素角點精修</translation>
     </message>

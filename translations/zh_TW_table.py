@@ -570,6 +570,7 @@ T = {
 'Smallest V3 bar height searched': '搜尋的最小 V3 條紋高度',
 'Scanned columns a pattern must span': '圖樣必須跨越的掃描行數',
 'Sub-pixel corner refinement': '次像素角點精修',
+'Far: when nothing is found, look again with each tile\'s threshold from its own column first (a can lit from one side)': '遠距：一無所獲時再看一次，每個分塊的門檻先取自其所在的直行（側光照射的罐子）',
 "Depth from width: exact cylinder silhouettes, or the thesis's x' = x d / d' (3.2)": "由寬度求深度：精確的圓柱輪廓，或論文的 x' = x d / d'（3.2）",
 'Target ID to servo to (-1: any ID)': '要伺服追蹤的目標物 ID（-1：任一 ID）',
 'Approach near takes over after the near features are seen this many frames': '近距特徵連續出現此幀數後，由近距接近接手',
