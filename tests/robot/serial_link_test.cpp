@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <QElapsedTimer>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -196,9 +197,12 @@ TEST_F(LinkTest, ReconnectsWhenThePortDisappearsAndComesBack) {
   ASSERT_TRUE(host.sendVelocity(Command(0.05, 0, 0, 0), 77));
   ASSERT_TRUE(waitFor([&] { return !applied.empty(); }, 5000));
   EXPECT_EQ(applied[0].seq, 77u);
-  ASSERT_GE(states.size(), 5u);
-  EXPECT_EQ(states[2], LinkState::Streaming);
-  EXPECT_EQ(states[3], LinkState::Reconnecting);
+  // Streaming, then (after the unplug) reconnecting, and streaming again at the end. (By order,
+  // not index: on a loaded machine a stalled event loop may let the watchdog report a Lost in
+  // between, which is right.)
+  const auto up = std::find(states.begin(), states.end(), LinkState::Streaming);
+  ASSERT_NE(up, states.end());
+  EXPECT_NE(std::find(up, states.end(), LinkState::Reconnecting), states.end());
   EXPECT_EQ(states.back(), LinkState::Streaming);
 }
 
