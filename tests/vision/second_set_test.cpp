@@ -22,10 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// What the detector does on the subset (docs/vision.md: far 16/18, near 9/12, corner error
+// What the detector does on the subset (docs/vision.md: far 17/18, near 9/12, corner error
 // median 0.48 px, p90 1.40 px), pinned with a tolerance (one image fewer per kind, errors 25 %
 // higher).
-constexpr int kFarDetected = 15, kNearDetected = 8;
+constexpr int kFarDetected = 16, kNearDetected = 8;
 constexpr double kMedianError = 0.60, kP90Error = 1.75;
 
 TEST(SecondSet, DetectsTheTargetAgainstGroundTruth) {
