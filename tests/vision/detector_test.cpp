@@ -256,13 +256,14 @@ SweepResult sweepLooks(const LooksFloor& floor, void (*look)(ParamSet&)) {
 
 TEST(DetectorLooks, PhotoBackgrounds) {
   ASSERT_FALSE(lookPhotos().empty()) << "visp-images-data is not installed (scripts/install-deps)";
-  // Measured: far 40/40, corner error median 0.16 px; near 31/32 (a miss at 0.12 m), 0.17 px.
+  // Measured: far 40/40, corner error median 0.08 px; near 31/32 (a miss at 0.12 m), 0.09 px.
   sweepLooks({"photos", 0.95, 0.9, 0.3, 0.3}, [](ParamSet&) {});
 }
 
 TEST(DetectorLooks, HighlightsOnTheCan) {
   ASSERT_FALSE(lookPhotos().empty()) << "visp-images-data is not installed (scripts/install-deps)";
-  // Measured: far 38/40 (at 0.5 m, ID 1: a miss and a wrong ID), 0.19 px; near 31/32, 0.13 px.
+  // Measured: far 39/40 (a miss at 0.5 m, ID 1; a wrong ID there before the far stripe test),
+  // 0.12 px; near 31/32, 0.09 px.
   sweepLooks({"highlight", 0.9, 0.9, 0.3, 0.3, 1, 0}, [](ParamSet& p) {
     p.set("render.light_azimuth", 0.2);  // behind the camera, a little to the right
     p.set("render.light_elevation", 0.25);
@@ -281,10 +282,10 @@ void sideLight(ParamSet& p) {
 TEST(DetectorLooks, UnevenLight) {
   ASSERT_FALSE(lookPhotos().empty()) << "visp-images-data is not installed (scripts/install-deps)";
   // Measured: far 14/40 (0.3 m: 1/8, 0.5 m: 2/8, 0.8 m: 3/8, 1.2 m: 8/8, 1.8 m: none), corner
-  // error median 0.24 px, 18 % of corners over 2 px (before the second look: 5/40, 1.40 px,
+  // error median 0.20 px, 11 % of corners over 2 px (before the second look: 5/40, 1.40 px,
   // 30 %; before the shadowed side's silhouette was followed along the black bands the boxes up
   // to 0.8 m were 11-38 px off at that side); near 10/32 with 7 wrong IDs (0.2 m ID 2: 2, 0.3 m
-  // ID 3: 5), 0.23 px. The detector's weakest condition, as on the outside set; the goal is the
+  // ID 3: 5), 0.09 px. The detector's weakest condition, as on the outside set; the goal is the
   // photos' figures.
   sweepLooks({"uneven", 0.3, 0.25, 0.5, 0.5, 0, 7}, sideLight);
 }
