@@ -8,7 +8,6 @@
 #include <QJsonObject>
 #include <QTextStream>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "cli_common.h"
@@ -83,22 +82,11 @@ int runDetect(const QStringList& args) {
   bool failed = false;
   cv::Mat grey;
   auto process = [&](const cv::Mat& image, const QString& source) {
-    if (image.channels() == 3)
-      cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-    else if (image.channels() == 4)
-      cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
-    else
-      grey = image;
-    if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U, grey.depth() == CV_16U ? 1.0 / 257 : 1);
+    vision::toGrey8(image, grey);
     if (!camera_given && (cfg.camera.width != grey.cols || cfg.camera.height != grey.rows)) {
       // Without a camera file, the default camera is assumed centred on this image's size.
       vision::DetectorConfig c = detector.config();
-      c.camera.cx = (grey.cols - 1) / 2.0;
-      c.camera.cy = (grey.rows - 1) / 2.0;
-      c.camera.lx = cfg.camera.lx * grey.cols / cfg.camera.width;
-      c.camera.ly = cfg.camera.ly * grey.cols / cfg.camera.width;
-      c.camera.width = grey.cols;
-      c.camera.height = grey.rows;
+      c.camera = vision::centredOn(cfg.camera, grey.cols, grey.rows);
       detector.setConfig(c);
     }
     QElapsedTimer timer;

@@ -165,6 +165,27 @@ Detection detect(const cv::Mat& grey8, const DetectorConfig& config) {
   return d.detect(grey8);
 }
 
+void toGrey8(const cv::Mat& image, cv::Mat& grey) {
+  if (image.channels() == 3)
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  else if (image.channels() == 4)
+    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+  else
+    grey = image;
+  if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U, grey.depth() == CV_16U ? 1.0 / 257 : 1);
+}
+
+CameraModel centredOn(const CameraModel& c, int width, int height) {
+  CameraModel m = c;
+  m.lx = c.lx * width / c.width;
+  m.ly = c.ly * width / c.width;
+  m.cx = (width - 1) / 2.0;
+  m.cy = (height - 1) / 2.0;
+  m.width = width;
+  m.height = height;
+  return m;
+}
+
 PairDepth silhouetteDepth(double uL, double uR, double R, double lx, double cx, DepthModel model) {
   PairDepth d;
   if (!(uR > uL) || !(lx > 0) || !(R > 0)) return d;
@@ -1802,11 +1823,12 @@ Detection Detector::detect(const cv::Mat& grey8) {
       cfg_.threshold == Threshold::Adaptive) {
     // Nothing found: a second look for the far pattern with the column neighbourhood first
     // (thresholdTiles), for a can lit from one side. Near codes are read only in the first
-    // (their stripes run across the light's gradient). A second look is a second chance for a texture to read as the
-    // code: it must read it within one tolerance, the code's and the aspect's errors together
-    // (confidence >= 0.5). The window shows the binary image the features came from.
-    // Only the columns near the first look's far hits are scanned again (the lit half read the
-    // code there): each hit's column, out to 1.5 widths of the can its height gives, each side.
+    // (their stripes run across the light's gradient). A second look is a second chance for a
+    // texture to read as the code: it must read it within one tolerance, the code's and the
+    // aspect's errors together (confidence >= 0.5). The window shows the binary image the
+    // features came from. Only the columns near the first look's far hits are scanned again
+    // (the lit half read the code there): each hit's column, out to 1.5 widths of the can its
+    // height gives, each side.
     const int step = std::max(1, cfg_.scan_step);
     second_cols_.assign((grey_.cols + step - 1) / step, 0);
     for (const ColumnHit& h : far_hits_) {

@@ -230,6 +230,13 @@ cv::Point2d undistortPoint(const CameraModel& cam, const Lens& lens, cv::Point2d
 // Convenience: one-shot detection with a temporary Detector.
 Detection detect(const cv::Mat& grey8, const DetectorConfig& config);
 
+// An image of 1, 3 or 4 channels and any depth as the detector's 8-bit grey (16-bit scaled by
+// 1/257) in `grey`, which shares the image's data when it is 8-bit grey already.
+void toGrey8(const cv::Mat& image, cv::Mat& grey);
+// The camera c assumed for a width x height image without a camera file of its own: focal
+// lengths scaled to the width, the principal point at the image's centre.
+CameraModel centredOn(const CameraModel& c, int width, int height);
+
 // Depth of a silhouette pair on the cylinder (3.2): camera z of the points at the left and
 // right silhouettes uL, uR (px) of a cylinder of radius R, with the camera's lx, cx.
 // Cylinder model: d = R / sin(half angle), z = sqrt(d^2 - R^2) cos(theta). Thesis model:

@@ -27,18 +27,9 @@ const fs::path kOpenCVDoc = "/usr/share/doc/opencv-doc";
 // width.
 vision::Detection detectAsTheCli(vision::Detector& det, const cv::Mat& image) {
   cv::Mat grey;
-  if (image.channels() == 3)
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  else if (image.channels() == 4)
-    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
-  else
-    grey = image;
-  if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U, grey.depth() == CV_16U ? 1.0 / 257 : 1);
+  vision::toGrey8(image, grey);
   vision::DetectorConfig c;
-  const double s = double(grey.cols) / c.camera.width;
-  c.camera.lx *= s, c.camera.ly *= s;
-  c.camera.cx = (grey.cols - 1) / 2.0, c.camera.cy = (grey.rows - 1) / 2.0;
-  c.camera.width = grey.cols, c.camera.height = grey.rows;
+  c.camera = vision::centredOn(c.camera, grey.cols, grey.rows);
   det.setConfig(c);
   return det.detect(grey);
 }
