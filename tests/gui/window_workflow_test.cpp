@@ -231,10 +231,20 @@ TEST_F(Workflow, SpaceTogglesPauseAndResumeAndPausedIsVisible) {
 }
 
 TEST_F(Workflow, StopEndsTheRunAndStartRunsItAgainFromTheBeginningWithFreshPlots) {
-  MainWindow w(demoOptions());
+  // At real-time pace the new run ticks at the frame rate, so the window takes (nearly) every
+  // snapshot; the old run is stepped 60 ticks (2 s of run time) first.
+  WindowOptions o = demoOptions();
+  o.pace = visgrasp::Pace::RealTime;
+  MainWindow w(o);
   w.show();
   ASSERT_TRUE(waitOpened(w));
   ASSERT_TRUE(ticksShown(w, 60));
+  w.plotsPanel()->flush();
+  w.plotsPanel()->chart(visgrasp::plot::ChartKind::Error)->replot();
+  const std::vector<double> old_run =
+      drawnTimes(w.plotsPanel()->chart(visgrasp::plot::ChartKind::Error), kErrorChannel);
+  ASSERT_FALSE(old_run.empty());
+  ASSERT_GE(old_run.back(), 59 / 30.0 - 1e-6);
   actionNamed(w, "Stop")->trigger();
   EXPECT_TRUE(w.runEnded());
   EXPECT_TRUE(w.statusPanel()->behaviorText().contains("ended"));
@@ -249,8 +259,9 @@ TEST_F(Workflow, StopEndsTheRunAndStartRunsItAgainFromTheBeginningWithFreshPlots
   chart->replot();
   const std::vector<double> t = drawnTimes(chart, kErrorChannel);
   ASSERT_FALSE(t.empty());
-  // (At fast pace the window takes the newest snapshot: the first tick or two may go by.)
-  EXPECT_LT(t.front(), 0.2) << "the new run did not start from the beginning";
+  // The window takes the newest snapshot, so a loaded machine may let a few ticks go by
+  // unplotted; a run that went on from the old one's clock would start at 2 s or later.
+  EXPECT_LT(t.front(), 0.5 * old_run.back()) << "the new run did not start from the beginning";
   for (size_t i = 1; i < t.size(); ++i)
     ASSERT_GT(t[i], t[i - 1]) << "the old run is still plotted, at " << i << " of " << t.size();
   // Ctrl+R restarts too.
