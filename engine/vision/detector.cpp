@@ -319,6 +319,7 @@ void Detector::binarise(const cv::Mat& g) {
     samples += W - 1;
   }
   int min_contrast = cfg_.min_contrast;
+  noise_contrast_ = 0;
   if (at_most_quiet * 2 < samples) {
     int hist[4][256] = {};  // four, so that runs of equal differences do not wait on each other
     for (int y = 0; y < H; y += 4) {
@@ -332,7 +333,8 @@ void Detector::binarise(const cv::Mat& g) {
     for (int acc = 0; med < 255 && (acc += hist[0][med] + hist[1][med] + hist[2][med] +
                                            hist[3][med]) * 2 < samples;)
       ++med;
-    min_contrast = std::max(cfg_.min_contrast, 8 * med);
+    noise_contrast_ = 8 * med;
+    min_contrast = std::max(cfg_.min_contrast, noise_contrast_);
   }
   const int T = tile_;
   const int tw = (W + T - 1) / T, th = (H + T - 1) / T;
@@ -472,6 +474,45 @@ void Detector::thresholdTiles(const cv::Mat& g, bool columns) {
 #endif
       for (; x < W; ++x) b[x] = p[x] > trow[x] ? 1 : 0;
     }
+  }
+}
+
+void Detector::thresholdColumns(const cv::Mat& g, const std::vector<char>& cols) {
+  // Across a can lit from the side the white falls from 230 to 35 within a few tiles, so a
+  // tile's one threshold (its max's midpoint) turns the white of its darker columns black;
+  // along the can the light does not change, so each pixel's column, 3 px wide, holds its own
+  // black and white.
+  const int W = g.cols, step = std::max(1, cfg_.scan_step);
+  int x0 = W, x1 = -1;
+  for (int k = 0; k < static_cast<int>(cols.size()); ++k)
+    if (cols[k]) x0 = std::min(x0, k * step), x1 = std::max(x1, std::min(W - 1, k * step + step - 1));
+  if (x1 < x0) return;
+  x0 = std::max(0, x0 - 1), x1 = std::min(W - 1, x1 + 1);
+  const cv::Rect roi(x0, 0, x1 - x0 + 1, g.rows);
+  const cv::Mat sub = g(roi);
+  const int half[3] = {12, 24, 48};
+  for (int lv = 0; lv < 3; ++lv) {
+    const cv::Mat k = cv::Mat::ones(2 * half[lv] + 1, 3, CV_8U);
+    cv::erode(sub, col_min_[lv], k, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+    cv::dilate(sub, col_max_[lv], k, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  }
+  const int need = min_contrast_;
+  // (Its own column is the least context a threshold has: the black at most half what
+  // vision.black_ratio asks of a tile's neighbourhood, against a grey grid or diagram.)
+  const int ratio256 = static_cast<int>(std::lround(cfg_.black_ratio * 128));
+  for (int y = 0; y < g.rows; ++y) {
+    const unsigned char* p = sub.ptr<unsigned char>(y);
+    unsigned char* b = bin_.ptr<unsigned char>(y) + x0;
+    const unsigned char* lo[3] = {col_min_[0].ptr(y), col_min_[1].ptr(y), col_min_[2].ptr(y)};
+    const unsigned char* hi[3] = {col_max_[0].ptr(y), col_max_[1].ptr(y), col_max_[2].ptr(y)};
+    for (int x = 0; x < roi.width; ++x)
+      for (int lv = 0; lv < 3; ++lv) {
+        const int a = lo[lv][x], c = hi[lv][x];
+        if (c - a >= need && a * 256 <= ratio256 * c) {
+          b[x] = 2 * p[x] > a + c ? 1 : 0;
+          break;
+        }
+      }
   }
 }
 
@@ -910,7 +951,7 @@ int Detector::refineBox(Box& box) const {
         const int to = walk ? far_reach : reach + 2;
         for (int s = 0; s < to && inside(x0 + dir * s); ++s) {
           const int x = x0 + dir * s;
-          if (std::abs(0.5 * (p[x] + p[x + dir]) - level) > cfg_.min_contrast) {
+          if (std::abs(0.5 * (p[x] + p[x + dir]) - level) > contrast_) {
             best = strongest(std::max(0, s - 2), s + 2);
             break;
           }
@@ -921,7 +962,7 @@ int Detector::refineBox(Box& box) const {
       if (best < 0) continue;
       const double in = 0.5 * (p[best - 2 * dir] + p[best - 3 * dir]);
       const double outl = 0.5 * (p[best + 3 * dir] + p[best + 4 * dir]);
-      if (std::abs(in - outl) < cfg_.min_contrast) continue;
+      if (std::abs(in - outl) < contrast_) continue;
       const double off = edgeOffset(p + best - dir, dir, in, outl);
       const cv::Point2d q = ideal({best - dir + dir * off, double(y)});
       (in < outl ? dark : light).push_back(q);
@@ -974,7 +1015,7 @@ int Detector::refineBox(Box& box) const {
     const double at_u0 = sum[0][1] / cnt[0][1] - sum[0][0] / cnt[0][0];
     const double black_in = sum[1][0] / cnt[1][0], white_in = sum[1][1] / cnt[1][1];
     std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-    return white_in - black_in >= std::max(0.5 * cfg_.min_contrast, 0.2 * at_u0) &&
+    return white_in - black_in >= std::max(0.5 * contrast_, 0.2 * at_u0) &&
            black_in <= 0.6 * white_in && steps[steps.size() / 2] <= 0.5 * at_u0;
   };
   // Each side: the line of the steps within the reach of the code's columns, or, when the
@@ -1058,7 +1099,7 @@ int Detector::refineBox(Box& box) const {
       if (best - 2 < 0 || best + 2 >= H || yb < 0 || yb >= H || yw < 0 || yw >= H)
         return std::nan("");
       const double black = g.at<unsigned char>(yb, x), white = g.at<unsigned char>(yw, x);
-      if (white - black < cfg_.min_contrast) return std::nan("");
+      if (white - black < contrast_) return std::nan("");
       const unsigned char* col = g.ptr<unsigned char>(best - 2) + x;
       return best - 2 +
              (top ? edgeOffset(col, stride, white, black) : edgeOffset(col, stride, black, white));
@@ -1230,7 +1271,7 @@ bool Detector::straightSide(const int* edges, int nbands, int x0, int dir,
     (b % 2 ? white : black) += level[b];
   }
   const double contrast = white / (nbands / 2) - black / (nbands - nbands / 2);
-  if (!(contrast >= cfg_.min_contrast)) return false;
+  if (!(contrast >= contrast_)) return false;
   int n = 0, er[8], ex[8], eb[8];  // the bands that end: row, column, band
   for (int b = 0; b < nbands; ++b) {
     const unsigned char* row = g.ptr<unsigned char>(rows[b]);
@@ -1814,6 +1855,7 @@ Detection Detector::detect(const cv::Mat& grey8) {
   }
   tile_ = std::max(2, static_cast<int>(std::lround(cfg_.tile_size / scale_)));
   binarise(grey_);
+  contrast_ = cfg_.min_contrast;
   far_hits_.clear();
   near_hits_.clear();
   scanColumns(far_hits_, near_hits_);
@@ -1822,7 +1864,9 @@ Detection Detector::detect(const cv::Mat& grey8) {
   if (cfg_.second_look && !out.far.found && !out.near.found &&
       cfg_.threshold == Threshold::Adaptive) {
     // Nothing found: a second look for the far pattern with the column neighbourhood first
-    // (thresholdTiles), for a can lit from one side. Near codes are read only in the first
+    // (thresholdTiles), for a can lit from one side, and with half the contrast (the shaded
+    // half of a can lit from the side, ambient 0.1-0.25, is white 25-35 over black 8-10; not
+    // below the image's noise, 8 x its median step). Near codes are read only in the first
     // (their stripes run across the light's gradient). A second look is a second chance for a
     // texture to read as the code: it must read it within one tolerance, the code's and the
     // aspect's errors together (confidence >= 0.5). The window shows the binary image the
@@ -1841,12 +1885,20 @@ Detection Detector::detect(const cv::Mat& grey8) {
     }
     if (!far_hits_.empty()) {
       std::swap(bin_, bin_first_);
+      const int first_contrast = min_contrast_;
+      contrast_ = min_contrast_ = std::max(cfg_.min_contrast / 2, noise_contrast_);
+      // The tiles' column neighbourhoods first, then (still nothing) each pixel's own column
+      // in the columns scanned (thresholdColumns).
       thresholdTiles(grey_, true);
-      far_hits_.clear();
-      near_hits_.clear();
-      scanColumns(far_hits_, near_hits_, &second_cols_);
-      findFar(far_hits_, out);
-      if (out.far.found && out.far.confidence < 0.5) out.far = Features{};
+      for (int pass = 0; pass < 2 && !out.far.found; ++pass) {
+        if (pass == 1) thresholdColumns(grey_, second_cols_);
+        far_hits_.clear();
+        near_hits_.clear();
+        scanColumns(far_hits_, near_hits_, &second_cols_);
+        findFar(far_hits_, out);
+        if (out.far.found && out.far.confidence < 0.5) out.far = Features{};
+      }
+      min_contrast_ = first_contrast;
       if (!out.far.found) std::swap(bin_, bin_first_);
     }
   }

@@ -176,6 +176,10 @@ class Detector {
   // bin_ from the tiles' min and max: each tile's threshold from the smallest neighbourhood
   // holding a real black and white (3x3 tiles and up; columns: first the tile's column, 1x3).
   void thresholdTiles(const cv::Mat& g, bool columns);
+  // The second look's bin_ in the columns `cols` (index x / scan_step): each pixel's threshold
+  // from a window 3 px wide and 25, 49 or 97 px tall (the smallest that holds a real black
+  // and white); elsewhere thresholdTiles(g, true)'s.
+  void thresholdColumns(const cv::Mat& g, const std::vector<char>& cols);
   // only: the scanned columns (index x / scan_step) to read, all when null.
   void scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits,
                    const std::vector<char>* only = nullptr);
@@ -207,8 +211,11 @@ class Detector {
   double scale_ = 1.0;  // input pixels per processing pixel
   int tile_ = 8;        // threshold tile at the processing resolution
   int min_contrast_ = 0;  // binarise: the contrast a tile needs for an edge (noise-aware)
+  int noise_contrast_ = 0;  // 8 x the image's noise (0 when quiet)
+  int contrast_ = 24;       // the contrast an edge of the print needs in this look
   CameraModel cam_;     // at the processing resolution
   cv::Mat small_, grey_, bin_, bin_first_, tmin_, tmax_, thr_, lvl_min_[3], lvl_max_[3];
+  cv::Mat col_min_[3], col_max_[3];  // thresholdColumns' windows' min and max
   std::vector<std::vector<Run>> columns_;
   std::vector<int> scan_start_;       // scanColumns: each column's current run start
   std::vector<uint64_t> scan_mask_;   // scanColumns: the scanned columns' bytes per 8-px word

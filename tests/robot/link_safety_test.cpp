@@ -167,10 +167,15 @@ TEST_F(LinkTest, AHelloAckWithAnotherNonceIsNotBelieved) {
   robot.reset();
   RawRobot raw(*pty);
   raw.nonce_offset = 1;  // a stale answer, or another host's session
+  bool streamed = false;
+  QObject::connect(&host, &SerialLink::linkStateChanged,
+                   [&](LinkState s, const QString&) { streamed |= s == LinkState::Streaming; });
   openHost();
-  runFor(4 * settings.reconnect_interval_ms);
+  // (Until two answers were refused, however long a loaded machine takes to send the Hellos.)
+  ASSERT_TRUE(waitFor([&] { return host.stats().refused_acks >= 2; }, 10000))
+      << host.stats().refused_acks;
+  EXPECT_FALSE(streamed);
   EXPECT_NE(host.state(), LinkState::Streaming);
-  EXPECT_GE(host.stats().refused_acks, 1u);
   // Each Hello of one open() carries the same non-zero nonce.
   raw.poll();
   std::vector<std::uint32_t> nonces;

@@ -281,18 +281,19 @@ void sideLight(ParamSet& p) {
 
 TEST(DetectorLooks, UnevenLight) {
   ASSERT_FALSE(lookPhotos().empty()) << "visp-images-data is not installed (scripts/install-deps)";
-  // Measured: far 14/40 (0.3 m: 1/8, 0.5 m: 2/8, 0.8 m: 3/8, 1.2 m: 8/8, 1.8 m: none), corner
-  // error median 0.20 px, 11 % of corners over 2 px (before the second look: 5/40, 1.40 px,
-  // 30 %; before the shadowed side's silhouette was followed along the black bands the boxes up
+  // Measured: far 18/40 (0.3 m: 1/8, 0.5 m: 2/8, 0.8 m: 5/8, 1.2 m: 8/8, 1.8 m: 2/8), corner
+  // error median 0.20 px, 8 % of corners over 2 px (before each pixel's column was the second
+  // look's last threshold: 14/40, 11 %; before the second look: 5/40, 1.40 px, 30 %; before the shadowed side's silhouette was followed along the black bands the boxes up
   // to 0.8 m were 11-38 px off at that side); near 10/32 with 7 wrong IDs (0.2 m ID 2: 2, 0.3 m
   // ID 3: 5), 0.09 px. The detector's weakest condition, as on the outside set; the goal is the
   // photos' figures.
-  sweepLooks({"uneven", 0.3, 0.25, 0.5, 0.5, 0, 7}, sideLight);
+  sweepLooks({"uneven", 0.4, 0.25, 0.5, 0.5, 0, 7}, sideLight);
 }
 
 // The second look (vision.second_look) on the same side-lit views as without it: the far
 // pattern found where the first look's 3x3-tile thresholds, lifted by the lit half, turned the
-// shaded half's white black; no wrong ID, corners as precise.
+// shaded half's white black; no wrong ID, corners as precise. Measured: 3 -> 14 of 30 (10 with
+// the tiles' columns alone, before each pixel's own column and half the contrast).
 TEST(DetectorLooks, SecondLookFindsTheSideLitCan) {
   const std::vector<std::string>& photos = lookPhotos();
   ASSERT_FALSE(photos.empty()) << "visp-images-data is not installed (scripts/install-deps)";
@@ -314,7 +315,7 @@ TEST(DetectorLooks, SecondLookFindsTheSideLitCan) {
     with.corner_err.insert(with.corner_err.end(), r1.corner_err.begin(), r1.corner_err.end());
   }
   ASSERT_EQ(with.seen, without.seen);
-  EXPECT_GE(with.found, without.found + with.seen / 5);  // measured: 3 -> 10 of 30
+  EXPECT_GE(with.found, without.found + with.seen / 3);
   EXPECT_EQ(with.wrong_id, 0);
   EXPECT_LE(median(with.corner_err), 0.5);
 }
