@@ -488,14 +488,47 @@ void Detector::thresholdColumns(const cv::Mat& g, const std::vector<char>& cols)
     if (cols[k]) x0 = std::min(x0, k * step), x1 = std::max(x1, std::min(W - 1, k * step + step - 1));
   if (x1 < x0) return;
   x0 = std::max(0, x0 - 1), x1 = std::min(W - 1, x1 + 1);
-  const cv::Rect roi(x0, 0, x1 - x0 + 1, g.rows);
-  const cv::Mat sub = g(roi);
-  const int half[3] = {12, 24, 48};
-  for (int lv = 0; lv < 3; ++lv) {
-    const cv::Mat k = cv::Mat::ones(2 * half[lv] + 1, 3, CV_8U);
-    cv::erode(sub, col_min_[lv], k, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
-    cv::dilate(sub, col_max_[lv], k, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+  // In strips of 64 columns (the windows' buffers stay in the cache).
+  for (int s0 = x0; s0 <= x1; s0 += 64) thresholdColumnStrip(g, s0, std::min(x1, s0 + 63));
+}
+
+void Detector::thresholdColumnStrip(const cv::Mat& g, int x0, int x1) {
+  const int W = g.cols;
+  // The windows' min and max by doubling (each the extremum of the last one shifted up and
+  // down: 1, 3, 7, 13, 25, 49 and 97 rows), 3 px wide, on the columns padded by 48 rows of
+  // their edge rows (the tallest window's reach) and a column each side where the image ends.
+  const int pad = 48, w = x1 - x0 + 1;
+  const int l = std::max(0, x0 - 1), r = std::min(W - 1, x1 + 1);
+  cv::copyMakeBorder(g(cv::Rect(l, 0, r - l + 1, g.rows)), col_pad_, pad, pad, l == x0 ? 1 : 0,
+                     r == x1 ? 1 : 0, cv::BORDER_REPLICATE);
+  const int Hp = col_pad_.rows;
+  for (int e = 0; e < 2; ++e) {
+    auto pick = [e](const cv::Mat& a, const cv::Mat& b, cv::Mat d) {
+      if (e)
+        cv::max(a, b, d);
+      else
+        cv::min(a, b, d);
+    };
+    auto shift = [&](const cv::Mat& src, cv::Mat& dst, int k) {
+      dst.create(Hp, w, CV_8U);
+      pick(src.rowRange(0, Hp - 2 * k), src.rowRange(2 * k, Hp), dst.rowRange(k, Hp - k));
+    };
+    cv::Mat& a = col_work_[0];
+    cv::Mat& b = col_work_[1];
+    a.create(Hp, w, CV_8U);
+    pick(col_pad_.colRange(0, w), col_pad_.colRange(1, w + 1), a);
+    pick(a, col_pad_.colRange(2, w + 2), a);
+    shift(a, b, 1);
+    pick(b.rowRange(1, Hp - 1), a.rowRange(1, Hp - 1), b.rowRange(1, Hp - 1));
+    shift(b, a, 2);
+    shift(a, b, 3);
+    cv::Mat* level = e ? col_max_ : col_min_;
+    shift(b, level[0], 6);
+    shift(level[0], level[1], 12);
+    shift(level[1], level[2], 24);
   }
+  const cv::Rect roi(x0, 0, w, g.rows);
+  const cv::Mat sub = g(roi);
   const int need = min_contrast_;
   // (Its own column is the least context a threshold has: the black at most half what
   // vision.black_ratio asks of a tile's neighbourhood, against a grey grid or diagram.)
@@ -503,8 +536,9 @@ void Detector::thresholdColumns(const cv::Mat& g, const std::vector<char>& cols)
   for (int y = 0; y < g.rows; ++y) {
     const unsigned char* p = sub.ptr<unsigned char>(y);
     unsigned char* b = bin_.ptr<unsigned char>(y) + x0;
-    const unsigned char* lo[3] = {col_min_[0].ptr(y), col_min_[1].ptr(y), col_min_[2].ptr(y)};
-    const unsigned char* hi[3] = {col_max_[0].ptr(y), col_max_[1].ptr(y), col_max_[2].ptr(y)};
+    const int yp = y + pad;
+    const unsigned char* lo[3] = {col_min_[0].ptr(yp), col_min_[1].ptr(yp), col_min_[2].ptr(yp)};
+    const unsigned char* hi[3] = {col_max_[0].ptr(yp), col_max_[1].ptr(yp), col_max_[2].ptr(yp)};
     for (int x = 0; x < roi.width; ++x)
       for (int lv = 0; lv < 3; ++lv) {
         const int a = lo[lv][x], c = hi[lv][x];

@@ -178,8 +178,9 @@ class Detector {
   void thresholdTiles(const cv::Mat& g, bool columns);
   // The second look's bin_ in the columns `cols` (index x / scan_step): each pixel's threshold
   // from a window 3 px wide and 25, 49 or 97 px tall (the smallest that holds a real black
-  // and white); elsewhere thresholdTiles(g, true)'s.
+  // and white); elsewhere (none does) as it was.
   void thresholdColumns(const cv::Mat& g, const std::vector<char>& cols);
+  void thresholdColumnStrip(const cv::Mat& g, int x0, int x1);  // columns x0..x1 of those
   // only: the scanned columns (index x / scan_step) to read, all when null.
   void scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits,
                    const std::vector<char>* only = nullptr);
@@ -215,7 +216,7 @@ class Detector {
   int contrast_ = 24;       // the contrast an edge of the print needs in this look
   CameraModel cam_;     // at the processing resolution
   cv::Mat small_, grey_, bin_, bin_first_, tmin_, tmax_, thr_, lvl_min_[3], lvl_max_[3];
-  cv::Mat col_min_[3], col_max_[3];  // thresholdColumns' windows' min and max
+  cv::Mat col_pad_, col_work_[2], col_min_[3], col_max_[3];  // thresholdColumns' windows
   std::vector<std::vector<Run>> columns_;
   std::vector<int> scan_start_;       // scanColumns: each column's current run start
   std::vector<uint64_t> scan_mask_;   // scanColumns: the scanned columns' bytes per 8-px word
