@@ -1919,7 +1919,6 @@ Detection Detector::detect(const cv::Mat& grey8) {
     }
     if (!far_hits_.empty()) {
       std::swap(bin_, bin_first_);
-      const int first_contrast = min_contrast_;
       contrast_ = min_contrast_ = std::max(cfg_.min_contrast / 2, noise_contrast_);
       // The tiles' column neighbourhoods first, then (still nothing) each pixel's own column
       // in the columns scanned (thresholdColumns).
@@ -1932,7 +1931,6 @@ Detection Detector::detect(const cv::Mat& grey8) {
         findFar(far_hits_, out);
         if (out.far.found && out.far.confidence < 0.5) out.far = Features{};
       }
-      min_contrast_ = first_contrast;
       if (!out.far.found) std::swap(bin_, bin_first_);
     }
   }

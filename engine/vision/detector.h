@@ -211,7 +211,7 @@ class Detector {
   DetectorConfig cfg_;
   double scale_ = 1.0;  // input pixels per processing pixel
   int tile_ = 8;        // threshold tile at the processing resolution
-  int min_contrast_ = 0;  // binarise: the contrast a tile needs for an edge (noise-aware)
+  int min_contrast_ = 0;  // the contrast a tile needs for an edge (noise-aware; binarise sets it)
   int noise_contrast_ = 0;  // 8 x the image's noise (0 when quiet)
   int contrast_ = 24;       // the contrast an edge of the print needs in this look
   CameraModel cam_;     // at the processing resolution
