@@ -21,7 +21,9 @@ QJsonObject runJson(const Scenario& sc, const BatchRun& run) {
   o["start_theta1_rad"] = sc.world.start_arm.theta1;
   o["start_theta2_rad"] = sc.world.start_arm.theta2;
   QJsonObject world;
-  for (const std::string& key : mismatchKeys()) {
+  std::vector<std::string> keys = mismatchKeys();
+  keys.insert(keys.end(), lookKeys().begin(), lookKeys().end());
+  for (const std::string& key : keys) {
     const ParamDef* def = findParam(key);
     world[QString::fromStdString(key)] =
         def && def->type == ParamType::Text
@@ -81,6 +83,7 @@ QJsonObject batchJson(const BatchInfo& info, const std::vector<LawRuns>& laws) {
   o["seed"] = info.seed;
   o["camera"] = info.camera;
   o["mismatch"] = info.mismatch;
+  o["look"] = info.look;
   if (!info.params.isEmpty()) o["params"] = QJsonArray::fromStringList(info.params);
   o["laws"] = all;
   return o;

@@ -12,7 +12,7 @@
 namespace visgrasp::cli {
 
 // One run: index, seed, moving, outcome, times, overshoot, frames lost, and its true world
-// (mismatchKeys()).
+// (mismatchKeys() and lookKeys()).
 QJsonObject runJson(const Scenario& scenario, const BatchRun& run);
 // What summarizeBatch needs of a run, back from runJson's object.
 BatchRun runFromJson(const QJsonObject& o);
@@ -23,12 +23,12 @@ struct LawRuns {
   std::vector<QJsonObject> runs;
 };
 
-// What a batch ran on: count (the whole batch's, even for a shard), seed, camera, mismatch and
-// the operator's --param KEY=VALUE (a gain sweep's gain set; in the report only when given).
+// What a batch ran on: count (the whole batch's, even for a shard), seed, camera, mismatch, look
+// and the operator's --param KEY=VALUE (a gain sweep's gain set; in the report only when given).
 struct BatchInfo {
   int count = 0;
   double seed = 1;
-  QString camera, mismatch;
+  QString camera, mismatch, look;
   QStringList params;
 };
 

@@ -44,19 +44,19 @@ int runBatchMerge(const QStringList& args) {
     if (!o["laws"].isArray() || !o["count"].isDouble())
       return fail(file, "not a batch report (no 'laws' or 'count'): from simulate --batch --json?");
     BatchInfo mine{o["count"].toInt(), o["seed"].toDouble(), o["camera"].toString(),
-                   o["mismatch"].toString(), {}};
+                   o["mismatch"].toString(), o["look"].toString(), {}};
     for (const QJsonValue& p : o["params"].toArray()) mine.params << p.toString();
     if (&file == &files.front()) {
       info = mine;
     } else if (mine.count != info.count || mine.seed != info.seed ||
                mine.camera != info.camera || mine.mismatch != info.mismatch ||
-               mine.params != info.params) {
+               mine.look != info.look || mine.params != info.params) {
       const QString none = "no --param";
-      return fail(file, QString("another batch (count %1, seed %2, camera %3, mismatch %4, %5; "
-                                "the first file's: %6, %7, %8, %9, %10)")
-                            .arg(mine.count).arg(mine.seed).arg(mine.camera, mine.mismatch)
+      return fail(file, QString("another batch (count %1, seed %2, camera %3, mismatch %4, look %5, "
+                                "%6; the first file's: %7, %8, %9, %10, %11, %12)")
+                            .arg(mine.count).arg(mine.seed).arg(mine.camera, mine.mismatch, mine.look)
                             .arg(mine.params.isEmpty() ? none : mine.params.join(' '))
-                            .arg(info.count).arg(info.seed).arg(info.camera, info.mismatch)
+                            .arg(info.count).arg(info.seed).arg(info.camera, info.mismatch, info.look)
                             .arg(info.params.isEmpty() ? none : info.params.join(' ')));
     }
     for (const QJsonValue& lv : o["laws"].toArray()) {

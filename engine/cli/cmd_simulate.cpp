@@ -89,7 +89,7 @@ int runBatch(const Scenario& base, const std::vector<Scenario>& all_cases,
   if (json) {
     BatchInfo info{int(all_cases.size()), double(opt.seed),
                    QString::fromStdString(base.params.getChoice("sim.camera")),
-                   mismatchName(opt.mismatch), {}};
+                   mismatchName(opt.mismatch), mismatchName(opt.lookLevel()), {}};
     for (const std::string& a : opt.params) info.params << QString::fromStdString(a);
     QJsonObject o = batchJson(info, reports);
     if (shards > 1) o["shard"] = QString("%1/%2").arg(shard).arg(shards);
@@ -118,6 +118,8 @@ int runSimulate(const QStringList& args) {
                             "instead of the table."});
   parser.addOption({"mismatch", "With --batch: how far each run's true world is from the model "
                                 "(docs/simulator.md).", "none|realistic|harsh"});
+  parser.addOption({"look", "With --batch: the rendered camera's look drawn per run (default: "
+                            "the --mismatch level; docs/simulator.md).", "none|realistic|harsh"});
   parser.addOption({"run", "With --batch and --out: run only the batch's run I (from 0) into the "
                            "run folder, as a single simulate does (a failure's telemetry).", "I"});
   parser.addOption({"shard", "With --batch: run only the K-th of M disjoint slices of the batch "
@@ -163,19 +165,27 @@ int runSimulate(const QStringList& args) {
     for (const QString& law : parser.values("law"))
       if (law != "thesis" && law != "dls" && law != "augmented")
         return usageError(name, "--law must be thesis, dls or augmented");
-    const QString mismatch = parser.value("mismatch");
-    if (mismatch == "realistic")
-      opt.mismatch = Mismatch::Realistic;
-    else if (mismatch == "harsh")
-      opt.mismatch = Mismatch::Harsh;
-    else if (!mismatch.isEmpty() && mismatch != "none")
-      return usageError(name, "--mismatch must be none, realistic or harsh");
+    auto level = [&](const char* option) -> std::optional<Mismatch> {
+      const QString v = parser.value(option);
+      if (v == "none") return Mismatch::None;
+      if (v == "realistic") return Mismatch::Realistic;
+      if (v == "harsh") return Mismatch::Harsh;
+      return std::nullopt;
+    };
+    if (parser.isSet("mismatch")) {
+      if (!level("mismatch")) return usageError(name, "--mismatch must be none, realistic or harsh");
+      opt.mismatch = *level("mismatch");
+    }
+    if (parser.isSet("look")) {
+      if (!level("look")) return usageError(name, "--look must be none, realistic or harsh");
+      opt.look = level("look");
+    }
     // With --run I a key of the world the mismatch draws may change that one run (a failure's
     // cause); a whole batch refuses it (makeBatch).
     std::vector<std::string> world_params;
     for (const QString& a : parser.values("param")) {
       const std::string s = a.toStdString();
-      const bool world = drawnByMismatch(s.substr(0, s.find('=')), opt.mismatch);
+      const bool world = drawnByBatch(s.substr(0, s.find('=')), opt);
       (one_of_batch && world ? world_params : opt.params).push_back(s);
     }
     int shard = 1, shards = 1;

@@ -1,6 +1,7 @@
 #include "sim/batch.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -34,18 +35,23 @@ const std::vector<std::string>& mismatchKeys() {
   static const std::vector<std::string> keys = {
       "world.focal_error", "world.principal_dx", "world.principal_dy", "world.L1_error",
       "world.L2_error",    "world.L3_error",     "world.mount_pitch",  "world.latency",
-      "world.frame_drop",  "sim.frame_rate",     "behavior.latency",
-      // The look (rendered camera).
-      "render.floor_texture", "render.floor_texture_width", "render.wall_texture",
+      "world.frame_drop",  "sim.frame_rate",     "behavior.latency"};
+  return keys;
+}
+
+const std::vector<std::string>& lookKeys() {
+  static const std::vector<std::string> keys = {"render.floor_texture", "render.floor_texture_width", "render.wall_texture",
       "render.wall_texture_width", "render.light_azimuth", "render.light_elevation",
       "render.light_ambient", "render.light_diffuse", "render.gloss_metal", "render.gloss_print"};
   return keys;
 }
 
-bool drawnByMismatch(const std::string& key, Mismatch m) {
-  const auto& drawn = mismatchKeys();
-  return m != Mismatch::None && key != "behavior.latency" &&
-         std::find(drawn.begin(), drawn.end(), key) != drawn.end();
+bool drawnByBatch(const std::string& key, const BatchOptions& o) {
+  auto in = [&](const std::vector<std::string>& keys) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+  };
+  return (o.mismatch != Mismatch::None && key != "behavior.latency" && in(mismatchKeys())) ||
+         (o.lookLevel() != Mismatch::None && in(lookKeys()));
 }
 
 const std::vector<std::string>& lookPhotos() {
@@ -68,30 +74,37 @@ const std::vector<std::string>& lookPhotos() {
 }
 
 namespace {
-// Draws run i's true world into its parameters (from a stream of its own).
-void drawMismatch(Scenario& s, Mismatch m, std::mt19937& rng) {
-  if (m == Mismatch::None) return;
+// Draws run i's true world into its parameters (from a stream of its own): the mismatch m, then
+// the look. The mismatch's draws are taken whenever anything is drawn, so a look draws the same
+// at every mismatch and the world the same at every look.
+void drawWorld(Scenario& s, Mismatch m, Mismatch look, std::mt19937& rng) {
+  if (m == Mismatch::None && look == Mismatch::None) return;
   std::uniform_real_distribution<double> U(-1.0, 1.0);
-  const double k = m == Mismatch::Harsh ? 2.0 : 1.0;
-  const double fps = m == Mismatch::Harsh ? 7.5 : 30.0;
+  std::array<double, 8> u;
+  for (double& x : u) x = U(rng);
   ParamSet& p = s.params;
-  const char* why = "--mismatch";
-  p.set("world.focal_error", 0.05 * k * U(rng), why);
-  p.set("world.principal_dx", 10.0 * k * U(rng), why);
-  p.set("world.principal_dy", 10.0 * k * U(rng), why);
-  p.set("world.L1_error", 0.02 * k * U(rng), why);
-  p.set("world.L2_error", 0.02 * k * U(rng), why);
-  p.set("world.L3_error", 0.02 * k * U(rng), why);
-  p.set("world.mount_pitch", 2.0 * k * M_PI / 180 * U(rng), why);
-  const double ticks = k * (2.0 + U(rng));  // 1-3 ticks, harsh 2-6
-  p.set("sim.frame_rate", fps, why);
-  p.set("world.latency", ticks / fps, why);
-  p.set("behavior.latency", 2.0 * k / fps, why);  // the middle of the range, as measured
-  p.set("world.frame_drop", 0.05 * k, why);
-  // The look, drawn after the world (so the world's draws are those of a batch without it):
-  // photos on the floor and the wall, the light from any side (harsh: grazing), its share of
-  // the light (the rest ambient: harsh leaves the can's far side at a tenth of its lit side),
-  // highlights on the aluminium and the print.
+  if (m != Mismatch::None) {
+    const double k = m == Mismatch::Harsh ? 2.0 : 1.0;
+    const double fps = m == Mismatch::Harsh ? 7.5 : 30.0;
+    const char* why = "--mismatch";
+    p.set("world.focal_error", 0.05 * k * u[0], why);
+    p.set("world.principal_dx", 10.0 * k * u[1], why);
+    p.set("world.principal_dy", 10.0 * k * u[2], why);
+    p.set("world.L1_error", 0.02 * k * u[3], why);
+    p.set("world.L2_error", 0.02 * k * u[4], why);
+    p.set("world.L3_error", 0.02 * k * u[5], why);
+    p.set("world.mount_pitch", 2.0 * k * M_PI / 180 * u[6], why);
+    const double ticks = k * (2.0 + u[7]);  // 1-3 ticks, harsh 2-6
+    p.set("sim.frame_rate", fps, why);
+    p.set("world.latency", ticks / fps, why);
+    p.set("behavior.latency", 2.0 * k / fps, why);  // the middle of the range, as measured
+    p.set("world.frame_drop", 0.05 * k, why);
+  }
+  if (look == Mismatch::None) return;
+  // The look: photos on the floor and the wall, the light from any side (harsh: grazing), its
+  // share of the light (the rest ambient: harsh leaves the can's far side at a tenth of its lit
+  // side), highlights on the aluminium and the print.
+  const char* why = "--look";
   const std::vector<std::string>& photos = lookPhotos();
   auto photo = [&](const char* key, double lo, double hi) {
     const size_t pick = size_t(std::floor(0.5 * (U(rng) + 1) * double(photos.size())));
@@ -105,21 +118,22 @@ void drawMismatch(Scenario& s, Mismatch m, std::mt19937& rng) {
   auto in = [&](double lo, double hi) { return lo + (hi - lo) * 0.5 * (U(rng) + 1); };
   p.set("render.light_azimuth", M_PI * U(rng), why);
   const double deg = M_PI / 180;
-  p.set("render.light_elevation", m == Mismatch::Harsh ? in(5, 35) * deg : in(20, 70) * deg, why);
-  const double diffuse = m == Mismatch::Harsh ? in(0.75, 0.92) : in(0.45, 0.75);
+  p.set("render.light_elevation", look == Mismatch::Harsh ? in(5, 35) * deg : in(20, 70) * deg, why);
+  const double diffuse = look == Mismatch::Harsh ? in(0.75, 0.92) : in(0.45, 0.75);
   p.set("render.light_diffuse", diffuse, why);
   p.set("render.light_ambient", 1 - diffuse, why);
-  p.set("render.gloss_metal", m == Mismatch::Harsh ? in(0.5, 2.0) : in(0.2, 1.0), why);
-  p.set("render.gloss_print", m == Mismatch::Harsh ? in(0.1, 0.4) : in(0.0, 0.15), why);
+  p.set("render.gloss_metal", look == Mismatch::Harsh ? in(0.5, 2.0) : in(0.2, 1.0), why);
+  p.set("render.gloss_print", look == Mismatch::Harsh ? in(0.1, 0.4) : in(0.0, 0.15), why);
 }
 }  // namespace
 
 std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& o) {
   for (const std::string& a : o.params)
-    if (drawnByMismatch(a.substr(0, a.find('=')), o.mismatch))
+    if (drawnByBatch(a.substr(0, a.find('=')), o))
       throw ConfigError("--param " + a + ": --mismatch " + mismatchName(o.mismatch) +
-                        " draws it per run (the true world); set it with --mismatch none, or "
-                        "for one run with --run I");
+                        " --look " + mismatchName(o.lookLevel()) +
+                        " draws it per run (the true world); set it with --mismatch none "
+                        "--look none, or for one run with --run I");
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
   auto in = [&](double lo, double hi) { return lo + (hi - lo) * U(rng); };
@@ -132,7 +146,7 @@ std::vector<Scenario> makeBatch(const Scenario& base, const BatchOptions& o) {
     s.name = base.name + "-batch-" + std::to_string(i);
     s.seed = o.seed * 100003u + unsigned(draw);
     std::mt19937 world_rng(s.seed ^ 0x5bd1e995u);
-    drawMismatch(s, o.mismatch, world_rng);
+    drawWorld(s, o.mismatch, o.lookLevel(), world_rng);
     for (const std::string& a : o.params) s.params.applyOverride(a);  // the operator's, not drawn
     applyWorld(s);  // the true robot and camera for the placement below
     const RobotModel& robot = s.world.robot;

@@ -2,6 +2,7 @@
 // Randomised batches of grasp scenarios and their statistics per control law
 // (visgrasp-cli simulate --batch).
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,30 +17,37 @@ namespace visgrasp {
 //              latency 1-3 ticks at 30 frames/s, 5 % of the frames lost;
 //   harsh:     twice each of those (latency 2-6 ticks, 10 % lost) at 7.5 frames/s.
 // The controller knows the middle of the latency range (behavior.latency), as a measured one.
-// realistic and harsh also draw the rendered camera's look: photos on the floor and the wall
-// (lookPhotos), the light's direction and share (harsh: grazing, strongly uneven), highlights.
+// The rendered camera's look (simulate --batch --look, by default the mismatch's own level) is
+// drawn per run at the same three levels: none leaves the scenario's; realistic and harsh draw
+// photos on the floor and the wall (lookPhotos), the light's direction and share (harsh:
+// grazing, strongly uneven), highlights.
 enum class Mismatch { None, Realistic, Harsh };
 const char* mismatchName(Mismatch m);  // "none", "realistic", "harsh"
-// The world.* keys a mismatch draws (and sim.frame_rate, behavior.latency): what --json reports.
+// The keys a mismatch draws: world.*, sim.frame_rate, behavior.latency.
 const std::vector<std::string>& mismatchKeys();
-// Whether `key` is one the mismatch draws for the true world (mismatchKeys but behavior.latency,
-// which is the controller's): an operator's --param on it would change the world the batch draws.
-bool drawnByMismatch(const std::string& key, Mismatch m);
-// The photographs a mismatch's look draws from: those of visp-images-data that are installed.
+// The render.* keys a look draws.
+const std::vector<std::string>& lookKeys();
+// The photographs a look draws from: those of visp-images-data that are installed.
 const std::vector<std::string>& lookPhotos();
 
 struct BatchOptions {
   int count = 200;
   unsigned seed = 1;
   Mismatch mismatch = Mismatch::None;
+  std::optional<Mismatch> look;  // the rendered camera's look; unset: the mismatch's level
+  Mismatch lookLevel() const { return look.value_or(mismatch); }
   double moving_share = 0.25;   // share of moving targets
   double min_distance = 0.3, max_distance = 2.5;  // camera to target axis at the start, m
   double max_bearing = 0.35;    // |bearing| of the target from the optical axis at the start, rad
   // The operator's --param KEY=VALUE (gains, laws, the latency the controller knows ...): set on
   // every run after its world is drawn, so they reach each run and leave its world as drawn. A
-  // key the mismatch draws for the true world (drawnByMismatch) is refused.
+  // key the mismatch or the look draws for the true world (drawnByBatch) is refused.
   std::vector<std::string> params;
 };
+// Whether `key` is one the batch draws for the true world (mismatchKeys but behavior.latency,
+// which is the controller's, and lookKeys): an operator's --param on it would change the world
+// the batch draws.
+bool drawnByBatch(const std::string& key, const BatchOptions& options);
 
 // N scenarios built on `base` (its robot, camera, gains, camera mode): target distance, bearing,
 // side (yaw), a table height the arm can reach, the arm's start anywhere over its range with the

@@ -50,6 +50,7 @@ TEST(BatchCli, EveryRunReportsTheWorldItDrewWithinTheMismatchBounds) {
   const auto r = runCli(batchArgs(6));
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   EXPECT_EQ(r.json()["mismatch"].toString(), "realistic");
+  EXPECT_EQ(r.json()["look"].toString(), "realistic");  // the mismatch's level by default
   const QJsonArray runs = r.json()["laws"].toArray()[0].toObject()["per_run"].toArray();
   ASSERT_EQ(runs.size(), 6);
   double spread = 0;
@@ -145,6 +146,9 @@ TEST(BatchCli, BadShardsAndMergesAreRefusedClearly) {
   r = runCli({"simulate", "--batch", "4", "--mismatch", "awful"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.indexOf("--mismatch"), -1);
+  r = runCli({"simulate", "--batch", "4", "--look", "dim"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.indexOf("--look"), -1);
   QTemporaryDir dir;
   QFile f(dir.filePath("bad.json"));
   ASSERT_TRUE(f.open(QIODevice::WriteOnly));

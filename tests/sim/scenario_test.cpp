@@ -2,6 +2,7 @@
 // deterministic for a seed.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -93,6 +94,14 @@ INSTANTIATE_TEST_SUITE_P(Docs, DocumentedThesisFigures,
                                            DocumentedRun{"thesis-sim2", "augmented", 0.0, 16.1}),
                          caseName);
 
+// A parameter's value as text (a number or a text parameter's), for comparing runs' draws.
+std::string textOf(const Scenario& sc, const std::string& key) {
+  if (findParam(key)->type == ParamType::Text) return sc.params.getText(key);
+  char number[32];
+  std::snprintf(number, sizeof number, "%.17g", sc.params.get(key));
+  return number;
+}
+
 // The batch at a small N, as docs/behaviours.md gives it (`visgrasp-cli simulate --batch 20
 // --seed 1 --camera ideal [--mismatch M] --law augmented --law thesis`): pinned, so a change that
 // moves it fails until the docs move too.
@@ -165,12 +174,11 @@ TEST(Batch, AParamIsSetOnEveryRunAndLeavesItsWorldAsDrawn) {
     EXPECT_EQ(set[i].world.motion.velocity, drawn[i].world.motion.velocity);
     EXPECT_EQ(set[i].camera, drawn[i].camera);
     EXPECT_EQ(set[i].support_y, drawn[i].support_y);
-    for (const std::string& key : mismatchKeys()) {
+    std::vector<std::string> keys = mismatchKeys();
+    keys.insert(keys.end(), lookKeys().begin(), lookKeys().end());
+    for (const std::string& key : keys) {
       if (key == "behavior.latency") continue;
-      if (findParam(key)->type == ParamType::Text)
-        EXPECT_EQ(set[i].params.getText(key), drawn[i].params.getText(key)) << key;
-      else
-        EXPECT_EQ(set[i].params.get(key), drawn[i].params.get(key)) << key;
+      EXPECT_EQ(textOf(set[i], key), textOf(drawn[i], key)) << key;
     }
   }
   // A key of the world the mismatch draws is refused, naming it; with --mismatch none it is set.
@@ -185,6 +193,48 @@ TEST(Batch, AParamIsSetOnEveryRunAndLeavesItsWorldAsDrawn) {
   opt.mismatch = Mismatch::None;
   base.params.applyOverride("world.latency=0.1");  // as the command line sets it on the base
   for (const Scenario& sc : makeBatch(base, opt)) EXPECT_EQ(sc.params.get("world.latency"), 0.1);
+}
+
+// The look is drawn apart from the mismatch (--look): each draws its own keys as it would with
+// the other at its own level, and leaves the other's at the scenario's.
+TEST(Batch, TheLookIsDrawnApartFromTheMismatch) {
+  const Scenario base = loadScenario(scenarioPath("demo"));
+  auto batch = [&](Mismatch mismatch, std::optional<Mismatch> look) {
+    BatchOptions opt;
+    opt.count = 5;
+    opt.mismatch = mismatch;
+    opt.look = look;
+    return makeBatch(base, opt);
+  };
+  const std::vector<Scenario> both = batch(Mismatch::Harsh, std::nullopt);  // look: harsh
+  const std::vector<Scenario> world = batch(Mismatch::Harsh, Mismatch::None);
+  const std::vector<Scenario> look = batch(Mismatch::None, Mismatch::Harsh);
+  ASSERT_EQ(both.size(), 5u);
+  ASSERT_EQ(world.size(), 5u);
+  ASSERT_EQ(look.size(), 5u);
+  int looks_differ = 0;
+  for (size_t i = 0; i < both.size(); ++i) {
+    for (const std::string& key : mismatchKeys()) {
+      EXPECT_EQ(textOf(world[i], key), textOf(both[i], key)) << key;
+      EXPECT_EQ(textOf(look[i], key), textOf(base, key)) << key;
+    }
+    for (const std::string& key : lookKeys()) {
+      EXPECT_EQ(textOf(world[i], key), textOf(base, key)) << key;
+      EXPECT_EQ(textOf(look[i], key), textOf(both[i], key)) << key;
+      looks_differ += textOf(both[i], key) != textOf(base, key);
+    }
+  }
+  EXPECT_GE(looks_differ, 5 * 6);  // the light and the gloss are drawn on every run
+  // A look's key is the operator's when no look is drawn, and refused when one is.
+  BatchOptions opt;
+  opt.count = 2;
+  opt.mismatch = Mismatch::Harsh;
+  opt.look = Mismatch::None;
+  opt.params = {"render.light_azimuth=1.5"};
+  for (const Scenario& sc : makeBatch(base, opt))
+    EXPECT_EQ(sc.params.get("render.light_azimuth"), 1.5);
+  opt.look = Mismatch::Realistic;
+  EXPECT_THROW(makeBatch(base, opt), ConfigError);
 }
 
 TEST(ThesisSimulations, TrueDepthsReduceTheThesisOvershoot) {
