@@ -492,6 +492,68 @@ void Detector::thresholdColumns(const cv::Mat& g, const std::vector<char>& cols)
   for (int s0 = x0; s0 <= x1; s0 += 64) thresholdColumnStrip(g, s0, std::min(x1, s0 + 63));
 }
 
+void Detector::thresholdEdges(const cv::Mat& g) {
+  // A can in shade under a lid lit from above (or before a brighter wall) has its white darker
+  // than what lies around it, so a window's min/max midpoint turns the white next to the
+  // brighter part black. Along each column the pattern's black bands are the valleys: a run
+  // darker by the contrast than both sides, and a real black against them (vision.black_ratio).
+  // Each valley is black out to where the column crosses the middle of its nearest step on
+  // each side (the step's top: the highest of the 3 rows from where it leaves the black); the
+  // rest is white. Columns are rows of the transposed image.
+  cv::transpose(g, edge_t_);
+  edge_bin_.create(edge_t_.size(), CV_8U);
+  const int n = edge_t_.cols, c = std::max(1, min_contrast_);
+  const double ratio = cfg_.black_ratio;
+  for (int x = 0; x < edge_t_.rows; ++x) {
+    const unsigned char* v = edge_t_.ptr<unsigned char>(x);
+    unsigned char* b = edge_bin_.ptr<unsigned char>(x);
+    std::memset(b, 1, size_t(n));
+    // The valley at row m between the last peak above (up_bound) and the row where the column
+    // rose out of it (down_bound). A side that never leaves the black within its bound runs off
+    // the image there (no step to take the level from).
+    auto mark = [&](int m, int up_bound, int down_bound) {
+      const int lo = v[m];
+      int top = m, bottom = m, hi_up = 255, hi_down = 255;
+      int y = m;
+      while (y > up_bound && v[y] < lo + c) --y;
+      if (v[y] >= lo + c) {
+        hi_up = std::max({v[y], v[std::max(up_bound, y - 1)], v[std::max(up_bound, y - 2)]});
+        while (top > up_bound && 2 * v[top - 1] < lo + hi_up) --top;
+      } else {
+        top = up_bound;
+      }
+      y = m;
+      while (y < down_bound && v[y] < lo + c) ++y;
+      if (v[y] >= lo + c) {
+        hi_down = std::max({v[y], v[std::min(down_bound, y + 1)], v[std::min(down_bound, y + 2)]});
+        while (bottom < down_bound && 2 * v[bottom + 1] < lo + hi_down) ++bottom;
+      } else {
+        bottom = down_bound;
+      }
+      if (hi_up == 255 && hi_down == 255) return;  // no step on either side
+      if (lo <= ratio * std::min(hi_up, hi_down)) std::memset(b + top, 0, size_t(bottom - top + 1));
+    };
+    // Peaks and valleys of prominence c (hysteresis), alternating.
+    enum { Unknown, Valley, Peak } seek = Unknown;
+    int ymin = 0, ymax = 0, last_peak = 0;
+    for (int y = 1; y < n; ++y) {
+      if (seek != Peak && v[y] < v[ymin]) ymin = y;
+      if (seek != Valley && v[y] > v[ymax]) ymax = y;
+      if (seek != Peak && v[y] >= v[ymin] + c) {
+        mark(ymin, last_peak, y);
+        seek = Peak;
+        ymax = y;
+      } else if (seek != Valley && v[y] + c <= v[ymax]) {
+        last_peak = ymax;
+        seek = Valley;
+        ymin = y;
+      }
+    }
+    if (seek == Valley) mark(ymin, last_peak, n - 1);
+  }
+  cv::transpose(edge_bin_, bin_);
+}
+
 void Detector::thresholdColumnStrip(const cv::Mat& g, int x0, int x1) {
   const int W = g.cols;
   // The windows' min and max by doubling (each the extremum of the last one shifted up and
@@ -1894,6 +1956,16 @@ Detection Detector::detect(const cv::Mat& grey8) {
   near_hits_.clear();
   scanColumns(far_hits_, near_hits_);
   findFar(far_hits_, out);
+  if (out.far.found) {
+    // The bar lies between the far box's silhouettes (the box's width and a tenth more each
+    // side, for a slanted side): beside the can a background as dark as the bar (a wall in
+    // shadow) would read as the bar too and carry its columns past the limb.
+    const double w = out.far.raw_br.x - out.far.raw_tl.x, m = 0.1 * w + 2 * cfg_.scan_step;
+    const Features& f = out.far;
+    const double lo = (f.has_bl ? std::min(f.raw_tl.x, f.raw_bl.x) : f.raw_tl.x) - m;
+    const double hi = (f.has_tr ? std::max(f.raw_br.x, f.raw_tr.x) : f.raw_br.x) + m;
+    std::erase_if(near_hits_, [&](const ColumnHit& h) { return h.x < lo || h.x > hi; });
+  }
   findNear(near_hits_, out);
   if (cfg_.second_look && !out.far.found && !out.near.found &&
       cfg_.threshold == Threshold::Adaptive) {
@@ -1917,22 +1989,23 @@ Detection Detector::detect(const cv::Mat& grey8) {
       const int k1 = std::min(int(second_cols_.size()) - 1, (h.x + reach) / step);
       std::fill(second_cols_.begin() + k0, second_cols_.begin() + k1 + 1, 1);
     }
-    if (!far_hits_.empty()) {
-      std::swap(bin_, bin_first_);
-      contrast_ = min_contrast_ = std::max(cfg_.min_contrast / 2, noise_contrast_);
-      // The tiles' column neighbourhoods first, then (still nothing) each pixel's own column
-      // in the columns scanned (thresholdColumns).
-      thresholdTiles(grey_, true);
-      for (int pass = 0; pass < 2 && !out.far.found; ++pass) {
-        if (pass == 1) thresholdColumns(grey_, second_cols_);
-        far_hits_.clear();
-        near_hits_.clear();
-        scanColumns(far_hits_, near_hits_, &second_cols_);
-        findFar(far_hits_, out);
-        if (out.far.found && out.far.confidence < 0.5) out.far = Features{};
-      }
-      if (!out.far.found) std::swap(bin_, bin_first_);
+    const bool hits = !far_hits_.empty();
+    std::swap(bin_, bin_first_);
+    contrast_ = min_contrast_ = std::max(cfg_.min_contrast / 2, noise_contrast_);
+    // Where the first look's columns read the code: the tiles' column neighbourhoods first,
+    // then (still nothing) each pixel's own column (thresholdColumns); then, over the whole
+    // image, each column's valleys (thresholdEdges).
+    for (int pass = hits ? 0 : 2; pass < 3 && !out.far.found; ++pass) {
+      if (pass == 0) thresholdTiles(grey_, true);
+      if (pass == 1) thresholdColumns(grey_, second_cols_);
+      if (pass == 2) thresholdEdges(grey_);
+      far_hits_.clear();
+      near_hits_.clear();
+      scanColumns(far_hits_, near_hits_, pass < 2 ? &second_cols_ : nullptr);
+      findFar(far_hits_, out);
+      if (out.far.found && out.far.confidence < 0.5) out.far = Features{};
     }
+    if (!out.far.found) std::swap(bin_, bin_first_);
   }
   toInput(out.far);
   toInput(out.near);

@@ -181,6 +181,9 @@ class Detector {
   // and white); elsewhere (none does) as it was.
   void thresholdColumns(const cv::Mat& g, const std::vector<char>& cols);
   void thresholdColumnStrip(const cv::Mat& g, int x0, int x1);  // columns x0..x1 of those
+  // The second look's last bin_, from each column's profile: its valleys (darker by the
+  // contrast than both sides, a real black) black out to the middle of their nearest steps.
+  void thresholdEdges(const cv::Mat& g);
   // only: the scanned columns (index x / scan_step) to read, all when null.
   void scanColumns(std::vector<ColumnHit>& far_hits, std::vector<ColumnHit>& near_hits,
                    const std::vector<char>* only = nullptr);
@@ -217,6 +220,7 @@ class Detector {
   CameraModel cam_;     // at the processing resolution
   cv::Mat small_, grey_, bin_, bin_first_, tmin_, tmax_, thr_, lvl_min_[3], lvl_max_[3];
   cv::Mat col_pad_, col_work_[2], col_min_[3], col_max_[3];  // thresholdColumns' windows
+  cv::Mat edge_t_, edge_bin_;  // thresholdEdges' transposed image and binary
   std::vector<std::vector<Run>> columns_;
   std::vector<int> scan_start_;       // scanColumns: each column's current run start
   std::vector<uint64_t> scan_mask_;   // scanColumns: the scanned columns' bytes per 8-px word

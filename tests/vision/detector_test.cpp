@@ -281,19 +281,21 @@ void sideLight(ParamSet& p) {
 
 TEST(DetectorLooks, UnevenLight) {
   ASSERT_FALSE(lookPhotos().empty()) << "visp-images-data is not installed (scripts/install-deps)";
-  // Measured: far 18/40 (0.3 m: 1/8, 0.5 m: 2/8, 0.8 m: 5/8, 1.2 m: 8/8, 1.8 m: 2/8), corner
-  // error median 0.20 px, 8 % of corners over 2 px (before each pixel's column was the second
-  // look's last threshold: 14/40, 11 %; before the second look: 5/40, 1.40 px, 30 %; before the shadowed side's silhouette was followed along the black bands the boxes up
-  // to 0.8 m were 11-38 px off at that side); near 10/32 with 7 wrong IDs (0.2 m ID 2: 2, 0.3 m
-  // ID 3: 5), 0.09 px. The detector's weakest condition, as on the outside set; the goal is the
-  // photos' figures.
-  sweepLooks({"uneven", 0.4, 0.25, 0.5, 0.5, 0, 7}, sideLight);
+  // Measured: far 28/40 (0.3 m: 1/8, 0.5 m: 3/8, 0.8 m, 1.2 m and 1.8 m: 8/8), corner error
+  // median 0.19 px, 5 % of corners over 2 px (before each column's valleys were the second
+  // look's last threshold: 18/40, 8 %; before each pixel's column: 14/40, 11 %; before the
+  // second look: 5/40, 1.40 px, 30 %; before the shadowed side's silhouette was followed along
+  // the black bands the boxes up to 0.8 m were 11-38 px off at that side); near 10/32 with 7
+  // wrong IDs (0.2 m ID 2: 2, 0.3 m ID 3: 5), 0.09 px. The detector's weakest condition, as on
+  // the outside set; the goal is the photos' figures.
+  sweepLooks({"uneven", 0.6, 0.25, 0.5, 0.5, 0, 7}, sideLight);
 }
 
 // The second look (vision.second_look) on the same side-lit views as without it: the far
 // pattern found where the first look's 3x3-tile thresholds, lifted by the lit half, turned the
-// shaded half's white black; no wrong ID, corners as precise. Measured: 3 -> 14 of 30 (10 with
-// the tiles' columns alone, before each pixel's own column and half the contrast).
+// shaded half's white black; no wrong ID, corners as precise. Measured: 3 -> 28 of 30 (14 before
+// each column's valleys were its last threshold; 10 with the tiles' columns alone, before each
+// pixel's own column and half the contrast).
 TEST(DetectorLooks, SecondLookFindsTheSideLitCan) {
   const std::vector<std::string>& photos = lookPhotos();
   ASSERT_FALSE(photos.empty()) << "visp-images-data is not installed (scripts/install-deps)";
@@ -315,7 +317,45 @@ TEST(DetectorLooks, SecondLookFindsTheSideLitCan) {
     with.corner_err.insert(with.corner_err.end(), r1.corner_err.begin(), r1.corner_err.end());
   }
   ASSERT_EQ(with.seen, without.seen);
-  EXPECT_GE(with.found, without.found + with.seen / 3);
+  EXPECT_GE(with.found, without.found + 2 * with.seen / 3);
+  EXPECT_EQ(with.wrong_id, 0);
+  EXPECT_LE(median(with.corner_err), 0.5);
+}
+
+// Lit from behind (the light over the can's far side, as a window behind it), the can's face is
+// in the ambient light: its white darker than its lid and the wall beside it, so every window's
+// min/max midpoint next to the lid or the wall turns that white black. The second look's last
+// threshold, each column's valleys, reads it. Measured: first look 30 of 40, with the second
+// 37 of 40, no wrong ID (without the valleys the second look adds none: 30).
+TEST(DetectorLooks, SecondLookFindsTheBackLitCan) {
+  const std::vector<std::string>& photos = lookPhotos();
+  ASSERT_FALSE(photos.empty()) << "visp-images-data is not installed (scripts/install-deps)";
+  ParamSet p;
+  p.setFromText("render.floor_texture", photos[photos.size() - 3], "test");
+  p.setFromText("render.wall_texture", photos[photos.size() / 2 - 1], "test");
+  p.set("render.light_azimuth", -2.5);  // from behind the can, to its left, high
+  p.set("render.light_elevation", 1.1);
+  p.set("render.light_ambient", 0.28);
+  p.set("render.light_diffuse", 0.72);
+  p.set("render.gloss_metal", 0.5);
+  p.set("render.gloss_print", 0.1);
+  DetectorConfig first_only;
+  first_only.second_look = false;
+  SweepResult with, without;
+  for (double d : {0.5, 0.9, 1.4, 2.0}) {
+    std::mt19937 a(41), b(41);  // the same views
+    const SweepResult r0 = sweep(p, defaultTargetSpec(), d, false, 10, a, first_only);
+    const SweepResult r1 = sweep(p, defaultTargetSpec(), d, false, 10, b);
+    std::printf("back light far d=%.2f m: first look %d/%d, with the second %d/%d (%.2f px)\n", d,
+                r0.found, r0.seen, r1.found, r1.seen, median(r1.corner_err));
+    without.seen += r0.seen, without.found += r0.found;
+    with.seen += r1.seen, with.found += r1.found, with.wrong_id += r1.wrong_id;
+    with.corner_err.insert(with.corner_err.end(), r1.corner_err.begin(), r1.corner_err.end());
+  }
+  ASSERT_EQ(with.seen, without.seen);
+  std::printf("back light far: first look %d/%d, with the second %d/%d (%.2f px)\n",
+              without.found, without.seen, with.found, with.seen, median(with.corner_err));
+  EXPECT_GE(with.found, without.found + with.seen / 8);
   EXPECT_EQ(with.wrong_id, 0);
   EXPECT_LE(median(with.corner_err), 0.5);
 }
