@@ -198,6 +198,7 @@ TEST_F(LinkTest, ARobotOfAnotherIdentityOnThePathIsRefused) {
   // Unplugged; another robot (or another process's pty) appears behind the same path.
   robot.reset();
   pty->closeAll();
+  link.unplug();
   ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Reconnecting; }, 5000));
   robot_settings.firmware = "robot-b";
   robot_settings.robot_id = 2;

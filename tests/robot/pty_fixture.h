@@ -186,6 +186,9 @@ class PtyLink {
     ASSERT_EQ(::symlink(pty.slavePath().c_str(), tmp.c_str()), 0) << std::strerror(errno);
     ASSERT_EQ(::rename(tmp.c_str(), path_.c_str()), 0) << std::strerror(errno);
   }
+  // The device unplugged: its path goes (as a USB adapter's does). Left pointing at the closed
+  // pty, it would lead to whatever pty takes that number next: under ctest -j, another test's.
+  void unplug() { ::unlink(path_.c_str()); }
 
  private:
   QTemporaryDir dir_;

@@ -182,6 +182,7 @@ TEST_F(LinkTest, ReconnectsWhenThePortDisappearsAndComesBack) {
   // Unplug: the robot side goes away and the pty with it.
   robot.reset();
   pty->closeAll();
+  link.unplug();
   ASSERT_TRUE(waitFor([&] { return host.state() == LinkState::Reconnecting; }, 10000))
       << SerialLink::stateName(host.state()).toStdString();
   runFor(3 * settings.reconnect_interval_ms);  // retries fail while nothing is there
