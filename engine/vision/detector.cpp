@@ -1956,17 +1956,32 @@ Detection Detector::detect(const cv::Mat& grey8) {
   near_hits_.clear();
   scanColumns(far_hits_, near_hits_);
   findFar(far_hits_, out);
-  if (out.far.found) {
-    // The bar lies between the far box's silhouettes (the box's width and a tenth more each
-    // side, for a slanted side): beside the can a background as dark as the bar (a wall in
-    // shadow) would read as the bar too and carry its columns past the limb.
-    const double w = out.far.raw_br.x - out.far.raw_tl.x, m = 0.1 * w + 2 * cfg_.scan_step;
-    const Features& f = out.far;
-    const double lo = (f.has_bl ? std::min(f.raw_tl.x, f.raw_bl.x) : f.raw_tl.x) - m;
-    const double hi = (f.has_tr ? std::max(f.raw_br.x, f.raw_tr.x) : f.raw_br.x) + m;
-    std::erase_if(near_hits_, [&](const ColumnHit& h) { return h.x < lo || h.x > hi; });
-  }
+  // With the far features found, the bar lies between the far box's silhouettes (its left side
+  // tl-bl and right side tr-br, at the bar's row): beside the can a background as dark as the
+  // bar (a wall in shadow) reads as the bar too and carries its columns, and then its refined
+  // ends, past the limb. Hits beyond the sides by 2 scan steps and 2 px are not the bar's, and
+  // a bar whose corners end up beyond them by 4 % of the box's width more (the far corners' own
+  // error) is not the can's.
+  const Features& f = out.far;
+  const bool sides = f.found && f.has_tr && f.has_bl;
+  auto at = [](cv::Point2d p, cv::Point2d q, double y) {
+    return std::abs(q.y - p.y) < 1 ? 0.5 * (p.x + q.x)
+                                   : p.x + (q.x - p.x) * (y - p.y) / (q.y - p.y);
+  };
+  const double m = 2 * std::max(1, cfg_.scan_step) + 2, m_corner = m + 0.04 * (f.br.x - f.tl.x);
+  auto outside = [&](cv::Point2d p, double by) {  // (in the ideal image: the sides are straight)
+    return p.x < at(f.tl, f.bl, p.y) - by || p.x > at(f.tr, f.br, p.y) + by;
+  };
+  if (sides)
+    std::erase_if(near_hits_, [&](const ColumnHit& h) {
+      return outside(ideal({double(h.x), 0.5 * (h.edges[0] + h.edges[1])}), m);
+    });
   findNear(near_hits_, out);
+  if (sides && out.near.found &&
+      (outside(out.near.tl, m_corner) || outside(out.near.br, m_corner) ||
+       (out.near.has_tr && outside(out.near.tr, m_corner)) ||
+       (out.near.has_bl && outside(out.near.bl, m_corner))))
+    out.near = Features{};
   if (cfg_.second_look && !out.far.found && !out.near.found &&
       cfg_.threshold == Threshold::Adaptive) {
     // Nothing found: a second look for the far pattern with the column neighbourhood first

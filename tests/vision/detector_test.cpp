@@ -360,6 +360,53 @@ TEST(DetectorLooks, SecondLookFindsTheBackLitCan) {
   EXPECT_LE(median(with.corner_err), 0.5);
 }
 
+// Up close a background as dark as the bar beside the can (a wall in shadow) reads as the bar
+// too: its columns carried the bar past the limb, and the stripe count taken between the wrong
+// ends read the 12-stripe can as another ID. With the far features in the same frame the bar is
+// looked for between their sides. Measured: 10 of 10 views found, all ID 0, median corner error
+// 0.03 px (before: none of the 10).
+TEST(DetectorRendered, NearBarBesideADarkWallEndsAtTheCansSide) {
+  ParamSet p;
+  std::mt19937 rng(62);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const TargetSpec spec = defaultTargetSpec();
+  Detector det(DetectorConfig{});  // the whole family: a wrong count reads as another ID
+  int seen = 0, found = 0, wrong = 0;
+  std::vector<double> err;
+  for (int i = 0; i < 10; ++i) {
+    test::Shot s = test::renderShot(p, spec, 0.2, 0.05 * U(rng), 0.0, M_PI * U(rng), 0.0, rng);
+    const CornerSet& n = s.truth.near;
+    if (!n.allVisible() || !s.truth.far.allVisible()) continue;
+    ++seen;
+    // The wall beside the can's left side, as dark as the bar, over the bar's rows (from a
+    // little above it: the bar's columns continue into the wall's).
+    cv::Mat img = s.image;
+    double black = 0;
+    cv::minMaxLoc(img(cv::Rect(cv::Point(int(n.tl.px.x()) + 4, int(n.tl.px.y()) + 4),
+                               cv::Point(int(n.br.px.x()) - 4, int(n.br.px.y()) - 4))),
+                  &black);
+    const int x1 = int(std::min(n.tl.px.x(), n.bl.px.x())) - 3;
+    const int y0 = std::max(0, int(n.tl.px.y()) - 8);
+    const int y1 = std::min(img.rows, int(n.bl.px.y()) + 2);
+    img(cv::Rect(0, y0, x1, y1 - y0)).setTo(black);
+    const Detection out = det.detect(img);
+    if (!out.near.found) continue;
+    if (out.near.id != spec.id) {
+      ++wrong;
+      continue;
+    }
+    ++found;
+    err.push_back(std::hypot(out.near.tl.x - n.tl.px.x(), out.near.tl.y - n.tl.px.y()));
+    err.push_back(std::hypot(out.near.br.x - n.br.px.x(), out.near.br.y - n.br.px.y()));
+  }
+  std::printf("near beside a dark wall: %d/%d found, %d wrong IDs, median corner err %.2f px\n",
+              found, seen, wrong, median(err));
+  ASSERT_GE(seen, 8);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GE(found, seen - 1);
+  EXPECT_LE(median(err), 0.5);
+}
+
 // Thesis mode: 160x120 processing, as the thesis's DSP; coordinates still in input pixels.
 TEST(DetectorRendered, ThesisModeWorksAtThesisRange) {
   ParamSet p;
