@@ -40,9 +40,11 @@ const std::vector<std::string>& mismatchKeys() {
 }
 
 const std::vector<std::string>& lookKeys() {
-  static const std::vector<std::string> keys = {"render.floor_texture", "render.floor_texture_width", "render.wall_texture",
-      "render.wall_texture_width", "render.light_azimuth", "render.light_elevation",
-      "render.light_ambient", "render.light_diffuse", "render.gloss_metal", "render.gloss_print"};
+  static const std::vector<std::string> keys = {
+      "render.floor_texture",  "render.floor_texture_width", "render.wall_texture",
+      "render.wall_texture_width", "render.light_azimuth",  "render.light_elevation",
+      "render.light_ambient",  "render.light_diffuse",       "render.gloss_metal",
+      "render.gloss_print"};
   return keys;
 }
 
@@ -118,7 +120,8 @@ void drawWorld(Scenario& s, Mismatch m, Mismatch look, std::mt19937& rng) {
   auto in = [&](double lo, double hi) { return lo + (hi - lo) * 0.5 * (U(rng) + 1); };
   p.set("render.light_azimuth", M_PI * U(rng), why);
   const double deg = M_PI / 180;
-  p.set("render.light_elevation", look == Mismatch::Harsh ? in(5, 35) * deg : in(20, 70) * deg, why);
+  p.set("render.light_elevation", look == Mismatch::Harsh ? in(5, 35) * deg : in(20, 70) * deg,
+        why);
   const double diffuse = look == Mismatch::Harsh ? in(0.75, 0.92) : in(0.45, 0.75);
   p.set("render.light_diffuse", diffuse, why);
   p.set("render.light_ambient", 1 - diffuse, why);

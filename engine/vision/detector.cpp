@@ -513,25 +513,29 @@ void Detector::thresholdEdges(const cv::Mat& g) {
     // the image there (no step to take the level from).
     auto mark = [&](int m, int up_bound, int down_bound) {
       const int lo = v[m];
-      int top = m, bottom = m, hi_up = 255, hi_down = 255;
+      int top = m, bottom = m, hi = 256;  // the lower step top (256: no step yet)
       int y = m;
       while (y > up_bound && v[y] < lo + c) --y;
       if (v[y] >= lo + c) {
-        hi_up = std::max({v[y], v[std::max(up_bound, y - 1)], v[std::max(up_bound, y - 2)]});
+        const int hi_up =
+            std::max({v[y], v[std::max(up_bound, y - 1)], v[std::max(up_bound, y - 2)]});
         while (top > up_bound && 2 * v[top - 1] < lo + hi_up) --top;
+        hi = hi_up;
       } else {
         top = up_bound;
       }
       y = m;
       while (y < down_bound && v[y] < lo + c) ++y;
       if (v[y] >= lo + c) {
-        hi_down = std::max({v[y], v[std::min(down_bound, y + 1)], v[std::min(down_bound, y + 2)]});
+        const int hi_down =
+            std::max({v[y], v[std::min(down_bound, y + 1)], v[std::min(down_bound, y + 2)]});
         while (bottom < down_bound && 2 * v[bottom + 1] < lo + hi_down) ++bottom;
+        hi = std::min(hi, hi_down);
       } else {
         bottom = down_bound;
       }
-      if (hi_up == 255 && hi_down == 255) return;  // no step on either side
-      if (lo <= ratio * std::min(hi_up, hi_down)) std::memset(b + top, 0, size_t(bottom - top + 1));
+      if (hi == 256) return;  // no step on either side
+      if (lo <= ratio * hi) std::memset(b + top, 0, size_t(bottom - top + 1));
     };
     // Peaks and valleys of prominence c (hysteresis), alternating.
     enum { Unknown, Valley, Peak } seek = Unknown;
@@ -1991,9 +1995,9 @@ Detection Detector::detect(const cv::Mat& grey8) {
     // (their stripes run across the light's gradient). A second look is a second chance for a
     // texture to read as the code: it must read it within one tolerance, the code's and the
     // aspect's errors together (confidence >= 0.5). The window shows the binary image the
-    // features came from. Only the columns near the first look's far hits are scanned again
-    // (the lit half read the code there): each hit's column, out to 1.5 widths of the can its
-    // height gives, each side.
+    // features came from. The first two passes scan only the columns near the first look's far
+    // hits (the lit half read the code there): each hit's column, out to 1.5 widths of the can
+    // its height gives, each side; the last (each column's valleys) scans every column.
     const int step = std::max(1, cfg_.scan_step);
     second_cols_.assign((grey_.cols + step - 1) / step, 0);
     for (const ColumnHit& h : far_hits_) {
