@@ -291,6 +291,24 @@ TEST(DetectorLooks, UnevenLight) {
   sweepLooks({"uneven", 0.6, 0.25, 0.5, 0.5, 0, 7}, sideLight);
 }
 
+// The same far views (10 per distance, from `seed`) for the first look alone (`without`) and
+// with the second (`with`), printed per distance.
+void sweepBothLooks(const char* label, const ParamSet& p, std::initializer_list<double> distances,
+                    unsigned seed, SweepResult& with, SweepResult& without) {
+  DetectorConfig first_only;
+  first_only.second_look = false;
+  for (double d : distances) {
+    std::mt19937 a(seed), b(seed);  // the same views
+    const SweepResult r0 = sweep(p, defaultTargetSpec(), d, false, 10, a, first_only);
+    const SweepResult r1 = sweep(p, defaultTargetSpec(), d, false, 10, b);
+    std::printf("%s far d=%.2f m: first look %d/%d, with the second %d/%d (%.2f px)\n", label, d,
+                r0.found, r0.seen, r1.found, r1.seen, median(r1.corner_err));
+    without.seen += r0.seen, without.found += r0.found;
+    with.seen += r1.seen, with.found += r1.found, with.wrong_id += r1.wrong_id;
+    with.corner_err.insert(with.corner_err.end(), r1.corner_err.begin(), r1.corner_err.end());
+  }
+}
+
 // The second look (vision.second_look) on the same side-lit views as without it: the far
 // pattern found where the first look's 3x3-tile thresholds, lifted by the lit half, turned the
 // shaded half's white black; no wrong ID, corners as precise. Measured: 3 -> 28 of 30 (14 before
@@ -303,19 +321,8 @@ TEST(DetectorLooks, SecondLookFindsTheSideLitCan) {
   p.setFromText("render.floor_texture", photos[0], "test");
   p.setFromText("render.wall_texture", photos[photos.size() / 2], "test");
   sideLight(p);
-  DetectorConfig first_only;
-  first_only.second_look = false;
   SweepResult with, without;
-  for (double d : {0.5, 0.8, 1.2}) {
-    std::mt19937 a(33), b(33);  // the same views
-    const SweepResult r0 = sweep(p, defaultTargetSpec(), d, false, 10, a, first_only);
-    const SweepResult r1 = sweep(p, defaultTargetSpec(), d, false, 10, b);
-    std::printf("side light far d=%.2f m: first look %d/%d, with the second %d/%d (%.2f px)\n", d,
-                r0.found, r0.seen, r1.found, r1.seen, median(r1.corner_err));
-    without.seen += r0.seen, without.found += r0.found;
-    with.seen += r1.seen, with.found += r1.found, with.wrong_id += r1.wrong_id;
-    with.corner_err.insert(with.corner_err.end(), r1.corner_err.begin(), r1.corner_err.end());
-  }
+  sweepBothLooks("side light", p, {0.5, 0.8, 1.2}, 33, with, without);
   ASSERT_EQ(with.seen, without.seen);
   EXPECT_GE(with.found, without.found + 2 * with.seen / 3);
   EXPECT_EQ(with.wrong_id, 0);
@@ -339,19 +346,8 @@ TEST(DetectorLooks, SecondLookFindsTheBackLitCan) {
   p.set("render.light_diffuse", 0.72);
   p.set("render.gloss_metal", 0.5);
   p.set("render.gloss_print", 0.1);
-  DetectorConfig first_only;
-  first_only.second_look = false;
   SweepResult with, without;
-  for (double d : {0.5, 0.9, 1.4, 2.0}) {
-    std::mt19937 a(41), b(41);  // the same views
-    const SweepResult r0 = sweep(p, defaultTargetSpec(), d, false, 10, a, first_only);
-    const SweepResult r1 = sweep(p, defaultTargetSpec(), d, false, 10, b);
-    std::printf("back light far d=%.2f m: first look %d/%d, with the second %d/%d (%.2f px)\n", d,
-                r0.found, r0.seen, r1.found, r1.seen, median(r1.corner_err));
-    without.seen += r0.seen, without.found += r0.found;
-    with.seen += r1.seen, with.found += r1.found, with.wrong_id += r1.wrong_id;
-    with.corner_err.insert(with.corner_err.end(), r1.corner_err.begin(), r1.corner_err.end());
-  }
+  sweepBothLooks("back light", p, {0.5, 0.9, 1.4, 2.0}, 41, with, without);
   ASSERT_EQ(with.seen, without.seen);
   std::printf("back light far: first look %d/%d, with the second %d/%d (%.2f px)\n",
               without.found, without.seen, with.found, with.seen, median(with.corner_err));
