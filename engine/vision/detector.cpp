@@ -1,6 +1,7 @@
 #include "vision/detector.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -1639,6 +1640,117 @@ bool Detector::canShaped(const Box& box, int refined) const {
          std::abs((o_tr.y - o_tl.y) - (o_br.y - o_bl.y)) <= 0.5 * w;
 }
 
+Detector::NearEnds Detector::trimNearEnds(const std::vector<ColumnHit>& hits,
+                                          const std::vector<int>& members, int left, int right) {
+  // The bar's black margins (above and below the stripes) are the printed black out to the
+  // limb; a background beside the can that binarises black too (a wall in shadow, a dark
+  // object) continues the bar's columns past it, at its own grey. Along the margins' rows the
+  // limb is a step: from each end inwards, the first column where the grey steps down by
+  // `delta` (over 3 px) onto the bar's black (within delta of its middle's level; flat on within
+  // delta / 2 from that column), with the whole way out to the end lighter by delta, ends the bar
+  // there. The print's black is the darkest there (a background darker still is left as it
+  // is). Shading falls off gradually (no step; a strong fall-off is no bar's black there, so no
+  // cut); a highlight on the bar is lighter than the black beyond it; a stripe's end reaching
+  // into a margin is a short bump (the way out is the bar's black again). A cut needs a member
+  // column with the corner's edge in view within 3 scan steps of it; the corner is then searched
+  // no farther out than the limb (lo, hi).
+  const int xL = hits[left].x, xR = hits[right].x, w = xR - xL + 1;
+  if (w < 16) return {left, right, INT_MIN, INT_MAX};
+  const int H = grey_.rows;
+  double frac = 1;  // the thinnest margin of the family, as a fraction of V3
+  for (const TargetSpec& t : cfg_.family.targets)
+    frac = std::min(frac, t.stripe_margin / t.bands[2]);
+  auto edge = [](const ColumnHit& c, int e) { return c.edges[e] - e; };
+  columnProfile(
+      hits, members, xL, w, edge(hits[left], 0), [&](const ColumnHit& c) { return edge(c, 0); },
+      [](const ColumnHit& c) { return !c.cut_top; }, rowTop_);
+  columnProfile(
+      hits, members, xL, w, edge(hits[right], 1), [&](const ColumnHit& c) { return edge(c, 1); },
+      [](const ColumnHit& c) { return !c.cut_bottom; }, rowBot_);
+  // Each margin's mean grey per column (NaN: out of view), the darker one's median over the
+  // middle third the bar's black (a stripe's end reaching into a margin only lightens it), and
+  // per column the margin nearer that black (a slanted limb leaves one margin on the can).
+  profile_.assign(2 * w, std::nan(""));
+  for (int i = 0; i < w; ++i) {
+    const int t = rowTop_[i], b = rowBot_[i];
+    const int mt = static_cast<int>(0.5 * frac * (b - t));  // (clear of the stripes' ends)
+    if (mt < 2) continue;
+    const int stride = std::max(1, mt / 4);
+    for (int k = 0; k < 2; ++k) {
+      const int y0 = k == 0 ? t + 2 : b - mt;
+      double sum = 0;
+      int n = 0;
+      for (int y = y0; y < y0 + mt - 1; y += stride)
+        if (y >= 0 && y < H) sum += grey_.at<unsigned char>(y, xL + i), ++n;
+      if (n > 0) profile_[2 * i + k] = sum / n;
+    }
+  }
+  samples_.clear();
+  for (int i = w / 3; i < w - w / 3; ++i) {
+    const double d = std::fmin(profile_[2 * i], profile_[2 * i + 1]);  // (fmin skips a NaN)
+    if (!std::isnan(d)) samples_.push_back(static_cast<unsigned char>(d));
+  }
+  if (samples_.empty()) return {left, right, INT_MIN, INT_MAX};
+  std::nth_element(samples_.begin(), samples_.begin() + samples_.size() / 2, samples_.end());
+  const double ref = samples_[samples_.size() / 2];
+  for (int i = 0; i < w; ++i) {
+    const double t = profile_[2 * i], b = profile_[2 * i + 1];
+    profile_[i] = std::isnan(t) || std::abs(b - ref) < std::abs(t - ref) ? b : t;
+  }
+  profile_.resize(w);
+  const int ym = std::clamp(rowTop_[w / 2] + 2, 0, H - 1);
+  // (6 grey levels, twice the image's median pixel step, or 8 % of the bar's contrast.)
+  const double delta =
+      std::max({6.0, noise_contrast_ / 4.0, 0.08 * (threshAt(xL + w / 2, ym) - ref)});
+  auto mean3 = [&](int i) {  // profile_[i .. i + 2]
+    double s = 0;
+    for (int j = i; j < i + 3; ++j) {
+      if (j < 0 || j >= w || std::isnan(profile_[j])) return std::nan("");
+      s += profile_[j];
+    }
+    return s / 3;
+  };
+  // The median of profile_[lo, hi) (NaN: none).
+  auto median = [&](int lo, int hi) {
+    std::vector<double>& v = median_;
+    v.clear();
+    for (int j = lo; j < hi; ++j)
+      if (!std::isnan(profile_[j])) v.push_back(profile_[j]);
+    if (v.empty()) return std::nan("");
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  // A limb at i (the bar on the side of `on`): the step down onto the bar's black, the bar flat
+  // on from column i, and the whole way out to the end lighter.
+  auto limb = [&](int i, double in, double out, double on, double beyond) {
+    return std::abs(in - ref) < delta && std::abs(profile_[i] - on) < 0.5 * delta &&
+           out - in >= delta && std::abs(on - in) < 0.5 * delta && beyond - in >= delta;
+  };
+  const int step = std::max(1, cfg_.scan_step);
+  int l = left, r = right, lo = INT_MIN, hi = INT_MAX;
+  for (int i = 3; i < w / 2; ++i) {  // the bar from i on, the background before
+    if (!limb(i, mean3(i), mean3(i - 3), mean3(i + 3), median(0, i))) continue;
+    // (The first member from there with its top in view, close to it: else no cut.)
+    for (int q : members)
+      if (hits[q].x >= xL + i && !hits[q].cut_top) {
+        if (hits[q].x <= xL + i + 3 * step && q > l) l = q, lo = xL + i - 1;
+        break;
+      }
+    break;
+  }
+  for (int i = w - 4; i > w / 2; --i) {  // the bar up to i, the background after
+    if (!limb(i, mean3(i - 2), mean3(i + 1), mean3(i - 5), median(i + 1, w))) continue;
+    for (auto it = members.rbegin(); it != members.rend(); ++it)
+      if (hits[*it].x <= xL + i && !hits[*it].cut_bottom) {
+        if (hits[*it].x >= xL + i - 3 * step && *it < r) r = *it, hi = xL + i + 1;
+        break;
+      }
+    break;
+  }
+  if (hits[l].x >= hits[r].x) return {left, right, INT_MIN, INT_MAX};
+  return {l, r, lo, hi};
+}
+
 void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   const auto clusters = clusterHits(hits, 0, 1);
   const int r = cfg_.ssd_search, step = std::max(1, cfg_.scan_step);
@@ -1661,17 +1773,19 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     reach(Stage::Cluster);
     reach(Stage::Sides);  // (no straight-side check for the bar)
     if (cl.left < 0 || cl.right < 0) continue;
-    const ColumnHit& L = hits[cl.left];
-    const ColumnHit& R = hits[cl.right];
+    const NearEnds ends = trimNearEnds(hits, cl.members, cl.left, cl.right);
+    const int left = ends.left, right = ends.right;
+    const ColumnHit& L = hits[left];
+    const ColumnHit& R = hits[right];
     bool possible = false;
     for (const TargetSpec& ts : fam.targets)
       possible |= aspectPossible(L.edges, L.x, R.edges, R.x, 1, ts.nearAspect(),
                                  cfg_.near_aspect_tolerance);
     if (!possible || R.x - L.x + 2 * (step + r) < min_near_width) continue;
-    const auto t =
-        bestCorner(bin_, L.x - step - r + 1, L.x + r, L.edges[0] - r, L.edges[0] + r, true);
-    const auto b = bestCorner(bin_, R.x - r, R.x + step + r - 1, R.edges[1] - 1 - r,
-                              R.edges[1] - 1 + r, false);
+    const auto t = bestCorner(bin_, std::max(L.x - step - r + 1, ends.lo), L.x + r,
+                              L.edges[0] - r, L.edges[0] + r, true);
+    const auto b = bestCorner(bin_, R.x - r, std::min(R.x + step + r - 1, ends.hi),
+                              R.edges[1] - 1 - r, R.edges[1] - 1 + r, false);
     if (t[0] < 0 || b[0] < 0 || t[2] > cfg_.near_ssd_max || b[2] > cfg_.near_ssd_max) continue;
     const int uL = t[0], uR = b[0], vT = t[1], vB = b[1];
     const int w = uR - uL + 1, h = vB - vT + 1;

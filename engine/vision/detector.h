@@ -189,6 +189,13 @@ class Detector {
                    const std::vector<char>* only = nullptr);
   void findFar(const std::vector<ColumnHit>& hits, Detection& out);
   void findNear(const std::vector<ColumnHit>& hits, Detection& out);
+  // The near cluster's end hits (left, right) less its columns beside the can, and how far
+  // out its corners can lie (lo, hi: the limbs where found, px).
+  struct NearEnds {
+    int left, right, lo, hi;
+  };
+  NearEnds trimNearEnds(const std::vector<ColumnHit>& hits, const std::vector<int>& members,
+                        int left, int right);
   // Refines the box's corners; returns which of tl (bit 0) and br (bit 1) it could place (the
   // others keep the silhouette line at their approximate row).
   int refineBox(Box& box) const;
@@ -232,6 +239,8 @@ class Detector {
   std::vector<char> second_cols_;  // the second look's columns (scanColumns' only)
   std::vector<int> rowTop_, rowBot_;    // the bar's top and bottom row per column (far: V3's middle)
   std::vector<unsigned char> samples_;  // one row code's binary samples
+  std::vector<double> profile_;         // the bar's margins' mean grey per column
+  std::vector<double> median_;          // (trimNearEnds' scratch)
 };
 
 // OpenCV's lens model on pixel coordinates (origin at the top-left pixel's centre): the raw

@@ -4,10 +4,16 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <initializer_list>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <string>
 
 #include "sim/batch.h"
+#include "visgrasp_test_paths.h"
 #include "vision/detector.h"
 #include "vision_fixture.h"
 
@@ -17,6 +23,7 @@ namespace {
 using vision::Detection;
 using vision::Detector;
 using vision::DetectorConfig;
+namespace fs = std::filesystem;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 1e9;
@@ -401,6 +408,45 @@ TEST(DetectorRendered, NearBarBesideADarkWallEndsAtTheCansSide) {
   EXPECT_EQ(wrong, 0);
   EXPECT_GE(found, seen - 1);
   EXPECT_LE(median(err), 0.5);
+}
+
+// The batch's frames at the grasp pose (tests/data/grasp_pose): a wall or the can's shadow beside
+// the can, lighter than the bar's black but binarised black with it, continued the bar past the
+// limb (run 13: the bar 5-10 px too wide, or refused by the far box's sides; run 95, the far
+// pattern cut by the image's top: not found). The bar ends where its margins' grey steps onto
+// the print's black (trimNearEnds): each found, ID 0 with the whole family, corners within
+// 1.5 px of the simulator's truth.
+TEST(DetectorRendered, NearBarEndsAtTheLimbBesideAWallOrAShadowAtTheGraspPose) {
+  const fs::path dir = fs::path(VISGRASP_TEST_DATA_DIR) / "grasp_pose";
+  std::ifstream csv(dir / "truth.csv");
+  ASSERT_TRUE(csv) << dir / "truth.csv";
+  std::string line;
+  std::getline(csv, line);  // header
+  Detector det(DetectorConfig{});
+  int frames = 0;
+  while (std::getline(csv, line)) {
+    std::istringstream row(line);
+    std::string file, cell;
+    std::getline(row, file, ',');
+    double t[4];
+    for (double& v : t) {
+      std::getline(row, cell, ',');
+      v = std::stod(cell);
+    }
+    const cv::Mat img = cv::imread((dir / file).string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(img.empty()) << file;
+    ++frames;
+    const Detection out = det.detect(img);
+    ASSERT_TRUE(out.near.found) << file;
+    EXPECT_EQ(out.near.id, 0) << file;
+    const double e_tl = std::hypot(out.near.tl.x - t[0], out.near.tl.y - t[1]);
+    const double e_br = std::hypot(out.near.br.x - t[2], out.near.br.y - t[3]);
+    std::printf("%s: near corner errors %.2f px (top left), %.2f px (bottom right)\n",
+                file.c_str(), e_tl, e_br);
+    EXPECT_LE(e_tl, 1.5) << file;
+    EXPECT_LE(e_br, 1.5) << file;
+  }
+  EXPECT_EQ(frames, 4);
 }
 
 // Thesis mode: 160x120 processing, as the thesis's DSP; coordinates still in input pixels.
