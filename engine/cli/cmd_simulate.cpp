@@ -119,7 +119,8 @@ int runSimulate(const QStringList& args) {
   parser.addOption({"mismatch", "With --batch: how far each run's true world is from the model "
                                 "(docs/simulator.md).", "none|realistic|harsh"});
   parser.addOption({"look", "With --batch: the rendered camera's look drawn per run (default: "
-                            "the --mismatch level; docs/simulator.md).", "none|realistic|harsh"});
+                            "none with --mismatch none, else realistic; docs/simulator.md).",
+                    "none|realistic|harsh"});
   parser.addOption({"run", "With --batch and --out: run only the batch's run I (from 0) into the "
                            "run folder, as a single simulate does (a failure's telemetry).", "I"});
   parser.addOption({"shard", "With --batch: run only the K-th of M disjoint slices of the batch "

@@ -17,8 +17,8 @@ namespace visgrasp {
 //              latency 1-3 ticks at 30 frames/s, 5 % of the frames lost;
 //   harsh:     twice each of those (latency 2-6 ticks, 10 % lost) at 7.5 frames/s.
 // The controller knows the middle of the latency range (behavior.latency), as a measured one.
-// The rendered camera's look (simulate --batch --look, by default the mismatch's own level) is
-// drawn per run at the same three levels: none leaves the scenario's; realistic and harsh draw
+// The rendered camera's look (simulate --batch --look; by default none in the model's world,
+// realistic in a mismatched one) is drawn per run at the same three levels: none leaves the scenario's; realistic and harsh draw
 // photos on the floor and the wall (lookPhotos), the light's direction and share (harsh:
 // grazing, strongly uneven), highlights.
 enum class Mismatch { None, Realistic, Harsh };
@@ -34,8 +34,12 @@ struct BatchOptions {
   int count = 200;
   unsigned seed = 1;
   Mismatch mismatch = Mismatch::None;
-  std::optional<Mismatch> look;  // the rendered camera's look; unset: the mismatch's level
-  Mismatch lookLevel() const { return look.value_or(mismatch); }
+  // The rendered camera's look; unset: none in the model's world, else realistic (a harsh world
+  // is a harsher robot and timing, not a harsher light: --look harsh adds the grazing light).
+  std::optional<Mismatch> look;
+  Mismatch lookLevel() const {
+    return look.value_or(mismatch == Mismatch::None ? Mismatch::None : Mismatch::Realistic);
+  }
   double moving_share = 0.25;   // share of moving targets
   double min_distance = 0.3, max_distance = 2.5;  // camera to target axis at the start, m
   double max_bearing = 0.35;    // |bearing| of the target from the optical axis at the start, rad

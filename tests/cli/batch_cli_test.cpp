@@ -50,7 +50,7 @@ TEST(BatchCli, EveryRunReportsTheWorldItDrewWithinTheMismatchBounds) {
   const auto r = runCli(batchArgs(6));
   ASSERT_EQ(r.exit_code, 0) << r.err.toStdString();
   EXPECT_EQ(r.json()["mismatch"].toString(), "realistic");
-  EXPECT_EQ(r.json()["look"].toString(), "realistic");  // the mismatch's level by default
+  EXPECT_EQ(r.json()["look"].toString(), "realistic");  // by default in a mismatched world
   const QJsonArray runs = r.json()["laws"].toArray()[0].toObject()["per_run"].toArray();
   ASSERT_EQ(runs.size(), 6);
   double spread = 0;

@@ -206,10 +206,22 @@ TEST(Batch, TheLookIsDrawnApartFromTheMismatch) {
     opt.look = look;
     return makeBatch(base, opt);
   };
-  const std::vector<Scenario> both = batch(Mismatch::Harsh, std::nullopt);  // look: harsh
+  const std::vector<Scenario> both = batch(Mismatch::Harsh, Mismatch::Harsh);
   const std::vector<Scenario> world = batch(Mismatch::Harsh, Mismatch::None);
   const std::vector<Scenario> look = batch(Mismatch::None, Mismatch::Harsh);
   ASSERT_EQ(both.size(), 5u);
+  // By default the look is none in the model's world and realistic in a mismatched one (the
+  // harsh world is a harsher robot and timing): the same looks as --look realistic.
+  const std::vector<Scenario> harsh = batch(Mismatch::Harsh, std::nullopt);
+  const std::vector<Scenario> harsh_realistic = batch(Mismatch::Harsh, Mismatch::Realistic);
+  const std::vector<Scenario> none = batch(Mismatch::None, std::nullopt);
+  ASSERT_EQ(harsh.size(), 5u);
+  ASSERT_EQ(none.size(), 5u);
+  for (size_t i = 0; i < harsh.size(); ++i)
+    for (const std::string& key : lookKeys()) {
+      EXPECT_EQ(textOf(harsh[i], key), textOf(harsh_realistic[i], key)) << key;
+      EXPECT_EQ(textOf(none[i], key), textOf(base, key)) << key;
+    }
   ASSERT_EQ(world.size(), 5u);
   ASSERT_EQ(look.size(), 5u);
   int looks_differ = 0;
