@@ -1721,15 +1721,15 @@ Detector::NearEnds Detector::trimNearEnds(const std::vector<ColumnHit>& hits,
     return v[v.size() / 2];
   };
   // A limb at i (the bar on the side of `on`): the step down onto the bar's black, the bar flat
-  // on from column i, and the whole way out to the end lighter.
-  auto limb = [&](int i, double in, double out, double on, double beyond) {
+  // on from column i, and the whole way out to the end (profile_[lo, hi)) lighter.
+  auto limb = [&](int i, double in, double out, double on, int lo, int hi) {
     return std::abs(in - ref) < delta && std::abs(profile_[i] - on) < 0.5 * delta &&
-           out - in >= delta && std::abs(on - in) < 0.5 * delta && beyond - in >= delta;
+           out - in >= delta && std::abs(on - in) < 0.5 * delta && median(lo, hi) - in >= delta;
   };
   const int step = std::max(1, cfg_.scan_step);
   int l = left, r = right, lo = INT_MIN, hi = INT_MAX;
   for (int i = 3; i < w / 2; ++i) {  // the bar from i on, the background before
-    if (!limb(i, mean3(i), mean3(i - 3), mean3(i + 3), median(0, i))) continue;
+    if (!limb(i, mean3(i), mean3(i - 3), mean3(i + 3), 0, i)) continue;
     // (The first member from there with its top in view, close to it: else no cut.)
     for (int q : members)
       if (hits[q].x >= xL + i && !hits[q].cut_top) {
@@ -1739,7 +1739,7 @@ Detector::NearEnds Detector::trimNearEnds(const std::vector<ColumnHit>& hits,
     break;
   }
   for (int i = w - 4; i > w / 2; --i) {  // the bar up to i, the background after
-    if (!limb(i, mean3(i - 2), mean3(i + 1), mean3(i - 5), median(i + 1, w))) continue;
+    if (!limb(i, mean3(i - 2), mean3(i + 1), mean3(i - 5), i + 1, w)) continue;
     for (auto it = members.rbegin(); it != members.rend(); ++it)
       if (hits[*it].x <= xL + i && !hits[*it].cut_bottom) {
         if (hits[*it].x >= xL + i - 3 * step && *it < r) r = *it, hi = xL + i + 1;
@@ -1773,6 +1773,8 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     reach(Stage::Cluster);
     reach(Stage::Sides);  // (no straight-side check for the bar)
     if (cl.left < 0 || cl.right < 0) continue;
+    // (Too narrow a bar is too narrow trimmed.)
+    if (hits[cl.right].x - hits[cl.left].x + 2 * (step + r) < min_near_width) continue;
     const NearEnds ends = trimNearEnds(hits, cl.members, cl.left, cl.right);
     const int left = ends.left, right = ends.right;
     const ColumnHit& L = hits[left];
