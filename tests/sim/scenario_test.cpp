@@ -134,6 +134,23 @@ TEST(DocumentedBatch, TwentyIdealGraspsPerLawAsTheDocsSay) {
   EXPECT_EQ(batchGrasped("thesis", Mismatch::Harsh), 2);
 }
 
+// The rendered realistic batch (docs/behaviours.md: `visgrasp-cli simulate --batch 200 --seed 1
+// --mismatch realistic --law augmented`, 99.5 %) through the detector: runs 13 and 95, which lost
+// the can at the grasp pose until the near bar ended at the limb (a wall or the can's shadow
+// beside it), grasp; run 12 (the camera pitched 26 deg down, never found) is the one it fails.
+TEST(DocumentedBatch, RenderedRealisticRunsAsTheDocsSay) {
+  const Scenario base = loadScenario(scenarioPath("demo"));
+  ASSERT_EQ(base.params.getChoice("sim.camera"), "rendered");
+  BatchOptions opt;
+  opt.count = 200;
+  opt.seed = 1;
+  opt.mismatch = Mismatch::Realistic;
+  const std::vector<Scenario> batch = makeBatch(base, opt);
+  ASSERT_EQ(batch.size(), 200u);
+  for (auto [run, outcome] : {std::pair{13, "grasped"}, {95, "grasped"}, {12, "timeout"}})
+    EXPECT_EQ(runScenario(batch[size_t(run)]).summary.outcome, outcome) << "run " << run;
+}
+
 // The arm starts anywhere over its range (issue 16): it travels, and its start angles spread.
 TEST(DocumentedBatch, TheArmStartsAwayFromItsGoal) {
   Scenario base = loadScenario(scenarioPath("demo"));
