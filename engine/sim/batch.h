@@ -18,9 +18,9 @@ namespace visgrasp {
 //   harsh:     twice each of those (latency 2-6 ticks, 10 % lost) at 7.5 frames/s.
 // The controller knows the middle of the latency range (behavior.latency), as a measured one.
 // The rendered camera's look (simulate --batch --look; by default none in the model's world,
-// realistic in a mismatched one) is drawn per run at the same three levels: none leaves the scenario's; realistic and harsh draw
-// photos on the floor and the wall (lookPhotos), the light's direction and share (harsh:
-// grazing, strongly uneven), highlights.
+// realistic in a mismatched one) is drawn per run at the same three levels: none leaves the
+// scenario's; realistic and harsh draw photos on the floor and the wall (lookPhotos), the
+// light's direction and share (harsh: grazing, strongly uneven), highlights.
 enum class Mismatch { None, Realistic, Harsh };
 const char* mismatchName(Mismatch m);  // "none", "realistic", "harsh"
 // The keys a mismatch draws: world.*, sim.frame_rate, behavior.latency.
