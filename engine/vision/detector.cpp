@@ -1008,18 +1008,18 @@ int Detector::refineBox(Box& box) const {
   // the limb may not read (foreshortened stripes, a shaded limb), leaving the outermost hit
   // column a few scan steps inside (one step and 4 px missed it by up to 25 px in the demo).
   const int reach = 3 * cfg_.scan_step + 6;
-  // Along a black band the silhouette is looked for farther out: a quarter of the width, or
+  // When walking (below) the silhouette is looked for farther out: a quarter of the width, or
   // what the box lacks of the width its height gives.
   const int far_reach = std::max({reach, static_cast<int>(0.25 * (box.uR - box.uL)),
                                   static_cast<int>(box.width - (box.uR - box.uL)) + reach});
   const int stride = static_cast<int>(g.step[0]);
   // Silhouette points: in a white band's row the strongest step going outwards from inside
-  // (u0) within the reach, in a black band's row where it first leaves its black (within the
-  // reach, or far_reach when `walk`), placed by edgeOffset between the band's level inside and
-  // the background's level outside. Points of black bands weigh more (a white band's shading
-  // falls off toward the limb). The line's slope is held within b_tol of b_ref (b_tol
-  // infinite: free; 0: the slope is b_ref); returns the line's score (0: none found) and the
-  // rows its points span.
+  // (u0) within the reach (when `walk`, the first step of the contrast within far_reach), in a
+  // black band's row where it first leaves its black (within the reach, or far_reach when
+  // `walk`), placed by edgeOffset between the band's level inside and the background's level
+  // outside. Points of black bands weigh more (a white band's shading falls off toward the
+  // limb). The line's slope is held within b_tol of b_ref (b_tol infinite: free; 0: the slope
+  // is b_ref); returns the line's score (0: none found) and the rows its points span.
   auto silhouette = [&](const std::vector<int>& rows, double u0, double v_corner, int dir,
                         double b_ref, double b_tol, bool walk, double* a, double* b,
                         double* span) {
@@ -1054,6 +1054,16 @@ int Detector::refineBox(Box& box) const {
           const int x = x0 + dir * s;
           if (std::abs(0.5 * (p[x] + p[x + dir]) - level) > contrast_) {
             best = strongest(std::max(0, s - 2), s + 2);
+            break;
+          }
+        }
+      } else if (walk) {
+        // A white band's paper shades off gradually toward the limb; the limb is a step: the
+        // first 2-px step of the contrast, out to far_reach.
+        for (int s = 0; s < far_reach && inside(x0 + dir * (s + 2)); ++s) {
+          const int x = x0 + dir * s;
+          if (std::abs(p[x + 2 * dir] - p[x]) >= contrast_) {
+            best = strongest(s, s + 2);
             break;
           }
         }
@@ -1120,9 +1130,10 @@ int Detector::refineBox(Box& box) const {
            black_in <= 0.6 * white_in && steps[steps.size() / 2] <= 0.5 * at_u0;
   };
   // Each side: the line of the steps within the reach of the code's columns, or, when the
-  // black bands followed out farther (the code's columns stopped well inside the limb: shading,
-  // or a bright background raising the threshold) give a line with the print inside it, that
-  // one.
+  // bands followed out farther (the code's columns stopped well inside the limb: shading, or a
+  // bright background raising the threshold) give a line farther out with the print inside it
+  // and more points on it, that one. (A shaded white band's strongest step within the reach
+  // can be its own fall-off, 10-20 px inside the limb.)
   auto side = [&](const std::vector<int>& rows, double u0, double v_corner, int dir, double* a,
                   double* b, double* span) {
     const int n = silhouette(rows, u0, v_corner, dir, 0, free, false, a, b, span);
@@ -1130,7 +1141,7 @@ int Detector::refineBox(Box& box) const {
     const int n2 = silhouette(rows, u0, v_corner, dir, 0, free, true, &a2, &b2, &span2);
     const double mid = 0.5 * (box.topL + box.botR);
     const bool farther = n == 0 || dir * ((a2 + b2 * mid) - (*a + *b * mid)) > 1.0;
-    if (n2 > 0 && farther && printInside(rows, u0, dir, a2, b2)) {
+    if (n2 > n && farther && printInside(rows, u0, dir, a2, b2)) {
       *a = a2, *b = b2, *span = span2;
       return n2;
     }
