@@ -1222,7 +1222,7 @@ int Detector::refineBox(Box& box) const {
       int misses = 0;
       for (int x = x0 + (dir == side ? dir : 0);; x += dir) {
         const double delta = (x - uS) * -side;
-        if (delta > 0.6 * half || (dir == side && delta < 1.0) || x < 0 || x >= W) break;
+        if ((dir == side ? delta < 1.0 : delta > 0.6 * half) || x < 0 || x >= W) break;
         // Each miss widens the next column's search by 3 rows (near the limb the edge steepens
         // faster than the prediction, and the shading can hide it for a few columns).
         const double ve = measure(x, v + slope, 3 + std::abs(slope) + 3 * misses);
@@ -1304,6 +1304,12 @@ int Detector::refineBox(Box& box) const {
     top_pts.clear();
     ok_tl = track(box.hxTL, box.htopL, true, -1, box.top_black, box.top_white, top_pts) >= 3;
   }
+  // (Last, from the middle out to the silhouette: near the limb the edge can be lost in a
+  // background as dark as the bar, where neither start lies on it.)
+  if (!ok_tl && box.hxMid >= 0) {
+    top_pts.clear();
+    ok_tl = track(box.hxMid, box.htopMid, true, -1, box.top_black, box.top_white, top_pts) >= 3;
+  }
   if (!ok_tl) top_pts.clear();
   const size_t n_tl = top_pts.size();
   bool ok_tr = track(box.xTR, box.topR, true, +1, box.top_black, box.top_white, top_pts) >= 3;
@@ -1315,6 +1321,10 @@ int Detector::refineBox(Box& box) const {
   if (!ok_br && box.hxBR >= 0) {
     bot_pts.resize(n_bl);
     ok_br = track(box.hxBR, box.hbotR, false, +1, box.bot_black, box.bot_white, bot_pts) >= 3;
+  }
+  if (!ok_br && box.hxMid >= 0) {
+    bot_pts.resize(n_bl);
+    ok_br = track(box.hxMid, box.hbotMid, false, +1, box.bot_black, box.bot_white, bot_pts) >= 3;
   }
   if (!ok_br) bot_pts.resize(n_bl);
   double own[4] = {vtl, vtr, vbl, vbr};
@@ -1967,6 +1977,12 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     box.botL = L.edges[1] - 0.5;
     box.xTL = uL, box.xBR = uR, box.xTR = R.x, box.xBL = L.x;
     box.hxTL = L.x, box.htopL = L.edges[0] - 0.5, box.hxBR = R.x, box.hbotR = R.edges[1] - 0.5;
+    for (int q : cl.members) {
+      const ColumnHit& c = hits[q];
+      if (!c.cut_top && !c.cut_bottom &&
+          (box.hxMid < 0 || std::abs(c.x - (uL + uR) / 2) < std::abs(box.hxMid - (uL + uR) / 2)))
+        box.hxMid = c.x, box.htopMid = c.edges[0] - 0.5, box.hbotMid = c.edges[1] - 0.5;
+    }
     box.width = (box.botR - box.topL) * s.nearAspect() * cam_.lx / cam_.ly;
     box.tl = {double(uL), double(vT)};
     box.br = {double(uR), double(vB)};

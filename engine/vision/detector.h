@@ -161,6 +161,9 @@ class Detector {
     // edge tracking when the template's corner (topL, botR) is off the edge.
     int hxTL = -1, hxBR = -1;
     double htopL = 0, hbotR = 0;
+    // A hit column near the middle and its top and bottom rows: the last start (near only).
+    int hxMid = -1;
+    double htopMid = 0, hbotMid = 0;
     std::vector<int> rowsL, rowsR;                  // rows where the silhouettes can be measured
     double width = 0;  // the width the target's aspect ratio gives the box's height, px
     // Rows from the top (bottom) edge where the same column shows the black and the white level.
