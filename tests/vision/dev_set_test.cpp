@@ -30,9 +30,9 @@ using outside::point;
 using outside::quantile;
 
 // The figures reached on the subset (far 18/18, near 11/12, corner error median 0.43 px, p90
-// 2.00 px; docs/vision.md), with a tolerance: one image fewer, errors 25 % higher.
+// 1.88 px; docs/vision.md), with a tolerance: one image fewer, errors 25 % higher.
 constexpr int kFarDetected = 17, kNearDetected = 10;
-constexpr double kMedianError = 0.54, kP90Error = 2.5;
+constexpr double kMedianError = 0.54, kP90Error = 2.35;
 
 TEST(DevSet, DetectsTheTargetAgainstGroundTruth) {
   outside::expectSubsetHolds("outside set subset", kDev, kFarDetected, kNearDetected, kMedianError,

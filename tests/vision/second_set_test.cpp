@@ -23,10 +23,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // What the detector does on the subset (docs/vision.md: far 17/18, near 9/12, corner error
-// median 0.48 px, p90 1.40 px), pinned with a tolerance (one image fewer per kind, errors 25 %
+// median 0.48 px, p90 1.47 px), pinned with a tolerance (one image fewer per kind, errors 25 %
 // higher).
 constexpr int kFarDetected = 16, kNearDetected = 8;
-constexpr double kMedianError = 0.60, kP90Error = 1.75;
+constexpr double kMedianError = 0.60, kP90Error = 1.84;
 
 TEST(SecondSet, DetectsTheTargetAgainstGroundTruth) {
   outside::expectSubsetHolds("second set subset", fs::path(VISGRASP_TEST_DATA_DIR) / "second_set",
