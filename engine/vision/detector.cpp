@@ -1177,6 +1177,7 @@ int Detector::refineBox(Box& box) const {
     else
       silhouette(box.rowsR, box.uR, box.botR, +1, bL, 0, false, &aR, &bR, &ignored);
   }
+  box.sides = int(nL > 0) | int(nR > 0) << 1;
   if (nL == 0) aL = uL0, bL = 0;
   if (nR == 0) aR = uR0, bR = 0;
   // Horizontal edge near a side: tracked in every column from the seed (x0, v0) -- a point on
@@ -1786,7 +1787,7 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   const double dmax = std::max(cfg_.near_max_distance, 1.5 * r_max);
   const int min_near_width =
       std::max(8, static_cast<int>(cam_.lx * 2 * r_max / std::sqrt(dmax * dmax - r_max * r_max)));
-  int best_fam = -1;
+  int best_fam = -1, best_refined = 0;
   auto reach = [&](Stage s) { out.near_stage = std::max(out.near_stage, s); };
   if (!hits.empty()) reach(Stage::Hits);
   for (const auto& cl : clusters) {
@@ -1859,13 +1860,104 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     auto idealU = [&](double u) { return ideal({u, yc}).x; };
     std::vector<double> centres;
     for (const Run& s : codes[1]) centres.push_back(idealU(s.start + 0.5 * (s.length - 1)));
-    const double n_est =
-        estimateStripeCount(centres, idealU(uL - 0.5), idealU(uR + 0.5), cam_.lx, cam_.cx);
-    int fi = -1;
-    double nerr = cfg_.stripe_count_tolerance;
-    for (int i = 0; i < static_cast<int>(fam.targets.size()); ++i) {
-      const double e = std::abs(n_est / fam.targets[i].stripe_count - 1);
-      if (e <= nerr) nerr = e, fi = i;
+    // The family member whose stripe count n is nearest (-1: none within `tol`).
+    auto member = [&](double n, double tol) {
+      int best = -1;
+      double err = tol;
+      for (int i = 0; i < static_cast<int>(fam.targets.size()); ++i) {
+        const double e = std::abs(n / fam.targets[i].stripe_count - 1);
+        if (e <= err) err = e, best = i;
+      }
+      return best;
+    };
+    double spread = 0;
+    const double n_est = estimateStripeCount(centres, idealU(uL - 0.5), idealU(uR + 0.5), cam_.lx,
+                                             cam_.cx, &spread);
+    int fi = member(n_est, cfg_.stripe_count_tolerance);
+    // The box of the bar for the family member sp (its bands' heights place the rows where the
+    // silhouettes and edges are measured), the template's corners in tl, br, tr, bl.
+    auto makeBox = [&](const TargetSpec& sp) {
+      Box box;
+      const int margin = static_cast<int>(std::floor(h * sp.stripe_margin / sp.bands[2]));
+      const int v2 = static_cast<int>(h * sp.bands[1] / sp.bands[2]);
+      const int v4 = static_cast<int>(h * sp.bands[3] / sp.bands[2]);
+      box.uL = uL - 0.5;
+      box.uR = uR + 0.5;
+      box.topL = vT - 0.5;
+      box.botR = vB + 0.5;
+      box.topR = R.edges[0] - 0.5;
+      box.botL = L.edges[1] - 0.5;
+      box.xTL = uL, box.xBR = uR, box.xTR = R.x, box.xBL = L.x;
+      box.hxTL = L.x, box.htopL = L.edges[0] - 0.5, box.hxBR = R.x, box.hbotR = R.edges[1] - 0.5;
+      for (int q : cl.members) {
+        const ColumnHit& c = hits[q];
+        if (!c.cut_top && !c.cut_bottom &&
+            (box.hxMid < 0 || std::abs(c.x - (uL + uR) / 2) < std::abs(box.hxMid - (uL + uR) / 2)))
+          box.hxMid = c.x, box.htopMid = c.edges[0] - 0.5, box.hbotMid = c.edges[1] - 0.5;
+      }
+      box.width = (box.botR - box.topL) * sp.nearAspect() * cam_.lx / cam_.ly;
+      box.tl = {double(uL), double(vT)};
+      box.br = {double(uR), double(vB)};
+      box.tr = {double(uR), double(R.edges[0])};
+      box.bl = {double(uL), double(L.edges[1] - 1)};
+      const int gap = std::max(1, margin - 1);
+      // V3's top: its black margin below, V2 (white) above; its bottom: margin above, V4 below.
+      // (Sampled near the edge: up close V2 or V4 may leave the image.)
+      box.top_black = std::clamp(margin / 2, 1, 6);
+      box.top_white = -std::clamp(v2 / 2, 2, 6);
+      box.bot_black = -std::clamp(margin / 2, 1, 6) - 1;
+      box.bot_white = std::clamp(v4 / 2, 1, 6);
+      // (The rows next to the corners are left out: the template's corner rows can be 2-3 px past
+      // the true ones, where the bar's edge curves into the silhouette.)
+      const int skip = std::clamp(gap / 4, 0, 3);
+      for (std::vector<int>* rows : {&box.rowsL, &box.rowsR}) {
+        for (int y = vT + 1 + skip; y < vT + gap; ++y) rows->push_back(y);
+        for (int y = vB - gap + 1; y < vB - skip; ++y) rows->push_back(y);
+        for (int y = vT - v2 + 2; y < vT - 1; y += std::max(1, v2 / 6)) rows->push_back(y);
+        for (int y = vB + 2; y < vB + v4 - 1; y += std::max(1, v4 / 6)) rows->push_back(y);
+      }
+      return box;
+    };
+    // The count is read between the bar's limbs. The template's corners lie at the outermost
+    // columns that read the bar, which can stop well inside the limb (a foreshortened stripe
+    // or a dark background at the limb, up close): the refined silhouettes give the limbs at
+    // the centre row too (boxed for the member nearest the template's count, then for the one
+    // the limbs' count gives if that is taken and differs). Either can be wrong (a refined
+    // line on a background edge): the refined limbs count when their count fits a member
+    // within a third of the tolerance (between the true limbs the outside sets' counts read
+    // within 2.3 %; the refined lines 25 px off the limb of the second set's near_b0_s00 read
+    // 5 % off) and, with three stripes or more, the stripes lie at more equal angular spacings
+    // between them than between the template's; with two, when the template's count fits no
+    // member.
+    Box box;
+    int refined = 0;
+    if (cfg_.subpixel) {
+      const int first = fi >= 0 ? fi : member(n_est, HUGE_VAL);
+      box = makeBox(fam.targets[first]);
+      const cv::Point2d tl0 = box.tl, br0 = box.br, tr0 = box.tr, bl0 = box.bl;
+      refined = refineBox(box);
+      const double yi = ideal({0.5 * (uL + uR), yc}).y;
+      auto at = [&](cv::Point2d a, cv::Point2d b) {
+        return std::abs(b.y - a.y) < 1 ? a.x : a.x + (b.x - a.x) * (yi - a.y) / (b.y - a.y);
+      };
+      const double limb_l = at(box.tl, box.bl), limb_r = at(box.tr, box.br);
+      double spread_r = HUGE_VAL;
+      const int fr =
+          limb_r > limb_l
+              ? member(estimateStripeCount(centres, limb_l, limb_r, cam_.lx, cam_.cx, &spread_r),
+                       cfg_.stripe_count_tolerance / 3)
+              : -1;
+      if (fr >= 0 && (centres.size() >= 3 ? spread_r < spread : fi < 0)) fi = fr;
+      if (fi >= 0 && fi != first) {
+        box = makeBox(fam.targets[fi]);
+        refined = refineBox(box);
+      }
+      box.tl0 = tl0, box.br0 = br0, box.tr0 = tr0, box.bl0 = bl0;
+      // Both limbs must be seen: with one silhouette not found (the limb in deep shade beside a
+      // dark background) the bar's end there is where its columns stopped reading, the count and
+      // the corner on that side read against it (the own renders' side light: 6 wrong IDs, every
+      // one so; the outside sets: 3 such boxes, each with a corner 14-21 px off).
+      if (box.sides != 3) continue;
     }
     if (fi < 0) continue;
     if (cfg_.target_id >= 0 && fam.targets[fi].id != cfg_.target_id) continue;
@@ -1968,53 +2060,19 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     reach(Stage::Aspect);
     best_err = err;
     best_fam = fi;
-    Box box;
-    box.uL = uL - 0.5;
-    box.uR = uR + 0.5;
-    box.topL = vT - 0.5;
-    box.botR = vB + 0.5;
-    box.topR = R.edges[0] - 0.5;
-    box.botL = L.edges[1] - 0.5;
-    box.xTL = uL, box.xBR = uR, box.xTR = R.x, box.xBL = L.x;
-    box.hxTL = L.x, box.htopL = L.edges[0] - 0.5, box.hxBR = R.x, box.hbotR = R.edges[1] - 0.5;
-    for (int q : cl.members) {
-      const ColumnHit& c = hits[q];
-      if (!c.cut_top && !c.cut_bottom &&
-          (box.hxMid < 0 || std::abs(c.x - (uL + uR) / 2) < std::abs(box.hxMid - (uL + uR) / 2)))
-        box.hxMid = c.x, box.htopMid = c.edges[0] - 0.5, box.hbotMid = c.edges[1] - 0.5;
-    }
-    box.width = (box.botR - box.topL) * s.nearAspect() * cam_.lx / cam_.ly;
-    box.tl = {double(uL), double(vT)};
-    box.br = {double(uR), double(vB)};
-    box.tr = {double(uR), double(R.edges[0])};
-    box.bl = {double(uL), double(L.edges[1] - 1)};
-    const int gap = std::max(1, margin - 1);
-    // V3's top: its black margin below, V2 (white) above; its bottom: margin above, V4 below.
-    // (Sampled near the edge: up close V2 or V4 may leave the image.)
-    box.top_black = std::clamp(margin / 2, 1, 6);
-    box.top_white = -std::clamp(v2 / 2, 2, 6);
-    box.bot_black = -std::clamp(margin / 2, 1, 6) - 1;
-    box.bot_white = std::clamp(v4 / 2, 1, 6);
-    // (The rows next to the corners are left out: the template's corner rows can be 2-3 px past
-    // the true ones, where the bar's edge curves into the silhouette.)
-    const int skip = std::clamp(gap / 4, 0, 3);
-    for (std::vector<int>* rows : {&box.rowsL, &box.rowsR}) {
-      for (int y = vT + 1 + skip; y < vT + gap; ++y) rows->push_back(y);
-      for (int y = vB - gap + 1; y < vB - skip; ++y) rows->push_back(y);
-      for (int y = vT - v2 + 2; y < vT - 1; y += std::max(1, v2 / 6)) rows->push_back(y);
-      for (int y = vB + 2; y < vB + v4 - 1; y += std::max(1, v4 / 6)) rows->push_back(y);
-    }
+    if (!cfg_.subpixel) box = makeBox(s);
     best_box = box;
+    best_refined = refined;
   }
   if (best_fam < 0) return;
   Box box = best_box;
-  const cv::Point2d tl0 = box.tl, br0 = box.br, tr0 = box.tr, bl0 = box.bl;
   // A corner that could not be refined keeps its template position (all four when none was).
-  const int refined = cfg_.subpixel ? refineBox(box) : 0;
-  if (!(refined & 1)) box.tl = ideal(tl0);
-  if (!(refined & 2)) box.br = ideal(br0);
+  const int refined = best_refined;
+  if (!cfg_.subpixel) box.tl0 = box.tl, box.br0 = box.br, box.tr0 = box.tr, box.bl0 = box.bl;
+  if (!(refined & 1)) box.tl = ideal(box.tl0);
+  if (!(refined & 2)) box.br = ideal(box.br0);
   if (!refined) {
-    box.tr = ideal(tr0), box.bl = ideal(bl0);
+    box.tr = ideal(box.tr0), box.bl = ideal(box.bl0);
     box.has_tr = box.has_bl = true;
   }
   Features f;
@@ -2110,7 +2168,7 @@ Detection Detector::detect(const cv::Mat& grey8) {
   // a bar whose corners end up beyond them by 4 % of the box's width more (the far corners' own
   // error) is not the can's.
   const Features& f = out.far;
-  const bool sides = f.found && f.has_tr && f.has_bl;
+  bool sides = f.found && f.has_tr && f.has_bl;
   auto at = [](cv::Point2d p, cv::Point2d q, double y) {
     return std::abs(q.y - p.y) < 1 ? 0.5 * (p.x + q.x)
                                    : p.x + (q.x - p.x) * (y - p.y) / (q.y - p.y);
@@ -2124,14 +2182,29 @@ Detection Detector::detect(const cv::Mat& grey8) {
       return outside(ideal({double(h.x), 0.5 * (h.edges[0] + h.edges[1])}), m);
     });
   findNear(near_hits_, out);
-  if (sides && out.near.found &&
-      (outside(out.near.tl, m_corner) || outside(out.near.br, m_corner) ||
-       (out.near.has_tr && outside(out.near.tr, m_corner)) ||
-       (out.near.has_bl && outside(out.near.bl, m_corner))))
-    out.near = Features{};
-  if (cfg_.second_look && !out.far.found && !out.near.found &&
+  auto nearOutside = [&] {
+    return sides && out.near.found &&
+           (outside(out.near.tl, m_corner) || outside(out.near.br, m_corner) ||
+            (out.near.has_tr && outside(out.near.tr, m_corner)) ||
+            (out.near.has_bl && outside(out.near.bl, m_corner)));
+  };
+  if (nearOutside()) out.near = Features{};
+  // Where the bar was found, the whole pattern is in view when its bands above and below the
+  // bar (at the bar's scale) lie inside the image: the far pattern is looked for again then too
+  // (the own renders' side light, 0.3-0.5 m: the bar read, the far pattern not in the first
+  // look).
+  auto patternInView = [&] {
+    const Features& n = out.near;
+    const TargetSpec* sp = cfg_.family.find(n.id);
+    if (!n.found || !sp) return false;
+    const double px_per_m = (n.br.y - n.tl.y) / sp->bands[2];
+    return n.tl.y - (sp->bands[0] + sp->bands[1]) * px_per_m >= 0 &&
+           n.br.y + (sp->bands[3] + sp->bands[4]) * px_per_m <= grey_.rows - 1;
+  };
+  if (cfg_.second_look && !out.far.found && (!out.near.found || patternInView()) &&
       cfg_.threshold == Threshold::Adaptive) {
-    // Nothing found: a second look for the far pattern with the column neighbourhood first
+    // Nothing found (or the bar alone): a second look for the far pattern with the column
+    // neighbourhood first
     // (thresholdTiles), for a can lit from one side, and with half the contrast (the shaded
     // half of a can lit from the side, ambient 0.1-0.25, is white 25-35 over black 8-10; not
     // below the image's noise, 8 x its median step). Near codes are read only in the first
@@ -2168,6 +2241,8 @@ Detection Detector::detect(const cv::Mat& grey8) {
       if (out.far.found && out.far.confidence < 0.5) out.far = Features{};
     }
     if (!out.far.found) std::swap(bin_, bin_first_);
+    sides = out.far.found && out.far.has_tr && out.far.has_bl;
+    if (nearOutside()) out.near = Features{};
   }
   toInput(out.far);
   toInput(out.near);

@@ -168,7 +168,9 @@ class Detector {
     double width = 0;  // the width the target's aspect ratio gives the box's height, px
     // Rows from the top (bottom) edge where the same column shows the black and the white level.
     int top_black = 1, top_white = -2, bot_black = -2, bot_white = 1;
-    cv::Point2d tl, tr, bl, br;  // ideal (undistorted) once refined
+    cv::Point2d tl, tr, bl, br;      // ideal (undistorted) once refined
+    cv::Point2d tl0, tr0, bl0, br0;  // near: the template's corners (raw), kept when refined
+    int sides = 0;  // the silhouettes refineBox found: 1 left, 2 right
     // The corners as each side's own edge fit places them (tl, tr, bl, br): the shape check's
     // evidence, one side's independent of the other's.
     std::array<cv::Point2d, 4> own;

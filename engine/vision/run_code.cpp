@@ -81,7 +81,8 @@ bool nearCodesEqual(const std::vector<Run>& a, const std::vector<Run>& b, double
 }
 
 double estimateStripeCount(const std::vector<double>& centres_px, double uL, double uR, double lx,
-                           double cx) {
+                           double cx, double* spread) {
+  if (spread) *spread = HUGE_VAL;
   if (centres_px.size() < 2 || !(uR > uL) || !(lx > 0)) return 0;
   // Horizontal viewing angles; the axis direction bisects the two silhouette directions, and the
   // half angle between them gives R/d = sin(half) (exact for a level camera).
@@ -98,9 +99,13 @@ double estimateStripeCount(const std::vector<double>& centres_px, double uL, dou
   std::sort(alpha.begin(), alpha.end());
   std::vector<double> gaps;
   for (size_t i = 1; i < alpha.size(); ++i) gaps.push_back(alpha[i] - alpha[i - 1]);
+  const auto [lo, hi] = std::minmax_element(gaps.begin(), gaps.end());
+  const double range = *hi - *lo;
   std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
   const double g = gaps[gaps.size() / 2];
-  return g > 1e-6 ? 2 * std::numbers::pi / g : 0;
+  if (g <= 1e-6) return 0;
+  if (spread) *spread = range / g;
+  return 2 * std::numbers::pi / g;
 }
 
 }  // namespace visgrasp::vision

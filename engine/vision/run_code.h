@@ -52,7 +52,10 @@ void dropHairlines(std::vector<Run>& stripes);
 // Stripe count around the circumference from the stripe centres seen on the bar: pixel columns
 // converted to angles on the cylinder through the silhouette geometry (uL, uR silhouettes; lx, cx
 // of the camera), then 2 pi / median angular spacing. Returns 0 when fewer than 2 stripes.
+// `spread` (if given) receives (largest - smallest spacing) / median spacing: the stripes are
+// equally spaced around the can, so wrong silhouettes show as unequal spacings (0 with one
+// spacing).
 double estimateStripeCount(const std::vector<double>& centres_px, double uL, double uR, double lx,
-                           double cx);
+                           double cx, double* spread = nullptr);
 
 }  // namespace visgrasp::vision

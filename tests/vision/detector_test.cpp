@@ -269,9 +269,9 @@ TEST(DetectorLooks, PhotoBackgrounds) {
 
 TEST(DetectorLooks, HighlightsOnTheCan) {
   ASSERT_FALSE(lookPhotos().empty()) << "visp-images-data is not installed (scripts/install-deps)";
-  // Measured: far 39/40 (a miss at 0.5 m, ID 1; a wrong ID there before the far stripe test),
-  // 0.12 px; near 31/32, 0.09 px.
-  sweepLooks({"highlight", 0.9, 0.9, 0.3, 0.3, 1, 0}, [](ParamSet& p) {
+  // Measured: far 40/40 (39/40 before the second look for the far pattern beside a found bar;
+  // a wrong ID at 0.5 m before the far stripe test), 0.12 px; near 31/32, 0.09 px.
+  sweepLooks({"highlight", 0.9, 0.9, 0.3, 0.3, 0, 0}, [](ParamSet& p) {
     p.set("render.light_azimuth", 0.2);  // behind the camera, a little to the right
     p.set("render.light_elevation", 0.25);
     p.set("render.gloss_metal", 1.0);
@@ -288,14 +288,16 @@ void sideLight(ParamSet& p) {
 
 TEST(DetectorLooks, UnevenLight) {
   ASSERT_FALSE(lookPhotos().empty()) << "visp-images-data is not installed (scripts/install-deps)";
-  // Measured: far 28/40 (0.3 m: 1/8, 0.5 m: 3/8, 0.8 m, 1.2 m and 1.8 m: 8/8), corner error
-  // median 0.19 px, 5 % of corners over 2 px (before each column's valleys were the second
-  // look's last threshold: 18/40, 8 %; before each pixel's column: 14/40, 11 %; before the
-  // second look: 5/40, 1.40 px, 30 %; before the shadowed side's silhouette was followed along
-  // the black bands the boxes up to 0.8 m were 11-38 px off at that side); near 10/32 with 7
-  // wrong IDs (0.2 m ID 2: 2, 0.3 m ID 3: 5), 0.09 px. The detector's weakest condition, as on
-  // the outside set; the goal is the photos' figures.
-  sweepLooks({"uneven", 0.6, 0.25, 0.5, 0.5, 0, 7}, sideLight);
+  // Measured: far 31/40 (0.3 m: 1/8, 0.5 m: 6/8, 0.8 m, 1.2 m and 1.8 m: 8/8; 28/40 before the
+  // second look for the far pattern beside a found bar), corner error median 0.19 px, 5 % of
+  // corners over 2 px (before each column's valleys were the second look's last threshold:
+  // 18/40, 8 %; before each pixel's column: 14/40, 11 %; before the second look: 5/40, 1.40 px,
+  // 30 %; before the shadowed side's silhouette was followed along the black bands the boxes
+  // up to 0.8 m were 11-38 px off at that side); near 11/32, no wrong ID, 0.09 px (10/32 with
+  // 7 wrong IDs, 0.2 m ID 2: 2, 0.3 m ID 3: 5, before a bar needed both silhouettes: each
+  // wrong one had its shaded limb unseen). The detector's weakest condition, as on the outside
+  // set; the goal is the photos' figures.
+  sweepLooks({"uneven", 0.7, 0.3, 0.5, 0.5, 0, 0}, sideLight);
 }
 
 // The same far views (10 per distance, from `seed`) for the first look alone (`without`) and

@@ -99,7 +99,7 @@ TEST(RunCode, StripeCountFromAProjectedBar) {
     for (double d : {0.10, 0.2, 0.45})
       for (double az : {-0.3, 0.0, 0.25}) {
         const double ax = d * std::sin(az), az_ = d * std::cos(az);  // axis in the camera frame
-        std::vector<double> centres;
+        std::vector<double> centres, clear;
         const double facing = std::atan2(-ax, -az_);  // direction from the axis to the camera
         for (int k = 0; k < N; ++k) {
           const double phi = (k + 0.5) * 2 * std::numbers::pi / N + 0.1 * N;
@@ -107,12 +107,25 @@ TEST(RunCode, StripeCountFromAProjectedBar) {
           // visible when the surface normal faces the camera
           if (std::cos(phi - facing) <= 0.2) continue;
           centres.push_back(cx + lx * px / pz);
+          // (clear of the limb, where the surface turns away from the camera, cos = R / d)
+          if (std::cos(phi - facing) > R / d + 0.15) clear.push_back(centres.back());
         }
         std::sort(centres.begin(), centres.end());
+        std::sort(clear.begin(), clear.end());
         const double half = std::asin(R / d), axis = std::atan2(ax, az_);
         const double uL = cx + lx * std::tan(axis - half), uR = cx + lx * std::tan(axis + half);
         const double n = estimateStripeCount(centres, uL, uR, lx, cx);
         EXPECT_NEAR(n / N, 1.0, 0.03) << "N " << N << " d " << d << " az " << az;
+        // Equally spaced between the true silhouettes; a silhouette a tenth of the width inside
+        // the limb (the outermost column that read the bar, up close) bends the spacings, by
+        // 5 % or more with four stripes (three can stay nearly even: the count moves instead).
+        if (clear.size() < 3) continue;
+        double spread = 0, bent = 0;
+        estimateStripeCount(clear, uL, uR, lx, cx, &spread);
+        estimateStripeCount(clear, uL + 0.1 * (uR - uL), uR, lx, cx, &bent);
+        EXPECT_LT(spread, 1e-6) << "N " << N << " d " << d << " az " << az;
+        EXPECT_GT(bent, clear.size() >= 4 ? 0.05 : 1e-4)
+            << "N " << N << " d " << d << " az " << az;
       }
 }
 
