@@ -137,7 +137,10 @@ TEST(DocumentedBatch, TwentyIdealGraspsPerLawAsTheDocsSay) {
 // The rendered realistic batch (docs/behaviours.md: `visgrasp-cli simulate --batch 200 --seed 1
 // --mismatch realistic --law augmented`, 99.5 %) through the detector: runs 13 and 95, which lost
 // the can at the grasp pose until the near bar ended at the limb (a wall or the can's shadow
-// beside it), grasp; run 12 (the camera pitched 26 deg down, never found) is the one it fails.
+// beside it), grasp; run 12 (the camera pitched 26 deg down: the far pattern never found, the
+// bar's stripe count a quarter off between its outermost columns), which timed out until the
+// count was read between the refined silhouettes, grasps; run 46 (a can moving away during the
+// grasp's drive) is the one it fails.
 TEST(DocumentedBatch, RenderedRealisticRunsAsTheDocsSay) {
   const Scenario base = loadScenario(scenarioPath("demo"));
   ASSERT_EQ(base.params.getChoice("sim.camera"), "rendered");
@@ -147,7 +150,8 @@ TEST(DocumentedBatch, RenderedRealisticRunsAsTheDocsSay) {
   opt.mismatch = Mismatch::Realistic;
   const std::vector<Scenario> batch = makeBatch(base, opt);
   ASSERT_EQ(batch.size(), 200u);
-  for (auto [run, outcome] : {std::pair{13, "grasped"}, {95, "grasped"}, {12, "timeout"}})
+  for (auto [run, outcome] :
+       {std::pair{13, "grasped"}, {95, "grasped"}, {12, "grasped"}, {46, "missed"}})
     EXPECT_EQ(runScenario(batch[size_t(run)]).summary.outcome, outcome) << "run " << run;
 }
 
