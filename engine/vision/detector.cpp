@@ -2001,10 +2001,32 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
                              {R.x - 2, R.edges[0] + mm},
                              {L.x + 2, L.edges[1] - 1 - mm},
                              {R.x - 2, R.edges[1] - 1 - mm}};
+      // (Under light falling across the can an end lit brighter than the middle has its black
+      // lighter by as much as its paper: there the black the middle's scaled by the paper's
+      // white of the end's column over the middle's, the brighter of V2's and V4's middle rows
+      // in view. A dark background beside the can has no paper above or below it.)
+      auto paperAt = [&](const ColumnHit& c, int x) {
+        double w = 0;
+        for (int y : {c.edges[0] - v2 / 2, c.edges[1] + v4 / 2})
+          if (y >= 0 && y < H) w = std::max<double>(w, grey_.at<unsigned char>(y, x));
+        return w;
+      };
+      const double w_mid = paperAt(*mid, mid->x);
       bool dark[4];
-      for (int i = 0; i < 4; ++i)
-        dark[i] =
-            pts[i][1] >= 0 && pts[i][1] < H && grey_.at<unsigned char>(pts[i][1], pts[i][0]) <= lim;
+      for (int i = 0; i < 4; ++i) {
+        const int x = pts[i][0], y = pts[i][1];
+        if (y < 0 || y >= H) {
+          dark[i] = false;
+          continue;
+        }
+        double limit = lim;
+        const double w_end = paperAt(i % 2 ? R : L, x);
+        if (w_mid > bk && w_end > w_mid) {
+          const double lit = bk * w_end / w_mid;
+          limit = std::max(lim, lit + cfg_.near_end_black * (threshAt(x, y) - lit));
+        }
+        dark[i] = grey_.at<unsigned char>(y, x) <= limit;
+      }
       const bool same = (dark[0] || dark[2]) && (dark[1] || dark[3]);  // each end, top or bottom
       if (!same) continue;
       // V2 and V4 are white paper across the bar, and the stripes are the same paper printed
