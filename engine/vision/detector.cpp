@@ -943,6 +943,12 @@ void columnProfile(const std::vector<Hit>& hits, const std::vector<int>& members
   if (prev >= 0) std::fill(out.begin() + prev, out.end(), out[prev]);
 }
 
+// The column where the line through p and q crosses row y (their mean column when they share a
+// row).
+double xAtRow(cv::Point2d p, cv::Point2d q, double y) {
+  return std::abs(q.y - p.y) < 1 ? 0.5 * (p.x + q.x) : p.x + (q.x - p.x) * (y - p.y) / (q.y - p.y);
+}
+
 // Sub-pixel step-edge position along samples g[0..3] (stride apart) that run from a pixel fully
 // at level `from` to one fully at level `to`: the box-filtered step puts the edge where the
 // summed coverage says (exact for an area-sampled edge, and the noise of four pixels averages).
@@ -1874,8 +1880,18 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     const double n_est = estimateStripeCount(centres, idealU(uL - 0.5), idealU(uR + 0.5), cam_.lx,
                                              cam_.cx, &spread);
     int fi = member(n_est, cfg_.stripe_count_tolerance);
+    // The member column nearest the middle with both edges in view (the edge tracking's last
+    // start).
+    const ColumnHit* mid_hit = nullptr;
+    for (int q : cl.members) {
+      const ColumnHit& c = hits[q];
+      if (!c.cut_top && !c.cut_bottom &&
+          (!mid_hit || std::abs(c.x - (uL + uR) / 2) < std::abs(mid_hit->x - (uL + uR) / 2)))
+        mid_hit = &c;
+    }
     // The box of the bar for the family member sp (its bands' heights place the rows where the
-    // silhouettes and edges are measured), the template's corners in tl, br, tr, bl.
+    // silhouettes and edges are measured), the template's corners in tl, br, tr, bl (and kept
+    // in tl0, br0, tr0, bl0).
     auto makeBox = [&](const TargetSpec& sp) {
       Box box;
       const int margin = static_cast<int>(std::floor(h * sp.stripe_margin / sp.bands[2]));
@@ -1889,17 +1905,16 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
       box.botL = L.edges[1] - 0.5;
       box.xTL = uL, box.xBR = uR, box.xTR = R.x, box.xBL = L.x;
       box.hxTL = L.x, box.htopL = L.edges[0] - 0.5, box.hxBR = R.x, box.hbotR = R.edges[1] - 0.5;
-      for (int q : cl.members) {
-        const ColumnHit& c = hits[q];
-        if (!c.cut_top && !c.cut_bottom &&
-            (box.hxMid < 0 || std::abs(c.x - (uL + uR) / 2) < std::abs(box.hxMid - (uL + uR) / 2)))
-          box.hxMid = c.x, box.htopMid = c.edges[0] - 0.5, box.hbotMid = c.edges[1] - 0.5;
+      if (mid_hit) {
+        box.hxMid = mid_hit->x;
+        box.htopMid = mid_hit->edges[0] - 0.5, box.hbotMid = mid_hit->edges[1] - 0.5;
       }
       box.width = (box.botR - box.topL) * sp.nearAspect() * cam_.lx / cam_.ly;
       box.tl = {double(uL), double(vT)};
       box.br = {double(uR), double(vB)};
       box.tr = {double(uR), double(R.edges[0])};
       box.bl = {double(uL), double(L.edges[1] - 1)};
+      box.tl0 = box.tl, box.br0 = box.br, box.tr0 = box.tr, box.bl0 = box.bl;
       const int gap = std::max(1, margin - 1);
       // V3's top: its black margin below, V2 (white) above; its bottom: margin above, V4 below.
       // (Sampled near the edge: up close V2 or V4 may leave the image.)
@@ -1934,13 +1949,9 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
     if (cfg_.subpixel) {
       const int first = fi >= 0 ? fi : member(n_est, HUGE_VAL);
       box = makeBox(fam.targets[first]);
-      const cv::Point2d tl0 = box.tl, br0 = box.br, tr0 = box.tr, bl0 = box.bl;
       refined = refineBox(box);
       const double yi = ideal({0.5 * (uL + uR), yc}).y;
-      auto at = [&](cv::Point2d a, cv::Point2d b) {
-        return std::abs(b.y - a.y) < 1 ? a.x : a.x + (b.x - a.x) * (yi - a.y) / (b.y - a.y);
-      };
-      const double limb_l = at(box.tl, box.bl), limb_r = at(box.tr, box.br);
+      const double limb_l = xAtRow(box.tl, box.bl, yi), limb_r = xAtRow(box.tr, box.br, yi);
       double spread_r = HUGE_VAL;
       const int fr =
           limb_r > limb_l
@@ -1952,7 +1963,6 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
         box = makeBox(fam.targets[fi]);
         refined = refineBox(box);
       }
-      box.tl0 = tl0, box.br0 = br0, box.tr0 = tr0, box.bl0 = bl0;
       // Both limbs must be seen: with one silhouette not found (the limb in deep shade beside a
       // dark background) the bar's end there is where its columns stopped reading, the count and
       // the corner on that side read against it (the own renders' side light: 6 wrong IDs, every
@@ -2090,7 +2100,6 @@ void Detector::findNear(const std::vector<ColumnHit>& hits, Detection& out) {
   Box box = best_box;
   // A corner that could not be refined keeps its template position (all four when none was).
   const int refined = best_refined;
-  if (!cfg_.subpixel) box.tl0 = box.tl, box.br0 = box.br, box.tr0 = box.tr, box.bl0 = box.bl;
   if (!(refined & 1)) box.tl = ideal(box.tl0);
   if (!(refined & 2)) box.br = ideal(box.br0);
   if (!refined) {
@@ -2191,13 +2200,9 @@ Detection Detector::detect(const cv::Mat& grey8) {
   // error) is not the can's.
   const Features& f = out.far;
   bool sides = f.found && f.has_tr && f.has_bl;
-  auto at = [](cv::Point2d p, cv::Point2d q, double y) {
-    return std::abs(q.y - p.y) < 1 ? 0.5 * (p.x + q.x)
-                                   : p.x + (q.x - p.x) * (y - p.y) / (q.y - p.y);
-  };
   const double m = 2 * std::max(1, cfg_.scan_step) + 2, m_corner = m + 0.04 * (f.br.x - f.tl.x);
   auto outside = [&](cv::Point2d p, double by) {  // (in the ideal image: the sides are straight)
-    return p.x < at(f.tl, f.bl, p.y) - by || p.x > at(f.tr, f.br, p.y) + by;
+    return p.x < xAtRow(f.tl, f.bl, p.y) - by || p.x > xAtRow(f.tr, f.br, p.y) + by;
   };
   if (sides)
     std::erase_if(near_hits_, [&](const ColumnHit& h) {
@@ -2226,16 +2231,16 @@ Detection Detector::detect(const cv::Mat& grey8) {
   if (cfg_.second_look && !out.far.found && (!out.near.found || patternInView()) &&
       cfg_.threshold == Threshold::Adaptive) {
     // Nothing found (or the bar alone): a second look for the far pattern with the column
-    // neighbourhood first
-    // (thresholdTiles), for a can lit from one side, and with half the contrast (the shaded
-    // half of a can lit from the side, ambient 0.1-0.25, is white 25-35 over black 8-10; not
-    // below the image's noise, 8 x its median step). Near codes are read only in the first
-    // (their stripes run across the light's gradient). A second look is a second chance for a
-    // texture to read as the code: it must read it within one tolerance, the code's and the
-    // aspect's errors together (confidence >= 0.5). The window shows the binary image the
-    // features came from. The first two passes scan only the columns near the first look's far
-    // hits (the lit half read the code there): each hit's column, out to 1.5 widths of the can
-    // its height gives, each side; the last (each column's valleys) scans every column.
+    // neighbourhood first (thresholdTiles), for a can lit from one side, and with half the
+    // contrast (the shaded half of a can lit from the side, ambient 0.1-0.25, is white 25-35
+    // over black 8-10; not below the image's noise, 8 x its median step). Near codes are read
+    // only in the first (their stripes run across the light's gradient). A second look is a
+    // second chance for a texture to read as the code: it must read it within one tolerance,
+    // the code's and the aspect's errors together (confidence >= 0.5). The window shows the
+    // binary image the features came from. The first two passes scan only the columns near the
+    // first look's far hits (the lit half read the code there): each hit's column, out to 1.5
+    // widths of the can its height gives, each side; the last (each column's valleys) scans
+    // every column.
     const int step = std::max(1, cfg_.scan_step);
     second_cols_.assign((grey_.cols + step - 1) / step, 0);
     for (const ColumnHit& h : far_hits_) {
